@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(FrenetTrack VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FRENETTRACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+if(FRENETTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUMO REQUIRED)
+find_package(PROJ CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The SUMO version we build against, for `frenettrack --version`.
+set(FRENETTRACK_SUMO_VERSION "unknown")
+find_program(SUMO_BINARY sumo)
+if(SUMO_BINARY)
+  execute_process(COMMAND ${SUMO_BINARY} --version OUTPUT_VARIABLE _sumo_version_text ERROR_QUIET)
+  if(_sumo_version_text MATCHES "Version ([0-9]+\\.[0-9]+\\.[0-9]+)")
+    set(FRENETTRACK_SUMO_VERSION "${CMAKE_MATCH_1}")
+  endif()
+endif()
+set(FRENETTRACK_SUMO_HOME "/usr/share/sumo" CACHE PATH "SUMO_HOME used when the environment has none")
+
+# Pure code (geometry, vehicle models, policy/) must not see SUMO or PROJ: its include path starts with
+# shadow headers that stop the compile with a message, so a stray include fails at build time.
+set(FT_GUARD_DIR "${CMAKE_BINARY_DIR}/pure_guard")
+file(GLOB _sumo_headers RELATIVE /usr/include /usr/include/libsumo/*.h)
+foreach(_h IN LISTS _sumo_headers ITEMS proj.h proj/coordinateoperation.hpp)
+  file(WRITE "${FT_GUARD_DIR}/${_h}"
+       "#error \"${_h}: pure FrenetTrack code (plugin/geometry, plugin/vehicle, policy/) may not include SUMO or PROJ\"\n")
+endforeach()
+# Applied PRIVATE to each pure target, so it guards that target's own sources and not its users'.
+function(ft_pure_target target)
+  target_include_directories(${target} BEFORE PRIVATE "${FT_GUARD_DIR}")
+endfunction()
+
+# Warnings for our own targets only; dependencies come in as system headers.
+function(ft_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endfunction()
+
+add_subdirectory(policy)
+add_subdirectory(plugin)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,16 @@
+#pragma once
+// The `frenettrack` command line. Exit codes: 0 success, 1 a completed run that failed its criteria,
+// 2 bad input or usage (one line on stderr), 3 a runtime failure (SUMO died, I/O error).
+
+#include <filesystem>
+#include <string>
+
+namespace ft {
+
+int RunCli(int argc, char** argv);
+
+/// A file shipped in the repository (e.g. "scenarios/default.yaml"), found next to the binary's build folder
+/// first, then in the source tree the binary was built from.
+std::filesystem::path BundledFile(const std::string& relative);
+
+}  // namespace ft

@@ -1,0 +1,57 @@
+#include "plugin/scenario/plain_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace ft {
+
+std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed) {
+  std::vector<std::string> args{"--net-file", scenario.net.string()};
+  if (!scenario.routes.empty()) {
+    std::string files;
+    for (const auto& r : scenario.routes) files += (files.empty() ? "" : ",") + r.string();
+    args.insert(args.end(), {"--route-files", files});
+  }
+  args.insert(args.end(), {"--step-length", std::to_string(scenario.step_length), "--seed", std::to_string(seed),
+                           "--begin", "0", "--no-step-log", "true", "--duration-log.disable", "true",
+                           // A remote-controlled ego is only reported with warn/remove (SUMO #6327).
+                           "--collision.action", "warn", "--collision.check-junctions", "true",
+                           "--collision.mingap-factor", "0"});
+  args.insert(args.end(), scenario.sumo_args.begin(), scenario.sumo_args.end());
+  return args;
+}
+
+PlainRunSummary RunPlain(Session& session, const Scenario& scenario, std::uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  session.Load(BuildSumoArgs(scenario, seed));
+  PlainRunSummary summary;
+  summary.sumo_version = session.SumoVersion();
+
+  const EgoSpec& ego = scenario.ego;
+  const std::vector<std::string> edges = ego.route.empty() ? session.FindRoute(ego.from, ego.to) : ego.route;
+  session.AddRoute("ego_route", edges);
+  session.AddVehicleType("ego_type", ego.vehicle.length, ego.vehicle.width);
+  session.AddVehicle("ego", "ego_route", "ego_type", ego.lane, ego.depart_pos);
+  session.SetMaxSpeed("ego", std::max(ego.speed, 0.1));
+
+  const double t0 = session.Time();
+  const long max_steps = std::lround(scenario.EffectiveDuration() / scenario.step_length);
+  while (summary.steps < max_steps) {
+    session.Step();
+    ++summary.steps;
+    summary.vehicles_departed += session.DepartedThisStep();
+    summary.max_running = std::max(summary.max_running, session.RunningVehicles());
+    const auto arrived = session.ArrivedThisStep();
+    if (std::find(arrived.begin(), arrived.end(), "ego") != arrived.end()) {
+      summary.ego_arrived = true;
+      summary.ego_arrival_s = session.Time() - t0;
+      break;
+    }
+  }
+  summary.sim_time_s = session.Time() - t0;
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace ft

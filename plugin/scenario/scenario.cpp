@@ -1,0 +1,185 @@
+#include "plugin/scenario/scenario.h"
+
+#include <pugixml.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "plugin/scenario/net_file.h"
+#include "plugin/scenario/yaml_reader.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+std::filesystem::path Resolve(const std::filesystem::path& scenario_file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  return (p.is_absolute() ? p : scenario_file.parent_path() / p).lexically_normal();
+}
+
+void ReadVehicle(YamlMap& m, VehicleParams* v) {
+  v->wheelbase = m.Number("wheelbase", 0.5, 20.0).value_or(v->wheelbase);
+  v->length = m.Number("length", 0.5, 30.0).value_or(v->length);
+  v->width = m.Number("width", 0.3, 5.0).value_or(v->width);
+  v->max_steer = m.Number("max_steer", 0.01, kPi / 2 - 0.01).value_or(v->max_steer);
+  v->max_steer_rate = m.Number("max_steer_rate", 0.01, 10.0).value_or(v->max_steer_rate);
+  v->max_accel = m.Number("max_accel", 0.1, 20.0).value_or(v->max_accel);
+  v->max_decel = m.Number("max_decel", 0.1, 20.0).value_or(v->max_decel);
+  v->max_lat_accel = m.Number("max_lat_accel", 0.1, 20.0).value_or(v->max_lat_accel);
+  m.Finish();
+  if (v->wheelbase >= v->length) {
+    throw InputError(m.Where("wheelbase") + ": expected less than ego.vehicle.length (" +
+                     std::to_string(v->length) + " m), got " + std::to_string(v->wheelbase));
+  }
+}
+
+void ReadEgo(YamlMap& m, EgoSpec* ego) {
+  if (auto route = m.StringList("route")) ego->route = *route;
+  ego->from = m.String("from").value_or("");
+  ego->to = m.String("to").value_or("");
+  ego->lane = static_cast<int>(m.Integer("lane", 0, 64).value_or(0));
+  ego->depart_pos = m.Number("depart_pos", 0.0, kInf).value_or(0.0);
+  ego->speed = m.Number("speed", 0.0, 70.0).value_or(ego->speed);
+  if (auto vehicle = m.Map("vehicle")) ReadVehicle(*vehicle, &ego->vehicle);
+  if (auto actuator = m.Map("actuator")) {
+    ego->actuator.lag = actuator->Number("lag", 0.0, 5.0).value_or(ego->actuator.lag);
+    ego->actuator.delay = actuator->Number("delay", 0.0, 5.0).value_or(ego->actuator.delay);
+    actuator->Finish();
+  }
+  m.Finish();
+
+  const bool has_route = m.Has("route");
+  const bool has_from_to = !ego->from.empty() || !ego->to.empty();
+  if (has_route == has_from_to) {
+    throw InputError(m.Where("route") + ": expected either ego.route (a list of edge ids) or ego.from + ego.to");
+  }
+  if (has_route && ego->route.empty()) throw InputError(m.Where("route") + ": expected at least one edge id");
+  if (has_from_to && (ego->from.empty() || ego->to.empty())) {
+    throw InputError(m.Where(ego->from.empty() ? "from" : "to") + ": expected both ego.from and ego.to");
+  }
+}
+
+void CheckRouteAgainstNet(const Scenario& s, const NetFile& net) {
+  const std::string file = s.file.string();
+  const auto check_edge = [&](const std::string& key, const std::string& id) -> const NetEdge& {
+    const NetEdge* edge = net.FindEdge(id);
+    if (edge == nullptr) {
+      throw InputError(file + ": " + key + ": edge '" + id + "' is not in the net " + s.net.string());
+    }
+    if (edge->internal()) {
+      throw InputError(file + ": " + key + ": edge '" + id + "' is a junction-internal edge; expected a normal edge");
+    }
+    return *edge;
+  };
+  const EgoSpec& ego = s.ego;
+  const NetEdge* first = nullptr;
+  if (!ego.route.empty()) {
+    for (size_t i = 0; i < ego.route.size(); ++i) {
+      const NetEdge& edge = check_edge("ego.route[" + std::to_string(i) + "]", ego.route[i]);
+      if (i == 0) first = &edge;
+      if (i > 0 && !net.Connected(ego.route[i - 1], ego.route[i])) {
+        throw InputError(file + ": ego.route: edges '" + ego.route[i - 1] + "' and '" + ego.route[i] +
+                         "' are not connected in the net " + s.net.string());
+      }
+    }
+  } else {
+    first = &check_edge("ego.from", ego.from);
+    check_edge("ego.to", ego.to);
+    if (!net.Reachable(ego.from, ego.to)) {
+      throw InputError(file + ": ego.to: edge '" + ego.to + "' cannot be reached from ego.from '" + ego.from +
+                       "' in the net " + s.net.string());
+    }
+  }
+  if (ego.lane >= static_cast<int>(first->lanes.size())) {
+    throw InputError(file + ": ego.lane: expected a lane index below " + std::to_string(first->lanes.size()) +
+                     " (lanes of edge '" + first->id + "'), got " + std::to_string(ego.lane));
+  }
+  const double length = first->lanes[static_cast<size_t>(ego.lane)].length;
+  if (ego.depart_pos > length) {
+    throw InputError(file + ": ego.depart_pos: expected at most the length of edge '" + first->id + "' (" +
+                     std::to_string(length) + " m), got " + std::to_string(ego.depart_pos));
+  }
+}
+
+void CheckRouteFile(const std::string& scenario_file, const std::string& key, const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(scenario_file + ": " + key + ": file not found: " + path.string());
+  }
+  const std::string where = scenario_file + ": " + key + ": " + path.string() + ": ";
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
+  if (!parsed) {
+    throw InputError(where + "not a readable XML file (" + parsed.description() + ")");
+  }
+  if (!doc.child("routes")) throw InputError(where + "not a SUMO route file (no <routes> root element)");
+  for (const pugi::xml_node v : doc.child("routes").children()) {
+    if (std::string(v.attribute("id").value()) == "ego") {
+      throw InputError(where + "the id 'ego' is reserved for FrenetTrack's ego vehicle");
+    }
+  }
+}
+
+}  // namespace
+
+bool IsReservedSumoOption(const std::string& arg) {
+  static const char* const kReserved[] = {
+      "n", "net-file", "r", "route-files", "seed", "step-length", "c", "configuration-file", "remote-port",
+      "begin", "b", "end", "e", "collision.action", "collision.check-junctions", "collision.mingap-factor",
+      "lateral-resolution", "num-clients", "load-state", "save-state.times", "random"};
+  if (arg.size() < 2 || arg[0] != '-') return false;
+  std::string name = arg.substr(arg[1] == '-' ? 2 : 1);
+  name = name.substr(0, name.find('='));
+  for (const char* reserved : kReserved) {
+    if (name == reserved) return true;
+  }
+  return false;
+}
+
+Scenario Scenario::Load(const std::filesystem::path& path) {
+  Scenario s;
+  s.file = path.lexically_normal();
+  const std::string file = s.file.string();
+  YamlMap top = YamlMap::LoadFile(s.file);
+
+  const auto net = top.String("net");
+  if (!net) throw InputError(file + ": net: required key missing (a .net.xml path)");
+  s.net = Resolve(s.file, *net);
+  if (auto routes = top.StringList("routes")) {
+    for (size_t i = 0; i < routes->size(); ++i) {
+      s.routes.push_back(Resolve(s.file, (*routes)[i]));
+      CheckRouteFile(file, "routes[" + std::to_string(i) + "]", s.routes.back());
+    }
+  }
+  auto ego = top.Map("ego");
+  if (!ego) throw InputError(file + ": ego: required key missing (with ego.route or ego.from + ego.to)");
+  s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
+  s.duration = top.Number("duration", 0.001, 86400.0);
+  s.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
+  if (auto args = top.StringList("sumo_args")) {
+    for (const std::string& arg : *args) {
+      if (IsReservedSumoOption(arg)) {
+        throw InputError(file + ": sumo_args: '" + arg + "' is set by FrenetTrack itself; use the scenario key instead");
+      }
+    }
+    s.sumo_args = *args;
+  }
+  if (top.Has("criteria")) {
+    throw InputError(top.Where("criteria") + ": pass/fail criteria are not built yet (see `frenettrack test`)");
+  }
+  ReadEgo(*ego, &s.ego);
+  top.Finish();
+
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.net, ec)) {
+    throw InputError(file + ": net: file not found: " + s.net.string());
+  }
+  const NetFile net_file = NetFile::Load(s.net);
+  CheckRouteAgainstNet(s, net_file);
+  return s;
+}
+
+}  // namespace ft

@@ -1,0 +1,23 @@
+# Tests mirror the code's folders. Labels: unit (pure, fast), sumo (real SUMO, headless), slow.
+add_library(ft_test_util STATIC common/test_util.cpp)
+target_include_directories(ft_test_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ft_test_util PUBLIC GTest::gtest)
+target_compile_definitions(ft_test_util PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                FT_BINARY="$<TARGET_FILE:frenettrack>")
+
+set(FT_TEST_ENV "SUMO_HOME=/usr/share/sumo")
+
+# ft_add_test(NAME LABEL SOURCES... LIBS ...): one gtest binary, every test case registered with ctest.
+function(ft_add_test name label)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ft_test_util GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ft_target_defaults(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${FT_TEST_ENV}" DISCOVERY_TIMEOUT 30)
+endfunction()
+
+ft_add_test(cli_test unit SOURCES app/cli_test.cpp LIBS ft_app)
+add_dependencies(cli_test frenettrack)
+ft_add_test(scenario_test unit SOURCES scenario/scenario_test.cpp LIBS ft_scenario)
+ft_add_test(plain_run_test sumo SOURCES scenario/plain_run_test.cpp LIBS ft_scenario)
