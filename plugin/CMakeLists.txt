@@ -1,7 +1,17 @@
 # plugin/: the layers that fill the tracking state, bottom up.
 
 # Pure math: Eigen only (the guard makes a SUMO or PROJ include a compile error).
-# (geometry and vehicle targets are added here as they land)
+add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/path_matcher.cpp
+                               geometry/frenet.cpp geometry/curves.cpp)
+target_include_directories(ft_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_policy)
+ft_pure_target(ft_geometry)
+ft_target_defaults(ft_geometry)
+
+# Proof that the guard holds: this target includes SUMO from pure code and must fail to build (a test).
+add_library(ft_guard_probe STATIC EXCLUDE_FROM_ALL geometry/guard_probe.cpp)
+target_link_libraries(ft_guard_probe PRIVATE Eigen3::Eigen)
+ft_pure_target(ft_guard_probe)
 
 # The SUMO session: the only code that talks to SUMO.
 add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp)
@@ -18,9 +28,9 @@ ft_target_defaults(ft_scenario)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp)
+add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp)
 target_include_directories(ft_app PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(ft_app PUBLIC ft_scenario PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 ft_target_defaults(ft_app)
 
 add_executable(frenettrack app/main.cpp)

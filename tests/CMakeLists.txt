@@ -21,3 +21,12 @@ ft_add_test(cli_test unit SOURCES app/cli_test.cpp LIBS ft_app)
 add_dependencies(cli_test frenettrack)
 ft_add_test(scenario_test unit SOURCES scenario/scenario_test.cpp LIBS ft_scenario)
 ft_add_test(plain_run_test sumo SOURCES scenario/plain_run_test.cpp LIBS ft_scenario)
+
+ft_add_test(geometry_test unit SOURCES geometry/reference_line_test.cpp geometry/path_matcher_test.cpp
+                                       geometry/frenet_test.cpp LIBS ft_geometry)
+
+# The layering is enforced by the build: pure code that includes SUMO must not compile.
+add_test(NAME Layering.PureCodeCannotIncludeSumo
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ft_guard_probe)
+set_tests_properties(Layering.PureCodeCannotIncludeSumo PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "pure FrenetTrack code .* may not include SUMO")

@@ -10,10 +10,12 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "plugin/app/bench.h"
 #include "plugin/app/version.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
+#include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
 
 namespace ft {
@@ -172,12 +174,31 @@ int RunCli(int argc, char** argv) {
   cmd_frenet->add_flag("--inverse", flag, "Frenet to Cartesian");
   cmd_frenet->callback([] { NotBuiltYet("`frenettrack frenet`"); });
 
+  std::string bench_kind, bench_json;
+  std::vector<std::string> bench_args;
+  BenchFrenetOptions bench_frenet;
   CLI::App* cmd_bench = app.add_subcommand("bench", "Benchmarks: frenet, track, cosim, ddpg");
-  cmd_bench->add_option("kind", text, "frenet, track, cosim or ddpg")->required()
+  cmd_bench->add_option("kind", bench_kind, "frenet, track, cosim or ddpg")->required()
       ->check(CLI::IsMember({"frenet", "track", "cosim", "ddpg"}));
-  cmd_bench->add_option("args", files, "Arguments of the benchmark (e.g. the scenario for cosim)");
-  cmd_bench->add_option("--json", out_dir, "Write the results to this JSON file");
-  cmd_bench->callback([&] { NotBuiltYet("`frenettrack bench " + text + "`"); });
+  cmd_bench->add_option("args", bench_args, "Arguments of the benchmark (e.g. the scenario for cosim)");
+  cmd_bench->add_option("--json", bench_json, "Write the results to this JSON file");
+  cmd_bench->add_option("--length", bench_frenet.length, "frenet: reference length, m")
+      ->check(CLI::Range(100.0, 1e6));
+  cmd_bench->add_option("--queries", bench_frenet.queries, "frenet: warm queries per repetition")
+      ->check(CLI::Range(1000L, 1000000000L));
+  cmd_bench->callback([&] {
+    action = [&] {
+      nlohmann::json result;
+      if (bench_kind == "frenet") {
+        if (!bench_args.empty()) throw InputError("bench frenet: takes no positional arguments");
+        result = BenchFrenet(bench_frenet);
+      } else {
+        NotBuiltYet("`frenettrack bench " + bench_kind + "`");
+      }
+      if (!bench_json.empty()) WriteFileAtomic(bench_json, result.dump(2) + "\n");
+      return kExitOk;
+    };
+  });
 
   try {
     // CLI11 reports a missing subcommand before an unknown leading flag; name the flag instead.

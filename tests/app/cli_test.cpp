@@ -1,6 +1,10 @@
 // The command line as users and scripts meet it: names, help, exit codes and one-line errors.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include "tests/common/test_util.h"
 
 namespace ft::test {
@@ -65,6 +69,7 @@ TEST(Cli, UnbuiltSubcommandsSaySoAndExit2) {
   ExpectUsageError("replay dir", "not built yet");
   ExpectUsageError("test scenarios/tests", "not built yet");
   ExpectUsageError("bench ddpg", "not built yet");
+  ExpectUsageError("bench frenet --length 5", "--length");
 }
 
 TEST(Cli, RunRefusesFlagsItCannotHonourYet) {
@@ -79,6 +84,27 @@ TEST(Cli, BadScenarioIsOneLineNamingFileAndKey) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(LineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(file.string() + ": net: file not found"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+TEST(CliBench, FrenetWritesTheInterfaceFields) {
+  TempDir dir;
+  const auto json = dir.path() / "frenet.json";
+  const CommandResult r = RunFrenettrack("bench frenet --length 500 --queries 2000 --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"ns_per_query_warm", "ns_per_query_cold", "reference_length_m"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  }
+  EXPECT_NEAR(j["reference_length_m"].get<double>(), 500.0, 150.0);
+  EXPECT_NE(r.out.find("warm"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,134 @@
+#include "plugin/geometry/path_matcher.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace ft {
+
+PathMatcher::PathMatcher(const ReferenceLine& line, const Options& options)
+    : line_(&line), options_(options), cos_gate_(std::cos(options.heading_gate)) {
+  const auto& pts = line.sample_points();
+  Eigen::Vector2d lo = pts.front(), hi = pts.front();
+  for (const auto& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // Keep the grid at a few million cells at most, whatever the extent.
+  const double area = std::max(1.0, (hi.x() - lo.x()) * (hi.y() - lo.y()));
+  cell_ = std::max(options.cell, std::sqrt(area / 4e6));
+  x0_ = lo.x();
+  y0_ = lo.y();
+  nx_ = static_cast<int>((hi.x() - lo.x()) / cell_) + 1;
+  ny_ = static_cast<int>((hi.y() - lo.y()) / cell_) + 1;
+  const int nseg = line.span_count();
+  std::vector<int> cell_of(static_cast<size_t>(nseg));
+  cell_start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
+  for (int k = 0; k < nseg; ++k) {
+    const Eigen::Vector2d mid = 0.5 * (pts[static_cast<size_t>(k)] + pts[static_cast<size_t>(k) + 1]);
+    const int ix = std::clamp(static_cast<int>((mid.x() - x0_) / cell_), 0, nx_ - 1);
+    const int iy = std::clamp(static_cast<int>((mid.y() - y0_) / cell_), 0, ny_ - 1);
+    cell_of[static_cast<size_t>(k)] = iy * nx_ + ix;
+    ++cell_start_[static_cast<size_t>(cell_of[static_cast<size_t>(k)]) + 1];
+  }
+  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_items_.resize(static_cast<size_t>(nseg));
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (int k = 0; k < nseg; ++k) cell_items_[static_cast<size_t>(fill[static_cast<size_t>(cell_of[static_cast<size_t>(k)])]++)] = k;
+}
+
+bool PathMatcher::HeadingOk(double theta_ref, double heading) const {
+  return std::isnan(heading) || std::cos(heading - theta_ref) >= cos_gate_;
+}
+
+bool PathMatcher::Project(const Eigen::Vector2d& p, double s0, double* s_out) const {
+  double s = s0;
+  const double max_step = 4.0 * line_->span_length() + 1.0;
+  for (int it = 0; it < 30; ++it) {
+    Eigen::Vector2d r, d1, d2;
+    line_->Eval(s, &r, &d1, &d2, nullptr);
+    const Eigen::Vector2d e = p - r;
+    const double g = e.dot(d1);
+    double gp = e.dot(d2) - d1.squaredNorm();
+    // Beyond the centre of curvature the distance has a maximum here; step along the tangent instead.
+    double step = gp < -1e-9 ? -g / gp : g / d1.squaredNorm();
+    step = std::clamp(step, -max_step, max_step);
+    s += step;
+    if (std::abs(step) < 1e-11) {
+      *s_out = line_->Wrap(s);
+      return gp < 0;
+    }
+  }
+  *s_out = line_->Wrap(s);
+  return false;
+}
+
+MatchResult PathMatcher::Finish(const Eigen::Vector2d& p, double s, bool warm) const {
+  MatchResult m;
+  m.ref = line_->At(s);
+  m.l = (p.y() - m.ref.y) * std::cos(m.ref.theta) - (p.x() - m.ref.x) * std::sin(m.ref.theta);
+  m.warm = warm;
+  return m;
+}
+
+MatchResult PathMatcher::Match(const Eigen::Vector2d& p, double heading, double hint) const {
+  double s = 0.0;
+  if (std::isfinite(hint) && Project(p, hint, &s) && std::abs(line_->Delta(hint, s)) <= options_.max_jump) {
+    MatchResult m = Finish(p, s, true);
+    if (HeadingOk(m.ref.theta, heading) && 1.0 - m.ref.kappa * m.l > 0.0) return m;
+  }
+  return MatchGlobal(p, heading);
+}
+
+MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) const {
+  const auto& pts = line_->sample_points();
+  const auto& tans = line_->sample_tangents();
+  const double inf = std::numeric_limits<double>::infinity();
+  double best_gated = inf, best_any = inf;
+  double s_gated = 0.0, s_any = 0.0;
+  const double h = line_->span_length();
+  const Eigen::Vector2d dir = std::isnan(heading) ? Eigen::Vector2d::Zero()
+                                                  : Eigen::Vector2d(std::cos(heading), std::sin(heading));
+
+  const int cx = static_cast<int>(std::floor((p.x() - x0_) / cell_));
+  const int cy = static_cast<int>(std::floor((p.y() - y0_) / cell_));
+  const int max_ring = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy, 0}) + 1;
+  const double slack = h;  // a segment may reach out of the cell that holds its midpoint
+  for (int ring = 0; ring <= max_ring; ++ring) {
+    for (int iy = cy - ring; iy <= cy + ring; ++iy) {
+      if (iy < 0 || iy >= ny_) continue;
+      const bool edge_row = iy == cy - ring || iy == cy + ring;
+      for (int ix = cx - ring; ix <= cx + ring; ix += (edge_row || ring == 0) ? 1 : 2 * ring) {
+        if (ix < 0 || ix >= nx_) continue;
+        const int c = iy * nx_ + ix;
+        for (int e = cell_start_[static_cast<size_t>(c)]; e < cell_start_[static_cast<size_t>(c) + 1]; ++e) {
+          const int k = cell_items_[static_cast<size_t>(e)];
+          const Eigen::Vector2d& a = pts[static_cast<size_t>(k)];
+          const Eigen::Vector2d ab = pts[static_cast<size_t>(k) + 1] - a;
+          const double w = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+          const double d2 = (p - a - w * ab).squaredNorm();
+          const double s = (k + w) * h;
+          if (d2 < best_any) {
+            best_any = d2;
+            s_any = s;
+          }
+          if (d2 < best_gated && (std::isnan(heading) || tans[static_cast<size_t>(k)].dot(dir) >= cos_gate_)) {
+            best_gated = d2;
+            s_gated = s;
+          }
+        }
+      }
+    }
+    // Cells beyond this ring are at least ring * cell_ away.
+    const double reach = ring * cell_ - slack;
+    if (best_gated < inf && reach > 0 && best_gated <= reach * reach) break;
+  }
+  const double s0 = best_gated < inf ? s_gated : s_any;
+  double s = s0;
+  const bool converged = Project(p, s0, &s);
+  // Newton may slide into another leg's basin from a coarse start; keep it local (open ends excepted).
+  const bool beyond_end = !line_->closed() && (s < 0.0 || s > line_->length());
+  if (!converged || (!beyond_end && std::abs(line_->Delta(s0, s)) > 2.0 * h + 1.0)) s = s0;
+  return Finish(p, s, false);
+}
+
+}  // namespace ft

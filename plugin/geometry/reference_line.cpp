@@ -1,0 +1,231 @@
+#include "plugin/geometry/reference_line.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "plugin/geometry/bspline_fit.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+// 5-point Gauss-Legendre on [0, 1].
+constexpr double kGlX[5] = {0.04691007703066800, 0.23076534494715845, 0.5, 0.76923465505284155,
+                            0.95308992296933200};
+constexpr double kGlW[5] = {0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324,
+                            0.11846344252809454};
+
+double SpeedAt(const CubicBSpline2d& spline, double u) {
+  Eigen::Vector2d d1;
+  spline.Eval(u, nullptr, &d1, nullptr);
+  return d1.norm();
+}
+
+double ArcLength(const CubicBSpline2d& spline, double u0, double u1) {
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) sum += kGlW[i] * SpeedAt(spline, u0 + kGlX[i] * (u1 - u0));
+  return sum * (u1 - u0);
+}
+
+constexpr double kMaxVertexTurn = 3.0 * 3.14159265358979323846 / 4.0;
+
+std::string Num(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& input, const Options& options) {
+  if (!(options.tolerance > 0) || !(options.fit_target > 0) || !(options.knot_spacing > 0) || !(options.span > 0) ||
+      !(options.merge_distance >= 0)) {
+    throw InputError("reference line: options must be positive (tolerance, knot_spacing, span)");
+  }
+  std::vector<Eigen::Vector2d> pts;
+  for (size_t i = 0; i < input.size(); ++i) {
+    if (!input[i].allFinite()) {
+      throw InputError("reference line: point " + std::to_string(i) + " is not finite (" + Num(input[i].x()) +
+                       ", " + Num(input[i].y()) + ")");
+    }
+    if (pts.empty() || (input[i] - pts.back()).norm() > options.merge_distance) pts.push_back(input[i]);
+  }
+  bool closed = options.closure == Closure::kClosed;
+  if (pts.size() >= 3 && (pts.back() - pts.front()).norm() <= options.merge_distance) {
+    pts.pop_back();  // the closing point duplicates the first
+    closed = options.closure != Closure::kOpen;
+  }
+  if (pts.size() < 2 || (closed && pts.size() < 3)) {
+    throw InputError("reference line: expected at least " + std::string(closed ? "3" : "2") +
+                     " distinct points, got " + std::to_string(pts.size()) + " (of " +
+                     std::to_string(input.size()) + " given)");
+  }
+  // A lane never reverses at one vertex; such input is a digitising error, not a curve to smooth.
+  const size_t nv = pts.size();
+  for (size_t i = closed ? 0 : 1; i < (closed ? nv : nv - 1); ++i) {
+    const Eigen::Vector2d in = pts[i] - pts[(i + nv - 1) % nv], out = pts[(i + 1) % nv] - pts[i];
+    if (in.dot(out) < -std::cos(kMaxVertexTurn) * in.norm() * out.norm()) {
+      throw InputError("reference line: the polyline turns back on itself at point " + std::to_string(i) +
+                       " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) + "): more than 135 degrees at one vertex");
+    }
+  }
+  double poly_length = 0.0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) poly_length += (pts[i + 1] - pts[i]).norm();
+  if (closed) poly_length += (pts.front() - pts.back()).norm();
+  if (poly_length < 0.01) {
+    throw InputError("reference line: expected a polyline at least 1 cm long, got " + Num(poly_length) + " m");
+  }
+
+  const double knot = std::min(options.knot_spacing, poly_length / (closed ? 6.0 : 4.0));
+  const SplineFitResult fit = FitSmoothingSpline(pts, closed, std::min(options.fit_target, options.tolerance), knot);
+  if (fit.max_deviation > options.tolerance) {
+    throw InputError("reference line: the polyline cannot be smoothed within " + Num(options.tolerance) +
+                     " m (best fit deviates " + Num(fit.max_deviation) + " m); it has too sharp a corner");
+  }
+  const CubicBSpline2d& spline = fit.spline;
+
+  // Cumulative arc length at the knots.
+  const int nspans = spline.spans();
+  std::vector<double> knot_s(static_cast<size_t>(nspans) + 1, 0.0);
+  for (int j = 0; j < nspans; ++j) {
+    knot_s[static_cast<size_t>(j) + 1] = knot_s[static_cast<size_t>(j)] +
+                                         ArcLength(spline, j * spline.du(), (j + 1) * spline.du());
+  }
+  ReferenceLine line;
+  line.closed_ = closed;
+  line.length_ = knot_s.back();
+  line.fit_deviation_ = fit.max_deviation;
+  const int n = std::max(1, static_cast<int>(std::ceil(line.length_ / options.span)));
+  line.h_ = line.length_ / n;
+
+  // Resample at s_k = k h: position, unit tangent and second derivative kappa * normal.
+  std::vector<Eigen::Vector2d> pos(static_cast<size_t>(n) + 1), tan(pos.size()), acc(pos.size());
+  int j = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double target = k * line.h_;
+    while (j + 1 < nspans && knot_s[static_cast<size_t>(j) + 1] < target) ++j;
+    // Newton on the arc length from the knot: F(u) = knot_s[j] + L(u_j, u) - target.
+    const double uj = j * spline.du();
+    double u = uj + spline.du() * std::clamp((target - knot_s[static_cast<size_t>(j)]) /
+                                                 (knot_s[static_cast<size_t>(j) + 1] - knot_s[static_cast<size_t>(j)]),
+                                             0.0, 1.0);
+    for (int it = 0; it < 20; ++it) {
+      const double f = knot_s[static_cast<size_t>(j)] + ArcLength(spline, uj, u) - target;
+      const double step = f / SpeedAt(spline, u);
+      u -= step;
+      if (std::abs(step) < 1e-13) break;
+    }
+    if (k == n) u = closed ? spline.u_max() : std::min(u, spline.u_max());
+    Eigen::Vector2d r, d1, d2;
+    spline.Eval(u, &r, &d1, &d2);
+    const double speed = d1.norm();
+    const Eigen::Vector2d t = d1 / speed;
+    const double kappa = (d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
+    pos[static_cast<size_t>(k)] = r;
+    tan[static_cast<size_t>(k)] = t;
+    acc[static_cast<size_t>(k)] = kappa * Eigen::Vector2d(-t.y(), t.x());
+  }
+  if (closed) {  // the spline is periodic; make the wrap exact
+    pos[static_cast<size_t>(n)] = pos[0];
+    tan[static_cast<size_t>(n)] = tan[0];
+    acc[static_cast<size_t>(n)] = acc[0];
+  }
+
+  const double h = line.h_, h2 = h * h;
+  line.coef_.resize(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d& p0 = pos[static_cast<size_t>(k)];
+    const Eigen::Vector2d& p1 = pos[static_cast<size_t>(k) + 1];
+    const Eigen::Vector2d v0 = h * tan[static_cast<size_t>(k)], v1 = h * tan[static_cast<size_t>(k) + 1];
+    const Eigen::Vector2d a0 = h2 * acc[static_cast<size_t>(k)], a1 = h2 * acc[static_cast<size_t>(k) + 1];
+    // Quintic Hermite in sigma = d / h, then scaled to powers of d.
+    const std::array<Eigen::Vector2d, 6> c = {
+        p0,
+        v0,
+        0.5 * a0,
+        -10.0 * p0 - 6.0 * v0 - 1.5 * a0 + 0.5 * a1 - 4.0 * v1 + 10.0 * p1,
+        15.0 * p0 + 8.0 * v0 + 1.5 * a0 - a1 + 7.0 * v1 - 15.0 * p1,
+        -6.0 * p0 - 3.0 * v0 - 0.5 * a0 + 0.5 * a1 - 3.0 * v1 + 6.0 * p1};
+    double scale = 1.0;
+    for (size_t i = 0; i < 6; ++i) {
+      line.coef_[static_cast<size_t>(k)][i] = c[i] / scale;
+      scale *= h;
+    }
+  }
+  line.sample_xy_ = std::move(pos);
+  line.sample_t_ = std::move(tan);
+  return line;
+}
+
+double ReferenceLine::Wrap(double s) const {
+  if (!closed_) return s;
+  double w = std::fmod(s, length_);
+  if (w < 0) w += length_;
+  return w >= length_ ? 0.0 : w;
+}
+
+double ReferenceLine::Delta(double a, double b) const {
+  double d = b - a;
+  if (closed_) {
+    d = std::fmod(d, length_);
+    if (d > 0.5 * length_) d -= length_;
+    if (d < -0.5 * length_) d += length_;
+  }
+  return d;
+}
+
+void ReferenceLine::Eval(double s, Eigen::Vector2d* r, Eigen::Vector2d* d1, Eigen::Vector2d* d2,
+                         Eigen::Vector2d* d3) const {
+  const int n = static_cast<int>(coef_.size());
+  double extra = 0.0;  // distance beyond an open end, driven straight
+  if (closed_) {
+    s = Wrap(s);
+  } else if (s < 0.0) {
+    extra = s;
+    s = 0.0;
+  } else if (s > length_) {
+    extra = s - length_;
+    s = length_;
+  }
+  int k = static_cast<int>(s / h_);
+  k = std::clamp(k, 0, n - 1);
+  const double d = s - k * h_;
+  const Coeffs& c = coef_[static_cast<size_t>(k)];
+  const Eigen::Vector2d p = ((((c[5] * d + c[4]) * d + c[3]) * d + c[2]) * d + c[1]) * d + c[0];
+  const Eigen::Vector2d v = (((5.0 * c[5] * d + 4.0 * c[4]) * d + 3.0 * c[3]) * d + 2.0 * c[2]) * d + c[1];
+  if (extra != 0.0) {
+    const Eigen::Vector2d t = v.normalized();
+    if (r != nullptr) *r = p + extra * t;
+    if (d1 != nullptr) *d1 = t;
+    if (d2 != nullptr) d2->setZero();
+    if (d3 != nullptr) d3->setZero();
+    return;
+  }
+  if (r != nullptr) *r = p;
+  if (d1 != nullptr) *d1 = v;
+  if (d2 != nullptr) *d2 = ((20.0 * c[5] * d + 12.0 * c[4]) * d + 6.0 * c[3]) * d + 2.0 * c[2];
+  if (d3 != nullptr) *d3 = (60.0 * c[5] * d + 24.0 * c[4]) * d + 6.0 * c[3];
+}
+
+ReferencePoint ReferenceLine::At(double s) const {
+  Eigen::Vector2d r, d1, d2, d3;
+  Eval(s, &r, &d1, &d2, &d3);
+  const double speed2 = d1.squaredNorm();
+  const double speed = std::sqrt(speed2);
+  const double cross = d1.x() * d2.y() - d1.y() * d2.x();
+  const double cross_dot = d1.x() * d3.y() - d1.y() * d3.x();
+  const double dot = d1.dot(d2);
+  ReferencePoint p;
+  p.s = closed_ ? Wrap(s) : s;
+  p.x = r.x();
+  p.y = r.y();
+  p.theta = std::atan2(d1.y(), d1.x());
+  p.kappa = cross / (speed2 * speed);
+  // d/ds of cross / |r'|^3, divided by |r'| to turn the parameter derivative into an arc-length one.
+  p.dkappa = (cross_dot * speed2 - 3.0 * cross * dot) / (speed2 * speed2 * speed2);
+  return p;
+}
+
+}  // namespace ft

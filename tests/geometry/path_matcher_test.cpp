@@ -1,0 +1,124 @@
+// Matching points to a reference line: exact foot points, warm starts, hairpins, lost hints, wrap-around.
+#include "plugin/geometry/path_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "plugin/geometry/curves.h"
+
+namespace ft {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+ReferenceLine Line(const std::string& name, double spacing = 1.0) {
+  return ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile(name), spacing)));
+}
+
+Eigen::Vector2d Offset(const ReferenceLine& line, double s, double l) {
+  const ReferencePoint r = line.At(s);
+  return {r.x - l * std::sin(r.theta), r.y + l * std::cos(r.theta)};
+}
+
+TEST(PathMatcher, FindsTheFootPointExactly) {
+  const ReferenceLine line = Line("clothoid_road");
+  const PathMatcher matcher(line);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> S(0.0, line.length()), L(-4.0, 4.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double s = S(rng), l = L(rng);
+    const MatchResult cold = matcher.MatchGlobal(Offset(line, s, l), line.At(s).theta);
+    ASSERT_NEAR(cold.ref.s, s, 1e-7) << i;
+    ASSERT_NEAR(cold.l, l, 1e-7) << i;
+    const MatchResult warm = matcher.Match(Offset(line, s, l), line.At(s).theta, s + 1.5);
+    ASSERT_TRUE(warm.warm);
+    ASSERT_NEAR(warm.ref.s, s, 1e-7) << i;
+  }
+}
+
+TEST(PathMatcher, LeftOfTheLineIsPositive) {
+  const ReferenceLine line = ReferenceLine::FromPolyline({{0, 0}, {100, 0}});
+  const PathMatcher matcher(line);
+  EXPECT_NEAR(matcher.MatchGlobal({30, 2}, NAN).l, 2.0, 1e-12);
+  EXPECT_NEAR(matcher.MatchGlobal({30, -1.5}, NAN).l, -1.5, 1e-12);
+  EXPECT_NEAR(matcher.MatchGlobal({30, 2}, NAN).ref.s, 30.0, 1e-9);
+}
+
+TEST(PathMatcher, HairpinNeverJumpsToTheOtherLeg) {
+  // Legs 12 m apart joined by R = 6 m; drive it with the offset sweeping +-5 m, as a vehicle would.
+  const ReferenceLine line = Line("hairpin", 0.5);
+  const PathMatcher matcher(line);
+  double hint = 0.0;
+  for (double s = 1.0; s < line.length() - 1.0; s += 0.3) {
+    const double l = 5.0 * std::sin(s / 7.0);  // up to 5 m towards the other leg and away from it
+    const Eigen::Vector2d p = Offset(line, s, l);
+    const double heading = line.At(s).theta + 0.2 * std::cos(s / 7.0);
+    const MatchResult m = matcher.Match(p, heading, hint);
+    ASSERT_NEAR(m.ref.s, s, 1e-6) << "jumped at s=" << s << " l=" << l;
+    ASSERT_NEAR(m.l, l, 1e-6);
+    hint = m.ref.s;
+  }
+}
+
+TEST(PathMatcher, HairpinColdMatchUsesHeading) {
+  const ReferenceLine line = Line("hairpin", 0.5);
+  const PathMatcher matcher(line);
+  // A point midway between the legs: 6 m from each. The heading decides which leg.
+  const double s_in = 30.0;  // on the first leg (heading 0)
+  const Eigen::Vector2d p = Offset(line, s_in, 6.0);
+  EXPECT_NEAR(matcher.MatchGlobal(p, 0.0).ref.s, s_in, 1e-6);
+  const MatchResult other = matcher.MatchGlobal(p, kPi);
+  EXPECT_NEAR(std::cos(other.ref.theta), -1.0, 1e-6);  // the return leg
+  EXPECT_NEAR(std::abs(other.l), 6.0, 1e-6);
+}
+
+TEST(PathMatcher, LostHintRecoversGlobally) {
+  const ReferenceLine line = Line("tight_course", 0.5);
+  const PathMatcher matcher(line);
+  const double s = 120.0;
+  const Eigen::Vector2d p = Offset(line, s, 1.0);
+  for (const double bad_hint : {0.0, line.length(), s + 40.0, s - 30.0, static_cast<double>(NAN)}) {
+    const MatchResult m = matcher.Match(p, line.At(s).theta, bad_hint);
+    EXPECT_NEAR(m.ref.s, s, 1e-6) << bad_hint;
+    EXPECT_FALSE(m.warm) << bad_hint;
+  }
+}
+
+TEST(PathMatcher, ClosedLoopMatchesAcrossTheSeam) {
+  std::vector<Eigen::Vector2d> circle;
+  for (int i = 0; i <= 120; ++i) circle.emplace_back(40 * std::cos(2 * kPi * i / 120), 40 * std::sin(2 * kPi * i / 120));
+  const ReferenceLine line = ReferenceLine::FromPolyline(circle);
+  ASSERT_TRUE(line.closed());
+  const PathMatcher matcher(line);
+  double hint = line.length() - 3.0;
+  for (double s = line.length() - 3.0; s < line.length() + 3.0; s += 0.2) {
+    const MatchResult m = matcher.Match(Offset(line, s, -1.0), line.At(s).theta, hint);
+    ASSERT_TRUE(m.warm);
+    ASSERT_NEAR(line.Delta(m.ref.s, line.Wrap(s)), 0.0, 1e-7);
+    ASSERT_GE(m.ref.s, 0.0);
+    ASSERT_LT(m.ref.s, line.length());
+    hint = m.ref.s;
+  }
+}
+
+TEST(PathMatcher, PointsBeyondOpenEndsMatchOnTheExtension) {
+  const ReferenceLine line = ReferenceLine::FromPolyline({{0, 0}, {50, 0}});
+  const PathMatcher matcher(line);
+  EXPECT_NEAR(matcher.MatchGlobal({-3, 1}, NAN).ref.s, -3.0, 1e-9);
+  EXPECT_NEAR(matcher.MatchGlobal({58, -1}, NAN).ref.s, 58.0, 1e-9);
+}
+
+TEST(PathMatcher, FarPointsStillMatch) {
+  const ReferenceLine line = Line("clothoid_road");
+  const PathMatcher matcher(line);
+  const Eigen::Vector2d p = Offset(line, 200.0, 0.0) + Eigen::Vector2d(3000, 3000);
+  const MatchResult m = matcher.MatchGlobal(p, NAN);
+  // The answer is the nearest point: no sample is closer.
+  const double d = std::hypot(p.x() - m.ref.x, p.y() - m.ref.y);
+  for (const auto& q : line.sample_points()) ASSERT_GE((q - p).norm(), d - 1e-6);
+}
+
+}  // namespace
+}  // namespace ft
