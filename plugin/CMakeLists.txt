@@ -8,29 +8,43 @@ target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_policy)
 ft_pure_target(ft_geometry)
 ft_target_defaults(ft_geometry)
 
+add_library(ft_vehicle STATIC vehicle/vehicle_model.cpp)
+target_include_directories(ft_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ft_vehicle PUBLIC Eigen3::Eigen ft_policy)
+ft_pure_target(ft_vehicle)
+ft_target_defaults(ft_vehicle)
+
+# Tracking: the state builder, metrics and the offline harness (pure as well).
+add_library(ft_tracking STATIC tracking/speed_profile.cpp tracking/state_builder.cpp tracking/metrics.cpp tracking/reward.cpp
+                               tracking/offline_run.cpp)
+target_include_directories(ft_tracking PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ft_tracking PUBLIC ft_geometry ft_vehicle ft_policy)
+ft_pure_target(ft_tracking)
+ft_target_defaults(ft_tracking)
+
 # Proof that the guard holds: this target includes SUMO from pure code and must fail to build (a test).
 add_library(ft_guard_probe STATIC EXCLUDE_FROM_ALL geometry/guard_probe.cpp)
 target_link_libraries(ft_guard_probe PRIVATE Eigen3::Eigen)
 ft_pure_target(ft_guard_probe)
 
 # The SUMO session: the only code that talks to SUMO.
-add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp)
+add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/session_traci.cpp sumo/sumo_process.cpp)
 target_include_directories(ft_sumo PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp PROJ::proj)
+target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp PROJ::proj)
 ft_target_defaults(ft_sumo)
 
 # Scenarios and episodes: files in, SUMO through ft_sumo.
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/scenario.cpp
-                               scenario/plain_run.cpp)
+                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp)
 target_include_directories(ft_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ft_scenario PUBLIC ft_sumo ft_policy yaml-cpp PRIVATE pugixml::pugixml)
+target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml)
 ft_target_defaults(ft_scenario)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp)
+add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp)
 target_include_directories(ft_app PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
+target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 ft_target_defaults(ft_app)
 
 add_executable(frenettrack app/main.cpp)

@@ -4,7 +4,7 @@ routes: [s_curve.rou.xml]
 ego:
   route: [e1, e2, e3, e4]
   lane: 0
-  depart_pos: 5.0       # m along e1
+  depart_pos: 40.0      # m along e1 (front bumper)
   speed: 15.0           # m/s, desired
   actuator: {lag: 0.2, delay: 0.1}   # s
 step_length: 0.1        # s

@@ -19,3 +19,36 @@ struct BenchFrenetOptions {
 nlohmann::json BenchFrenet(const BenchFrenetOptions& options);
 
 }  // namespace ft
+
+namespace ft {
+
+struct BenchTrackOptions {
+  std::vector<std::string> controllers;  ///< default: the classic ones
+  std::vector<double> speeds;            ///< default: 10, 20
+  std::vector<double> lags, delays;      ///< plant actuator; default: the README set (ideal, nominal, mismatched)
+  double model_lag = -1, model_delay = -1;  ///< controllers' assumed actuator; default: the plant's
+  std::string path = "clothoid_road";
+  std::string vehicle_model = "kinematic";
+  double dt = 0.05;
+  std::vector<std::string> gains;  ///< "controller.gain=value" overrides
+  bool tune = false;               ///< search the gains instead of reporting a table
+};
+
+/// Each controller x speed x actuator on a built-in path with the vehicle model; a JSON list.
+nlohmann::json BenchTrack(const BenchTrackOptions& options);
+
+}  // namespace ft
+
+namespace ft {
+
+struct BenchCosimOptions {
+  std::string scenario;
+  std::string controller = "pure_pursuit";
+  int repeats = 5;
+  std::string python;  ///< a python3 with SUMO's libsumo bindings: also time scripts/bench/peer_loop.py
+};
+
+/// The co-simulation loop against a bare SUMO run of the same scenario, libsumo and libtraci.
+nlohmann::json BenchCosim(const BenchCosimOptions& options);
+
+}  // namespace ft

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <functional>
 #include <cstdio>
@@ -11,12 +12,15 @@
 #include <unistd.h>
 
 #include "plugin/app/bench.h"
+#include "plugin/app/frenet_csv.h"
 #include "plugin/app/version.h"
-#include "plugin/scenario/plain_run.h"
+#include "plugin/app/metrics_json.h"
+#include "plugin/scenario/episode.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/controller_factory.h"
 
 namespace ft {
 namespace {
@@ -24,6 +28,8 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitRuntime = 3;
+// Until a trained policy ships, `run` drives the ego with the strongest classic controller.
+constexpr const char* kDefaultController = "mpc";
 
 std::string OneLine(std::string text) {
   for (char& c : text) {
@@ -40,40 +46,51 @@ struct RunOptions {
   std::string scenario;
   std::string controller, policy, record, json;
   std::string backend = "libsumo";
+  std::string traci_server;
   long long seed = -1;
   double speed = -1, lag = -1, delay = -1;
   bool gui = false;
 };
 
 int CmdRun(const RunOptions& o) {
-  // Flags whose machinery has not landed are refused rather than silently ignored.
-  if (!o.controller.empty()) NotBuiltYet("run --controller (the controlled ego)");
-  if (!o.policy.empty()) NotBuiltYet("run --policy");
-  if (o.speed >= 0 || o.lag >= 0 || o.delay >= 0) NotBuiltYet("run --speed/--lag/--delay");
-  if (o.gui) NotBuiltYet("run --gui");
+  if (!o.policy.empty()) NotBuiltYet("run --policy (learned controllers)");
   if (!o.record.empty()) NotBuiltYet("run --record");
-  if (!o.json.empty()) NotBuiltYet("run --json");
 
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
   const Scenario scenario = Scenario::Load(path);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.seed;
-  auto session = CreateSession(ParseBackend(o.backend));
-  const PlainRunSummary r = RunPlain(*session, scenario, seed);
+  EpisodeOptions eo;
+  if (o.speed >= 0) eo.speed = o.speed;
+  if (o.lag >= 0) eo.lag = o.lag;
+  if (o.delay >= 0) eo.delay = o.delay;
+  const std::string controller_name = o.controller.empty() ? kDefaultController : o.controller;
+  SessionOptions so;
+  so.backend = ParseBackend(o.backend);
+  so.gui = o.gui;
+  so.server = o.traci_server;
+  // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
+  auto controller = MakeController(controller_name, ControllerConfig{scenario.ego.vehicle, scenario.ego.actuator});
+  auto session = CreateSession(so);
+  Episode episode(*session, scenario, eo);
+  const RunOutcome r = RunEpisode(episode, *controller, seed);
   session->Close();
 
-  std::printf("scenario   %s (seed %llu, %s, %s)\n", scenario.file.c_str(),
-              static_cast<unsigned long long>(seed), r.sumo_version.c_str(), o.backend.c_str());
-  std::printf("net        %s\n", scenario.net.c_str());
-  std::printf("steps      %ld of %.3g s = %.1f s simulated\n", r.steps, scenario.step_length, r.sim_time_s);
-  std::printf("vehicles   %ld departed (ego included), at most %d at once\n", r.vehicles_departed, r.max_running);
-  if (r.ego_arrived) {
-    std::printf("ego        driven by SUMO, reached the end of its route after %.1f s\n", r.ego_arrival_s);
-  } else {
-    std::printf("ego        driven by SUMO, still on its route when the duration ran out\n");
-  }
-  std::printf("wall time  %.3f s (%.1f us per step, %.0fx real time)\n", r.wall_time_s,
-              r.steps > 0 ? 1e6 * r.wall_time_s / static_cast<double>(r.steps) : 0.0,
-              r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
+  const Metrics& m = r.metrics;
+  std::printf("scenario   %s (seed %llu, %s)\n", scenario.file.c_str(), static_cast<unsigned long long>(seed),
+              o.backend.c_str());
+  std::printf("controller %s; ego target %.1f m/s, actuator lag %.2f s, delay %.2f s\n", m.controller.c_str(),
+              episode.target_speed(), episode.plant_actuator().lag, episode.plant_actuator().delay);
+  std::printf("ended      %s after %ld steps (%.1f s simulated), %s\n", r.reason.c_str(), m.steps, m.sim_time_s,
+              m.completed ? "route completed" : "route not completed");
+  std::printf("lateral    rmse %.3f m, p95 %.3f m, max %.3f m (rear axle); heading rmse %.4f rad\n",
+              m.lateral_rmse_m, m.lateral_p95_m, m.lateral_max_m, m.heading_rmse_rad);
+  std::printf("safety     %ld collisions, %ld off-lane steps, min time-to-collision %s\n", m.collisions,
+              m.off_lane_steps, std::isfinite(r.min_ttc) ? (std::to_string(r.min_ttc).substr(0, 5) + " s").c_str() : "none");
+  std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3, mean speed %.2f m/s\n",
+              m.steer_rate_rms, m.lat_jerk_rms, m.mean_speed_mps);
+  std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
+              m.control_step_us);
+  if (!o.json.empty()) WriteFileAtomic(o.json, MetricsToJson(m).dump(2) + "\n");
   return kExitOk;
 }
 
@@ -123,7 +140,8 @@ int RunCli(int argc, char** argv) {
   cmd_run->add_option("--speed", run.speed, "Ego target speed, m/s")->check(CLI::NonNegativeNumber);
   cmd_run->add_option("--lag", run.lag, "Steering actuator lag, s")->check(CLI::NonNegativeNumber);
   cmd_run->add_option("--delay", run.delay, "Steering actuator delay, s")->check(CLI::NonNegativeNumber);
-  cmd_run->add_flag("--gui", run.gui, "Drive live in sumo-gui");
+  cmd_run->add_flag("--gui", run.gui, "Drive live in sumo-gui (with --backend traci)");
+  cmd_run->add_option("--traci-server", run.traci_server, "Connect to a running SUMO server at HOST:PORT (traci)");
   cmd_run->add_option("--record", run.record, "Write a recording to this folder");
   cmd_run->add_option("--json", run.json, "Write the metrics JSON to this file");
   cmd_run->callback([&] { action = [&] { return CmdRun(run); }; });
@@ -166,13 +184,22 @@ int RunCli(int argc, char** argv) {
   cmd_test->add_option("--jobs", number, "Scenarios run in parallel");
   cmd_test->callback([] { NotBuiltYet("`frenettrack test`"); });
 
+  std::string frenet_scenario, frenet_in, frenet_out;
+  bool frenet_inverse = false;
   CLI::App* cmd_frenet = app.add_subcommand("frenet", "Convert CSV points between Cartesian and Frenet frames");
-  cmd_frenet->add_option("--scenario", text, "Scenario whose ego route gives the reference")->required();
-  cmd_frenet->add_option("--input", out_dir, "Input CSV: x,y[,heading,v,a] (or s,l[,...] with --inverse)")
+  cmd_frenet->add_option("--scenario", frenet_scenario, "Scenario whose ego route gives the reference")->required();
+  cmd_frenet->add_option("--input", frenet_in, "Input CSV: x,y[,heading,v,a] (or s,l[,l_prime] with --inverse)")
       ->required();
-  cmd_frenet->add_option("--output", out_dir, "Output CSV")->required();
-  cmd_frenet->add_flag("--inverse", flag, "Frenet to Cartesian");
-  cmd_frenet->callback([] { NotBuiltYet("`frenettrack frenet`"); });
+  cmd_frenet->add_option("--output", frenet_out, "Output CSV: s,l,s_dot,l_dot,l_prime,dtheta,kappa_r (or x,y,heading)")
+      ->required();
+  cmd_frenet->add_flag("--inverse", frenet_inverse, "Frenet to Cartesian");
+  cmd_frenet->callback([&] {
+    action = [&] {
+      const long rows = ConvertFrenetCsv(frenet_scenario, frenet_in, frenet_out, frenet_inverse);
+      std::printf("frenet: %ld rows written to %s\n", rows, frenet_out.c_str());
+      return kExitOk;
+    };
+  });
 
   std::string bench_kind, bench_json;
   std::vector<std::string> bench_args;
@@ -186,12 +213,46 @@ int RunCli(int argc, char** argv) {
       ->check(CLI::Range(100.0, 1e6));
   cmd_bench->add_option("--queries", bench_frenet.queries, "frenet: warm queries per repetition")
       ->check(CLI::Range(1000L, 1000000000L));
+  BenchTrackOptions bench_track;
+  cmd_bench->add_option("--controllers", bench_track.controllers, "track: controllers (comma-separated)")
+      ->delimiter(',');
+  cmd_bench->add_option("--speed", bench_track.speeds, "track: target speeds, m/s (comma-separated)")
+      ->delimiter(',')->check(CLI::Range(0.5, 60.0));
+  cmd_bench->add_option("--lag", bench_track.lags, "track: plant steering lags, s")->delimiter(',')
+      ->check(CLI::Range(0.0, 5.0));
+  cmd_bench->add_option("--delay", bench_track.delays, "track: plant steering delays, s")->delimiter(',')
+      ->check(CLI::Range(0.0, 5.0));
+  cmd_bench->add_option("--model-lag", bench_track.model_lag, "track: lag the controllers assume (default: plant)")
+      ->check(CLI::Range(0.0, 5.0));
+  cmd_bench->add_option("--model-delay", bench_track.model_delay, "track: delay the controllers assume")
+      ->check(CLI::Range(0.0, 5.0));
+  cmd_bench->add_option("--path", bench_track.path, "track: clothoid_road, tight_course or hairpin")
+      ->check(CLI::IsMember({"clothoid_road", "tight_course", "hairpin"}));
+  cmd_bench->add_option("--vehicle-model", bench_track.vehicle_model, "track: kinematic or dynamic")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  cmd_bench->add_option("--dt", bench_track.dt, "track: control period, s")->check(CLI::Range(0.005, 0.5));
+  cmd_bench->add_option("--gains", bench_track.gains, "track: gain overrides, controller.gain=value,...")
+      ->delimiter(',');
+  cmd_bench->add_flag("--tune", bench_track.tune, "track: search the classic controllers' gains and print them");
+  std::string bench_python;
+  cmd_bench->add_option("--python", bench_python,
+                        "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
   cmd_bench->callback([&] {
     action = [&] {
       nlohmann::json result;
       if (bench_kind == "frenet") {
         if (!bench_args.empty()) throw InputError("bench frenet: takes no positional arguments");
         result = BenchFrenet(bench_frenet);
+      } else if (bench_kind == "cosim") {
+        BenchCosimOptions co;
+        if (bench_args.size() > 1) throw InputError("bench cosim: expected one scenario file");
+        co.scenario = bench_args.empty() ? BundledFile("scenarios/default.yaml").string() : bench_args[0];
+        if (bench_track.controllers.size() == 1) co.controller = bench_track.controllers[0];
+        co.python = bench_python;
+        result = BenchCosim(co);
+      } else if (bench_kind == "track") {
+        if (!bench_args.empty()) throw InputError("bench track: takes no positional arguments");
+        result = BenchTrack(bench_track);
       } else {
         NotBuiltYet("`frenettrack bench " + bench_kind + "`");
       }

@@ -18,6 +18,9 @@ std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t s
                            // A remote-controlled ego is only reported with warn/remove (SUMO #6327).
                            "--collision.action", "warn", "--collision.check-junctions", "true",
                            "--collision.mingap-factor", "0"});
+  if (scenario.lateral_resolution > 0) {
+    args.insert(args.end(), {"--lateral-resolution", std::to_string(scenario.lateral_resolution)});
+  }
   args.insert(args.end(), scenario.sumo_args.begin(), scenario.sumo_args.end());
   return args;
 }
@@ -31,11 +34,17 @@ PlainRunSummary RunPlain(Session& session, const Scenario& scenario, std::uint64
   const EgoSpec& ego = scenario.ego;
   const std::vector<std::string> edges = ego.route.empty() ? session.FindRoute(ego.from, ego.to) : ego.route;
   session.AddRoute("ego_route", edges);
-  session.AddVehicleType("ego_type", ego.vehicle.length, ego.vehicle.width);
-  session.AddVehicle("ego", "ego_route", "ego_type", ego.lane, ego.depart_pos);
+  VehicleTypeSpec type;
+  type.id = "ego_type";
+  type.length = ego.vehicle.length;
+  type.width = ego.vehicle.width;
+  type.speed_factor = 1.0;
+  session.AddVehicleType(type);
+  session.AddVehicle("ego", "ego_route", "ego_type", ego.lane, ego.depart_pos, 0.0);
   session.SetMaxSpeed("ego", std::max(ego.speed, 0.1));
 
   const double t0 = session.Time();
+  const auto loop_start = std::chrono::steady_clock::now();
   const long max_steps = std::lround(scenario.EffectiveDuration() / scenario.step_length);
   while (summary.steps < max_steps) {
     session.Step();
@@ -49,6 +58,7 @@ PlainRunSummary RunPlain(Session& session, const Scenario& scenario, std::uint64
       break;
     }
   }
+  summary.loop_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   summary.sim_time_s = session.Time() - t0;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

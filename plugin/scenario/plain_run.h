@@ -18,7 +18,8 @@ std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t s
 struct PlainRunSummary {
   long steps = 0;
   double sim_time_s = 0.0;
-  double wall_time_s = 0.0;
+  double wall_time_s = 0.0;  ///< load included
+  double loop_time_s = 0.0;  ///< the stepping loop alone
   long vehicles_departed = 0;  ///< including the ego
   int max_running = 0;
   bool ego_arrived = false;

@@ -159,6 +159,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
   s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
   s.duration = top.Number("duration", 0.001, 86400.0);
   s.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
+  s.lateral_resolution = top.Number("lateral_resolution", 0.0, 10.0).value_or(s.lateral_resolution);
   if (auto args = top.StringList("sumo_args")) {
     for (const std::string& arg : *args) {
       if (IsReservedSumoOption(arg)) {

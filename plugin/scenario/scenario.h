@@ -9,25 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "policy/tracking_state.h"
+
 namespace ft {
-
-/// Ego vehicle geometry and limits. SI units: m, rad, rad/s, m/s^2.
-struct VehicleParams {
-  double wheelbase = 2.9;
-  double length = 4.5;
-  double width = 1.8;
-  double max_steer = 0.5235987755982988;       ///< 30 deg
-  double max_steer_rate = 0.5235987755982988;  ///< 30 deg/s
-  double max_accel = 3.0;
-  double max_decel = 6.0;
-  double max_lat_accel = 4.0;  ///< caps the commanded speed along the previewed curvature
-};
-
-/// Steering actuator: first-order lag (time constant, s) after a transport delay (s).
-struct ActuatorParams {
-  double lag = 0.2;
-  double delay = 0.1;
-};
 
 struct EgoSpec {
   std::vector<std::string> route;  ///< edge ids; empty when from/to are given
@@ -47,6 +31,7 @@ struct Scenario {
   double step_length = 0.1;         ///< s
   std::optional<double> duration;   ///< s; none = until the ego ends its route (capped at kMaxDuration)
   std::uint64_t seed = 1;
+  double lateral_resolution = 0.8;  ///< m, SUMO's sublane model (neighbours see a straddling ego); 0 = off
   std::vector<std::string> sumo_args;
 
   static constexpr double kMaxDuration = 3600.0;

@@ -1,10 +1,13 @@
 #include "plugin/sumo/session.h"
 
+#include <csignal>
+
 #include "policy/common/errors.h"
 
 namespace ft {
 
-std::unique_ptr<Session> CreateLibsumoSession();
+std::unique_ptr<Session> CreateLibsumoSession(const SessionOptions& options);
+std::unique_ptr<Session> CreateTraciSession(const SessionOptions& options);
 
 Backend ParseBackend(const std::string& name) {
   if (name == "libsumo") return Backend::kLibsumo;
@@ -14,11 +17,15 @@ Backend ParseBackend(const std::string& name) {
 
 const char* BackendName(Backend backend) { return backend == Backend::kLibsumo ? "libsumo" : "traci"; }
 
-std::unique_ptr<Session> CreateSession(Backend backend) {
-  if (backend == Backend::kTraci) {
-    throw InputError("--backend traci: the libtraci backend is not built yet; use --backend libsumo");
+std::unique_ptr<Session> CreateSession(const SessionOptions& options) {
+  if (options.backend == Backend::kLibsumo) {
+    if (options.gui) throw InputError("--gui needs --backend traci (sumo-gui runs as its own process)");
+    if (!options.server.empty()) throw InputError("--traci-server needs --backend traci");
+    return CreateLibsumoSession(options);
   }
-  return CreateLibsumoSession();
+  // A server that dies closes the socket under us: report it as an error, do not die of SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
+  return CreateTraciSession(options);
 }
 
 }  // namespace ft

@@ -1,7 +1,8 @@
 #pragma once
 // The one door to SUMO. Every SUMO call in FrenetTrack goes through a Session, from one thread; SUMO's
-// exceptions come out as RuntimeFailure (or InputError for a rejected input) with the simulation time and
-// the vehicle or lane concerned. Backends: libsumo in-process (default) and libtraci over a socket.
+// exceptions come out as RuntimeFailure with the call, the object (vehicle, lane, route) and the
+// simulation time. Backends: libsumo in-process (default) and libtraci over a socket to a `sumo` or
+// `sumo-gui` process that the session spawns on loopback (or to a server already running at host:port).
 
 #include <memory>
 #include <string>
@@ -15,33 +16,90 @@ enum class Backend { kLibsumo, kTraci };
 Backend ParseBackend(const std::string& name);
 const char* BackendName(Backend backend);
 
+struct SessionOptions {
+  Backend backend = Backend::kLibsumo;
+  bool gui = false;          ///< traci only: spawn sumo-gui (--start --quit-on-end)
+  std::string server;        ///< traci only: "host:port" of a running server; empty = spawn one
+  std::string binary;        ///< override of "sumo" / "sumo-gui"
+};
+
+/// A vehicle near the ego, as SUMO reports it (front bumper position, navigational angle).
+struct NearbyVehicle {
+  std::string id;
+  double x = 0.0, y = 0.0;  ///< m, front bumper centre
+  double angle_deg = 0.0;   ///< SUMO angle: 0 = north, clockwise
+  double speed = 0.0;       ///< m/s
+  double length = 0.0, width = 0.0;
+  std::string lane;
+};
+
+struct VehicleTypeSpec {
+  std::string id;
+  double length = 4.5, width = 1.8, min_gap = 2.5;
+  double max_speed = 70.0;     ///< m/s; high so SUMO never clamps the remote-controlled ego
+  double speed_factor = 10.0;  ///< likewise
+  std::string color = "255,40,40";
+};
+
 class Session {
  public:
   virtual ~Session() = default;
 
-  /// Starts (or reloads) a simulation with SUMO options `args` (no binary name).
+  /// Starts (first call) or reloads a simulation with SUMO options `args` (no binary name).
   virtual void Load(const std::vector<std::string>& args) = 0;
   virtual void Step() = 0;
+  /// Ends the simulation (and the spawned process, waited for). Safe to call twice.
   virtual void Close() = 0;
+  virtual Backend backend() const = 0;
 
-  virtual double Time() = 0;                 ///< s
-  virtual int MinExpectedVehicles() = 0;     ///< running + waiting to depart
+  virtual double Time() = 0;  ///< s
+  virtual int MinExpectedVehicles() = 0;
   virtual int DepartedThisStep() = 0;
   virtual std::vector<std::string> ArrivedThisStep() = 0;
+  virtual std::vector<std::string> CollidingThisStep() = 0;
   virtual int RunningVehicles() = 0;
   virtual std::string SumoVersion() = 0;
 
   virtual std::vector<std::string> FindRoute(const std::string& from, const std::string& to) = 0;
   virtual void AddRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
-  /// Copies SUMO's default car type to `id` with the given length and width (m).
-  virtual void AddVehicleType(const std::string& id, double length, double width) = 0;
-  /// Inserts a vehicle now, on lane `lane` at `pos` m along the route's first edge, standing still.
+  virtual void AddVehicleType(const VehicleTypeSpec& type) = 0;
+  /// Inserts a vehicle now on lane `lane` at `pos` m along the route's first edge, at `speed` m/s.
   virtual void AddVehicle(const std::string& id, const std::string& route, const std::string& type, int lane,
-                          double pos) = 0;
+                          double pos, double speed) = 0;
+  virtual bool HasVehicle(const std::string& id) = 0;
   virtual void SetMaxSpeed(const std::string& id, double speed) = 0;
+  virtual void SetSpeedMode(const std::string& id, int mode) = 0;
+  virtual void SetLaneChangeMode(const std::string& id, int mode) = 0;
+  /// Places the vehicle's FRONT BUMPER at (x, y) with SUMO angle `angle_deg` for the next step.
+  /// `match_threshold` (m) bounds SUMO's search for the lane; small is fast.
+  virtual void MoveToXY(const std::string& id, const std::string& edge, int lane, double x, double y,
+                        double angle_deg, int keep_route, double match_threshold) = 0;
+  virtual void SetPreviousSpeed(const std::string& id, double speed, double accel) = 0;
+  virtual void SetSpeed(const std::string& id, double speed) = 0;
+  /// Position (front bumper), angle and speed of one vehicle.
+  virtual NearbyVehicle GetVehicle(const std::string& id) = 0;
+  /// Subscribes to the vehicles within `range` m of `ego` (one round trip per step with libtraci).
+  virtual void SubscribeNearby(const std::string& ego, double range) = 0;
+  /// The subscribed vehicles after the last step, the ego excluded.
+  virtual std::vector<NearbyVehicle> Nearby(const std::string& ego) = 0;
+  /// Socket round trips since the session started (0 for libsumo).
+  virtual long RoundTrips() const = 0;
+
+  // sumo-gui (traci with gui, or libsumo under a GUI build).
+  virtual void GuiTrack(const std::string& vehicle) = 0;
+  virtual void GuiZoom(double zoom) = 0;
+  virtual void GuiScreenshot(const std::string& file, int width, int height) = 0;
+  virtual void AddPolygon(const std::string& id, const std::vector<std::pair<double, double>>& shape,
+                          const std::string& color, double line_width) = 0;
+  virtual void SetColor(const std::string& vehicle, int r, int g, int b) = 0;
 };
 
-/// @throws InputError when the backend was not built.
-std::unique_ptr<Session> CreateSession(Backend backend);
+/// @throws InputError for a bad option combination (e.g. --gui with libsumo).
+std::unique_ptr<Session> CreateSession(const SessionOptions& options);
+inline std::unique_ptr<Session> CreateSession(Backend backend) {
+  SessionOptions o;
+  o.backend = backend;
+  return CreateSession(o);
+}
 
 }  // namespace ft

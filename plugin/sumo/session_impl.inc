@@ -1,10 +1,11 @@
-// Included by session_libsumo.cpp and session_traci.cpp after `namespace api = libsumo|libtraci;`:
-// the two libraries share one API under different namespaces, so one implementation serves both.
+// Included by session_libsumo.cpp and session_traci.cpp after `namespace api = libsumo|libtraci;` and
+// `kBackend` (and FT_SESSION_TRACI for libtraci): the two libraries share one API under different namespaces, so one implementation serves both.
 
 #include <exception>
 #include <sstream>
 
 #include "plugin/sumo/session.h"
+#include "plugin/sumo/sumo_process.h"
 #include "policy/common/errors.h"
 
 namespace ft {
@@ -12,6 +13,7 @@ namespace {
 
 class SessionImpl final : public Session {
  public:
+  explicit SessionImpl(const SessionOptions& options) : options_(options) {}
   ~SessionImpl() override {
     try {
       Close();
@@ -19,81 +21,296 @@ class SessionImpl final : public Session {
     }
   }
 
+  Backend backend() const override { return kBackend; }
+
   void Load(const std::vector<std::string>& args) override {
-    Guard("load", "", [&] {
-      if (loaded_) {
-        api::Simulation::load(args);
+    if (loaded_) {
+      Guard("Simulation::load", "", [&] { api::Simulation::load(args); });
+      SubscribeSimulation();
+      return;
+    }
+#ifndef FT_SESSION_TRACI
+    Guard("Simulation::start", "", [&] { api::Simulation::load(args); });
+#else
+    {
+      std::string host = "127.0.0.1";
+      int port = 0;
+      if (options_.server.empty()) {
+        std::vector<std::string> cmd = args;
+        if (options_.gui) cmd.insert(cmd.end(), {"--start", "true", "--quit-on-end", "true"});
+        const std::string binary = !options_.binary.empty() ? options_.binary : options_.gui ? "sumo-gui" : "sumo";
+        port = process_.Start(binary, cmd);
       } else {
-        std::vector<std::string> cmd{"sumo"};
-        cmd.insert(cmd.end(), args.begin(), args.end());
-        api::Simulation::start(cmd);
+        ParseServer(options_.server, &host, &port);
       }
-      loaded_ = true;
-    });
+      Guard("Simulation::init", host + ":" + std::to_string(port),
+            [&] { api::Simulation::init(port, 0, host); });
+    }
+#endif
+    loaded_ = true;
+    SubscribeSimulation();
   }
-  void Step() override { Guard("step", "", [] { api::Simulation::step(); }); }
+  void Step() override {
+    Guard("Simulation::step", "", [] { api::Simulation::step(); });
+    ReadSimulation();
+  }
   void Close() override {
-    if (!loaded_) return;
-    loaded_ = false;
-    Guard("close", "", [] { api::Simulation::close(); });
+    if (loaded_) {
+      loaded_ = false;
+      try {
+        api::Simulation::close();
+      } catch (const std::exception& e) {
+        process_.Stop();
+        throw RuntimeFailure(std::string("SUMO (") + BackendName(kBackend) + ") failed in Simulation::close: " +
+                             OneLine(e.what()));
+      }
+    }
+    process_.Stop();
   }
 
-  double Time() override { return Guard("getTime", "", [] { return api::Simulation::getTime(); }); }
-  int MinExpectedVehicles() override {
-    return Guard("getMinExpectedNumber", "", [] { return api::Simulation::getMinExpectedNumber(); });
+  // These come with each step's answer (a subscription): no extra round trip.
+  double Time() override { return time_; }
+  int MinExpectedVehicles() override { return min_expected_; }
+  int DepartedThisStep() override { return departed_; }
+  std::vector<std::string> ArrivedThisStep() override { return arrived_; }
+  std::vector<std::string> CollidingThisStep() override { return colliding_; }
+  int RunningVehicles() override {
+    return Guard("Vehicle::getIDCount", "", [] { return api::Vehicle::getIDCount(); });
   }
-  int DepartedThisStep() override {
-    return Guard("getDepartedNumber", "", [] { return api::Simulation::getDepartedNumber(); });
-  }
-  std::vector<std::string> ArrivedThisStep() override {
-    return Guard("getArrivedIDList", "", [] { return api::Simulation::getArrivedIDList(); });
-  }
-  int RunningVehicles() override { return Guard("getIDCount", "", [] { return api::Vehicle::getIDCount(); }); }
   std::string SumoVersion() override {
-    return Guard("getVersion", "", [] { return api::Simulation::getVersion().second; });
+    return Guard("Simulation::getVersion", "", [] { return api::Simulation::getVersion().second; });
   }
 
   std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
-    return Guard("findRoute", from + "->" + to, [&] { return api::Simulation::findRoute(from, to).edges; });
+    return Guard("Simulation::findRoute", "edges " + from + " -> " + to,
+                 [&] { return api::Simulation::findRoute(from, to).edges; });
   }
   void AddRoute(const std::string& id, const std::vector<std::string>& edges) override {
     Guard("Route::add", "route " + id, [&] { api::Route::add(id, edges); });
   }
-  void AddVehicleType(const std::string& id, double length, double width) override {
-    Guard("VehicleType::copy", "type " + id, [&] {
-      api::VehicleType::copy("DEFAULT_VEHTYPE", id);
-      api::VehicleType::setLength(id, length);
-      api::VehicleType::setWidth(id, width);
+  void AddVehicleType(const VehicleTypeSpec& t) override {
+    Guard("VehicleType::copy", "type " + t.id, [&] {
+      api::VehicleType::copy("DEFAULT_VEHTYPE", t.id);
+      api::VehicleType::setLength(t.id, t.length);
+      api::VehicleType::setWidth(t.id, t.width);
+      api::VehicleType::setMinGap(t.id, t.min_gap);
+      api::VehicleType::setMaxSpeed(t.id, t.max_speed);
+      api::VehicleType::setSpeedFactor(t.id, t.speed_factor);
+      api::VehicleType::setSpeedDeviation(t.id, 0.0);
+      int r = 255, g = 0, b = 0;
+      std::sscanf(t.color.c_str(), "%d,%d,%d", &r, &g, &b);
+      libsumo::TraCIColor c;
+      c.r = r;
+      c.g = g;
+      c.b = b;
+      c.a = 255;
+      api::VehicleType::setColor(t.id, c);
     });
   }
-  void AddVehicle(const std::string& id, const std::string& route, const std::string& type, int lane,
-                  double pos) override {
+  void AddVehicle(const std::string& id, const std::string& route, const std::string& type, int lane, double pos,
+                  double speed) override {
     Guard("Vehicle::add", "vehicle " + id, [&] {
-      api::Vehicle::add(id, route, type, "now", std::to_string(lane), std::to_string(pos), "0");
+      api::Vehicle::add(id, route, type, "now", std::to_string(lane), Fmt(pos), Fmt(speed));
     });
+  }
+  bool HasVehicle(const std::string& id) override {
+    const auto ids = Guard("Vehicle::getIDList", "", [] { return api::Vehicle::getIDList(); });
+    for (const auto& v : ids) {
+      if (v == id) return true;
+    }
+    return false;
   }
   void SetMaxSpeed(const std::string& id, double speed) override {
     Guard("Vehicle::setMaxSpeed", "vehicle " + id, [&] { api::Vehicle::setMaxSpeed(id, speed); });
   }
+  void SetSpeedMode(const std::string& id, int mode) override {
+    Guard("Vehicle::setSpeedMode", "vehicle " + id, [&] { api::Vehicle::setSpeedMode(id, mode); });
+  }
+  void SetLaneChangeMode(const std::string& id, int mode) override {
+    Guard("Vehicle::setLaneChangeMode", "vehicle " + id, [&] { api::Vehicle::setLaneChangeMode(id, mode); });
+  }
+  void MoveToXY(const std::string& id, const std::string& edge, int lane, double x, double y, double angle_deg,
+                int keep_route, double match_threshold) override {
+    Guard("Vehicle::moveToXY", "vehicle " + id + " near lane " + edge + "_" + std::to_string(lane),
+          [&] { api::Vehicle::moveToXY(id, edge, lane, x, y, angle_deg, keep_route, match_threshold); });
+  }
+  void SetPreviousSpeed(const std::string& id, double speed, double accel) override {
+    Guard("Vehicle::setPreviousSpeed", "vehicle " + id, [&] { api::Vehicle::setPreviousSpeed(id, speed, accel); });
+  }
+  void SetSpeed(const std::string& id, double speed) override {
+    Guard("Vehicle::setSpeed", "vehicle " + id, [&] { api::Vehicle::setSpeed(id, speed); });
+  }
+  NearbyVehicle GetVehicle(const std::string& id) override {
+    return Guard("Vehicle::getPosition", "vehicle " + id, [&] {
+      NearbyVehicle v;
+      v.id = id;
+      const libsumo::TraCIPosition p = api::Vehicle::getPosition(id);
+      v.x = p.x;
+      v.y = p.y;
+      v.angle_deg = api::Vehicle::getAngle(id);
+      v.speed = api::Vehicle::getSpeed(id);
+      v.length = api::Vehicle::getLength(id);
+      v.width = api::Vehicle::getWidth(id);
+      v.lane = api::Vehicle::getLaneID(id);
+      return v;
+    });
+  }
+  void SubscribeNearby(const std::string& ego, double range) override {
+    Guard("Vehicle::subscribeContext", "vehicle " + ego, [&] {
+      api::Vehicle::subscribeContext(ego, libsumo::CMD_GET_VEHICLE_VARIABLE, range,
+                                     {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
+                                      libsumo::VAR_LENGTH, libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID});
+    });
+  }
+  std::vector<NearbyVehicle> Nearby(const std::string& ego) override {
+    --calls_;  // read from the step's answer, not a round trip
+    return Guard("Vehicle::getContextSubscriptionResults", "vehicle " + ego, [&] {
+      std::vector<NearbyVehicle> out;
+      const libsumo::SubscriptionResults results = api::Vehicle::getContextSubscriptionResults(ego);
+      out.reserve(results.size());
+      for (const auto& [id, vars] : results) {
+        if (id == ego) continue;
+        NearbyVehicle v;
+        v.id = id;
+        for (const auto& [var, value] : vars) {
+          switch (var) {
+            case libsumo::VAR_POSITION: {
+              const auto* p = dynamic_cast<const libsumo::TraCIPosition*>(value.get());
+              if (p != nullptr) {
+                v.x = p->x;
+                v.y = p->y;
+              }
+              break;
+            }
+            case libsumo::VAR_ANGLE: v.angle_deg = Double(value); break;
+            case libsumo::VAR_SPEED: v.speed = Double(value); break;
+            case libsumo::VAR_LENGTH: v.length = Double(value); break;
+            case libsumo::VAR_WIDTH: v.width = Double(value); break;
+            case libsumo::VAR_LANE_ID: v.lane = value->getString(); break;
+            default: break;
+          }
+        }
+        out.push_back(std::move(v));
+      }
+      return out;
+    });
+  }
+  long RoundTrips() const override { return kBackend == Backend::kTraci ? calls_ : 0; }
+
+  void GuiTrack(const std::string& vehicle) override {
+    Guard("GUI::trackVehicle", "vehicle " + vehicle, [&] { api::GUI::trackVehicle("View #0", vehicle); });
+  }
+  void GuiZoom(double zoom) override {
+    Guard("GUI::setZoom", "", [&] { api::GUI::setZoom("View #0", zoom); });
+  }
+  void GuiScreenshot(const std::string& file, int width, int height) override {
+    Guard("GUI::screenshot", file, [&] { api::GUI::screenshot("View #0", file, width, height); });
+  }
+  void AddPolygon(const std::string& id, const std::vector<std::pair<double, double>>& shape,
+                  const std::string& color, double line_width) override {
+    Guard("Polygon::add", "polygon " + id, [&] {
+      libsumo::TraCIPositionVector pv;
+      for (const auto& [x, y] : shape) {
+        libsumo::TraCIPosition p;
+        p.x = x;
+        p.y = y;
+        pv.value.push_back(p);
+      }
+      int r = 0, g = 0, b = 255;
+      std::sscanf(color.c_str(), "%d,%d,%d", &r, &g, &b);
+      libsumo::TraCIColor c;
+      c.r = r;
+      c.g = g;
+      c.b = b;
+      c.a = 255;
+      api::Polygon::add(id, pv, c, false, "reference", 10, line_width);
+    });
+  }
+  void SetColor(const std::string& vehicle, int r, int g, int b) override {
+    Guard("Vehicle::setColor", "vehicle " + vehicle, [&] {
+      libsumo::TraCIColor c;
+      c.r = r;
+      c.g = g;
+      c.b = b;
+      c.a = 255;
+      api::Vehicle::setColor(vehicle, c);
+    });
+  }
 
  private:
+  static double Double(const std::shared_ptr<libsumo::TraCIResult>& r) {
+    const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(r.get());
+    return d != nullptr ? d->value : 0.0;
+  }
+  static std::string Fmt(double v) {
+    std::ostringstream out;
+    out.precision(17);
+    out << v;
+    return out.str();
+  }
+  static void ParseServer(const std::string& server, std::string* host, int* port) {
+    const auto colon = server.rfind(':');
+    try {
+      if (colon == std::string::npos || colon == 0) throw std::invalid_argument(server);
+      *host = server.substr(0, colon);
+      size_t used = 0;
+      *port = std::stoi(server.substr(colon + 1), &used);
+      if (used != server.size() - colon - 1 || *port <= 0 || *port > 65535) throw std::invalid_argument(server);
+    } catch (const std::logic_error&) {
+      throw InputError("--traci-server: expected HOST:PORT, got '" + server + "'");
+    }
+  }
+
+  void SubscribeSimulation() {
+    Guard("Simulation::subscribe", "", [] {
+      api::Simulation::subscribe("", {libsumo::VAR_TIME, libsumo::VAR_MIN_EXPECTED_VEHICLES,
+                                      libsumo::VAR_DEPARTED_VEHICLES_NUMBER, libsumo::VAR_ARRIVED_VEHICLES_IDS,
+                                      libsumo::VAR_COLLIDING_VEHICLES_IDS});
+    });
+    time_ = Guard("Simulation::getTime", "", [] { return api::Simulation::getTime(); });
+    departed_ = 0;
+    arrived_.clear();
+    colliding_.clear();
+  }
+  void ReadSimulation() {
+    const libsumo::TraCIResults r = api::Simulation::getSubscriptionResults("");
+    for (const auto& [var, value] : r) {
+      if (var == libsumo::VAR_TIME) time_ = Double(value);
+      if (var == libsumo::VAR_MIN_EXPECTED_VEHICLES) min_expected_ = Int(value);
+      if (var == libsumo::VAR_DEPARTED_VEHICLES_NUMBER) departed_ = Int(value);
+      if (var == libsumo::VAR_ARRIVED_VEHICLES_IDS) arrived_ = Strings(value);
+      if (var == libsumo::VAR_COLLIDING_VEHICLES_IDS) colliding_ = Strings(value);
+    }
+  }
+  static int Int(const std::shared_ptr<libsumo::TraCIResult>& r) {
+    const auto* d = dynamic_cast<const libsumo::TraCIInt*>(r.get());
+    return d != nullptr ? d->value : 0;
+  }
+  static std::vector<std::string> Strings(const std::shared_ptr<libsumo::TraCIResult>& r) {
+    const auto* d = dynamic_cast<const libsumo::TraCIStringList*>(r.get());
+    return d != nullptr ? d->value : std::vector<std::string>();
+  }
+
   // Runs one SUMO call and turns whatever it throws into a RuntimeFailure that says where it happened.
   template <class F>
   auto Guard(const char* call, const std::string& object, F&& f) -> decltype(f()) {
+    ++calls_;
     try {
       return f();
     } catch (const std::exception& e) {
       std::ostringstream msg;
       msg << "SUMO (" << BackendName(kBackend) << ") failed in " << call;
       if (!object.empty()) msg << " for " << object;
-      if (loaded_ && std::string(call) != "getTime") {
+      const std::string what = OneLine(e.what());
+      if (loaded_ && std::string(call) != "Simulation::getTime" && process_.Alive()) {
         try {
-          msg << " at t=" << api::Simulation::getTime() << " s";
-        } catch (...) {  // the simulation is gone; the time is unknown
-          loaded_ = false;
+          msg << " at t=" << time_ << " s";
+        } catch (...) {
         }
       }
-      msg << ": " << OneLine(e.what());
+      msg << ": " << what;
+      const std::string exit_note = process_.ExitNote();
+      if (!exit_note.empty()) msg << " (" << exit_note << ")";
       throw RuntimeFailure(msg.str());
     }
   }
@@ -106,7 +323,13 @@ class SessionImpl final : public Session {
     return text.empty() ? "unknown error" : text;
   }
 
+  SessionOptions options_;
+  SumoProcess process_;
   bool loaded_ = false;
+  long calls_ = 0;
+  double time_ = 0.0;
+  int min_expected_ = 0, departed_ = 0;
+  std::vector<std::string> arrived_, colliding_;
 };
 
 }  // namespace

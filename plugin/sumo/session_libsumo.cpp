@@ -13,6 +13,8 @@ constexpr Backend kBackend = Backend::kLibsumo;
 
 namespace ft {
 
-std::unique_ptr<Session> CreateLibsumoSession() { return std::make_unique<SessionImpl>(); }
+std::unique_ptr<Session> CreateLibsumoSession(const SessionOptions& options) {
+  return std::make_unique<SessionImpl>(options);
+}
 
 }  // namespace ft

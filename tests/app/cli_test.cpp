@@ -1,7 +1,10 @@
 // The command line as users and scripts meet it: names, help, exit codes and one-line errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -68,13 +71,16 @@ TEST(Cli, UnbuiltSubcommandsSaySoAndExit2) {
   ExpectUsageError("train cfg.yaml --out dir", "not built yet");
   ExpectUsageError("replay dir", "not built yet");
   ExpectUsageError("test scenarios/tests", "not built yet");
+  ExpectUsageError("run --policy p.bin", "not built yet");
   ExpectUsageError("bench ddpg", "not built yet");
   ExpectUsageError("bench frenet --length 5", "--length");
 }
 
 TEST(Cli, RunRefusesFlagsItCannotHonourYet) {
-  ExpectUsageError("run --controller stanley", "not built yet");
-  ExpectUsageError("run --json out.json", "not built yet");
+  ExpectUsageError("run --record dir", "not built yet");
+  ExpectUsageError("run --controller ddpg", "learned controllers are not built yet");
+  ExpectUsageError("run --controller bang_bang", "unknown controller 'bang_bang'");
+  ExpectUsageError("run --gui", "--gui needs --backend traci");
 }
 
 TEST(Cli, BadScenarioIsOneLineNamingFileAndKey) {
@@ -105,6 +111,73 @@ TEST(CliBench, FrenetWritesTheInterfaceFields) {
   }
   EXPECT_NEAR(j["reference_length_m"].get<double>(), 500.0, 150.0);
   EXPECT_NE(r.out.find("warm"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+std::vector<std::vector<double>> ReadCsv(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(CliFrenet, ForwardThenInverseRoundTrips) {
+  TempDir dir;
+  const std::string scenario = (SourceDir() / "scenarios/default.yaml").string();
+  // Points near the route's lane, with headings along the road.
+  const auto in = dir.Write("in.csv", "x,y,heading,v\n50,-4.0,0.0,15\n150,-6.5,0.01,15\n300,70,0.9,12\n");
+  const auto frenet = dir.path() / "frenet.csv";
+  CommandResult r = RunFrenettrack("frenet --scenario " + scenario + " --input " + in.string() + " --output " +
+                                   frenet.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = ReadCsv(frenet);
+  ASSERT_EQ(f.size(), 3u);
+  // Back: s, l -> x, y.
+  std::string back_in = "s,l\n";
+  for (const auto& row : f) back_in += std::to_string(row[0]) + "," + std::to_string(row[1]) + "\n";
+  const auto inv_in = dir.Write("inv.csv", back_in);
+  const auto back = dir.path() / "back.csv";
+  r = RunFrenettrack("frenet --inverse --scenario " + scenario + " --input " + inv_in.string() + " --output " +
+                     back.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto b = ReadCsv(back);
+  const double xs[] = {50, 150, 300}, ys[] = {-4.0, -6.5, 70};
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(b[i][0], xs[i], 1e-5) << i;
+    EXPECT_NEAR(b[i][1], ys[i], 1e-5) << i;
+  }
+  // The first point: 1.25 m left of lane 0's centre (y = -5.25) on the straight.
+  EXPECT_NEAR(f[0][1], 1.25, 1e-3);
+  EXPECT_NEAR(f[0][2], 15.0, 1e-3);  // s_dot = v on a straight, heading aligned
+}
+
+TEST(CliFrenet, BadCsvIsOneLineErrorAndWritesNothing) {
+  TempDir dir;
+  const std::string scenario = (SourceDir() / "scenarios/default.yaml").string();
+  const auto out = dir.path() / "out.csv";
+  for (const std::string& text : {std::string("x,y\n1,abc\n"), std::string("1\n"), std::string("1,2,3,4,5,6\n"),
+                                  std::string("1,nan\n")}) {
+    const auto in = dir.Write("bad.csv", text);
+    const CommandResult r = RunFrenettrack("frenet --scenario " + scenario + " --input " + in.string() +
+                                           " --output " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_EQ(LineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(in.string() + ": line"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << text;
+  }
 }
 
 }  // namespace

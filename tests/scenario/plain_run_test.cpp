@@ -50,13 +50,14 @@ TEST(PlainRun, SumoErrorsComeBackWithContext) {
   }
 }
 
-TEST(PlainRun, CliDefaultRunPrintsSummary) {
+TEST(PlainRun, CliDefaultRunDrivesTheEgoAndPrintsSummary) {
   const CommandResult r = RunFrenettrack("run");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("scenarios/default.yaml (seed 42"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("reached the end of its route"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("departed"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("wall time"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scenarios/default.yaml (seed 42, libsumo)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("controller mpc"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("route end after"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("route completed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 collisions"), std::string::npos) << r.out;
 }
 
 }  // namespace

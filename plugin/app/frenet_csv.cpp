@@ -1,0 +1,123 @@
+#include "plugin/app/frenet_csv.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "plugin/geometry/frenet.h"
+#include "plugin/geometry/path_matcher.h"
+#include "plugin/scenario/net_file.h"
+#include "plugin/scenario/route_reference.h"
+#include "plugin/scenario/scenario.h"
+#include "policy/common/atomic_file.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\r')) cell.pop_back();
+    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
+    out.push_back(cell);
+  }
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+bool ParseNumber(const std::string& text, double* out) {
+  try {
+    size_t used = 0;
+    *out = std::stod(text, &used);
+    return used == text.size() && std::isfinite(*out);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::filesystem::path& input,
+                      const std::filesystem::path& output, bool inverse) {
+  const Scenario scenario = Scenario::Load(scenario_file);
+  if (scenario.ego.route.empty()) {
+    throw InputError(scenario_file.string() + ": ego.route: the frenet command needs an explicit route");
+  }
+  const NetFile net = NetFile::Load(scenario.net);
+  const RouteReference ref = BuildRouteReference(net, scenario.ego.route, scenario.ego.lane, scenario.ego.depart_pos,
+                                                 scenario_file.string() + ": ego.route");
+  const PathMatcher matcher(ref.line);
+
+  std::ifstream in(input);
+  if (!in) throw InputError(input.string() + ": cannot open the input CSV");
+  const std::vector<std::string> names = inverse ? std::vector<std::string>{"s", "l", "l_prime"}
+                                                 : std::vector<std::string>{"x", "y", "heading", "v", "a"};
+  const size_t required = 2;
+  std::ostringstream out;
+  out << (inverse ? "x,y,heading\n" : "s,l,s_dot,l_dot,l_prime,dtheta,kappa_r\n");
+  std::string line;
+  long line_no = 0, rows = 0;
+  double hint = NAN;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> cells = SplitCsv(line);
+    double first = 0.0;
+    if (line_no == 1 && !cells.empty() && !ParseNumber(cells[0], &first)) continue;  // a header row
+    if (cells.size() < required || cells.size() > names.size()) {
+      throw InputError(input.string() + ": line " + std::to_string(line_no) + ": expected " +
+                       std::to_string(required) + " to " + std::to_string(names.size()) + " columns (" +
+                       names[0] + "," + names[1] + "[," + names[2] + (inverse ? "" : ",v,a") + "]), got " +
+                       std::to_string(cells.size()));
+    }
+    std::vector<double> v(names.size(), NAN);
+    for (size_t c = 0; c < cells.size(); ++c) {
+      if (!ParseNumber(cells[c], &v[c])) {
+        throw InputError(input.string() + ": line " + std::to_string(line_no) + ": column '" + names[c] +
+                         "': expected a finite number, got '" + cells[c] + "'");
+      }
+    }
+    if (inverse) {
+      const ReferencePoint r = ref.line.At(v[0]);
+      FrenetState f;
+      f.s = v[0];
+      f.l = v[1];
+      f.l_prime = std::isnan(v[2]) ? 0.0 : v[2];
+      const CartesianState c = ToCartesian(r, f);
+      out << Num(c.x) << ',' << Num(c.y) << ',' << Num(c.theta) << '\n';
+    } else {
+      const double heading = v[2];
+      const MatchResult m = matcher.Match({v[0], v[1]}, heading, hint);
+      hint = m.ref.s;
+      CartesianState c;
+      c.x = v[0];
+      c.y = v[1];
+      c.theta = std::isnan(heading) ? m.ref.theta : heading;
+      c.v = std::isnan(v[3]) ? 0.0 : v[3];
+      c.a = std::isnan(v[4]) ? 0.0 : v[4];
+      const FrenetState f = ToFrenet(m.ref, c);
+      const bool known_heading = !std::isnan(heading), known_v = !std::isnan(v[3]);
+      out << Num(f.s) << ',' << Num(m.l) << ',' << Num(known_heading && known_v ? f.s_dot : NAN) << ','
+          << Num(known_heading && known_v ? f.l_dot : NAN) << ',' << Num(known_heading ? f.l_prime : NAN) << ','
+          << Num(known_heading ? f.dtheta : NAN) << ',' << Num(m.ref.kappa) << '\n';
+    }
+    ++rows;
+  }
+  WriteFileAtomic(output, out.str());
+  return rows;
+}
+
+}  // namespace ft

@@ -1,0 +1,28 @@
+#include "plugin/app/metrics_json.h"
+
+namespace ft {
+
+nlohmann::json MetricsToJson(const Metrics& m) {
+  return {{"scenario", m.scenario},
+          {"controller", m.controller},
+          {"seed", m.seed},
+          {"steps", m.steps},
+          {"sim_time_s", m.sim_time_s},
+          {"completed", m.completed},
+          {"collisions", m.collisions},
+          {"off_lane_steps", m.off_lane_steps},
+          {"lateral_rmse_m", m.lateral_rmse_m},
+          {"lateral_p95_m", m.lateral_p95_m},
+          {"lateral_max_m", m.lateral_max_m},
+          {"heading_rmse_rad", m.heading_rmse_rad},
+          {"steer_rate_rms", m.steer_rate_rms},
+          {"lat_jerk_rms", m.lat_jerk_rms},
+          {"mean_speed_mps", m.mean_speed_mps},
+          {"wall_time_s", m.wall_time_s},
+          {"sumo_step_us", m.sumo_step_us},
+          {"control_step_us", m.control_step_us},
+          {"front_lateral_rmse_m", m.front_lateral_rmse_m},
+          {"front_lateral_max_m", m.front_lateral_max_m}};
+}
+
+}  // namespace ft

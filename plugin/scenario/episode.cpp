@@ -1,0 +1,275 @@
+#include "plugin/scenario/episode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "plugin/scenario/plain_run.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// SUMO searches lanes this far from the ego for moveToXY (its default, 100 m, costs a lot per step); an ego
+// further than this from every lane is off the road anyway.
+constexpr double kMoveMatchThreshold = 15.0;
+constexpr int kKeepRoute = 2 | 1;
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// SUMO's navigational angle (deg, 0 = north, clockwise) from a heading (rad, ccw from +x), and back.
+double SumoAngle(double theta) {
+  double a = 90.0 - theta * 180.0 / kPi;
+  a = std::fmod(a, 360.0);
+  return a < 0 ? a + 360.0 : a;
+}
+double HeadingFromSumo(double angle_deg) { return (90.0 - angle_deg) * kPi / 180.0; }
+
+}  // namespace
+
+Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOptions& options)
+    : session_(session),
+      scenario_(scenario),
+      options_(options),
+      speed_(options.speed.value_or(scenario.ego.speed)),
+      actuator_(scenario.ego.actuator),
+      net_(NetFile::Load(scenario.net)) {
+  if (options.lag) actuator_.lag = *options.lag;
+  if (options.delay) actuator_.delay = *options.delay;
+  if (scenario.ego.route.empty()) {
+    throw InputError(scenario.file.string() + ": ego.from/ego.to: routing by SUMO happens at Reset; "
+                     "give ego.route for a controlled ego");
+  }
+  reference_ = BuildRouteReference(net_, scenario.ego.route, scenario.ego.lane, scenario.ego.depart_pos,
+                                   scenario.file.string() + ": ego.route");
+  builder_ = std::make_unique<StateBuilder>(reference_.line, scenario.ego.vehicle);
+  vehicle_ = std::make_unique<VehicleModel>(options.model, scenario.ego.vehicle, actuator_);
+  other_matcher_ = std::make_unique<PathMatcher>(reference_.line);
+}
+
+EpisodeStep Episode::Reset(std::uint64_t seed) {
+  wall0_ = Now();
+  seed_ = seed;
+  session_.Load(BuildSumoArgs(scenario_, seed));
+  const EgoSpec& ego = scenario_.ego;
+  session_.AddRoute("ft_ego_route", ego.route);
+  VehicleTypeSpec type;
+  type.id = "ft_ego_type";
+  type.length = ego.vehicle.length;
+  type.width = ego.vehicle.width;
+  session_.AddVehicleType(type);
+
+  // Rear axle on the reference, the front bumper at depart_pos, aligned, at the desired speed (capped).
+  const VehicleParams& vp = ego.vehicle;
+  const double front = vp.wheelbase + vp.front_overhang();
+  const double s0 = std::max(0.0, reference_.start_s - front);
+  const ReferencePoint r = reference_.line.At(s0);
+  VehicleState vs;
+  vs.t = 0.0;
+  vs.x = r.x;
+  vs.y = r.y;
+  vs.theta = r.theta;
+  vs.steer = std::atan(vp.wheelbase * r.kappa);
+  builder_->Reset();
+  const TrackingState probe = builder_->Build(vs, speed_, scenario_.step_length, ControlAction{});
+  vs.v = probe.v_ref;
+  vehicle_->Reset(vs);
+  builder_->Reset();
+
+  session_.AddVehicle(options_.ego_id, "ft_ego_route", type.id, ego.lane, ego.depart_pos, vs.v);
+  session_.SetSpeedMode(options_.ego_id, 0);
+  session_.SetLaneChangeMode(options_.ego_id, 0);
+  PlaceEgo();
+  const double t_sumo = Now();
+  session_.Step();
+  sumo_s_ = Now() - t_sumo;
+  if (!session_.HasVehicle(options_.ego_id)) {
+    throw RuntimeFailure(scenario_.file.string() + ": SUMO did not insert the ego at t=" +
+                         std::to_string(session_.Time()) + " s (is its departure position occupied?)");
+  }
+  session_.SubscribeNearby(options_.ego_id, options_.neighbour_range);
+  other_hints_.clear();
+  t0_ = session_.Time();
+  acc_.Reset();
+  steps_ = 0;
+  collisions_ = 0;
+  completed_ = false;
+  done_ = false;
+  control_s_ = 0.0;
+  prev_action_ = ControlAction{vs.steer, 0.0};
+  prev_s_ = s0;
+  prev_lat_ = 0.0;
+  prev_steer_ = vs.steer;
+  return Observe(true);
+}
+
+void Episode::PlaceEgo() {
+  const VehicleState& s = vehicle_->state();
+  const VehicleParams& vp = scenario_.ego.vehicle;
+  const double front = vp.wheelbase + vp.front_overhang();
+  const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
+  const LaneSpan& span = reference_.SpanAt(builder_->rear_frenet().s + front);
+  // keepRoute 2 (exact position, lateral offset kept, off-road allowed) | 1 (map onto the route's edges
+  // only): the ego follows its route, and SUMO's lane search over the route alone costs a third less.
+  session_.MoveToXY(options_.ego_id, span.internal ? "" : span.edge_id, span.lane_index, fx, fy, SumoAngle(s.theta),
+                    kKeepRoute, kMoveMatchThreshold);
+  session_.SetPreviousSpeed(options_.ego_id, s.v, s.a);
+}
+
+EpisodeStep Episode::Step(const ControlAction& action) {
+  if (done_) throw RuntimeFailure("Episode::Step called after the episode ended; call Reset first");
+  const double c0 = Now();
+  vehicle_->Step(action, scenario_.step_length);
+  prev_action_ = action;
+  PlaceEgo();
+  const double c1 = Now();
+  session_.Step();
+  const double c2 = Now();
+  sumo_s_ += c2 - c1;
+  EpisodeStep out = Observe(false);
+  control_s_ += (c1 - c0) + (Now() - c2);
+  return out;
+}
+
+TrafficContext Episode::Traffic(const TrackingState& s) {
+  TrafficContext t;
+  const VehicleParams& vp = scenario_.ego.vehicle;
+  const double ego_front = s.s + vp.wheelbase + vp.front_overhang();
+  const double ego_rear = s.s - (vp.length - vp.wheelbase - vp.front_overhang());
+  const LaneSpan& span = reference_.SpanAt(s.s);
+  const double half = span.width / 2;
+  for (const NearbyVehicle& v : session_.Nearby(options_.ego_id)) {
+    ++t.neighbours;
+    const double heading = HeadingFromSumo(v.angle_deg);
+    const Eigen::Vector2d front(v.x, v.y);
+    // Each vehicle keeps its own warm start; new ones are matched globally.
+    const auto hint = other_hints_.find(v.id);
+    // No heading gate: oncoming traffic is as real as traffic ahead.
+    const MatchResult mf = other_matcher_->Match(front, NAN, hint == other_hints_.end() ? NAN : hint->second);
+    other_hints_[v.id] = mf.ref.s;
+    const double other_front = mf.ref.s;
+    const double other_rear = other_front - v.length;
+    const double along = v.speed * std::cos(WrapAngle(heading - mf.ref.theta));
+    if (std::abs(mf.l) < half) {
+      if (other_rear >= ego_front && other_rear - ego_front < t.leader_gap) {
+        t.leader_gap = other_rear - ego_front;
+        t.leader_speed = along;
+      } else if (other_front <= ego_rear && ego_rear - other_front < t.follower_gap) {
+        t.follower_gap = ego_rear - other_front;
+        t.follower_speed = along;
+      }
+    } else if (std::abs(mf.l) < half + span.width) {
+      const double gap = other_rear > ego_front ? other_rear - ego_front
+                         : other_front < ego_rear ? ego_rear - other_front
+                                                  : 0.0;
+      double& side = mf.l > 0 ? t.left_gap : t.right_gap;
+      side = std::min(side, gap);
+    }
+  }
+  if (std::isfinite(t.leader_gap) && s.v > t.leader_speed) t.ttc = t.leader_gap / (s.v - t.leader_speed);
+  return t;
+}
+
+EpisodeStep Episode::Observe(bool first) {
+  EpisodeStep out;
+  bool collision = false;
+  const std::vector<std::string> arrived = first ? std::vector<std::string>() : session_.ArrivedThisStep();
+  if (!first) {
+    for (const std::string& id : session_.CollidingThisStep()) {
+      if (id == options_.ego_id) collision = true;
+    }
+  }
+  // Traffic first (for the leader), then the state with it.
+  TrackingState s = builder_->Build(vehicle_->state(), speed_, scenario_.step_length, prev_action_);
+  out.traffic = Traffic(s);
+  s.leader_gap = out.traffic.leader_gap;
+  s.leader_speed = out.traffic.leader_speed;
+  s.t = vehicle_->state().t;
+  out.state = s;
+
+  const VehicleParams& vp = scenario_.ego.vehicle;
+  const LaneSpan& span = reference_.SpanAt(s.s);
+  const double reach = std::max(std::abs(s.l), std::abs(s.front_l)) + vp.width / 2;
+  out.off_lane = reach > span.width / 2;
+  const bool off_road = s.l > span.left_extent || s.l < -span.right_extent;
+  const double dt = scenario_.step_length;
+  if (!first) {
+    ++steps_;
+    const double lat = vehicle_->state().lat_accel;
+    acc_.Add(s.l, s.dtheta, s.front_l, s.steer, s.v, lat, out.off_lane, dt);
+    RewardInputs in;
+    in.l = s.l;
+    in.l_dot = s.l_dot;
+    in.l_ddot = builder_->rear_frenet().l_ddot;
+    in.dtheta = s.dtheta;
+    in.ds = s.s - prev_s_;
+    in.v_ref = std::max(s.v_ref, 0.1);
+    in.dt = dt;
+    in.steer_rate = (s.steer - prev_steer_) / dt;
+    in.lat_jerk = (lat - prev_lat_) / dt;
+    in.collision = collision;
+    in.off_road = off_road;
+    out.reward = Reward(options_.reward, in);
+    prev_s_ = s.s;
+    prev_lat_ = lat;
+    prev_steer_ = s.steer;
+  }
+  const double front = vp.wheelbase + vp.front_overhang();
+  if (collision) {
+    ++collisions_;
+    out.terminated = true;
+    out.reason = "collision";
+  } else if (off_road) {
+    out.terminated = true;
+    out.reason = "off road";
+  } else if (s.s + front >= reference_.line.length() - 1.0) {
+    out.terminated = true;
+    out.reason = "route end";
+    completed_ = true;
+  } else if (!first && std::count(arrived.begin(), arrived.end(), options_.ego_id) > 0) {
+    out.terminated = true;
+    out.reason = "ego removed";
+  } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {
+    out.truncated = true;
+    out.reason = "time limit";
+  }
+  done_ = out.terminated || out.truncated;
+  return out;
+}
+
+Metrics Episode::CurrentMetrics() const {
+  Metrics m;
+  acc_.Finish(&m);
+  m.scenario = scenario_.file.string();
+  m.seed = seed_;
+  m.steps = steps_;
+  m.sim_time_s = static_cast<double>(steps_) * scenario_.step_length;
+  m.completed = completed_;
+  m.collisions = collisions_;
+  m.wall_time_s = Now() - wall0_;
+  m.sumo_step_us = steps_ > 0 ? 1e6 * sumo_s_ / static_cast<double>(steps_ + 1) : 0.0;
+  m.control_step_us = steps_ > 0 ? 1e6 * control_s_ / static_cast<double>(steps_) : 0.0;
+  return m;
+}
+
+}  // namespace ft
+
+namespace ft {
+
+RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t seed) {
+  controller.Reset();
+  EpisodeStep step = episode.Reset(seed);
+  RunOutcome out;
+  while (!step.terminated && !step.truncated) {
+    const ControlAction action = controller.Act(step.state);
+    step = episode.Step(action);
+    out.min_ttc = std::min(out.min_ttc, step.traffic.ttc);
+  }
+  out.reason = step.reason;
+  out.metrics = episode.CurrentMetrics();
+  out.metrics.controller = controller.name();
+  return out;
+}
+
+}  // namespace ft

@@ -1,0 +1,113 @@
+#pragma once
+// One co-simulated episode: SUMO runs the background traffic, FrenetTrack's vehicle model moves the ego
+// (moveToXY with keepRoute 2, front bumper and SUMO angle, true speed fed back), and each step yields the
+// tracking state, reward and termination. This is both `frenettrack run`'s loop and the learning
+// environment over SUMO.
+//
+// Step order: the controller's action goes through the vehicle model to t + dt; the ego is placed there;
+// SUMO steps to t + dt; collisions and the neighbours are read; the new tracking state is built.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "plugin/scenario/net_file.h"
+#include "plugin/scenario/route_reference.h"
+#include "plugin/scenario/scenario.h"
+#include "plugin/sumo/session.h"
+#include "plugin/tracking/metrics.h"
+#include "plugin/tracking/reward.h"
+#include "plugin/tracking/state_builder.h"
+#include "plugin/vehicle/vehicle_model.h"
+
+namespace ft {
+
+struct EpisodeOptions {
+  std::optional<double> speed, lag, delay;  ///< overrides of the scenario's ego speed and actuator
+  VehicleModel::Kind model = VehicleModel::Kind::kKinematic;
+  RewardWeights reward;
+  double neighbour_range = 100.0;  ///< m around the ego that SUMO reports
+  std::string ego_id = "ego";
+};
+
+/// Background traffic seen from the ego, in its reference's Frenet frame.
+struct TrafficContext {
+  double leader_gap = INFINITY, leader_speed = 0.0;      ///< same lane ahead; gap bumper to bumper
+  double follower_gap = INFINITY, follower_speed = 0.0;  ///< same lane behind
+  double left_gap = INFINITY, right_gap = INFINITY;      ///< nearest in the adjacent lanes, |ds| bumper to bumper
+  double ttc = INFINITY;                                 ///< s to contact with the leader at current speeds
+  int neighbours = 0;
+};
+
+struct EpisodeStep {
+  TrackingState state;
+  double reward = 0.0;
+  bool terminated = false;  ///< route end, collision, off road: the Bellman target stops here
+  bool truncated = false;   ///< time limit: not a terminal state
+  std::string reason;       ///< "route end", "collision", "off road", "time limit", "ego removed"
+  bool off_lane = false;
+  TrafficContext traffic;
+};
+
+class Episode {
+ public:
+  /// Reads the net and builds the route reference once; SUMO starts at the first Reset().
+  Episode(Session& session, const Scenario& scenario, const EpisodeOptions& options);
+
+  /// Loads the scenario in SUMO with `seed`, inserts the ego and returns the first state.
+  EpisodeStep Reset(std::uint64_t seed);
+  EpisodeStep Step(const ControlAction& action);
+
+  const RouteReference& reference() const { return reference_; }
+  const VehicleState& vehicle() const { return vehicle_->state(); }
+  const FrenetState& frenet() const { return builder_->rear_frenet(); }
+  /// Metrics so far (identity, outcome and timings included).
+  Metrics CurrentMetrics() const;
+  double target_speed() const { return speed_; }
+  const ActuatorParams& plant_actuator() const { return actuator_; }
+  const Scenario& scenario() const { return scenario_; }
+  double step_length() const { return scenario_.step_length; }
+  long steps() const { return steps_; }
+
+ private:
+  EpisodeStep Observe(bool first);
+  void PlaceEgo();
+  TrafficContext Traffic(const TrackingState& s);
+
+  Session& session_;
+  Scenario scenario_;
+  EpisodeOptions options_;
+  double speed_;
+  ActuatorParams actuator_;
+  NetFile net_;
+  RouteReference reference_;
+  std::unique_ptr<StateBuilder> builder_;
+  std::unique_ptr<VehicleModel> vehicle_;
+  std::unique_ptr<PathMatcher> other_matcher_;
+  std::unordered_map<std::string, double> other_hints_;  // background vehicle -> last matched s
+  MetricsAccumulator acc_;
+  ControlAction prev_action_;
+  std::uint64_t seed_ = 0;
+  long steps_ = 0, collisions_ = 0;
+  bool completed_ = false, done_ = false;
+  double t0_ = 0.0, prev_s_ = 0.0, prev_lat_ = 0.0, prev_steer_ = 0.0;
+  double sumo_s_ = 0.0, control_s_ = 0.0, wall0_ = 0.0;
+};
+
+}  // namespace ft
+
+namespace ft {
+
+struct RunOutcome {
+  Metrics metrics;
+  std::string reason;  ///< why the episode ended
+  double min_ttc = INFINITY;
+};
+
+/// Drives one whole episode with `controller`; the metrics carry the controller's name.
+RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t seed);
+
+}  // namespace ft

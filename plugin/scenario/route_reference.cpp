@@ -1,0 +1,239 @@
+#include "plugin/scenario/route_reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "plugin/geometry/path_matcher.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+using Points = std::vector<Eigen::Vector2d>;
+
+Points ToPoints(const std::vector<std::pair<double, double>>& shape) {
+  Points out;
+  out.reserve(shape.size());
+  for (const auto& [x, y] : shape) out.emplace_back(x, y);
+  return out;
+}
+
+double Length(const Points& p) {
+  double l = 0.0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+// The point at arc length d along p (clamped).
+Eigen::Vector2d PointAt(const Points& p, double d) {
+  if (d <= 0) return p.front();
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double seg = (p[i] - p[i - 1]).norm();
+    if (d <= seg && seg > 0) return p[i - 1] + (d / seg) * (p[i] - p[i - 1]);
+    d -= seg;
+  }
+  return p.back();
+}
+
+// Lane i's shape moving over to lane j's in the last part of the edge (smoothstep blend by relative position).
+Points Blend(const Points& from, const Points& to) {
+  const double lf = Length(from), lt = Length(to);
+  const double change = std::min(60.0, 0.6 * lt);
+  const int n = std::max(8, static_cast<int>(std::ceil(lt / 1.0)));
+  Points out;
+  for (int k = 0; k <= n; ++k) {
+    const double u = static_cast<double>(k) / n;
+    const double x = std::clamp((u * lt - (lt - change)) / change, 0.0, 1.0);
+    const double w = x * x * (3.0 - 2.0 * x);
+    out.push_back((1.0 - w) * PointAt(from, u * lf) + w * PointAt(to, u * lt));
+  }
+  return out;
+}
+
+void Extents(const NetEdge& edge, int lane, LaneSpan* span) {
+  span->width = edge.lanes[static_cast<size_t>(lane)].width;
+  double right = 0.0, left = 0.0;
+  for (int k = 0; k < lane; ++k) right += edge.lanes[static_cast<size_t>(k)].width;
+  for (size_t k = static_cast<size_t>(lane) + 1; k < edge.lanes.size(); ++k) left += edge.lanes[k].width;
+  span->right_extent = right + span->width / 2;
+  span->left_extent = left + span->width / 2;
+}
+
+const NetConnection* FindConnection(const NetFile& net, const std::string& from, int from_lane, const std::string& to) {
+  for (const NetConnection& c : net.connections()) {
+    if (c.from == from && c.from_lane == from_lane && c.to == to) return &c;
+  }
+  return nullptr;
+}
+
+// The internal lanes a connection runs over, following via chains.
+std::vector<std::string> ViaChain(const NetFile& net, const NetConnection& c) {
+  std::vector<std::string> chain;
+  std::string via = c.via;
+  while (!via.empty() && chain.size() < 16) {
+    chain.push_back(via);
+    const auto cut = via.rfind('_');
+    const std::string edge = via.substr(0, cut);
+    const int lane = std::stoi(via.substr(cut + 1));
+    const NetConnection* next = FindConnection(net, edge, lane, c.to);
+    via = next != nullptr ? next->via : "";
+  }
+  return chain;
+}
+
+const NetLane& LaneById(const NetFile& net, const std::string& lane_id, const std::string& where) {
+  const auto cut = lane_id.rfind('_');
+  const NetEdge* e = cut == std::string::npos ? nullptr : net.FindEdge(lane_id.substr(0, cut));
+  if (e != nullptr) {
+    for (const NetLane& l : e->lanes) {
+      if (l.id == lane_id) return l;
+    }
+  }
+  throw InputError(where + ": the net " + net.path().string() + " has a connection via lane '" + lane_id +
+                   "', which it does not define");
+}
+
+}  // namespace
+
+const LaneSpan& RouteReference::SpanAt(double s) const {
+  auto it = std::upper_bound(spans.begin(), spans.end(), s, [](double v, const LaneSpan& sp) { return v < sp.s1; });
+  if (it == spans.end()) return spans.back();
+  return *it;
+}
+
+RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
+                                   double depart_pos, const std::string& where) {
+  const size_t n = route.size();
+  std::vector<const NetEdge*> edges;
+  for (const std::string& id : route) {
+    const NetEdge* e = net.FindEdge(id);
+    if (e == nullptr) throw InputError(where + ": edge '" + id + "' is not in the net " + net.path().string());
+    edges.push_back(e);
+  }
+
+  // Lane choice: exit lane per edge by dynamic programming. Changing lanes within an edge costs 10 per lane;
+  // straying from the start lane's index 0.1 per lane. Entry lanes follow the connections.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(n);
+  std::vector<std::vector<int>> entry_of(n);  // for each exit lane: the entry lane it came from
+  std::vector<std::vector<int>> prev_exit(n);  // for each entry lane of edge k: the exit lane on edge k-1
+  std::vector<double> entry_cost(edges[0]->lanes.size(), inf);
+  entry_cost[static_cast<size_t>(start_lane)] = 0.0;
+  std::vector<int> entry_prev(edges[0]->lanes.size(), -1);
+  for (size_t k = 0; k < n; ++k) {
+    const size_t lanes = edges[k]->lanes.size();
+    cost[k].assign(lanes, inf);
+    entry_of[k].assign(lanes, -1);
+    prev_exit[k] = entry_prev;
+    for (size_t j = 0; j < lanes; ++j) {
+      for (size_t i = 0; i < lanes; ++i) {
+        if (entry_cost[i] == inf) continue;
+        const double c = entry_cost[i] + 10.0 * std::abs(static_cast<double>(i) - static_cast<double>(j)) +
+                         0.1 * std::abs(static_cast<double>(j) - start_lane);
+        if (c < cost[k][j]) {
+          cost[k][j] = c;
+          entry_of[k][j] = static_cast<int>(i);
+        }
+      }
+    }
+    if (k + 1 == n) break;
+    std::vector<double> next_cost(edges[k + 1]->lanes.size(), inf);
+    std::vector<int> next_prev(edges[k + 1]->lanes.size(), -1);
+    for (const NetConnection& c : net.connections()) {
+      if (c.from != route[k] || c.to != route[k + 1]) continue;
+      if (c.from_lane >= static_cast<int>(lanes) || c.to_lane >= static_cast<int>(next_cost.size())) continue;
+      const double v = cost[k][static_cast<size_t>(c.from_lane)];
+      if (v < next_cost[static_cast<size_t>(c.to_lane)]) {
+        next_cost[static_cast<size_t>(c.to_lane)] = v;
+        next_prev[static_cast<size_t>(c.to_lane)] = c.from_lane;
+      }
+    }
+    if (std::all_of(next_cost.begin(), next_cost.end(), [&](double v) { return v == inf; })) {
+      throw InputError(where + ": no lane of edge '" + route[k] + "' connects to edge '" + route[k + 1] +
+                       "' in the net " + net.path().string());
+    }
+    entry_cost = std::move(next_cost);
+    entry_prev = std::move(next_prev);
+  }
+  // Backtrack: exit lane of the last edge = cheapest.
+  std::vector<int> exit_lane(n), entry_lane(n);
+  exit_lane[n - 1] = static_cast<int>(std::min_element(cost[n - 1].begin(), cost[n - 1].end()) - cost[n - 1].begin());
+  for (size_t k = n; k-- > 0;) {
+    entry_lane[k] = entry_of[k][static_cast<size_t>(exit_lane[k])];
+    if (k > 0) exit_lane[k - 1] = prev_exit[k][static_cast<size_t>(entry_lane[k])];
+  }
+
+  // Stitch the pieces, remembering where each begins along the polyline.
+  struct Piece {
+    Points points;
+    LaneSpan span;
+  };
+  std::vector<Piece> pieces;
+  for (size_t k = 0; k < n; ++k) {
+    const NetEdge& e = *edges[k];
+    const Points exit_shape = ToPoints(e.lanes[static_cast<size_t>(exit_lane[k])].shape);
+    Piece p;
+    p.points = entry_lane[k] == exit_lane[k] ? exit_shape
+                                             : Blend(ToPoints(e.lanes[static_cast<size_t>(entry_lane[k])].shape), exit_shape);
+    p.span.lane_id = e.lanes[static_cast<size_t>(exit_lane[k])].id;
+    p.span.edge_id = e.id;
+    p.span.lane_index = exit_lane[k];
+    Extents(e, exit_lane[k], &p.span);
+    pieces.push_back(p);
+    if (k + 1 == n) break;
+    const NetConnection* c = FindConnection(net, route[k], exit_lane[k], route[k + 1]);
+    if (c == nullptr) throw InputError(where + ": internal error: lost the connection " + route[k] + " -> " + route[k + 1]);
+    for (const std::string& via : ViaChain(net, *c)) {
+      const NetLane& lane = LaneById(net, via, where);
+      Piece q;
+      q.points = ToPoints(lane.shape);
+      q.span = p.span;  // a junction's extent: that of the lane leading into it
+      q.span.lane_id = via;
+      q.span.edge_id = via.substr(0, via.rfind('_'));
+      q.span.internal = true;
+      q.span.width = lane.width;
+      pieces.push_back(q);
+    }
+  }
+
+  RouteReference ref;
+  ref.lanes = exit_lane;
+  std::vector<size_t> piece_start;
+  for (const Piece& p : pieces) {
+    piece_start.push_back(ref.polyline.size());
+    for (const Eigen::Vector2d& pt : p.points) {
+      if (ref.polyline.empty() || (pt - ref.polyline.back()).norm() > 1e-3) ref.polyline.push_back(pt);
+    }
+  }
+  ReferenceLine::Options options;
+  options.closure = ReferenceLine::Closure::kOpen;  // a route that ends where it began is still driven once
+  try {
+    ref.line = ReferenceLine::FromPolyline(ref.polyline, options);
+  } catch (const InputError& e) {
+    throw InputError(where + ": the lanes along the route do not make a smooth reference: " + e.what());
+  }
+
+  // Spans: each piece's first point projected onto the line gives where it begins.
+  const PathMatcher matcher(ref.line);
+  double hint = 0.0;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    LaneSpan span = pieces[i].span;
+    const Eigen::Vector2d& first = pieces[i].points.front();
+    span.s0 = i == 0 ? -1e9 : matcher.Match(first, NAN, hint).ref.s;
+    hint = std::max(hint, span.s0);
+    ref.spans.push_back(span);
+  }
+  for (size_t i = 0; i + 1 < ref.spans.size(); ++i) ref.spans[i].s1 = ref.spans[i + 1].s0;
+  ref.spans.back().s1 = 1e9;
+
+  // The departure point: depart_pos in SUMO's lane length, scaled to the shape's length.
+  const NetLane& first_lane = edges[0]->lanes[static_cast<size_t>(start_lane)];
+  const Points first_shape = ToPoints(first_lane.shape);
+  const double scale = first_lane.length > 0 ? Length(first_shape) / first_lane.length : 1.0;
+  ref.start_s = matcher.MatchGlobal(PointAt(first_shape, depart_pos * scale), NAN).ref.s;
+  return ref;
+}
+
+}  // namespace ft

@@ -1,0 +1,44 @@
+#pragma once
+// A `sumo` / `sumo-gui` server process for the libtraci backend: started on a free loopback port, its
+// output kept in a log file (forwarded to stderr when it ends), and always waited for, so no zombie or
+// orphan is left behind.
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace ft {
+
+class SumoProcess {
+ public:
+  SumoProcess() = default;
+  SumoProcess(const SumoProcess&) = delete;
+  SumoProcess& operator=(const SumoProcess&) = delete;
+  ~SumoProcess() { Stop(); }
+
+  /// Spawns `binary args... --remote-port P` and waits until it listens on P. Returns P.
+  /// @throws RuntimeFailure when the binary cannot run or exits before listening (with its last message).
+  int Start(const std::string& binary, const std::vector<std::string>& args);
+  /// Waits up to 5 s for the process to end on its own, then kills it. Safe to call when none runs.
+  void Stop();
+  /// True when no process was started or it still runs.
+  bool Alive();
+  /// "sumo exited with status N: <last line>" once the process has ended abnormally; "" otherwise.
+  std::string ExitNote();
+  pid_t pid() const { return pid_; }
+
+ private:
+  std::string LastLogLine() const;
+  void ForwardLog();
+
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool reaped_ = false;
+  std::string binary_, log_path_;
+};
+
+/// A TCP port on 127.0.0.1 that is free now.
+int FreeLoopbackPort();
+
+}  // namespace ft

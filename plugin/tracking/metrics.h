@@ -1,0 +1,47 @@
+#pragma once
+// Tracking metrics as named by the interface (metrics JSON). Lateral error is the rear axle's, by projection
+// onto the reference line.
+
+#include <string>
+#include <vector>
+
+namespace ft {
+
+struct Metrics {
+  std::string scenario, controller;
+  unsigned long long seed = 0;
+  long steps = 0;
+  double sim_time_s = 0.0;
+  bool completed = false;
+  long collisions = 0;
+  long off_lane_steps = 0;
+  double lateral_rmse_m = 0.0, lateral_p95_m = 0.0, lateral_max_m = 0.0;
+  double heading_rmse_rad = 0.0;
+  double steer_rate_rms = 0.0;  ///< rad/s
+  double lat_jerk_rms = 0.0;    ///< m/s^3
+  double mean_speed_mps = 0.0;
+  double wall_time_s = 0.0;
+  double sumo_step_us = 0.0;     ///< mean wall time of one SUMO step (0 offline)
+  double control_step_us = 0.0;  ///< mean wall time of observe + act + move
+  double front_lateral_rmse_m = 0.0, front_lateral_max_m = 0.0;
+};
+
+class MetricsAccumulator {
+ public:
+  void Reset();
+  /// One control step's sample. `dt` s since the previous sample.
+  void Add(double l, double dtheta, double front_l, double steer, double v, double lat_accel, bool off_lane,
+           double dt);
+  /// Fills the tracking fields of `m` (the caller sets the run's identity, outcome and timings).
+  void Finish(Metrics* m) const;
+  long steps() const { return static_cast<long>(abs_l_.size()); }
+
+ private:
+  std::vector<double> abs_l_;
+  double sum_l2_ = 0, sum_h2_ = 0, sum_f2_ = 0, max_f_ = 0, sum_rate2_ = 0, sum_jerk2_ = 0, sum_v_ = 0;
+  long rate_n_ = 0, jerk_n_ = 0, off_lane_ = 0;
+  double prev_steer_ = 0, prev_lat_ = 0;
+  bool have_prev_ = false, have_prev_lat_ = false;
+};
+
+}  // namespace ft

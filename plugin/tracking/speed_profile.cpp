@@ -1,0 +1,42 @@
+#include "plugin/tracking/speed_profile.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ft {
+
+SpeedProfile::SpeedProfile(const ReferenceLine& line, double max_lat_accel, double decel, double step)
+    : length_(line.length()), closed_(line.closed()) {
+  const int n = std::max(2, static_cast<int>(std::ceil(line.length() / step)) + 1);
+  step_ = line.length() / (n - 1);
+  v_.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    // The worst curvature over the sample's neighbourhood, so no sharp peak hides between samples.
+    double k = 0.0;
+    for (double d = -0.5; d <= 0.5; d += 0.25) k = std::max(k, std::abs(line.At(i * step_ + d * step_).kappa));
+    v_[static_cast<size_t>(i)] = std::sqrt(max_lat_accel / std::max(k, 1e-6));
+  }
+  // Backward pass for braking; twice round on a loop so the seam sees what lies beyond it.
+  const int passes = closed_ ? 2 : 1;
+  for (int p = 0; p < passes; ++p) {
+    for (int i = n - 2; i >= 0; --i) {
+      const double ahead = v_[static_cast<size_t>(i) + 1];
+      v_[static_cast<size_t>(i)] = std::min(v_[static_cast<size_t>(i)], std::sqrt(ahead * ahead + 2.0 * decel * step_));
+    }
+    if (closed_) v_[static_cast<size_t>(n) - 1] = std::min(v_[static_cast<size_t>(n) - 1], v_[0]);
+  }
+}
+
+double SpeedProfile::At(double s) const {
+  if (v_.empty()) return 1e9;
+  if (closed_) {
+    s = std::fmod(s, length_);
+    if (s < 0) s += length_;
+  }
+  const double x = std::clamp(s / step_, 0.0, static_cast<double>(v_.size() - 1));
+  const size_t i = std::min(static_cast<size_t>(x), v_.size() - 2);
+  const double w = x - static_cast<double>(i);
+  return v_[i] + w * (v_[i + 1] - v_[i]);
+}
+
+}  // namespace ft

@@ -1,0 +1,36 @@
+#pragma once
+// Fills a TrackingState from the vehicle's state and the reference: Frenet errors at the rear and front
+// axles (warm-started matching), the preview ahead in the vehicle frame, and the speed cap from the
+// curvature ahead. The one place where geometry meets the controllers' contract.
+
+#include "plugin/geometry/frenet.h"
+#include "plugin/geometry/path_matcher.h"
+#include "plugin/tracking/speed_profile.h"
+#include "plugin/vehicle/vehicle_model.h"
+#include "policy/tracking_state.h"
+
+namespace ft {
+
+class StateBuilder {
+ public:
+  /// Keeps references to `line`; it must outlive the builder.
+  StateBuilder(const ReferenceLine& line, const VehicleParams& vehicle, double comfort_decel = 2.0);
+
+  void Reset();
+  /// `prev` is the last action sent; leader_gap is +inf without a leader.
+  TrackingState Build(const VehicleState& vs, double v_target, double dt, const ControlAction& prev,
+                      double leader_gap = std::numeric_limits<double>::infinity(), double leader_speed = 0.0);
+  /// The rear axle's full Frenet state from the last Build().
+  const FrenetState& rear_frenet() const { return rear_; }
+  const ReferenceLine& line() const { return *line_; }
+
+ private:
+  const ReferenceLine* line_;
+  PathMatcher matcher_;
+  VehicleParams vehicle_;
+  SpeedProfile profile_;
+  double hint_rear_ = NAN, hint_front_ = NAN;
+  FrenetState rear_;
+};
+
+}  // namespace ft

@@ -1,0 +1,58 @@
+#pragma once
+// The ego's motion between control steps, at a fine internal step, with the steering actuator inside.
+//
+// Kinematic bicycle (reference point: rear axle): x' = v cos(theta), y' = v sin(theta),
+// theta' = v tan(delta) / L, v' = a; integrated exactly per sub-step as an arc (constant delta).
+// Dynamic bicycle (linear tyres, states at the centre of gravity: vx, vy, yaw rate r), RK4; it blends into the
+// kinematic model below 3 m/s, where slip angles are ill-defined. States are reported at the rear axle.
+
+#include "policy/common/steering_actuator.h"
+#include "policy/tracking_state.h"
+
+namespace ft {
+
+struct VehicleState {
+  double t = 0.0;  ///< s
+  double x = 0.0, y = 0.0, theta = 0.0;  ///< rear axle, m, rad
+  double v = 0.0;                        ///< m/s, speed of the rear axle along the heading
+  double a = 0.0;                        ///< m/s^2, longitudinal
+  double yaw_rate = 0.0;                 ///< rad/s
+  double lat_accel = 0.0;                ///< m/s^2, v * yaw rate
+  double steer = 0.0;                    ///< rad, actual road-wheel angle
+};
+
+/// Linear-tyre parameters for the dynamic model; defaults are a mid-size car.
+struct TyreParams {
+  double mass = 1500.0;          ///< kg
+  double yaw_inertia = 2600.0;   ///< kg m^2
+  double cg_to_front = 1.25;     ///< m; cg_to_rear = wheelbase - cg_to_front
+  double cornering_front = 9.0e4;  ///< N/rad
+  double cornering_rear = 1.0e5;   ///< N/rad
+};
+
+class VehicleModel {
+ public:
+  enum class Kind { kKinematic, kDynamic };
+
+  VehicleModel(Kind kind, const VehicleParams& vehicle, const ActuatorParams& actuator,
+               const TyreParams& tyres = TyreParams());
+
+  void Reset(const VehicleState& state);
+  /// Sends `action` now and advances by dt (s) in sub-steps of at most 10 ms (5 ms dynamic).
+  void Step(const ControlAction& action, double dt);
+  const VehicleState& state() const { return state_; }
+  Kind kind() const { return kind_; }
+
+ private:
+  void KinematicSubstep(double h, double steer, double accel);
+  void DynamicSubstep(double h, double steer, double accel);
+
+  Kind kind_;
+  VehicleParams vehicle_;
+  TyreParams tyres_;
+  SteeringActuator actuator_;
+  VehicleState state_;
+  double vy_ = 0.0;  // lateral velocity at the centre of gravity (dynamic model)
+};
+
+}  // namespace ft

@@ -1,0 +1,62 @@
+#pragma once
+// What the classic controllers share: the vehicle and actuator they assume, a copy of the steering actuator
+// fed with their own commands (so they can predict the pose at which a new command takes effect), and one
+// longitudinal law: speed tracking towards TrackingState::v_ref with IDM-style gap keeping to a leader.
+
+#include <string>
+#include <vector>
+
+#include "policy/common/steering_actuator.h"
+#include "policy/classic/local_reference.h"
+#include "policy/tracking_state.h"
+
+namespace ft {
+
+struct ControllerConfig {
+  VehicleParams vehicle;
+  ActuatorParams actuator;  ///< the actuator the controller assumes (its model), not necessarily the plant's
+};
+
+/// Longitudinal gains. Speed: a = k_speed (v_ref - v); gap: IDM interaction term.
+struct LongitudinalGains {
+  double k_speed = 1.0;        ///< 1/s
+  double min_gap = 2.0;        ///< m, standstill gap
+  double time_headway = 1.5;   ///< s
+  double comfort_decel = 2.0;  ///< m/s^2
+};
+
+double LongitudinalAccel(const TrackingState& s, const VehicleParams& vehicle, const LongitudinalGains& gains);
+
+/// A tunable gain: its name and where it lives.
+struct GainRef {
+  const char* name;
+  double* value;
+};
+
+class ClassicController : public Controller {
+ public:
+  explicit ClassicController(const ControllerConfig& config);
+  void Reset() override;
+  ControlAction Act(const TrackingState& state) final;
+  /// True when the law regulates the front axle (Stanley); its errors are judged there when tuning.
+  virtual bool front_axle_law() const { return false; }
+  /// The controller's tunable gains (all positive), by name.
+  virtual std::vector<GainRef> Gains() = 0;
+  /// Sets gain `name`. @throws InputError for an unknown name or a value that is not positive and finite.
+  void SetGain(const std::string& name, double value);
+
+ protected:
+  /// Steering command for this state; `model()` already holds the commands sent so far.
+  virtual double Steer(const TrackingState& state) = 0;
+  /// The pose `horizon` s ahead with the commands already sent.
+  PredictedPose Predict(const TrackingState& state, double horizon) const;
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  ControllerConfig config_;
+  SteeringActuator model_;
+  LongitudinalGains longitudinal_;
+  bool started_ = false;
+};
+
+}  // namespace ft

@@ -1,0 +1,106 @@
+#include "policy/classic/mpc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "policy/classic/linear_model.h"
+#include "policy/classic/qp_admm.h"
+
+namespace ft {
+
+Mpc::Mpc(const ControllerConfig& config, const MpcGains& gains) : ClassicController(config), gains_(gains) {}
+
+void Mpc::Reset() {
+  ClassicController::Reset();
+  warm_.resize(0);
+}
+
+double Mpc::Steer(const TrackingState& state) {
+  const VehicleParams& veh = config().vehicle;
+  const double dt = state.dt;
+  const double lag = gains_.model_actuator ? config().actuator.lag : 0.0;
+  const double delay = gains_.model_actuator ? config().actuator.delay : 0.0;
+  const int N = std::max(2, static_cast<int>(std::lround(gains_.horizon / dt)));
+  const double v = std::max(state.v, 0.5);
+
+  const PredictedPose pose = Predict(state, delay);
+  const LocalReference ref(state);
+  const LocalErrors e0 = ref.Project(pose.x, pose.y, pose.theta, state.v * delay);
+
+  // Speed and position along the horizon: the shared longitudinal law towards the previewed speed cap
+  // (leaders aside). Feed-forward ff[k] acts during step k.
+  std::vector<double> ff(static_cast<size_t>(N) + 1), speed(static_cast<size_t>(N) + 1);
+  double sk = e0.ds, vk = v;
+  for (int k = 0; k <= N; ++k) {
+    const LocalPoint p = ref.At(sk + 0.5 * vk * dt);
+    ff[static_cast<size_t>(k)] = std::atan(veh.wheelbase * p.kappa);
+    speed[static_cast<size_t>(k)] = vk;
+    TrackingState ahead;
+    ahead.v = vk;
+    ahead.v_ref = ref.VRefAt(sk);
+    sk += vk * dt;
+    vk = std::max(0.5, vk + LongitudinalAccel(ahead, veh, LongitudinalGains()) * dt);
+  }
+
+  const bool steer_state = lag > 1e-6;
+  const int nx = steer_state ? 3 : 2;
+  Eigen::VectorXd x0(nx);
+  x0(0) = e0.l;
+  x0(1) = e0.dtheta;
+  if (steer_state) x0(2) = pose.steer - ff[0];
+
+  // Condensed prediction: x_k = M_k x0 + G_k U + h_k, in deviation variables about ff[k].
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(nx, nx), G = Eigen::MatrixXd::Zero(nx, N);
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(nx);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(N, N);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(N);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(nx, nx);
+  Q(0, 0) = gains_.q_l;
+  Q(1, 1) = gains_.q_heading;
+  if (steer_state) Q(2, 2) = gains_.q_steer;
+  for (int k = 0; k < N; ++k) {
+    const LateralModel m = DiscreteLateralModel(speed[static_cast<size_t>(k)], veh.wheelbase, lag,
+                                                ff[static_cast<size_t>(k)], dt);
+    // u~_k = u_k - ff[k]: the input column takes U, the constant goes into h.
+    Eigen::MatrixXd Gn = m.A * G;
+    Gn.col(k) += m.B.col(0);
+    Eigen::VectorXd hn = m.A * h - m.B.col(0) * ff[static_cast<size_t>(k)];
+    if (steer_state) hn(2) += ff[static_cast<size_t>(k)] - ff[static_cast<size_t>(k) + 1];  // re-centre delta~
+    M = m.A * M;
+    G = Gn;
+    h = hn;
+    const Eigen::VectorXd offset = M * x0 + h;
+    H += G.transpose() * Q * G;
+    g += G.transpose() * Q * offset;
+  }
+  // Rate and feed-forward terms; D U - e gives the command steps, e(0) = previous command.
+  Eigen::MatrixXd D = Eigen::MatrixXd::Identity(N, N);
+  for (int k = 1; k < N; ++k) D(k, k - 1) = -1.0;
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(N);
+  e(0) = state.prev_steer_cmd;
+  Eigen::VectorXd F(N);
+  for (int k = 0; k < N; ++k) F(k) = ff[static_cast<size_t>(k)];
+  H += gains_.r_rate * D.transpose() * D + gains_.r_ff * Eigen::MatrixXd::Identity(N, N);
+  g += -gains_.r_rate * D.transpose() * e - gains_.r_ff * F;
+
+  Eigen::MatrixXd A(2 * N, N);
+  A << Eigen::MatrixXd::Identity(N, N), D;
+  Eigen::VectorXd lo(2 * N), hi(2 * N);
+  const double step = veh.max_steer_rate * dt;
+  lo << Eigen::VectorXd::Constant(N, -veh.max_steer), e - Eigen::VectorXd::Constant(N, step);
+  hi << Eigen::VectorXd::Constant(N, veh.max_steer), e + Eigen::VectorXd::Constant(N, step);
+
+  Eigen::VectorXd warm;
+  if (warm_.size() == N) {
+    warm.resize(N);
+    warm.head(N - 1) = warm_.tail(N - 1);
+    warm(N - 1) = warm_(N - 1);
+  }
+  const QpResult r = SolveQpAdmm(2.0 * H, 2.0 * g, A, lo, hi, warm);
+  warm_ = r.z;
+  last_iterations_ = r.iterations;
+  return std::clamp(r.z(0), state.prev_steer_cmd - step, state.prev_steer_cmd + step);
+}
+
+}  // namespace ft

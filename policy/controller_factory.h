@@ -1,0 +1,25 @@
+#pragma once
+// Controllers by name (the names of the interface): pure_pursuit, stanley, lqr, mpc; the learned ones
+// (ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian) take a policy file.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "policy/classic/classic_controller.h"
+
+namespace ft {
+
+const std::vector<std::string>& ControllerNames();
+const std::vector<std::string>& ClassicControllerNames();
+
+/// @throws InputError for an unknown name, or a learned controller (not built yet).
+std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config);
+
+/// A classic controller with some gains overridden ("k_lookahead" -> 0.5, ...).
+/// @throws InputError for an unknown controller or gain.
+std::unique_ptr<ClassicController> MakeClassicController(const std::string& name, const ControllerConfig& config,
+                                                         const std::map<std::string, double>& gains = {});
+
+}  // namespace ft

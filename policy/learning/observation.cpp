@@ -1,0 +1,59 @@
+#include "policy/learning/observation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ft {
+namespace {
+
+constexpr int kPreviewPick[5] = {2, 4, 8, 12, 20};
+
+void Common(const TrackingState& s, double* out) {
+  const bool leader = std::isfinite(s.leader_gap);
+  out[0] = s.steer;
+  out[1] = s.prev_steer_cmd;
+  out[2] = s.prev_accel_cmd;
+  out[3] = leader ? std::min(s.leader_gap, 100.0) : 100.0;
+  out[4] = leader ? s.v - s.leader_speed : 0.0;
+  out[5] = s.v_ref - s.v;
+}
+
+}  // namespace
+
+int ObservationSize(ObservationKind kind) {
+  return kind == ObservationKind::kFrenet ? kFrenetObservationSize : kCartesianObservationSize;
+}
+
+void BuildObservation(ObservationKind kind, const TrackingState& s, Eigen::VectorXd* out) {
+  out->resize(ObservationSize(kind));
+  double* o = out->data();
+  if (kind == ObservationKind::kFrenet) {
+    o[0] = s.l;
+    o[1] = s.l_dot;
+    o[2] = s.dtheta;
+    o[3] = s.kappa_r;
+    for (int i = 0; i < 5; ++i) o[4 + i] = s.preview[static_cast<size_t>(kPreviewPick[i])].kappa;
+    o[9] = s.v;
+    o[10] = s.s_dot;
+    Common(s, o + 11);
+    return;
+  }
+  const double c = std::cos(s.theta), sn = std::sin(s.theta);
+  o[0] = c;
+  o[1] = sn;
+  o[2] = s.v * c;
+  o[3] = s.v * sn;
+  // Preview points are in the vehicle frame: rotate them into the global frame.
+  const auto global = [&](const PreviewPoint& p, double* dst) {
+    dst[0] = c * p.x - sn * p.y;
+    dst[1] = sn * p.x + c * p.y;
+  };
+  global(s.preview[0], o + 4);
+  const double ref_heading = s.theta + s.preview[0].heading;
+  o[6] = std::cos(ref_heading);
+  o[7] = std::sin(ref_heading);
+  for (int i = 0; i < 5; ++i) global(s.preview[static_cast<size_t>(kPreviewPick[i])], o + 8 + 2 * i);
+  Common(s, o + 18);
+}
+
+}  // namespace ft

@@ -1,0 +1,180 @@
+// The classic controllers on the offline harness (pure: no SUMO), and their numerical parts.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+#include "plugin/geometry/curves.h"
+#include "plugin/tracking/offline_run.h"
+#include "policy/classic/linear_model.h"
+#include "policy/classic/qp_admm.h"
+#include "policy/common/errors.h"
+#include "policy/controller_factory.h"
+
+namespace ft {
+namespace {
+
+const ReferenceLine& ClothoidRoad() {
+  static const ReferenceLine line =
+      ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("clothoid_road"), 1.0)));
+  return line;
+}
+
+OfflineResult RunController(const std::string& name, double speed, ActuatorParams plant, ActuatorParams model,
+                  bool trace = false) {
+  OfflineConfig cfg;
+  cfg.plant = plant;
+  cfg.speed = speed;
+  cfg.keep_trace = trace;
+  auto c = MakeController(name, ControllerConfig{cfg.vehicle, model});
+  return RunOffline(ClothoidRoad(), *c, cfg);
+}
+
+TEST(Controllers, IdealActuatorEveryControllerTracksClothoidRoadAt10) {
+  for (const std::string& name : ClassicControllerNames()) {
+    const OfflineResult r = RunController(name, 10.0, {0.0, 0.0}, {0.0, 0.0});
+    ASSERT_TRUE(r.metrics.completed) << name;
+    ASSERT_FALSE(r.diverged) << name;
+    // Each at its own reference point: Stanley regulates the front axle.
+    const double rmse = name == "stanley" ? r.metrics.front_lateral_rmse_m : r.metrics.lateral_rmse_m;
+    EXPECT_LE(rmse, 0.02) << name;
+    EXPECT_NEAR(r.metrics.mean_speed_mps, 10.0, 0.5) << name;
+  }
+}
+
+TEST(Controllers, NominalActuatorAt20MpcBeatsPurePursuitBeatsStanley) {
+  const ActuatorParams nominal{0.2, 0.1};
+  const OfflineResult mpc = RunController("mpc", 20.0, nominal, nominal);
+  const OfflineResult pp = RunController("pure_pursuit", 20.0, nominal, nominal);
+  const OfflineResult stanley = RunController("stanley", 20.0, nominal, nominal);
+  ASSERT_TRUE(mpc.metrics.completed && pp.metrics.completed && stanley.metrics.completed);
+  EXPECT_LT(mpc.metrics.lateral_rmse_m, pp.metrics.lateral_rmse_m);
+  EXPECT_LT(pp.metrics.lateral_rmse_m, stanley.metrics.lateral_rmse_m);
+}
+
+TEST(Controllers, SteeringLimitsNeverExceeded) {
+  VehicleParams p;
+  double hardest = 0.0;
+  for (const std::string& name : ClassicControllerNames()) {
+    // A sharp start offset and the tight course push every law to its limits.
+    OfflineConfig cfg;
+    cfg.plant = {0.2, 0.1};
+    cfg.speed = 15.0;
+    cfg.start_l = 2.0;
+    cfg.keep_trace = true;
+    const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("tight_course"), 1.0)));
+    auto c = MakeController(name, ControllerConfig{cfg.vehicle, cfg.plant});
+    const OfflineResult r = RunOffline(line, *c, cfg);
+    ASSERT_GT(r.trace.size(), 100u) << name;
+    double max_rate = 0.0, max_steer = 0.0;
+    for (size_t i = 1; i < r.trace.size(); ++i) {
+      max_steer = std::max(max_steer, std::abs(r.trace[i].steer));
+      max_rate = std::max(max_rate, std::abs(r.trace[i].steer - r.trace[i - 1].steer) / cfg.dt);
+    }
+    EXPECT_LE(max_steer, p.max_steer + 1e-12) << name;
+    EXPECT_LE(max_rate, p.max_steer_rate + 1e-9) << name;
+    EXPECT_GT(max_rate, 0.5 * p.max_steer_rate) << name;  // a demanding test for every law
+    hardest = std::max(hardest, max_rate);
+  }
+  EXPECT_GT(hardest, 0.95 * p.max_steer_rate);  // and at least one law was held by the limit
+}
+
+TEST(Controllers, SpeedKeepsLateralAccelerationWithinTheCap) {
+  // Asked for 15 m/s on R = 8-10 m turns: the commanded speed follows the curvature cap (4 m/s^2).
+  VehicleParams p;
+  const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("tight_course"), 1.0)));
+  for (const std::string& name : ClassicControllerNames()) {
+    OfflineConfig cfg;
+    cfg.plant = {0.2, 0.1};
+    cfg.speed = 15.0;
+    cfg.keep_trace = true;
+    auto c = MakeController(name, ControllerConfig{cfg.vehicle, cfg.plant});
+    const OfflineResult r = RunOffline(line, *c, cfg);
+    ASSERT_TRUE(r.metrics.completed) << name;
+    double worst = 0.0;
+    for (const TracePoint& t : r.trace) worst = std::max(worst, t.v * t.v * std::abs(std::tan(t.steer)) / p.wheelbase);
+    EXPECT_LE(worst, p.max_lat_accel * 1.1) << name;  // 10% for the tracking transients
+    EXPECT_GT(worst, p.max_lat_accel * 0.8) << name;  // and the cap was what limited it
+  }
+}
+
+TEST(Controllers, UnknownNamesAndGainsAreClearErrors) {
+  try {
+    MakeController("bang_bang", ControllerConfig{});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown controller 'bang_bang' (known: ddpg"), std::string::npos);
+  }
+  try {
+    MakeClassicController("pure_pursuit", ControllerConfig{}, {{"k_lookahaed", 1.0}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown gain 'k_lookahaed' (known: k_lookahead"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(MakeClassicController("mpc", ControllerConfig{}, {{"q_l", -1.0}}), InputError);
+  EXPECT_THROW(MakeClassicController("lqr", ControllerConfig{}, {{"r", NAN}}), InputError);
+}
+
+TEST(LinearModel, DareSolutionSatisfiesTheEquation) {
+  const LateralModel m = DiscreteLateralModel(15.0, 2.9, 0.2, 0.05, 0.05);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(3, 3), R = Eigen::MatrixXd::Constant(1, 1, 0.5), K;
+  const Eigen::MatrixXd P = SolveDare(m.A, m.B, Q, R, &K);
+  const Eigen::MatrixXd residual =
+      m.A.transpose() * P * m.A - P -
+      m.A.transpose() * P * m.B * (R + m.B.transpose() * P * m.B).inverse() * m.B.transpose() * P * m.A + Q;
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-8);
+  // Closed loop is stable.
+  const Eigen::MatrixXd cl = m.A - m.B * K;
+  EXPECT_LT(cl.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+}
+
+TEST(LinearModel, MatrixExpOfRotation) {
+  Eigen::MatrixXd w(2, 2);
+  w << 0, -1.3, 1.3, 0;
+  const Eigen::MatrixXd e = MatrixExp(w);
+  EXPECT_NEAR(e(0, 0), std::cos(1.3), 1e-12);
+  EXPECT_NEAR(e(1, 0), std::sin(1.3), 1e-12);
+}
+
+TEST(QpAdmm, MatchesTheAnalyticBoxSolution) {
+  // min (z0 - 3)^2 + (z1 + 1)^2 + (z0 - z1)^2 subject to 0 <= z0 <= 1, -5 <= z1 <= 5, -1 <= z0 - z1 <= 1.
+  Eigen::MatrixXd P(2, 2);
+  P << 4, -2, -2, 4;
+  Eigen::VectorXd q(2);
+  q << -6, 2;
+  Eigen::MatrixXd A(3, 2);
+  A << 1, 0, 0, 1, 1, -1;
+  Eigen::VectorXd lo(3), hi(3);
+  lo << 0, -5, -1;
+  hi << 1, 5, 1;
+  const QpResult r = SolveQpAdmm(P, q, A, lo, hi, Eigen::VectorXd());
+  ASSERT_TRUE(r.converged);
+  // With z0 = 1 active: minimise (z1 + 1)^2 + (1 - z1)^2 -> z1 = 0, and |z0 - z1| = 1 holds.
+  EXPECT_NEAR(r.z(0), 1.0, 1e-5);
+  EXPECT_NEAR(r.z(1), 0.0, 1e-5);
+}
+
+TEST(Longitudinal, KeepsAGapBehindASlowerLeader) {
+  // 1-D: ego at 20 m/s closing on a leader at 10 m/s, 60 m ahead; the shared law must not collide.
+  VehicleParams p;
+  TrackingState s;
+  s.v = 20.0;
+  s.v_ref = 25.0;
+  double gap = 60.0, min_gap = gap;
+  for (int k = 0; k < 600; ++k) {
+    s.leader_gap = gap;
+    s.leader_speed = 10.0;
+    const double a = LongitudinalAccel(s, p, LongitudinalGains());
+    s.v = std::max(0.0, s.v + a * 0.05);
+    gap += (10.0 - s.v) * 0.05;
+    min_gap = std::min(min_gap, gap);
+  }
+  EXPECT_GT(min_gap, 2.0);
+  EXPECT_NEAR(s.v, 10.0, 0.2);
+  EXPECT_GT(gap, 10.0);  // about the time headway's worth
+}
+
+}  // namespace
+}  // namespace ft

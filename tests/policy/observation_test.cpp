@@ -1,0 +1,64 @@
+// The two observation variants carry the same information in different frames.
+#include "policy/learning/observation.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+#include "plugin/geometry/curves.h"
+#include "plugin/tracking/state_builder.h"
+
+namespace ft {
+namespace {
+
+TrackingState StateOn(const ReferenceLine& line, double s, double l, double dtheta, double rotate,
+                      Eigen::Vector2d shift) {
+  // The same scene, rotated by `rotate` and shifted: build it on a transformed copy of the line.
+  std::vector<Eigen::Vector2d> pts;
+  const Eigen::Rotation2Dd R(rotate);
+  for (double d = 0; d <= line.length(); d += 1.0) {
+    const ReferencePoint p = line.At(d);
+    pts.push_back(R * Eigen::Vector2d(p.x, p.y) + shift);
+  }
+  static std::vector<std::unique_ptr<ReferenceLine>> keep;  // the builder refers to its line
+  keep.push_back(std::make_unique<ReferenceLine>(ReferenceLine::FromPolyline(pts)));
+  const ReferenceLine& moved = *keep.back();
+  const ReferencePoint r = moved.At(s);
+  VehicleState vs;
+  vs.x = r.x - l * std::sin(r.theta);
+  vs.y = r.y + l * std::cos(r.theta);
+  vs.theta = r.theta + dtheta;
+  vs.v = 12.0;
+  vs.steer = 0.05;
+  StateBuilder b(moved, VehicleParams());
+  return b.Build(vs, 15.0, 0.1, ControlAction{0.04, 0.5}, 30.0, 10.0);
+}
+
+TEST(Observation, FrenetIsInvariantToRotationAndShiftCartesianIsNot) {
+  const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("clothoid_road"), 1.0)));
+  const TrackingState a = StateOn(line, 150.0, 0.4, 0.03, 0.0, {0, 0});
+  const TrackingState b = StateOn(line, 150.0, 0.4, 0.03, 1.1, {500, -200});
+  Eigen::VectorXd fa, fb, ca, cb;
+  BuildObservation(ObservationKind::kFrenet, a, &fa);
+  BuildObservation(ObservationKind::kFrenet, b, &fb);
+  BuildObservation(ObservationKind::kCartesian, a, &ca);
+  BuildObservation(ObservationKind::kCartesian, b, &cb);
+  ASSERT_EQ(fa.size(), kFrenetObservationSize);
+  ASSERT_EQ(ca.size(), kCartesianObservationSize);
+  EXPECT_LT((fa - fb).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_GT((ca - cb).cwiseAbs().maxCoeff(), 0.5);  // headings and offsets turned with the scene
+  EXPECT_NEAR(fa(0), 0.4, 1e-6);                    // l
+  EXPECT_NEAR(fa(2), 0.03, 1e-6);                   // heading error
+  // The Cartesian offsets are the Frenet offset rotated into the global frame: same length.
+  EXPECT_NEAR(std::hypot(ca(4), ca(5)), 0.4, 1e-6);
+  EXPECT_NEAR(std::hypot(cb(4), cb(5)), 0.4, 1e-6);
+  // Leader and command values are shared.
+  EXPECT_EQ(fa(14), 30.0);
+  EXPECT_EQ(ca(21), 30.0);
+  EXPECT_EQ(fa(15), 2.0);
+}
+
+}  // namespace
+}  // namespace ft

@@ -1,0 +1,40 @@
+// Every bundled scenario runs to its end with the default controller, from the command line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/common/test_util.h"
+
+namespace ft::test {
+namespace {
+
+class BundledScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BundledScenario, RunsToTheRouteEndWithoutIncident) {
+  TempDir dir;
+  const auto json = dir.path() / "m.json";
+  const CommandResult r = RunFrenettrack("run " + (SourceDir() / "scenarios" / (GetParam() + ".yaml")).string() +
+                                         " --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_TRUE(m["completed"].get<bool>()) << r.out;
+  EXPECT_EQ(m["collisions"].get<long>(), 0) << r.out;
+  EXPECT_EQ(m["off_lane_steps"].get<long>(), 0) << r.out;
+  EXPECT_LT(m["lateral_max_m"].get<double>(), 0.3) << r.out;
+  EXPECT_EQ(m["controller"].get<std::string>(), "mpc");
+  for (const char* key : {"scenario", "controller", "seed", "steps", "sim_time_s", "completed", "collisions",
+                          "off_lane_steps", "lateral_rmse_m", "lateral_p95_m", "lateral_max_m", "heading_rmse_rad",
+                          "steer_rate_rms", "lat_jerk_rms", "mean_speed_mps", "wall_time_s", "sumo_step_us",
+                          "control_step_us"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BundledScenario,
+                         ::testing::Values("default", "hairpin", "ring", "highway", "urban"));
+
+}  // namespace
+}  // namespace ft::test

@@ -1,0 +1,261 @@
+// The co-simulation in real SUMO (headless): the ego among traffic, as SUMO and its neighbours see it.
+#include "plugin/scenario/episode.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "policy/common/errors.h"
+#include "policy/controller_factory.h"
+#include "tests/common/test_util.h"
+
+namespace ft::test {
+namespace {
+
+Scenario Bundled(const std::string& name) { return Scenario::Load(SourceDir() / "scenarios" / name); }
+
+std::unique_ptr<Controller> Classic(const std::string& name, const Scenario& s) {
+  return MakeController(name, ControllerConfig{s.ego.vehicle, s.ego.actuator});
+}
+
+// A controller that steers like pure pursuit but ignores everyone: for rigged tests.
+class Reckless : public Controller {
+ public:
+  Reckless(const Scenario& s, double steer_bias) : inner_(Classic("pure_pursuit", s)), bias_(steer_bias) {}
+  std::string name() const override { return "reckless"; }
+  ControlAction Act(const TrackingState& st) override {
+    ControlAction a = inner_->Act(st);
+    a.accel = 0.0;  // hold speed whatever is ahead
+    a.steer += bias_;
+    return a;
+  }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+  double bias_;
+};
+
+TEST(Episode, EgoFollowsItsRouteThroughJunctions) {
+  const Scenario s = Bundled("urban.yaml");
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  auto controller = Classic("pure_pursuit", s);
+  EpisodeStep step = episode.Reset(s.seed);
+  std::vector<std::string> edges_seen;
+  while (!step.terminated && !step.truncated) {
+    step = episode.Step(controller->Act(step.state));
+    // Where SUMO itself has the ego: its lane's edge.
+    const std::string lane = session->GetVehicle("ego").lane;
+    const std::string edge = lane.substr(0, lane.rfind('_'));
+    if (edge[0] != ':' && (edges_seen.empty() || edges_seen.back() != edge)) edges_seen.push_back(edge);
+  }
+  EXPECT_EQ(step.reason, "route end");
+  EXPECT_EQ(edges_seen, s.ego.route);
+  const Metrics m = episode.CurrentMetrics();
+  EXPECT_TRUE(m.completed);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.off_lane_steps, 0);
+  EXPECT_LT(m.lateral_max_m, 0.2);
+}
+
+std::string WriteScenario(const TempDir& dir, const std::string& routes_xml, const std::string& ego_yaml,
+                          const std::string& net = "s_curve") {
+  dir.Write("r.rou.xml", routes_xml);
+  const auto file = dir.Write("s.yaml", "net: " + (SourceDir() / "networks" / net / (net + ".net.xml")).string() +
+                                            "\nroutes: [r.rou.xml]\nego: " + ego_yaml + "\nduration: 60\nseed: 1\n");
+  return file.string();
+}
+
+TEST(Episode, FollowerBrakesForTheEgo) {
+  TempDir dir;
+  // A fast car 60 m behind a slow ego, on a road with one lane each way: it cannot overtake.
+  const std::string file = WriteScenario(
+      dir,
+      "<routes><vType id=\"fast\" speedFactor=\"1\" sigma=\"0\"/>"
+      "<vehicle id=\"follower\" type=\"fast\" depart=\"0\" departPos=\"20\" departSpeed=\"15\" departLane=\"0\">"
+      "<route edges=\"e1 e2 e3 e4 e5\"/></vehicle></routes>",
+      "{route: [e1, e2, e3, e4, e5], depart_pos: 90, speed: 6}", "hairpin");
+  const Scenario s = Scenario::Load(file);
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  auto controller = Classic("pure_pursuit", s);
+  EpisodeStep step = episode.Reset(s.seed);
+  double follower_min_speed = 1e9, min_gap = 1e9;
+  while (!step.terminated && !step.truncated && step.state.t < 30.0) {
+    step = episode.Step(controller->Act(step.state));
+    if (session->HasVehicle("follower")) {
+      follower_min_speed = std::min(follower_min_speed, session->GetVehicle("follower").speed);
+      min_gap = std::min(min_gap, step.traffic.follower_gap);
+    }
+  }
+  EXPECT_EQ(episode.CurrentMetrics().collisions, 0);
+  EXPECT_LT(follower_min_speed, 7.0);  // it slowed from 18 m/s to the ego's 6
+  EXPECT_GT(min_gap, 0.5);
+  EXPECT_LT(min_gap, 30.0);  // and closed up behind it: it did see the ego
+}
+
+TEST(Episode, RiggedCollisionIsDetected) {
+  TempDir dir;
+  const std::string file = WriteScenario(
+      dir,
+      "<routes><vehicle id=\"blocker\" depart=\"0\" departPos=\"150\" departSpeed=\"0\" departLane=\"0\">"
+      "<route edges=\"e1 e2\"/><stop lane=\"e1_0\" endPos=\"150\" duration=\"1000\"/></vehicle></routes>",
+      "{route: [e1, e2, e3, e4], depart_pos: 40, speed: 12}");
+  const Scenario s = Scenario::Load(file);
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  Reckless controller(s, 0.0);
+  const RunOutcome r = RunEpisode(episode, controller, s.seed);
+  EXPECT_EQ(r.reason, "collision");
+  EXPECT_EQ(r.metrics.collisions, 1);
+  EXPECT_FALSE(r.metrics.completed);
+  // It happened where the blocker stands: the ego's front at about 150 m - blocker length along e1.
+  EXPECT_NEAR(episode.frenet().s, 150.0 - 5.0 - s.ego.vehicle.wheelbase - s.ego.vehicle.front_overhang(), 3.0);
+}
+
+TEST(Episode, TheSameControllerBrakesForTheBlocker) {
+  TempDir dir;
+  const std::string file = WriteScenario(
+      dir,
+      "<routes><vehicle id=\"blocker\" depart=\"0\" departPos=\"150\" departSpeed=\"0\" departLane=\"0\">"
+      "<route edges=\"e1 e2\"/><stop lane=\"e1_0\" endPos=\"150\" duration=\"1000\"/></vehicle></routes>",
+      "{route: [e1, e2, e3, e4], depart_pos: 40, speed: 12}");
+  const Scenario s = Scenario::Load(file);
+  auto session = CreateSession(Backend::kLibsumo);
+  Scenario shorter = s;
+  shorter.duration = 25.0;
+  Episode episode(*session, shorter, EpisodeOptions{});
+  auto controller = Classic("pure_pursuit", s);
+  const RunOutcome r = RunEpisode(episode, *controller, s.seed);
+  EXPECT_EQ(r.reason, "time limit");  // waits behind the blocker: truncated, not terminated
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_LT(episode.vehicle().v, 0.5);
+}
+
+// Holds a fixed steering angle: drives a circle off the road.
+class FixedSteer : public Controller {
+ public:
+  explicit FixedSteer(double steer) : steer_(steer) {}
+  std::string name() const override { return "fixed_steer"; }
+  ControlAction Act(const TrackingState&) override { return {steer_, 0.0}; }
+
+ private:
+  double steer_;
+};
+
+TEST(Episode, OffRoadTerminates) {
+  const Scenario s = Bundled("default.yaml");
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  FixedSteer controller(0.1);  // turning left on the first straight
+  const RunOutcome r = RunEpisode(episode, controller, s.seed);
+  EXPECT_EQ(r.reason, "off road");
+  EXPECT_FALSE(r.metrics.completed);
+  EXPECT_GT(r.metrics.off_lane_steps, 0);
+  EXPECT_GT(episode.frenet().l, 0.0);  // it left on the left
+}
+
+struct Trace {
+  std::vector<double> x, y, theta, v, steer;
+  Metrics metrics;
+};
+
+Trace Drive(Backend backend) {
+  const Scenario s = Bundled("default.yaml");
+  auto session = CreateSession(backend);
+  Episode episode(*session, s, EpisodeOptions{});
+  auto controller = Classic("mpc", s);
+  EpisodeStep step = episode.Reset(s.seed);
+  Trace t;
+  while (!step.terminated && !step.truncated) {
+    step = episode.Step(controller->Act(step.state));
+    t.x.push_back(step.state.x);
+    t.y.push_back(step.state.y);
+    t.theta.push_back(step.state.theta);
+    t.v.push_back(step.state.v);
+    t.steer.push_back(step.state.steer);
+  }
+  t.metrics = episode.CurrentMetrics();
+  session->Close();
+  return t;
+}
+
+TEST(Episode, LibsumoAndLibtraciGiveIdenticalTrajectories) {
+  const Trace a = Drive(Backend::kLibsumo), b = Drive(Backend::kTraci);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  for (size_t i = 0; i < a.x.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << i;
+    ASSERT_EQ(a.y[i], b.y[i]) << i;
+    ASSERT_EQ(a.theta[i], b.theta[i]) << i;
+    ASSERT_EQ(a.v[i], b.v[i]) << i;
+    ASSERT_EQ(a.steer[i], b.steer[i]) << i;
+  }
+  EXPECT_EQ(a.metrics.lateral_rmse_m, b.metrics.lateral_rmse_m);
+  EXPECT_EQ(a.metrics.lateral_max_m, b.metrics.lateral_max_m);
+  EXPECT_EQ(a.metrics.steps, b.metrics.steps);
+  EXPECT_EQ(a.metrics.collisions, b.metrics.collisions);
+  EXPECT_EQ(a.metrics.mean_speed_mps, b.metrics.mean_speed_mps);
+}
+
+TEST(Episode, ResetReproducesTheEpisode) {
+  const Scenario s = Bundled("ring.yaml");
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  auto controller = Classic("pure_pursuit", s);
+  const RunOutcome a = RunEpisode(episode, *controller, 9);
+  const RunOutcome b = RunEpisode(episode, *controller, 9);  // Simulation::load with the same seed
+  EXPECT_EQ(a.metrics.steps, b.metrics.steps);
+  EXPECT_EQ(a.metrics.lateral_rmse_m, b.metrics.lateral_rmse_m);
+  EXPECT_EQ(a.metrics.mean_speed_mps, b.metrics.mean_speed_mps);
+}
+
+// Children of this process named `name`, zombies included.
+int ChildrenNamed(const std::string& name) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const auto open = line.find('('), close = line.rfind(')');
+    if (open == std::string::npos || close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    std::string state;
+    int ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == getpid() && line.substr(open + 1, close - open - 1) == name) ++n;
+  }
+  return n;
+}
+
+TEST(Episode, TraciLeavesNoSumoProcess) {
+  const Scenario s = Bundled("default.yaml");
+  {
+    auto session = CreateSession(Backend::kTraci);
+    Episode episode(*session, s, EpisodeOptions{});
+    episode.Reset(s.seed);
+    EXPECT_EQ(ChildrenNamed("sumo"), 1);  // the server runs as our child
+    episode.Step({0.0, 0.0});
+  }
+  EXPECT_EQ(ChildrenNamed("sumo"), 0);  // gone and waited for: not even a zombie
+}
+
+TEST(Episode, SumoFailuresComeBackAsRuntimeFailures) {
+  const Scenario s = Bundled("default.yaml");
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  episode.Reset(s.seed);
+  try {
+    session->SetSpeed("nobody", 3.0);
+    FAIL();
+  } catch (const RuntimeFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("Vehicle::setSpeed for vehicle nobody at t="), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ft::test

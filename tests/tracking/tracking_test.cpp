@@ -1,0 +1,52 @@
+// Metrics arithmetic and the curvature speed cap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "plugin/geometry/curves.h"
+#include "plugin/tracking/metrics.h"
+#include "plugin/tracking/speed_profile.h"
+
+namespace ft {
+namespace {
+
+TEST(Metrics, KnownSequence) {
+  MetricsAccumulator acc;
+  // l = 1..20 (cm), steer ramps by 0.01 rad per 0.1 s step, lat accel by 0.2 per step.
+  for (int i = 1; i <= 20; ++i) {
+    acc.Add(0.01 * i, 0.001 * i, 0.0, 0.01 * i, 10.0, 0.2 * i, i % 5 == 0, 0.1);
+  }
+  Metrics m;
+  acc.Finish(&m);
+  double sum2 = 0;
+  for (int i = 1; i <= 20; ++i) sum2 += 1e-4 * i * i;
+  EXPECT_EQ(m.steps, 20);
+  EXPECT_EQ(m.off_lane_steps, 4);
+  EXPECT_NEAR(m.lateral_rmse_m, std::sqrt(sum2 / 20), 1e-12);
+  EXPECT_NEAR(m.lateral_max_m, 0.20, 1e-12);
+  EXPECT_NEAR(m.lateral_p95_m, 0.19, 1e-12);  // the 19th of 20 sorted values
+  EXPECT_NEAR(m.steer_rate_rms, 0.1, 1e-9);
+  EXPECT_NEAR(m.lat_jerk_rms, 2.0, 1e-9);
+  EXPECT_NEAR(m.mean_speed_mps, 10.0, 1e-12);
+}
+
+TEST(SpeedProfile, RespectsLateralAccelerationAndBrakesAhead) {
+  const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("clothoid_road"), 1.0)));
+  const SpeedProfile profile(line, 4.0, 2.0);
+  for (double s = 0; s < line.length(); s += 0.5) {
+    const double v = profile.At(s);
+    ASSERT_LE(v * v * std::abs(line.At(s).kappa), 4.0 * 1.02) << s;
+  }
+  // Braking: the profile never demands more than 2 m/s^2 of deceleration.
+  for (double s = 0; s + 1.0 < line.length(); s += 1.0) {
+    const double a = profile.At(s), b = profile.At(s + 1.0);
+    ASSERT_GE(b * b, a * a - 2.0 * 2.0 * 1.0 - 1e-3) << s;  // tolerance: linear interpolation between samples
+  }
+  // R = 25 m arcs: 10 m/s.
+  double slowest = 1e9;
+  for (double s = 0; s < line.length(); s += 0.5) slowest = std::min(slowest, profile.At(s));
+  EXPECT_NEAR(slowest, 10.0, 0.3);
+}
+
+}  // namespace
+}  // namespace ft
