@@ -15,7 +15,8 @@ import sys
 
 os.environ.setdefault("SUMO_HOME", "/usr/share/sumo")
 HERE = os.path.dirname(os.path.abspath(__file__))
-SAMPLE_M = 2.0  # shape point spacing: sagitta at R = 25 m is 2 cm
+SAGITTA_M = 0.02  # shape points close enough that no chord strays more than 2 cm from the curve
+MAX_SPACING_M = 20.0  # on straights: SUMO's per-step work (moveToXY, lane positions) grows with points
 INTEGRATION_M = 0.05
 
 
@@ -41,9 +42,22 @@ def integrate(start, segments):
 
 
 def sample(points, s_from, s_to):
-    """Shape points between arc lengths s_from and s_to, every SAMPLE_M metres, ends included."""
-    n = max(1, int(math.ceil((s_to - s_from) / SAMPLE_M)))
-    targets = [s_from + (s_to - s_from) * i / n for i in range(n + 1)]
+    """Shape points between arc lengths s_from and s_to, ends included, spaced by the local curvature:
+    chord c with sagitta c^2 |kappa| / 8 <= SAGITTA_M (2 m at R = 25 m, 4.4 m at R = 120 m), at most
+    MAX_SPACING_M on straights."""
+    def kappa_max(a, b):
+        ks = [abs(p[4]) for p in points if a - 0.5 <= p[0] <= b + 0.5]
+        return max(ks) if ks else 0.0
+
+    targets = [s_from]
+    while targets[-1] < s_to - 1e-9:
+        step = MAX_SPACING_M
+        for _ in range(3):  # the step depends on the curvature it covers
+            k = kappa_max(targets[-1], targets[-1] + step)
+            step = min(MAX_SPACING_M, math.sqrt(8.0 * SAGITTA_M / k)) if k > 1e-9 else MAX_SPACING_M
+        targets.append(min(s_to, targets[-1] + step))
+    if len(targets) > 2 and targets[-1] - targets[-2] < 0.25 * (targets[-2] - targets[-3]):
+        targets.pop(-2)  # no sliver of a last segment
     shape, j = [], 0
     for t in targets:
         while j + 1 < len(points) and points[j + 1][0] < t:
