@@ -99,14 +99,18 @@ TEST(Episode, FollowerBrakesForTheEgo) {
   EXPECT_LT(min_gap, 30.0);  // and closed up behind it: it did see the ego
 }
 
-TEST(Episode, RiggedCollisionIsDetected) {
-  TempDir dir;
-  const std::string file = WriteScenario(
+// A car stopped in the ego's lane 110 m ahead of it.
+Scenario BlockerScenario(const TempDir& dir) {
+  return Scenario::Load(WriteScenario(
       dir,
       "<routes><vehicle id=\"blocker\" depart=\"0\" departPos=\"150\" departSpeed=\"0\" departLane=\"0\">"
       "<route edges=\"e1 e2\"/><stop lane=\"e1_0\" endPos=\"150\" duration=\"1000\"/></vehicle></routes>",
-      "{route: [e1, e2, e3, e4], depart_pos: 40, speed: 12}");
-  const Scenario s = Scenario::Load(file);
+      "{route: [e1, e2, e3, e4], depart_pos: 40, speed: 12}"));
+}
+
+TEST(Episode, RiggedCollisionIsDetected) {
+  TempDir dir;
+  const Scenario s = BlockerScenario(dir);
   auto session = CreateSession(Backend::kLibsumo);
   Episode episode(*session, s, EpisodeOptions{});
   Reckless controller(s, 0.0);
@@ -120,12 +124,7 @@ TEST(Episode, RiggedCollisionIsDetected) {
 
 TEST(Episode, TheSameControllerBrakesForTheBlocker) {
   TempDir dir;
-  const std::string file = WriteScenario(
-      dir,
-      "<routes><vehicle id=\"blocker\" depart=\"0\" departPos=\"150\" departSpeed=\"0\" departLane=\"0\">"
-      "<route edges=\"e1 e2\"/><stop lane=\"e1_0\" endPos=\"150\" duration=\"1000\"/></vehicle></routes>",
-      "{route: [e1, e2, e3, e4], depart_pos: 40, speed: 12}");
-  const Scenario s = Scenario::Load(file);
+  const Scenario s = BlockerScenario(dir);
   auto session = CreateSession(Backend::kLibsumo);
   Scenario shorter = s;
   shorter.duration = 25.0;
