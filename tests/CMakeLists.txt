@@ -39,3 +39,5 @@ ft_add_test(episode_test sumo SOURCES scenario/episode_test.cpp LIBS ft_scenario
 ft_add_test(bundled_test sumo SOURCES scenario/bundled_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(bundled_test frenettrack)
 add_dependencies(plain_run_test frenettrack)
+ft_add_test(test_runner_test sumo SOURCES app/test_runner_test.cpp LIBS pugixml::pugixml)
+add_dependencies(test_runner_test frenettrack)

@@ -13,6 +13,7 @@
 
 #include "plugin/app/bench.h"
 #include "plugin/app/frenet_csv.h"
+#include "plugin/app/test_runner.h"
 #include "plugin/app/version.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/scenario/episode.h"
@@ -63,7 +64,10 @@ int CmdRun(const RunOptions& o) {
   if (o.speed >= 0) eo.speed = o.speed;
   if (o.lag >= 0) eo.lag = o.lag;
   if (o.delay >= 0) eo.delay = o.delay;
-  const std::string controller_name = o.controller.empty() ? kDefaultController : o.controller;
+  // --controller, else the scenario's `controller`, else the default.
+  const std::string controller_name = !o.controller.empty()         ? o.controller
+                                      : !scenario.controller.empty() ? scenario.controller
+                                                                     : kDefaultController;
   SessionOptions so;
   so.backend = ParseBackend(o.backend);
   so.gui = o.gui;
@@ -85,7 +89,7 @@ int CmdRun(const RunOptions& o) {
   std::printf("lateral    rmse %.3f m, p95 %.3f m, max %.3f m (rear axle); heading rmse %.4f rad\n",
               m.lateral_rmse_m, m.lateral_p95_m, m.lateral_max_m, m.heading_rmse_rad);
   std::printf("safety     %ld collisions, %ld off-lane steps, min time-to-collision %s\n", m.collisions,
-              m.off_lane_steps, std::isfinite(r.min_ttc) ? (std::to_string(r.min_ttc).substr(0, 5) + " s").c_str() : "none");
+              m.off_lane_steps, m.min_ttc_s < 1e299 ? (std::to_string(m.min_ttc_s).substr(0, 5) + " s").c_str() : "none");
   std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3, mean speed %.2f m/s\n",
               m.steer_rate_rms, m.lat_jerk_rms, m.mean_speed_mps);
   std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
@@ -178,11 +182,12 @@ int RunCli(int argc, char** argv) {
   cmd_replay->add_option("--screenshot-every", number, "Steps between screenshots");
   cmd_replay->callback([] { NotBuiltYet("`frenettrack replay`"); });
 
+  TestOptions test_options;
   CLI::App* cmd_test = app.add_subcommand("test", "Run scenario files with pass/fail criteria");
-  cmd_test->add_option("paths", files, "Scenario files or folders")->required();
-  cmd_test->add_option("--junit", out_dir, "Write JUnit XML to this file");
-  cmd_test->add_option("--jobs", number, "Scenarios run in parallel");
-  cmd_test->callback([] { NotBuiltYet("`frenettrack test`"); });
+  cmd_test->add_option("paths", test_options.paths, "Scenario files or folders")->required();
+  cmd_test->add_option("--junit", test_options.junit, "Write JUnit XML to this file");
+  cmd_test->add_option("--jobs", test_options.jobs, "Scenarios run in parallel")->check(CLI::Range(1, 256));
+  cmd_test->callback([&] { action = [&] { return RunScenarioTests(test_options); }; });
 
   std::string frenet_scenario, frenet_in, frenet_out;
   bool frenet_inverse = false;

@@ -22,7 +22,9 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           {"sumo_step_us", m.sumo_step_us},
           {"control_step_us", m.control_step_us},
           {"front_lateral_rmse_m", m.front_lateral_rmse_m},
-          {"front_lateral_max_m", m.front_lateral_max_m}};
+          {"front_lateral_max_m", m.front_lateral_max_m},
+          // JSON has no infinity: null when the ego never closed on a leader.
+          {"min_ttc_s", m.min_ttc_s < 1e299 ? nlohmann::json(m.min_ttc_s) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace ft

@@ -94,6 +94,7 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   acc_.Reset();
   steps_ = 0;
   collisions_ = 0;
+  min_ttc_ = 1e300;
   completed_ = false;
   done_ = false;
   control_s_ = 0.0;
@@ -183,6 +184,7 @@ EpisodeStep Episode::Observe(bool first) {
   // Traffic first (for the leader), then the state with it.
   TrackingState s = builder_->Build(vehicle_->state(), speed_, scenario_.step_length, prev_action_);
   out.traffic = Traffic(s);
+  if (!first) min_ttc_ = std::min(min_ttc_, out.traffic.ttc);
   s.leader_gap = out.traffic.leader_gap;
   s.leader_speed = out.traffic.leader_speed;
   s.t = vehicle_->state().t;
@@ -247,6 +249,7 @@ Metrics Episode::CurrentMetrics() const {
   m.sim_time_s = static_cast<double>(steps_) * scenario_.step_length;
   m.completed = completed_;
   m.collisions = collisions_;
+  m.min_ttc_s = min_ttc_;
   m.wall_time_s = Now() - wall0_;
   m.sumo_step_us = steps_ > 0 ? 1e6 * sumo_s_ / static_cast<double>(steps_ + 1) : 0.0;
   m.control_step_us = steps_ > 0 ? 1e6 * control_s_ / static_cast<double>(steps_) : 0.0;
@@ -264,7 +267,6 @@ RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t se
   while (!step.terminated && !step.truncated) {
     const ControlAction action = controller.Act(step.state);
     step = episode.Step(action);
-    out.min_ttc = std::min(out.min_ttc, step.traffic.ttc);
   }
   out.reason = step.reason;
   out.metrics = episode.CurrentMetrics();

@@ -92,6 +92,7 @@ class Episode {
   ControlAction prev_action_;
   std::uint64_t seed_ = 0;
   long steps_ = 0, collisions_ = 0;
+  double min_ttc_ = 1e300;
   bool completed_ = false, done_ = false;
   double t0_ = 0.0, prev_s_ = 0.0, prev_lat_ = 0.0, prev_steer_ = 0.0;
   double sumo_s_ = 0.0, control_s_ = 0.0, wall0_ = 0.0;
@@ -104,7 +105,6 @@ namespace ft {
 struct RunOutcome {
   Metrics metrics;
   std::string reason;  ///< why the episode ended
-  double min_ttc = INFINITY;
 };
 
 /// Drives one whole episode with `controller`; the metrics carry the controller's name.

@@ -2,12 +2,14 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/errors.h"
+#include "policy/controller_factory.h"
 
 namespace ft {
 namespace {
@@ -168,8 +170,22 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     }
     s.sumo_args = *args;
   }
-  if (top.Has("criteria")) {
-    throw InputError(top.Where("criteria") + ": pass/fail criteria are not built yet (see `frenettrack test`)");
+  if (auto criteria = top.Map("criteria")) s.criteria = ReadCriteria(*criteria);
+  if (auto controller = top.String("controller")) {
+    const auto& names = ControllerNames();
+    if (std::find(names.begin(), names.end(), *controller) == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw InputError(top.Where("controller") + ": expected one of " + known + ", got '" + *controller + "'");
+    }
+    s.controller = *controller;
+  }
+  if (auto policy = top.String("policy")) {
+    s.policy = Resolve(s.file, *policy);
+    std::error_code pec;
+    if (!std::filesystem::is_regular_file(s.policy, pec)) {
+      throw InputError(file + ": policy: file not found: " + s.policy.string());
+    }
   }
   ReadEgo(*ego, &s.ego);
   top.Finish();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "plugin/scenario/criteria.h"
 #include "policy/tracking_state.h"
 
 namespace ft {
@@ -33,6 +34,9 @@ struct Scenario {
   std::uint64_t seed = 1;
   double lateral_resolution = 0.8;  ///< m, SUMO's sublane model (neighbours see a straddling ego); 0 = off
   std::vector<std::string> sumo_args;
+  std::vector<Criterion> criteria;  ///< for `frenettrack test`
+  std::string controller;           ///< the controller under test ("" = the command's default)
+  std::filesystem::path policy;     ///< its trained policy, for learned controllers
 
   static constexpr double kMaxDuration = 3600.0;
   double EffectiveDuration() const { return duration.value_or(kMaxDuration); }

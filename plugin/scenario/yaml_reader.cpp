@@ -76,6 +76,12 @@ bool YamlMap::Has(const std::string& key) const {
   return const_node[key].IsDefined();
 }
 
+std::vector<std::string> YamlMap::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+  return keys;
+}
+
 YAML::Node YamlMap::Get(const std::string& key) {
   read_.insert(key);
   const YAML::Node& const_node = node_;  // const access does not insert the key

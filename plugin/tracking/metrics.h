@@ -24,6 +24,7 @@ struct Metrics {
   double sumo_step_us = 0.0;     ///< mean wall time of one SUMO step (0 offline)
   double control_step_us = 0.0;  ///< mean wall time of observe + act + move
   double front_lateral_rmse_m = 0.0, front_lateral_max_m = 0.0;
+  double min_ttc_s = 1e300;  ///< smallest time to collision with the leader; 1e300 = never closing on one
 };
 
 class MetricsAccumulator {
