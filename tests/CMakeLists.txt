@@ -34,6 +34,7 @@ set_tests_properties(Layering.PureCodeCannotIncludeSumo PROPERTIES LABELS unit
 ft_add_test(vehicle_test unit SOURCES vehicle/vehicle_model_test.cpp LIBS ft_vehicle)
 ft_add_test(controllers_test unit SOURCES policy/controllers_test.cpp LIBS ft_tracking)
 ft_add_test(observation_test unit SOURCES policy/observation_test.cpp LIBS ft_tracking)
+ft_add_test(learning_test unit SOURCES policy/learning_test.cpp LIBS ft_policy)
 ft_add_test(tracking_test unit SOURCES tracking/tracking_test.cpp LIBS ft_tracking)
 ft_add_test(episode_test sumo SOURCES scenario/episode_test.cpp LIBS ft_scenario)
 ft_add_test(bundled_test sumo SOURCES scenario/bundled_test.cpp LIBS nlohmann_json::nlohmann_json)

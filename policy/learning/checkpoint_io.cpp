@@ -1,0 +1,154 @@
+#include "policy/learning/checkpoint_io.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "policy/common/atomic_file.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+constexpr char kMagic[8] = {'F', 'T', 'C', 'K', 'P', 'T', '\n', '\0'};
+}
+
+std::uint64_t Fnv1a(const char* data, size_t n) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+void ByteWriter::U64(std::uint64_t v) { Raw(&v, sizeof v); }
+void ByteWriter::F64(double v) { Raw(&v, sizeof v); }
+void ByteWriter::Str(const std::string& s) {
+  U64(s.size());
+  Raw(s.data(), s.size());
+}
+void ByteWriter::Floats(const Eigen::VectorXf& v) {
+  U64(static_cast<std::uint64_t>(v.size()));
+  Raw(v.data(), sizeof(float) * static_cast<size_t>(v.size()));
+}
+void ByteWriter::FloatsM(const Eigen::MatrixXf& m) {
+  U64(static_cast<std::uint64_t>(m.rows()));
+  U64(static_cast<std::uint64_t>(m.cols()));
+  Raw(m.data(), sizeof(float) * static_cast<size_t>(m.size()));
+}
+void ByteWriter::Doubles(const Eigen::VectorXd& v) {
+  U64(static_cast<std::uint64_t>(v.size()));
+  Raw(v.data(), sizeof(double) * static_cast<size_t>(v.size()));
+}
+void ByteWriter::DoublesM(const Eigen::MatrixXd& m) {
+  U64(static_cast<std::uint64_t>(m.rows()));
+  U64(static_cast<std::uint64_t>(m.cols()));
+  Raw(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
+}
+
+void ByteWriter::Save(const std::filesystem::path& path) const {
+  std::string out(kMagic, sizeof kMagic);
+  const std::uint32_t version = kCheckpointVersion;
+  out.append(reinterpret_cast<const char*>(&version), sizeof version);
+  out += data_;
+  const std::uint64_t sum = Fnv1a(out.data(), out.size());
+  out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  WriteFileAtomic(path, out);
+}
+
+ByteReader::ByteReader(const std::filesystem::path& path) : file_(path.string()) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file_ + ": checkpoint not found or unreadable");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  data_ = ss.str();
+  const size_t header = sizeof kMagic + sizeof(std::uint32_t);
+  if (data_.size() < header + sizeof(std::uint64_t) || std::memcmp(data_.data(), kMagic, sizeof kMagic) != 0) {
+    throw InputError(file_ + ": not a FrenetTrack checkpoint (bad magic or too short: " +
+                     std::to_string(data_.size()) + " bytes)");
+  }
+  std::uint32_t version = 0;
+  std::memcpy(&version, data_.data() + sizeof kMagic, sizeof version);
+  if (version != kCheckpointVersion) {
+    throw InputError(file_ + ": checkpoint format version " + std::to_string(version) + ", this build reads version " +
+                     std::to_string(kCheckpointVersion));
+  }
+  end_ = data_.size() - sizeof(std::uint64_t);
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, data_.data() + end_, sizeof stored);
+  if (Fnv1a(data_.data(), end_) != stored) {
+    throw InputError(file_ + ": checkpoint checksum mismatch (truncated or corrupted file)");
+  }
+  pos_ = header;
+}
+
+void ByteReader::Fail(const std::string& what) const { throw InputError(file_ + ": checkpoint: " + what); }
+
+void ByteReader::Raw(void* p, size_t n, const char* what) {
+  if (n > end_ - pos_) Fail(std::string(what) + ": truncated at byte " + std::to_string(pos_));
+  std::memcpy(p, data_.data() + pos_, n);
+  pos_ += n;
+}
+
+std::uint64_t ByteReader::U64(const char* what) {
+  std::uint64_t v = 0;
+  Raw(&v, sizeof v, what);
+  return v;
+}
+double ByteReader::F64(const char* what) {
+  double v = 0;
+  Raw(&v, sizeof v, what);
+  return v;
+}
+std::string ByteReader::Str(const char* what) {
+  const std::uint64_t n = U64(what);
+  if (n > end_ - pos_) Fail(std::string(what) + ": length " + std::to_string(n) + " beyond the file");
+  std::string s(data_.data() + pos_, n);
+  pos_ += n;
+  return s;
+}
+Eigen::VectorXf ByteReader::Floats(const char* what, Eigen::Index expected) {
+  const std::uint64_t n = U64(what);
+  if (expected >= 0 && n != static_cast<std::uint64_t>(expected)) {
+    Fail(std::string(what) + ": " + std::to_string(n) + " values, expected " + std::to_string(expected));
+  }
+  if (n > (end_ - pos_) / sizeof(float)) Fail(std::string(what) + ": truncated");
+  Eigen::VectorXf v(static_cast<Eigen::Index>(n));
+  Raw(v.data(), sizeof(float) * n, what);
+  return v;
+}
+Eigen::MatrixXf ByteReader::FloatsM(const char* what, Eigen::Index rows, Eigen::Index cols) {
+  const std::uint64_t r = U64(what), c = U64(what);
+  if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols)) {
+    Fail(std::string(what) + ": " + std::to_string(r) + "x" + std::to_string(c) + ", expected " +
+         std::to_string(rows) + "x" + std::to_string(cols));
+  }
+  Eigen::MatrixXf m(rows, cols);
+  Raw(m.data(), sizeof(float) * static_cast<size_t>(m.size()), what);
+  return m;
+}
+Eigen::VectorXd ByteReader::Doubles(const char* what, Eigen::Index expected) {
+  const std::uint64_t n = U64(what);
+  if (expected >= 0 && n != static_cast<std::uint64_t>(expected)) {
+    Fail(std::string(what) + ": " + std::to_string(n) + " values, expected " + std::to_string(expected));
+  }
+  if (n > (end_ - pos_) / sizeof(double)) Fail(std::string(what) + ": truncated");
+  Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+  Raw(v.data(), sizeof(double) * n, what);
+  return v;
+}
+Eigen::MatrixXd ByteReader::DoublesM(const char* what, Eigen::Index rows, Eigen::Index cols) {
+  const std::uint64_t r = U64(what), c = U64(what);
+  if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols)) {
+    Fail(std::string(what) + ": " + std::to_string(r) + "x" + std::to_string(c) + ", expected " +
+         std::to_string(rows) + "x" + std::to_string(cols));
+  }
+  Eigen::MatrixXd m(rows, cols);
+  Raw(m.data(), sizeof(double) * static_cast<size_t>(m.size()), what);
+  return m;
+}
+void ByteReader::ExpectEnd() {
+  if (pos_ != end_) Fail(std::to_string(end_ - pos_) + " unexpected bytes at the end");
+}
+
+}  // namespace ft

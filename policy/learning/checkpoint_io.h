@@ -1,0 +1,59 @@
+#pragma once
+// The checkpoint container: "FTCKPT" magic, format version, a payload of tagged fields, and a 64-bit
+// FNV-1a checksum of everything before it. Readers check every length against the bytes left, so a
+// truncated, corrupt or foreign file is a clear InputError naming the file, never a crash.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ft {
+
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+class ByteWriter {
+ public:
+  void U64(std::uint64_t v);
+  void F64(double v);
+  void Str(const std::string& s);
+  void Floats(const Eigen::VectorXf& v);
+  void FloatsM(const Eigen::MatrixXf& m);
+  void Doubles(const Eigen::VectorXd& v);
+  void DoublesM(const Eigen::MatrixXd& m);
+  /// Header + payload + checksum, written atomically.
+  void Save(const std::filesystem::path& path) const;
+  const std::string& bytes() const { return data_; }
+
+ private:
+  void Raw(const void* p, size_t n) { data_.append(static_cast<const char*>(p), n); }
+  std::string data_;
+};
+
+class ByteReader {
+ public:
+  /// Reads and verifies `path`: magic, version, checksum. @throws InputError.
+  explicit ByteReader(const std::filesystem::path& path);
+  std::uint64_t U64(const char* what);
+  double F64(const char* what);
+  std::string Str(const char* what);
+  /// Reads a vector that must have `expected` entries (-1: any).
+  Eigen::VectorXf Floats(const char* what, Eigen::Index expected);
+  Eigen::MatrixXf FloatsM(const char* what, Eigen::Index rows, Eigen::Index cols);
+  Eigen::VectorXd Doubles(const char* what, Eigen::Index expected);
+  Eigen::MatrixXd DoublesM(const char* what, Eigen::Index rows, Eigen::Index cols);
+  void ExpectEnd();
+  [[noreturn]] void Fail(const std::string& what) const;
+  const std::string& file() const { return file_; }
+
+ private:
+  void Raw(void* p, size_t n, const char* what);
+  std::string file_, data_;
+  size_t pos_ = 0, end_ = 0;
+};
+
+std::uint64_t Fnv1a(const char* data, size_t n);
+
+}  // namespace ft

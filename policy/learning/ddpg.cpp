@@ -1,0 +1,326 @@
+#include "policy/learning/ddpg.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "policy/learning/checkpoint_io.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+std::vector<int> Sizes(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> s{in};
+  s.insert(s.end(), hidden.begin(), hidden.end());
+  s.push_back(out);
+  return s;
+}
+
+std::vector<Activation> Acts(size_t hidden, Activation last) {
+  std::vector<Activation> a(hidden, Activation::kRelu);
+  a.push_back(last);
+  return a;
+}
+
+ActionNoise::Kind NoiseKind(const std::string& n) {
+  return n == "ou" ? ActionNoise::Kind::kOu : n == "none" ? ActionNoise::Kind::kNone : ActionNoise::Kind::kGaussian;
+}
+
+void Check(bool ok, const std::string& key, const std::string& expected, double got) {
+  if (!ok) throw InputError(key + ": expected " + expected + ", got " + std::to_string(got));
+}
+
+}  // namespace
+
+DdpgConfig DdpgConfig::Td3() {
+  DdpgConfig c;
+  c.twin_critics = true;
+  c.policy_delay = 2;
+  c.target_noise = 0.2;
+  c.target_noise_clip = 0.5;
+  return c;
+}
+
+void DdpgConfig::Validate() const {
+  if (hidden.empty()) throw InputError("hidden: expected at least one hidden layer");
+  for (int h : hidden) Check(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
+  Check(actor_lr > 0 && actor_lr < 1, "actor_lr", "a number in (0, 1)", actor_lr);
+  Check(critic_lr > 0 && critic_lr < 1, "critic_lr", "a number in (0, 1)", critic_lr);
+  if (optimizer != "adam" && optimizer != "sgd") throw InputError("optimizer: expected adam or sgd, got '" + optimizer + "'");
+  Check(momentum >= 0 && momentum < 1, "momentum", "a number in [0, 1)", momentum);
+  Check(critic_l2 >= 0, "critic_l2", "a number >= 0", critic_l2);
+  Check(clip_norm >= 0, "clip_norm", "a number >= 0", clip_norm);
+  Check(gamma >= 0 && gamma < 1, "gamma", "a number in [0, 1)", gamma);
+  Check(tau > 0 && tau <= 1, "tau", "a number in (0, 1]", tau);
+  Check(batch >= 1, "batch", "at least 1", batch);
+  Check(buffer >= batch, "buffer", "at least batch", buffer);
+  Check(learning_starts >= batch, "learning_starts", "at least batch", learning_starts);
+  if (noise != "gaussian" && noise != "ou" && noise != "none") {
+    throw InputError("noise: expected gaussian, ou or none, got '" + noise + "'");
+  }
+  Check(noise_sigma >= 0, "noise_sigma", "a number >= 0", noise_sigma);
+  Check(ou_theta >= 0 && ou_theta <= 1, "ou_theta", "a number in [0, 1]", ou_theta);
+  Check(reward_scale > 0, "reward_scale", "a number > 0", reward_scale);
+  Check(policy_delay >= 1, "policy_delay", "at least 1", policy_delay);
+  Check(target_noise >= 0, "target_noise", "a number >= 0", target_noise);
+  Check(target_noise_clip >= 0, "target_noise_clip", "a number >= 0", target_noise_clip);
+}
+
+Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
+    : obs_dim_(obs_dim), act_dim_(act_dim), config_(config), rng_(config.seed) {
+  config_.Validate();
+  actor_ = Mlp<float>(Sizes(obs_dim, config.hidden, act_dim), Acts(config.hidden.size(), Activation::kTanh));
+  critic1_ = Mlp<float>(Sizes(obs_dim + act_dim, config.hidden, 1), Acts(config.hidden.size(), Activation::kLinear));
+  actor_.Init(rng_.engine());
+  critic1_.Init(rng_.engine());
+  actor_target_ = actor_;
+  critic1_target_ = critic1_;
+  if (config.twin_critics) {
+    critic2_ = critic1_;
+    critic2_.Init(rng_.engine());
+    critic2_target_ = critic2_;
+  }
+  const auto opt = [&](double lr, double l2) {
+    OptimizerConfig o;
+    o.kind = config.optimizer;
+    o.lr = lr;
+    o.momentum = config.momentum;
+    o.clip_norm = config.clip_norm;
+    o.weight_decay = l2;
+    return o;
+  };
+  actor_opt_ = Optimizer(opt(config.actor_lr, 0.0), actor_.params().size());
+  critic1_opt_ = Optimizer(opt(config.critic_lr, config.critic_l2), critic1_.params().size());
+  if (config.twin_critics) critic2_opt_ = Optimizer(opt(config.critic_lr, config.critic_l2), critic2_.params().size());
+  replay_ = ReplayBuffer(config.buffer, obs_dim, act_dim);
+  noise_ = ActionNoise(NoiseKind(config.noise), act_dim, config.noise_sigma, config.ou_theta);
+  norm_ = Normalizer(obs_dim);
+  const int B = config.batch;
+  obs_b_.resize(obs_dim, B);
+  next_b_.resize(obs_dim, B);
+  act_b_.resize(act_dim, B);
+  sa_.resize(obs_dim + act_dim, B);
+  reward_b_.resize(B);
+  done_b_.resize(B);
+  target_q_.resize(1, B);
+  dq_.resize(1, B);
+}
+
+void Ddpg::SoftUpdate(const Eigen::VectorXf& source, Eigen::VectorXf& target, double tau) {
+  const float t = static_cast<float>(tau);
+  target = t * source + (1.0f - t) * target;
+}
+
+Eigen::VectorXf Ddpg::Act(const Eigen::VectorXd& obs, bool explore) {
+  Eigen::MatrixXf x(obs_dim_, 1);
+  norm_.Apply(obs, x.data());
+  Eigen::VectorXf a = actor_.Forward(x).col(0);
+  if (explore) a += noise_.Sample(rng_);
+  return a.cwiseMax(-1.0f).cwiseMin(1.0f);
+}
+
+void Ddpg::Observe(const Eigen::VectorXd& obs, const Eigen::VectorXf& action, double reward,
+                   const Eigen::VectorXd& next_obs, bool terminated) {
+  norm_.Update(obs);
+  replay_.Add(obs, action, reward, next_obs, terminated);
+  ++steps_;
+  if (replay_.size() >= config_.learning_starts) Update();
+}
+
+void Ddpg::CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf& target_q) {
+  const Eigen::MatrixXf& q = critic.Forward(sa_);
+  const float inv_b = 1.0f / static_cast<float>(config_.batch);
+  dq_ = 2.0f * inv_b * (q - target_q);
+  last_critic_loss_ = static_cast<double>((q - target_q).squaredNorm() * inv_b);
+  grad_critic_.setZero(critic.params().size());
+  critic.Backward(dq_, &grad_critic_);
+  opt.Step(critic.params(), grad_critic_);
+}
+
+void Ddpg::Update() {
+  const int B = config_.batch;
+  for (int k = 0; k < B; ++k) {
+    const int i = static_cast<int>(rng_.Below(static_cast<std::uint64_t>(replay_.size())));
+    norm_.Apply(replay_.obs.col(i), obs_b_.col(k).data());
+    norm_.Apply(replay_.next_obs.col(i), next_b_.col(k).data());
+    act_b_.col(k) = replay_.action.col(i);
+    reward_b_(k) = replay_.reward(i) * static_cast<float>(config_.reward_scale);
+    done_b_(k) = replay_.done(i);
+  }
+  // Target: y = r + gamma (1 - done) Q'(s', a'), a' from the target actor (smoothed for TD3).
+  Eigen::MatrixXf next_a = actor_target_.Forward(next_b_);
+  if (config_.target_noise > 0) {
+    const float clip = static_cast<float>(config_.target_noise_clip);
+    for (Eigen::Index j = 0; j < next_a.cols(); ++j) {
+      for (Eigen::Index i = 0; i < next_a.rows(); ++i) {
+        const float n = std::clamp(static_cast<float>(config_.target_noise * rng_.Normal()), -clip, clip);
+        next_a(i, j) = std::clamp(next_a(i, j) + n, -1.0f, 1.0f);
+      }
+    }
+  }
+  sa_.topRows(obs_dim_) = next_b_;
+  sa_.bottomRows(act_dim_) = next_a;
+  target_q_ = critic1_target_.Forward(sa_);
+  if (config_.twin_critics) target_q_ = target_q_.cwiseMin(critic2_target_.Forward(sa_));
+  const float gamma = static_cast<float>(config_.gamma);
+  target_q_ = (reward_b_.transpose().array() + gamma * (1.0f - done_b_.transpose().array()) * target_q_.array()).matrix();
+
+  sa_.topRows(obs_dim_) = obs_b_;
+  sa_.bottomRows(act_dim_) = act_b_;
+  CriticStep(critic1_, critic1_opt_, target_q_);
+  if (config_.twin_critics) CriticStep(critic2_, critic2_opt_, target_q_);
+  ++updates_;
+
+  if (updates_ % config_.policy_delay == 0) {
+    // Actor: maximise Q(s, mu(s)); only dQ/da flows back from the critic, not its weight gradients.
+    const Eigen::MatrixXf& a = actor_.Forward(obs_b_);
+    sa_.bottomRows(act_dim_) = a;
+    critic1_.Forward(sa_);
+    dq_.setConstant(-1.0f / static_cast<float>(B));
+    const Eigen::MatrixXf& dsa = critic1_.Backward(dq_, nullptr);
+    grad_actor_.setZero(actor_.params().size());
+    actor_.Backward(dsa.bottomRows(act_dim_), &grad_actor_);
+    actor_opt_.Step(actor_.params(), grad_actor_);
+    SoftUpdate(actor_.params(), actor_target_.params(), config_.tau);
+    SoftUpdate(critic1_.params(), critic1_target_.params(), config_.tau);
+    if (config_.twin_critics) SoftUpdate(critic2_.params(), critic2_target_.params(), config_.tau);
+  }
+}
+
+void Ddpg::Save(const std::filesystem::path& path) const {
+  ByteWriter w;
+  w.Str(config_.twin_critics ? "td3" : "ddpg");
+  w.Str(actor_.Describe());
+  w.Str(critic1_.Describe());
+  // Hyper-parameters, for the record and to check a resume uses the same ones.
+  w.U64(static_cast<std::uint64_t>(obs_dim_));
+  w.U64(static_cast<std::uint64_t>(act_dim_));
+  for (double v : {config_.actor_lr, config_.critic_lr, config_.momentum, config_.critic_l2, config_.clip_norm,
+                   config_.gamma, config_.tau, config_.noise_sigma, config_.ou_theta, config_.reward_scale,
+                   config_.target_noise, config_.target_noise_clip}) {
+    w.F64(v);
+  }
+  for (long long v : {static_cast<long long>(config_.batch), static_cast<long long>(config_.buffer),
+                      static_cast<long long>(config_.learning_starts), static_cast<long long>(config_.policy_delay),
+                      static_cast<long long>(config_.seed)}) {
+    w.U64(static_cast<std::uint64_t>(v));
+  }
+  w.Str(config_.optimizer);
+  w.Str(config_.noise);
+  const auto net = [&](const Mlp<float>& m) { w.Floats(m.params()); };
+  net(actor_);
+  net(actor_target_);
+  net(critic1_);
+  net(critic1_target_);
+  if (config_.twin_critics) {
+    net(critic2_);
+    net(critic2_target_);
+  }
+  const auto opt = [&](const Optimizer& o) {
+    Optimizer& m = const_cast<Optimizer&>(o);
+    w.Floats(m.m());
+    w.Floats(m.v());
+    w.U64(static_cast<std::uint64_t>(m.t()));
+  };
+  opt(actor_opt_);
+  opt(critic1_opt_);
+  if (config_.twin_critics) opt(critic2_opt_);
+  Normalizer& n = const_cast<Normalizer&>(norm_);
+  w.Doubles(n.mean());
+  w.Doubles(n.m2());
+  w.U64(static_cast<std::uint64_t>(n.count()));
+  ActionNoise& noise = const_cast<ActionNoise&>(noise_);
+  w.Floats(noise.state());
+  w.U64(static_cast<std::uint64_t>(updates_));
+  w.U64(static_cast<std::uint64_t>(steps_));
+  w.Str(rng_.State());
+  // The replay buffer, so a resumed run samples what the uninterrupted one would.
+  w.U64(static_cast<std::uint64_t>(replay_.size()));
+  w.U64(static_cast<std::uint64_t>(replay_.head()));
+  w.U64(static_cast<std::uint64_t>(replay_.added()));
+  w.DoublesM(replay_.obs);
+  w.DoublesM(replay_.next_obs);
+  w.FloatsM(replay_.action);
+  w.Floats(replay_.reward);
+  w.Floats(replay_.done);
+  w.Save(path);
+}
+
+void Ddpg::Load(const std::filesystem::path& path) {
+  // Into a copy first: a file that fails half-way leaves this agent as it was.
+  Ddpg next(*this);
+  next.LoadFrom(path);
+  *this = next;
+}
+
+void Ddpg::LoadFrom(const std::filesystem::path& path) {
+  ByteReader r(path);
+  const std::string kind = r.Str("algorithm");
+  const std::string want = config_.twin_critics ? "td3" : "ddpg";
+  if (kind != want) r.Fail("algorithm " + kind + ", expected " + want);
+  const std::string actor = r.Str("actor architecture"), critic = r.Str("critic architecture");
+  if (actor != actor_.Describe()) r.Fail("actor architecture " + actor + ", expected " + actor_.Describe());
+  if (critic != critic1_.Describe()) r.Fail("critic architecture " + critic + ", expected " + critic1_.Describe());
+  const std::uint64_t obs = r.U64("obs_dim"), act = r.U64("act_dim");
+  if (obs != static_cast<std::uint64_t>(obs_dim_) || act != static_cast<std::uint64_t>(act_dim_)) {
+    r.Fail("observation/action sizes " + std::to_string(obs) + "/" + std::to_string(act) + ", expected " +
+           std::to_string(obs_dim_) + "/" + std::to_string(act_dim_));
+  }
+  DdpgConfig c = config_;
+  for (double* v : {&c.actor_lr, &c.critic_lr, &c.momentum, &c.critic_l2, &c.clip_norm, &c.gamma, &c.tau,
+                    &c.noise_sigma, &c.ou_theta, &c.reward_scale, &c.target_noise, &c.target_noise_clip}) {
+    *v = r.F64("hyper-parameters");
+  }
+  c.batch = static_cast<int>(r.U64("batch"));
+  c.buffer = static_cast<int>(r.U64("buffer"));
+  c.learning_starts = static_cast<int>(r.U64("learning_starts"));
+  c.policy_delay = static_cast<int>(r.U64("policy_delay"));
+  c.seed = r.U64("seed");
+  c.optimizer = r.Str("optimizer");
+  c.noise = r.Str("noise");
+  if (c.buffer != config_.buffer || c.batch != config_.batch) {
+    r.Fail("buffer/batch " + std::to_string(c.buffer) + "/" + std::to_string(c.batch) + " differ from the config's " +
+           std::to_string(config_.buffer) + "/" + std::to_string(config_.batch));
+  }
+  c.Validate();
+  const auto net = [&](Mlp<float>& m, const char* what) { m.params() = r.Floats(what, m.params().size()); };
+  net(actor_, "actor");
+  net(actor_target_, "actor target");
+  net(critic1_, "critic");
+  net(critic1_target_, "critic target");
+  if (config_.twin_critics) {
+    net(critic2_, "critic 2");
+    net(critic2_target_, "critic 2 target");
+  }
+  const auto opt = [&](Optimizer& o, const char* what) {
+    o.m() = r.Floats(what, o.m().size());
+    o.v() = r.Floats(what, o.v().size());
+    o.t() = static_cast<long long>(r.U64(what));
+  };
+  opt(actor_opt_, "actor optimizer");
+  opt(critic1_opt_, "critic optimizer");
+  if (config_.twin_critics) opt(critic2_opt_, "critic 2 optimizer");
+  norm_.mean() = r.Doubles("normaliser mean", obs_dim_);
+  norm_.m2() = r.Doubles("normaliser variance", obs_dim_);
+  norm_.count() = static_cast<long long>(r.U64("normaliser count"));
+  noise_.state() = r.Floats("noise state", act_dim_);
+  updates_ = static_cast<long long>(r.U64("updates"));
+  steps_ = static_cast<long long>(r.U64("steps"));
+  rng_.SetState(r.Str("random state"));
+  const std::uint64_t size = r.U64("replay size"), head = r.U64("replay head"), added = r.U64("replay added");
+  if (size > static_cast<std::uint64_t>(config_.buffer) || head >= static_cast<std::uint64_t>(config_.buffer)) {
+    r.Fail("replay size/head out of range");
+  }
+  replay_.obs = r.DoublesM("replay observations", obs_dim_, config_.buffer);
+  replay_.next_obs = r.DoublesM("replay next observations", obs_dim_, config_.buffer);
+  replay_.action = r.FloatsM("replay actions", act_dim_, config_.buffer);
+  replay_.reward = r.Floats("replay rewards", config_.buffer);
+  replay_.done = r.Floats("replay done flags", config_.buffer);
+  replay_.size_ = static_cast<int>(size);
+  replay_.head_ = static_cast<int>(head);
+  replay_.added_ = static_cast<long long>(added);
+  r.ExpectEnd();
+  config_ = c;
+}
+
+}  // namespace ft

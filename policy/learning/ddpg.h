@@ -1,0 +1,94 @@
+#pragma once
+// DDPG (Lillicrap et al. 2015) with the TD3 switches (Fujimoto et al. 2018): twin critics with the
+// clipped double-Q target, delayed actor updates, target policy smoothing. Actions are tanh-bounded in
+// [-1, 1]; exploration noise is added there and clipped. Observations are normalised with running
+// statistics when sampled, so stored transitions stay raw. The Bellman target stops at termination and
+// bootstraps through truncation. The actor's step uses only dQ/da from the critic.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "policy/learning/components.h"
+#include "policy/learning/mlp.h"
+#include "policy/learning/optim.h"
+
+namespace ft {
+
+/// Every hyper-parameter, with the defaults documented in the README. Validate() names a bad one.
+struct DdpgConfig {
+  std::vector<int> hidden = {64, 64};
+  double actor_lr = 1e-3, critic_lr = 1e-3;
+  std::string optimizer = "adam";  ///< "adam" or "sgd" (the paper's; with momentum)
+  double momentum = 0.9;
+  double critic_l2 = 0.0;
+  double clip_norm = 0.0;          ///< gradient-norm clipping, 0 = off
+  double gamma = 0.99, tau = 0.005;
+  int batch = 128;
+  int buffer = 200000;
+  int learning_starts = 1000;
+  std::string noise = "gaussian";  ///< "gaussian", "ou" or "none"
+  double noise_sigma = 0.1, ou_theta = 0.15;
+  double reward_scale = 1.0;
+  bool twin_critics = false;  ///< TD3
+  int policy_delay = 1;       ///< TD3: 2
+  double target_noise = 0.0, target_noise_clip = 0.5;  ///< TD3: 0.2, 0.5
+  std::uint64_t seed = 1;
+
+  static DdpgConfig Td3();
+  /// @throws InputError "<key>: expected ..., got ..." for the first bad value.
+  void Validate() const;
+};
+
+class Ddpg {
+ public:
+  Ddpg(int obs_dim, int act_dim, const DdpgConfig& config);
+
+  /// The action for one observation; with exploration noise when `explore`.
+  Eigen::VectorXf Act(const Eigen::VectorXd& obs, bool explore);
+  /// Stores a transition, updates the normaliser, and runs one update once learning has started.
+  void Observe(const Eigen::VectorXd& obs, const Eigen::VectorXf& action, double reward,
+               const Eigen::VectorXd& next_obs, bool terminated);
+  /// One gradient update on a sampled batch (critic, then actor and targets when due).
+  void Update();
+  void ResetNoise() { noise_.Reset(); }
+
+  void Save(const std::filesystem::path& path) const;
+  /// @throws InputError for a file that is not a matching checkpoint.
+  void Load(const std::filesystem::path& path);
+
+  long long updates() const { return updates_; }
+  long long steps() const { return steps_; }
+  const DdpgConfig& config() const { return config_; }
+  const Mlp<float>& actor() const { return actor_; }
+  const Mlp<float>& critic() const { return critic1_; }
+  double last_critic_loss() const { return last_critic_loss_; }
+  const ReplayBuffer& replay() const { return replay_; }
+  /// θ' = τ θ + (1 - τ) θ' (exposed for its arithmetic test).
+  static void SoftUpdate(const Eigen::VectorXf& source, Eigen::VectorXf& target, double tau);
+
+ private:
+  void CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf& target_q);
+  void LoadFrom(const std::filesystem::path& path);
+
+  int obs_dim_, act_dim_;
+  DdpgConfig config_;
+  Rng rng_;
+  Mlp<float> actor_, actor_target_, critic1_, critic1_target_, critic2_, critic2_target_;
+  Optimizer actor_opt_, critic1_opt_, critic2_opt_;
+  ReplayBuffer replay_;
+  ActionNoise noise_;
+  Normalizer norm_;
+  long long updates_ = 0, steps_ = 0;
+  double last_critic_loss_ = 0.0;
+  // Preallocated batch workspaces.
+  Eigen::MatrixXf obs_b_, next_b_, act_b_, sa_, target_q_, dq_, grad_scratch_;
+  Eigen::VectorXf reward_b_, done_b_, grad_actor_, grad_critic_;
+  Eigen::MatrixXf act_in_;
+};
+
+}  // namespace ft

@@ -1,0 +1,43 @@
+#pragma once
+// The one interface the learners train against. Actions are in [-1, 1]^act_dim; the environment scales
+// them. `terminated` stops the Bellman target; `truncated` (a time limit) does not, and `obs` is then the
+// real last observation, from which the target bootstraps.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+
+namespace ft {
+
+struct EnvStep {
+  Eigen::VectorXd obs;
+  double reward = 0.0;
+  bool terminated = false;
+  bool truncated = false;
+};
+
+class Environment {
+ public:
+  virtual ~Environment() = default;
+  virtual int obs_dim() const = 0;
+  virtual int act_dim() const = 0;
+  virtual Eigen::VectorXd Reset(std::uint64_t seed) = 0;
+  virtual EnvStep Step(const Eigen::VectorXf& action) = 0;
+};
+
+/// A synthetic lane-keeping task without SUMO: a point mass at lateral offset y with lateral speed v,
+/// steered by a lateral acceleration a = 2 u (u in [-1, 1]), dt = 0.1 s, started at |y| <= 1 m. Reward
+/// -|y| - 0.1 |v| - 0.05 u^2 per step; leaving |y| > 3 m terminates with -10; 100 steps truncate.
+class PointMassLane : public Environment {
+ public:
+  int obs_dim() const override { return 2; }
+  int act_dim() const override { return 1; }
+  Eigen::VectorXd Reset(std::uint64_t seed) override;
+  EnvStep Step(const Eigen::VectorXf& action) override;
+
+ private:
+  double y_ = 0.0, v_ = 0.0;
+  int t_ = 0;
+};
+
+}  // namespace ft

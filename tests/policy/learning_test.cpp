@@ -1,0 +1,314 @@
+// The learning core without SUMO: gradients against central differences, the small parts' arithmetic,
+// DDPG and TD3 on the synthetic lane-keeping task, and checkpoints.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "policy/common/errors.h"
+#include "policy/learning/checkpoint_io.h"
+#include "policy/learning/train_loop.h"
+#include "tests/common/test_util.h"
+
+namespace ft {
+namespace {
+
+using MlpD = Mlp<double>;
+
+// Central differences of a scalar loss over every parameter and input, against Backward.
+void CheckGradients(MlpD net, const Eigen::MatrixXd& X, const Eigen::MatrixXd& W) {
+  // Loss = sum(W .* f(X)): dL/dY = W.
+  const auto loss = [&](MlpD& n, const Eigen::MatrixXd& x) { return (W.array() * n.Forward(x).array()).sum(); };
+  MlpD::Vector grad = MlpD::Vector::Zero(net.params().size());
+  net.Forward(X);
+  const Eigen::MatrixXd dX = net.Backward(W, &grad);
+  const double h = 1e-6;
+  for (Eigen::Index i = 0; i < net.params().size(); ++i) {
+    MlpD plus = net, minus = net;
+    plus.params()(i) += h;
+    minus.params()(i) -= h;
+    const double fd = (loss(plus, X) - loss(minus, X)) / (2 * h);
+    ASSERT_NEAR(grad(i), fd, 1e-6 * std::max(1.0, std::abs(fd))) << net.Describe() << " param " << i;
+  }
+  for (Eigen::Index i = 0; i < X.size(); ++i) {
+    Eigen::MatrixXd xp = X, xm = X;
+    xp.data()[i] += h;
+    xm.data()[i] -= h;
+    const double fd = (loss(net, xp) - loss(net, xm)) / (2 * h);
+    ASSERT_NEAR(dX.data()[i], fd, 1e-6 * std::max(1.0, std::abs(fd))) << net.Describe() << " input " << i;
+  }
+}
+
+TEST(Mlp, EveryLayerGradientMatchesCentralDifferences) {
+  std::mt19937_64 rng(1);
+  for (const Activation hidden : {Activation::kRelu, Activation::kTanh, Activation::kLinear}) {
+    for (const Activation out : {Activation::kLinear, Activation::kTanh}) {
+      MlpD net({3, 5, 4, 2}, {hidden, hidden, out});
+      net.Init(rng, 0.5);
+      Eigen::MatrixXd X = Eigen::MatrixXd::Random(3, 7), W = Eigen::MatrixXd::Random(2, 7);
+      CheckGradients(net, X, W);
+    }
+  }
+}
+
+TEST(Mlp, GradientsAccumulateAndFloatMatchesDouble) {
+  std::mt19937_64 rng(2);
+  MlpD d({2, 8, 1}, {Activation::kRelu, Activation::kLinear});
+  d.Init(rng, 0.5);
+  Mlp<float> f({2, 8, 1}, {Activation::kRelu, Activation::kLinear});
+  f.params() = d.params().cast<float>();
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(2, 5);
+  EXPECT_LT((f.Forward(X.cast<float>()).cast<double>() - d.Forward(X)).cwiseAbs().maxCoeff(), 1e-5);
+  MlpD::Vector g1 = MlpD::Vector::Zero(d.params().size()), g2 = g1;
+  d.Forward(X);
+  d.Backward(Eigen::MatrixXd::Ones(1, 5), &g1);
+  d.Backward(Eigen::MatrixXd::Ones(1, 5), &g2);
+  d.Backward(Eigen::MatrixXd::Ones(1, 5), &g2);
+  EXPECT_LT((g2 - 2 * g1).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(Losses, CriticAndActorGradientsMatchCentralDifferences) {
+  // Critic loss mean((Q - y)^2) and actor loss -mean(Q(s, mu(s))) through the critic's input gradient.
+  std::mt19937_64 rng(4);
+  MlpD actor({3, 6, 2}, {Activation::kRelu, Activation::kTanh}), critic({5, 6, 1}, {Activation::kTanh, Activation::kLinear});
+  actor.Init(rng, 0.5);
+  critic.Init(rng, 0.5);
+  const Eigen::MatrixXd S = Eigen::MatrixXd::Random(3, 4), y = Eigen::MatrixXd::Random(1, 4);
+  const auto actor_loss = [&](MlpD& a) {
+    Eigen::MatrixXd sa(5, 4);
+    sa << S, a.Forward(S);
+    return -critic.Forward(sa).mean();
+  };
+  // Analytic actor gradient, as Ddpg::Update does it.
+  Eigen::MatrixXd sa(5, 4);
+  sa << S, actor.Forward(S);
+  critic.Forward(sa);
+  const Eigen::MatrixXd dsa = critic.Backward(Eigen::MatrixXd::Constant(1, 4, -0.25), nullptr);
+  MlpD::Vector ga = MlpD::Vector::Zero(actor.params().size());
+  actor.Forward(S);
+  actor.Backward(dsa.bottomRows(2), &ga);
+  for (Eigen::Index i = 0; i < ga.size(); ++i) {
+    MlpD p = actor, m = actor;
+    p.params()(i) += 1e-6;
+    m.params()(i) -= 1e-6;
+    ASSERT_NEAR(ga(i), (actor_loss(p) - actor_loss(m)) / 2e-6, 1e-6) << i;
+  }
+  // Critic MSE.
+  const auto critic_loss = [&](MlpD& c) { return (c.Forward(sa) - y).squaredNorm() / 4.0; };
+  MlpD::Vector gc = MlpD::Vector::Zero(critic.params().size());
+  critic.Backward(0.5 * (critic.Forward(sa) - y), &gc);
+  for (Eigen::Index i = 0; i < gc.size(); ++i) {
+    MlpD p = critic, m = critic;
+    p.params()(i) += 1e-6;
+    m.params()(i) -= 1e-6;
+    ASSERT_NEAR(gc(i), (critic_loss(p) - critic_loss(m)) / 2e-6, 1e-6) << i;
+  }
+}
+
+TEST(Components, SoftUpdateArithmetic) {
+  Eigen::VectorXf target(3), source(3);
+  target << 1.0f, -2.0f, 0.5f;
+  source << 3.0f, 2.0f, -0.5f;
+  Ddpg::SoftUpdate(source, target, 0.25);
+  EXPECT_FLOAT_EQ(target(0), 0.25f * 3.0f + 0.75f * 1.0f);
+  EXPECT_FLOAT_EQ(target(1), 0.25f * 2.0f - 0.75f * 2.0f);
+  EXPECT_FLOAT_EQ(target(2), -0.25f * 0.5f + 0.75f * 0.5f);
+  Ddpg::SoftUpdate(source, target, 1.0);
+  EXPECT_EQ(target, source);
+}
+
+TEST(Components, ReplayBufferWrapsAround) {
+  ReplayBuffer r(4, 1, 1);
+  for (int i = 0; i < 6; ++i) {
+    r.Add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXf::Constant(1, static_cast<float>(i)), i, Eigen::VectorXd::Constant(1, i + 1), i == 5);
+  }
+  EXPECT_EQ(r.size(), 4);
+  EXPECT_EQ(r.added(), 6);
+  EXPECT_EQ(r.head(), 2);
+  // Slots 0 and 1 hold transitions 4 and 5; slots 2 and 3 still 2 and 3.
+  EXPECT_EQ(r.obs(0, 0), 4.0);
+  EXPECT_EQ(r.obs(0, 1), 5.0);
+  EXPECT_EQ(r.obs(0, 2), 2.0);
+  EXPECT_EQ(r.next_obs(0, 1), 6.0);
+  EXPECT_EQ(r.done(1), 1.0f);
+  EXPECT_EQ(r.done(0), 0.0f);
+}
+
+TEST(Components, NoiseStatistics) {
+  Rng rng(9);
+  ActionNoise g(ActionNoise::Kind::kGaussian, 1, 0.3, 0.0);
+  double sum = 0, sum2 = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = g.Sample(rng)(0);
+    sum += x;
+    sum2 += x * x;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.003);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.3, 0.003);
+  // OU: x' = (1 - theta) x + sigma n; stationary variance sigma^2 / (1 - (1 - theta)^2); lag-1 autocorrelation 1 - theta.
+  ActionNoise ou(ActionNoise::Kind::kOu, 1, 0.2, 0.15);
+  double prev = 0, s2 = 0, cross = 0;
+  for (int i = 0; i < 1000; ++i) ou.Sample(rng);
+  for (int i = 0; i < n; ++i) {
+    const double x = ou.Sample(rng)(0);
+    s2 += x * x;
+    cross += x * prev;
+    prev = x;
+  }
+  const double var = 0.04 / (1 - 0.85 * 0.85);
+  EXPECT_NEAR(s2 / n, var, 0.05 * var);
+  EXPECT_NEAR(cross / s2, 0.85, 0.01);
+}
+
+TEST(Components, NormalizerMatchesBatchStatistics) {
+  Normalizer n(2);
+  Eigen::MatrixXd data = Eigen::MatrixXd::Random(2, 1000);
+  data.row(0) = data.row(0) * 4.0 + Eigen::RowVectorXd::Constant(1000, 10.0);
+  for (int i = 0; i < 1000; ++i) n.Update(data.col(i));
+  const Eigen::VectorXd mean = data.rowwise().mean();
+  EXPECT_NEAR(n.mean()(0), mean(0), 1e-9);
+  const double var0 = (data.row(0).array() - mean(0)).square().sum() / 999.0;
+  EXPECT_NEAR(n.m2()(0) / 999.0, var0, 1e-9);
+  float out[2];
+  n.Apply(Eigen::Vector2d(mean(0) + std::sqrt(var0), mean(1)), out);
+  EXPECT_NEAR(out[0], 1.0f, 1e-5);
+  EXPECT_NEAR(out[1], 0.0f, 1e-5);
+}
+
+DdpgConfig TaskConfig(bool td3) {
+  DdpgConfig c = td3 ? DdpgConfig::Td3() : DdpgConfig();
+  c.hidden = {64, 64};
+  c.batch = 64;
+  c.buffer = 20000;
+  c.learning_starts = 500;
+  c.gamma = 0.95;
+  c.reward_scale = 0.1;
+  c.noise_sigma = 0.2;
+  c.seed = 3;
+  return c;
+}
+
+// Trains for 10,000 steps, evaluating every 1,000; returns the best evaluation.
+double BestWithinBudget(Ddpg& agent) {
+  PointMassLane env;
+  double best = -1e9;
+  for (int round = 0; round < 10; ++round) {
+    TrainOffPolicy(agent, env, 1000, 1);
+    best = std::max(best, Evaluate(agent, env, 10, 1000));
+  }
+  return best;
+}
+
+TEST(Ddpg, SolvesTheSyntheticTaskDeterministically) {
+  // Untrained: about -111; the best linear controller found by grid search: -5.5.
+  PointMassLane env;
+  Ddpg a(2, 1, TaskConfig(false)), b(2, 1, TaskConfig(false));
+  EXPECT_LT(Evaluate(a, env, 10, 1000), -50.0);
+  const double best_a = BestWithinBudget(a), best_b = BestWithinBudget(b);
+  EXPECT_GT(best_a, -12.0);
+  EXPECT_EQ(best_a, best_b);
+  EXPECT_EQ(a.actor().params(), b.actor().params());  // bit for bit
+}
+
+TEST(Td3, SolvesTheSyntheticTaskDeterministically) {
+  Ddpg a(2, 1, TaskConfig(true)), b(2, 1, TaskConfig(true));
+  const double best_a = BestWithinBudget(a), best_b = BestWithinBudget(b);
+  EXPECT_GT(best_a, -12.0);
+  EXPECT_EQ(best_a, best_b);
+  EXPECT_EQ(a.actor().params(), b.actor().params());
+  EXPECT_EQ(a.updates(), 10000 - 500 + 1);
+}
+
+TEST(Checkpoint, RoundTripIsBitExactAndResumeContinuesExactly) {
+  test::TempDir dir;
+  for (const bool td3 : {false, true}) {
+    PointMassLane env;
+    Ddpg straight(2, 1, TaskConfig(td3));
+    TrainOffPolicy(straight, env, 1500, 1);
+    const auto file = dir.path() / "agent.ckpt";
+    straight.Save(file);
+    Ddpg resumed(2, 1, TaskConfig(td3));
+    resumed.Load(file);
+    EXPECT_EQ(resumed.actor().params(), straight.actor().params());
+    EXPECT_EQ(resumed.critic().params(), straight.critic().params());
+    EXPECT_EQ(resumed.updates(), straight.updates());
+    // Both continue: identical.
+    TrainOffPolicy(straight, env, 1200, 1);
+    TrainOffPolicy(resumed, env, 1200, 1);
+    EXPECT_EQ(resumed.actor().params(), straight.actor().params()) << (td3 ? "td3" : "ddpg");
+    EXPECT_EQ(resumed.critic().params(), straight.critic().params());
+    // Saving again gives the same bytes.
+    const auto again = dir.path() / "again.ckpt";
+    straight.Save(again);
+    resumed.Save(dir.path() / "resumed.ckpt");
+    std::ifstream x(again, std::ios::binary), y(dir.path() / "resumed.ckpt", std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(x), {}), std::string(std::istreambuf_iterator<char>(y), {}));
+  }
+}
+
+void ExpectLoadError(const std::filesystem::path& file, const DdpgConfig& c, int obs, const std::string& needle) {
+  Ddpg agent(obs, 1, c);
+  const Eigen::VectorXf before = agent.actor().params();
+  try {
+    agent.Load(file);
+    FAIL() << "loaded: " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(agent.actor().params(), before);  // nothing half-loaded
+}
+
+TEST(Checkpoint, BadFilesAreClearErrors) {
+  test::TempDir dir;
+  PointMassLane env;
+  Ddpg agent(2, 1, TaskConfig(false));
+  TrainOffPolicy(agent, env, 600, 1);
+  const auto good = dir.path() / "good.ckpt";
+  agent.Save(good);
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(in), {});
+
+  dir.Write("truncated.ckpt", bytes.substr(0, bytes.size() / 2));
+  ExpectLoadError(dir.path() / "truncated.ckpt", TaskConfig(false), 2, "checksum mismatch");
+  std::string flipped = bytes;
+  flipped[flipped.size() / 3] ^= 0x10;
+  dir.Write("flipped.ckpt", flipped);
+  ExpectLoadError(dir.path() / "flipped.ckpt", TaskConfig(false), 2, "checksum mismatch");
+  dir.Write("text.ckpt", "hello");
+  ExpectLoadError(dir.path() / "text.ckpt", TaskConfig(false), 2, "not a FrenetTrack checkpoint");
+  ExpectLoadError(dir.path() / "missing.ckpt", TaskConfig(false), 2, "not found");
+  // Another version: patch the version field and re-seal the checksum.
+  std::string v2 = bytes.substr(0, bytes.size() - 8);
+  v2[8] = 2;
+  const std::uint64_t sum = Fnv1a(v2.data(), v2.size());
+  v2.append(reinterpret_cast<const char*>(&sum), 8);
+  dir.Write("v2.ckpt", v2);
+  ExpectLoadError(dir.path() / "v2.ckpt", TaskConfig(false), 2, "format version 2");
+  DdpgConfig wide = TaskConfig(false);
+  wide.hidden = {128, 128};
+  ExpectLoadError(good, wide, 2, "actor architecture 2-64-64-1");
+  ExpectLoadError(good, TaskConfig(true), 2, "algorithm ddpg, expected td3");
+  ExpectLoadError(good, TaskConfig(false), 3, "actor architecture");
+}
+
+TEST(DdpgConfig, ValidationNamesTheKey) {
+  DdpgConfig c;
+  c.tau = 0.0;
+  EXPECT_THROW(c.Validate(), InputError);
+  try {
+    c.Validate();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tau: expected a number in (0, 1]"), std::string::npos);
+  }
+  c = DdpgConfig();
+  c.noise = "pink";
+  EXPECT_THROW(c.Validate(), InputError);
+  c = DdpgConfig();
+  c.learning_starts = 10;
+  EXPECT_THROW(c.Validate(), InputError);
+}
+
+}  // namespace
+}  // namespace ft
