@@ -52,3 +52,16 @@ struct BenchCosimOptions {
 nlohmann::json BenchCosim(const BenchCosimOptions& options);
 
 }  // namespace ft
+
+namespace ft {
+
+struct BenchDdpgOptions {
+  std::vector<int> hidden = {64, 64};
+  int batch = 128, obs = 8, act = 2;
+  std::string torch;  ///< a python3 with torch: also time scripts/bench/ddpg_update_torch.py
+};
+
+/// DDPG gradient updates per second, single thread.
+nlohmann::json BenchDdpg(const BenchDdpgOptions& options);
+
+}  // namespace ft

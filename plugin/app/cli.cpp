@@ -240,6 +240,13 @@ int RunCli(int argc, char** argv) {
       ->delimiter(',');
   cmd_bench->add_flag("--tune", bench_track.tune, "track: search the classic controllers' gains and print them");
   std::string bench_python;
+  BenchDdpgOptions bench_ddpg;
+  cmd_bench->add_option("--hidden", bench_ddpg.hidden, "ddpg: hidden layer widths (comma-separated)")
+      ->delimiter(',')->check(CLI::Range(1, 4096));
+  cmd_bench->add_option("--batch", bench_ddpg.batch, "ddpg: batch size")->check(CLI::Range(1, 65536));
+  cmd_bench->add_option("--obs", bench_ddpg.obs, "ddpg: observation size")->check(CLI::Range(1, 4096));
+  cmd_bench->add_option("--act", bench_ddpg.act, "ddpg: action size")->check(CLI::Range(1, 64));
+  cmd_bench->add_option("--torch", bench_ddpg.torch, "ddpg: also time the PyTorch script with this python3");
   cmd_bench->add_option("--python", bench_python,
                         "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
   cmd_bench->callback([&] {
@@ -255,6 +262,9 @@ int RunCli(int argc, char** argv) {
         if (bench_track.controllers.size() == 1) co.controller = bench_track.controllers[0];
         co.python = bench_python;
         result = BenchCosim(co);
+      } else if (bench_kind == "ddpg") {
+        if (!bench_args.empty()) throw InputError("bench ddpg: takes no positional arguments");
+        result = BenchDdpg(bench_ddpg);
       } else if (bench_kind == "track") {
         if (!bench_args.empty()) throw InputError("bench track: takes no positional arguments");
         result = BenchTrack(bench_track);

@@ -71,7 +71,6 @@ TEST(Cli, UnbuiltSubcommandsSaySoAndExit2) {
   ExpectUsageError("train cfg.yaml --out dir", "not built yet");
   ExpectUsageError("replay dir", "not built yet");
   ExpectUsageError("run --policy p.bin", "not built yet");
-  ExpectUsageError("bench ddpg", "not built yet");
   ExpectUsageError("bench frenet --length 5", "--length");
 }
 
