@@ -16,8 +16,8 @@ std::vector<int> Sizes(int in, const std::vector<int>& hidden, int out) {
   return s;
 }
 
-std::vector<Activation> Acts(size_t hidden, Activation last) {
-  std::vector<Activation> a(hidden, Activation::kRelu);
+std::vector<Activation> Acts(size_t hidden, const std::string& name, Activation last) {
+  std::vector<Activation> a(hidden, ParseActivation(name));
   a.push_back(last);
   return a;
 }
@@ -46,6 +46,7 @@ void DdpgConfig::Validate() const {
   for (int h : hidden) Check(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
   Check(actor_lr > 0 && actor_lr < 1, "actor_lr", "a number in (0, 1)", actor_lr);
   Check(critic_lr > 0 && critic_lr < 1, "critic_lr", "a number in (0, 1)", critic_lr);
+  ParseActivation(activation);
   if (optimizer != "adam" && optimizer != "sgd") throw InputError("optimizer: expected adam or sgd, got '" + optimizer + "'");
   Check(momentum >= 0 && momentum < 1, "momentum", "a number in [0, 1)", momentum);
   Check(critic_l2 >= 0, "critic_l2", "a number >= 0", critic_l2);
@@ -69,8 +70,10 @@ void DdpgConfig::Validate() const {
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
     : obs_dim_(obs_dim), act_dim_(act_dim), config_(config), rng_(config.seed) {
   config_.Validate();
-  actor_ = Mlp<float>(Sizes(obs_dim, config.hidden, act_dim), Acts(config.hidden.size(), Activation::kTanh));
-  critic1_ = Mlp<float>(Sizes(obs_dim + act_dim, config.hidden, 1), Acts(config.hidden.size(), Activation::kLinear));
+  actor_ = Mlp<float>(Sizes(obs_dim, config.hidden, act_dim),
+                      Acts(config.hidden.size(), config.activation, Activation::kTanh));
+  critic1_ = Mlp<float>(Sizes(obs_dim + act_dim, config.hidden, 1),
+                        Acts(config.hidden.size(), config.activation, Activation::kLinear));
   actor_.Init(rng_.engine());
   critic1_.Init(rng_.engine());
   actor_target_ = actor_;

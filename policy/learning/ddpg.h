@@ -22,6 +22,7 @@ namespace ft {
 /// Every hyper-parameter, with the defaults documented in the README. Validate() names a bad one.
 struct DdpgConfig {
   std::vector<int> hidden = {64, 64};
+  std::string activation = "relu";  ///< hidden layers: relu, tanh or linear
   double actor_lr = 1e-3, critic_lr = 1e-3;
   std::string optimizer = "adam";  ///< "adam" or "sgd" (the paper's; with momentum)
   double momentum = 0.9;

@@ -312,3 +312,135 @@ TEST(DdpgConfig, ValidationNamesTheKey) {
 
 }  // namespace
 }  // namespace ft
+
+#include "policy/learning/ppo.h"
+
+namespace ft {
+namespace {
+
+TEST(Ppo, PolicyLossGradientMatchesCentralDifferences) {
+  Rng rng(11);
+  const int d = 2, n = 6;
+  Eigen::MatrixXd mean(d, n), action(d, n);
+  Eigen::VectorXd log_std(d), logp_old(n), adv(n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < d; ++i) {
+      mean(i, j) = rng.Normal() * 0.3;
+      action(i, j) = mean(i, j) + 0.4 * rng.Normal();
+    }
+    adv(j) = rng.Normal();
+  }
+  log_std << -0.6, -0.9;
+  // Old log-probs near the current ones so some ratios sit inside the clip range and some outside.
+  Eigen::MatrixXd dm;
+  Eigen::VectorXd ds;
+  for (int j = 0; j < n; ++j) {
+    const Eigen::VectorXd diff = action.col(j) - mean.col(j);
+    const double lp = -0.5 * (diff.array().square() * (-2 * log_std).array().exp()).sum() - log_std.sum() -
+                      0.5 * 1.8378770664093453 * d;
+    logp_old(j) = lp + (j % 3 == 0 ? 0.5 : 0.03 * rng.Normal());
+  }
+  PpoPolicyLoss<double>(mean, log_std, action, logp_old, adv, 0.2, 0.01, &dm, &ds);
+  const double h = 1e-6;
+  Eigen::MatrixXd m1, m2;
+  Eigen::VectorXd s1, s2;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < d; ++i) {
+      Eigen::MatrixXd p = mean, q = mean;
+      p(i, j) += h;
+      q(i, j) -= h;
+      const double fd = (PpoPolicyLoss<double>(p, log_std, action, logp_old, adv, 0.2, 0.01, &m1, &s1) -
+                         PpoPolicyLoss<double>(q, log_std, action, logp_old, adv, 0.2, 0.01, &m2, &s2)) / (2 * h);
+      ASSERT_NEAR(dm(i, j), fd, 1e-6) << i << "," << j;
+    }
+  }
+  for (int i = 0; i < d; ++i) {
+    Eigen::VectorXd p = log_std, q = log_std;
+    p(i) += h;
+    q(i) -= h;
+    const double fd = (PpoPolicyLoss<double>(mean, p, action, logp_old, adv, 0.2, 0.01, &m1, &s1) -
+                       PpoPolicyLoss<double>(mean, q, action, logp_old, adv, 0.2, 0.01, &m2, &s2)) / (2 * h);
+    ASSERT_NEAR(ds(i), fd, 1e-6) << i;
+  }
+}
+
+TEST(Ppo, GaeStopsAtTerminationButBootstrapsTruncation) {
+  // Two one-step episodes: the first terminates, the second is truncated with next value 10.
+  std::vector<double> adv;
+  Gae({1.0, 1.0}, {0.5, 0.5}, {99.0, 10.0}, {true, false}, {true, true}, 0.9, 0.95, &adv);
+  EXPECT_DOUBLE_EQ(adv[0], 1.0 - 0.5);              // no bootstrap through termination
+  EXPECT_DOUBLE_EQ(adv[1], 1.0 + 0.9 * 10.0 - 0.5);  // bootstraps from the real last observation
+  // Within an episode: A_t = delta_t + gamma lambda A_{t+1}.
+  Gae({1.0, 2.0}, {0.0, 1.0}, {1.0, 3.0}, {false, false}, {false, true}, 0.9, 0.5, &adv);
+  const double d1 = 2.0 + 0.9 * 3.0 - 1.0, d0 = 1.0 + 0.9 * 1.0 - 0.0;
+  EXPECT_DOUBLE_EQ(adv[1], d1);
+  EXPECT_DOUBLE_EQ(adv[0], d0 + 0.9 * 0.5 * d1);
+}
+
+PpoConfig PpoTask() {
+  PpoConfig c;
+  c.rollout = 1000;
+  c.lr = 1e-3;
+  c.gamma = 0.95;
+  c.seed = 3;
+  return c;
+}
+
+double EvalPpo(Ppo& p) {
+  PointMassLane env;
+  double total = 0;
+  for (int e = 0; e < 10; ++e) {
+    Eigen::VectorXd o = env.Reset(1000 + static_cast<std::uint64_t>(e));
+    for (;;) {
+      const EnvStep s = env.Step(p.Act(o));
+      total += s.reward;
+      o = s.obs;
+      if (s.terminated || s.truncated) break;
+    }
+  }
+  return total / 10;
+}
+
+TEST(Ppo, SolvesTheSyntheticTaskDeterministically) {
+  PointMassLane env_a, env_b;
+  Ppo a(2, 1, PpoTask()), b(2, 1, PpoTask());
+  EXPECT_LT(EvalPpo(a), -50.0);
+  for (int i = 0; i < 20; ++i) {
+    a.Iterate(env_a, 1);
+    b.Iterate(env_b, 1);
+  }
+  EXPECT_GT(EvalPpo(a), -8.0);  // best linear controller: -5.5
+  EXPECT_EQ(a.policy().params(), b.policy().params());
+  EXPECT_EQ(a.log_std(), b.log_std());
+}
+
+TEST(Ppo, CheckpointResumeContinuesExactly) {
+  test::TempDir dir;
+  PointMassLane env;
+  Ppo straight(2, 1, PpoTask());
+  for (int i = 0; i < 3; ++i) straight.Iterate(env, 1);
+  straight.Save(dir.path() / "ppo.ckpt");
+  Ppo resumed(2, 1, PpoTask());
+  resumed.Load(dir.path() / "ppo.ckpt");
+  for (int i = 0; i < 2; ++i) {
+    straight.Iterate(env, 1);
+    resumed.Iterate(env, 1);
+  }
+  EXPECT_EQ(resumed.policy().params(), straight.policy().params());
+  EXPECT_EQ(resumed.steps(), straight.steps());
+  // A DDPG checkpoint is not a PPO one.
+  Ddpg other(2, 1, TaskConfig(false));
+  other.Save(dir.path() / "ddpg.ckpt");
+  try {
+    resumed.Load(dir.path() / "ddpg.ckpt");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("algorithm ddpg, expected ppo"), std::string::npos) << e.what();
+  }
+  PpoConfig bad = PpoTask();
+  bad.clip = 1.5;
+  EXPECT_THROW(bad.Validate(), InputError);
+}
+
+}  // namespace
+}  // namespace ft

@@ -1,0 +1,286 @@
+#include "policy/learning/ppo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "policy/common/errors.h"
+#include "policy/learning/checkpoint_io.h"
+
+namespace ft {
+namespace {
+
+void Check(bool ok, const std::string& key, const std::string& expected, double got) {
+  if (!ok) throw InputError(key + ": expected " + expected + ", got " + std::to_string(got));
+}
+
+constexpr double kLog2Pi = 1.8378770664093453;
+
+}  // namespace
+
+void PpoConfig::Validate() const {
+  if (hidden.empty()) throw InputError("hidden: expected at least one hidden layer");
+  for (int h : hidden) Check(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
+  Check(rollout >= 1, "rollout", "at least 1", rollout);
+  Check(epochs >= 1, "epochs", "at least 1", epochs);
+  Check(minibatch >= 1 && minibatch <= rollout, "minibatch", "in [1, rollout]", minibatch);
+  Check(gamma >= 0 && gamma < 1, "gamma", "a number in [0, 1)", gamma);
+  Check(lambda >= 0 && lambda <= 1, "lambda", "a number in [0, 1]", lambda);
+  Check(clip > 0 && clip < 1, "clip", "a number in (0, 1)", clip);
+  Check(lr > 0 && lr < 1, "lr", "a number in (0, 1)", lr);
+  Check(vf_coef > 0, "vf_coef", "a number > 0", vf_coef);
+  Check(ent_coef >= 0, "ent_coef", "a number >= 0", ent_coef);
+  Check(max_grad_norm >= 0, "max_grad_norm", "a number >= 0", max_grad_norm);
+  Check(init_log_std > -10 && init_log_std < 2, "init_log_std", "a number in (-10, 2)", init_log_std);
+}
+
+template <class Scalar>
+Scalar PpoPolicyLoss(const Eigen::Matrix<Scalar, -1, -1>& mean, const Eigen::Matrix<Scalar, -1, 1>& log_std,
+                     const Eigen::Matrix<Scalar, -1, -1>& action, const Eigen::Matrix<Scalar, -1, 1>& logp_old,
+                     const Eigen::Matrix<Scalar, -1, 1>& adv, Scalar clip, Scalar ent_coef,
+                     Eigen::Matrix<Scalar, -1, -1>* d_mean, Eigen::Matrix<Scalar, -1, 1>* d_log_std) {
+  const Eigen::Index n = mean.cols(), d = mean.rows();
+  const Eigen::Matrix<Scalar, -1, 1> inv_var = (Scalar(-2) * log_std).array().exp();
+  d_mean->setZero(d, n);
+  d_log_std->setZero(d);
+  Scalar loss = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Matrix<Scalar, -1, 1> diff = action.col(j) - mean.col(j);
+    const Scalar logp = -Scalar(0.5) * (diff.array().square() * inv_var.array()).sum() - log_std.sum() -
+                        Scalar(0.5) * Scalar(kLog2Pi) * static_cast<Scalar>(d);
+    const Scalar ratio = std::exp(logp - logp_old(j));
+    const Scalar clipped = std::clamp(ratio, Scalar(1) - clip, Scalar(1) + clip);
+    const Scalar a = adv(j);
+    loss -= std::min(ratio * a, clipped * a) / static_cast<Scalar>(n);
+    // The gradient flows only where the unclipped term is the minimum.
+    const bool flat = (a > 0 && ratio > Scalar(1) + clip) || (a < 0 && ratio < Scalar(1) - clip);
+    if (flat) continue;
+    const Scalar g = -a * ratio / static_cast<Scalar>(n);  // dL/dlogp
+    d_mean->col(j) += g * (diff.array() * inv_var.array()).matrix();
+    *d_log_std += g * ((diff.array().square() * inv_var.array()) - Scalar(1)).matrix();
+  }
+  // Entropy bonus: H = sum(log_std) + const per sample.
+  loss -= ent_coef * log_std.sum();
+  d_log_std->array() -= ent_coef;
+  return loss;
+}
+
+template float PpoPolicyLoss<float>(const Eigen::MatrixXf&, const Eigen::VectorXf&, const Eigen::MatrixXf&,
+                                    const Eigen::VectorXf&, const Eigen::VectorXf&, float, float, Eigen::MatrixXf*,
+                                    Eigen::VectorXf*);
+template double PpoPolicyLoss<double>(const Eigen::MatrixXd&, const Eigen::VectorXd&, const Eigen::MatrixXd&,
+                                      const Eigen::VectorXd&, const Eigen::VectorXd&, double, double, Eigen::MatrixXd*,
+                                      Eigen::VectorXd*);
+
+void Gae(const std::vector<double>& rewards, const std::vector<double>& values, const std::vector<double>& next_values,
+         const std::vector<bool>& terminated, const std::vector<bool>& ended, double gamma, double lambda,
+         std::vector<double>* advantages) {
+  const size_t T = rewards.size();
+  advantages->assign(T, 0.0);
+  double next = 0.0;
+  for (size_t t = T; t-- > 0;) {
+    const double bootstrap = terminated[t] ? 0.0 : next_values[t];
+    const double delta = rewards[t] + gamma * bootstrap - values[t];
+    next = delta + (ended[t] ? 0.0 : gamma * lambda * next);
+    (*advantages)[t] = next;
+  }
+}
+
+Ppo::Ppo(int obs_dim, int act_dim, const PpoConfig& config)
+    : obs_dim_(obs_dim), act_dim_(act_dim), config_(config), rng_(config.seed) {
+  config_.Validate();
+  std::vector<int> ps{obs_dim}, vs{obs_dim};
+  ps.insert(ps.end(), config.hidden.begin(), config.hidden.end());
+  vs.insert(vs.end(), config.hidden.begin(), config.hidden.end());
+  ps.push_back(act_dim);
+  vs.push_back(1);
+  std::vector<Activation> acts(config.hidden.size(), ParseActivation(config.activation));
+  acts.push_back(Activation::kLinear);
+  pi_ = Mlp<float>(ps, acts);
+  vf_ = Mlp<float>(vs, acts);
+  pi_.Init(rng_.engine(), 0.01f);
+  vf_.Init(rng_.engine(), 1.0f);
+  log_std_ = Eigen::VectorXf::Constant(act_dim, static_cast<float>(config.init_log_std));
+  OptimizerConfig o;
+  o.lr = config.lr;
+  o.clip_norm = config.max_grad_norm;
+  pi_opt_ = Optimizer(o, pi_.params().size());
+  vf_opt_ = Optimizer(o, vf_.params().size());
+  std_opt_ = Optimizer(o, act_dim);
+  norm_ = Normalizer(obs_dim);
+}
+
+float Ppo::Value(const Eigen::VectorXd& obs) {
+  Eigen::MatrixXf x(obs_dim_, 1);
+  norm_.Apply(obs, x.data());
+  return vf_.Forward(x)(0, 0);
+}
+
+Eigen::VectorXf Ppo::Act(const Eigen::VectorXd& obs) {
+  Eigen::MatrixXf x(obs_dim_, 1);
+  norm_.Apply(obs, x.data());
+  return pi_.Forward(x).col(0).cwiseMax(-1.0f).cwiseMin(1.0f);
+}
+
+double Ppo::Iterate(Environment& env, std::uint64_t seed) {
+  const int T = config_.rollout;
+  Eigen::VectorXd obs_now = env.Reset(seed + episodes_);
+  double episode_return = 0.0;
+  std::vector<Eigen::VectorXd> obs(static_cast<size_t>(T));
+  Eigen::MatrixXf act(act_dim_, T);
+  Eigen::VectorXf logp(T);
+  std::vector<double> rewards(static_cast<size_t>(T)), values(static_cast<size_t>(T));
+  std::vector<bool> terminated(static_cast<size_t>(T)), ended(static_cast<size_t>(T));
+  std::vector<double> next_values(static_cast<size_t>(T));
+  double returns = 0.0;
+  int finished = 0;
+  const Eigen::VectorXf std_dev = log_std_.array().exp();
+  for (int t = 0; t < T; ++t) {
+    norm_.Update(obs_now);
+    obs[static_cast<size_t>(t)] = obs_now;
+    Eigen::MatrixXf x(obs_dim_, 1);
+    norm_.Apply(obs_now, x.data());
+    const Eigen::VectorXf mean = pi_.Forward(x).col(0);
+    values[static_cast<size_t>(t)] = vf_.Forward(x)(0, 0);
+    Eigen::VectorXf a(act_dim_);
+    double lp = 0.0;
+    for (int i = 0; i < act_dim_; ++i) {
+      const double eps = rng_.Normal();
+      a(i) = mean(i) + std_dev(i) * static_cast<float>(eps);
+      lp += -0.5 * eps * eps - log_std_(i) - 0.5 * kLog2Pi;
+    }
+    act.col(t) = a;
+    logp(t) = static_cast<float>(lp);
+    const EnvStep s = env.Step(a.cwiseMax(-1.0f).cwiseMin(1.0f));
+    rewards[static_cast<size_t>(t)] = s.reward;
+    terminated[static_cast<size_t>(t)] = s.terminated;
+    ended[static_cast<size_t>(t)] = s.terminated || s.truncated || t + 1 == T;
+    episode_return += s.reward;
+    ++steps_;
+    // The value after this step: of the real next observation (also when truncated).
+    next_values[static_cast<size_t>(t)] = s.terminated ? 0.0 : Value(s.obs);
+    if (s.terminated || s.truncated) {
+      returns += episode_return;
+      ++finished;
+      ++episodes_;
+      obs_now = env.Reset(seed + episodes_);
+      episode_return = 0.0;
+    } else {
+      obs_now = s.obs;
+    }
+  }
+  std::vector<double> adv;
+  Gae(rewards, values, next_values, terminated, ended, config_.gamma, config_.lambda, &adv);
+  Eigen::VectorXf advantage(T), ret(T);
+  for (int t = 0; t < T; ++t) {
+    advantage(t) = static_cast<float>(adv[static_cast<size_t>(t)]);
+    ret(t) = static_cast<float>(adv[static_cast<size_t>(t)] + values[static_cast<size_t>(t)]);
+  }
+  Eigen::MatrixXf x(obs_dim_, T);
+  for (int t = 0; t < T; ++t) norm_.Apply(obs[static_cast<size_t>(t)], x.col(t).data());
+
+  // Minibatch epochs over a shuffled order.
+  std::vector<int> order(static_cast<size_t>(T));
+  std::iota(order.begin(), order.end(), 0);
+  const int M = config_.minibatch;
+  Eigen::MatrixXf xb(obs_dim_, M), ab(act_dim_, M), d_mean, dv(1, M);
+  Eigen::VectorXf lb(M), advb(M), rb(M), d_log_std, g_pi, g_vf;
+  for (int e = 0; e < config_.epochs; ++e) {
+    for (int i = T - 1; i > 0; --i) std::swap(order[static_cast<size_t>(i)], order[rng_.Below(static_cast<std::uint64_t>(i) + 1)]);
+    for (int start = 0; start + M <= T; start += M) {
+      for (int k = 0; k < M; ++k) {
+        const int j = order[static_cast<size_t>(start + k)];
+        xb.col(k) = x.col(j);
+        ab.col(k) = act.col(j);
+        lb(k) = logp(j);
+        advb(k) = advantage(j);
+        rb(k) = ret(j);
+      }
+      const float mu = advb.mean();
+      const float sd = std::sqrt((advb.array() - mu).square().mean()) + 1e-8f;
+      advb = (advb.array() - mu) / sd;
+      const Eigen::MatrixXf mean = pi_.Forward(xb);
+      PpoPolicyLoss<float>(mean, log_std_, ab, lb, advb, static_cast<float>(config_.clip),
+                           static_cast<float>(config_.ent_coef), &d_mean, &d_log_std);
+      g_pi.setZero(pi_.params().size());
+      pi_.Backward(d_mean, &g_pi);
+      pi_opt_.Step(pi_.params(), g_pi);
+      std_opt_.Step(log_std_, d_log_std);
+      const Eigen::MatrixXf v = vf_.Forward(xb);
+      dv = static_cast<float>(config_.vf_coef) * (v - rb.transpose()) / static_cast<float>(M);
+      g_vf.setZero(vf_.params().size());
+      vf_.Backward(dv, &g_vf);
+      vf_opt_.Step(vf_.params(), g_vf);
+    }
+  }
+  ++iterations_;
+  return finished > 0 ? returns / finished : NAN;
+}
+
+void Ppo::Save(const std::filesystem::path& path) const {
+  ByteWriter w;
+  w.Str("ppo");
+  w.Str(pi_.Describe());
+  w.Str(vf_.Describe());
+  for (double v : {config_.gamma, config_.lambda, config_.clip, config_.lr, config_.vf_coef, config_.ent_coef,
+                   config_.max_grad_norm, config_.init_log_std}) {
+    w.F64(v);
+  }
+  for (long long v : {static_cast<long long>(config_.rollout), static_cast<long long>(config_.epochs),
+                      static_cast<long long>(config_.minibatch), static_cast<long long>(config_.seed)}) {
+    w.U64(static_cast<std::uint64_t>(v));
+  }
+  w.Floats(pi_.params());
+  w.Floats(vf_.params());
+  w.Floats(log_std_);
+  for (const Optimizer* o : {&pi_opt_, &vf_opt_, &std_opt_}) {
+    Optimizer& m = const_cast<Optimizer&>(*o);
+    w.Floats(m.m());
+    w.Floats(m.v());
+    w.U64(static_cast<std::uint64_t>(m.t()));
+  }
+  Normalizer& n = const_cast<Normalizer&>(norm_);
+  w.Doubles(n.mean());
+  w.Doubles(n.m2());
+  w.U64(static_cast<std::uint64_t>(n.count()));
+  w.U64(static_cast<std::uint64_t>(steps_));
+  w.U64(static_cast<std::uint64_t>(iterations_));
+  w.U64(episodes_);
+  w.Str(rng_.State());
+  w.Save(path);
+}
+
+void Ppo::Load(const std::filesystem::path& path) {
+  Ppo next(*this);
+  next.LoadFrom(path);
+  *this = next;
+}
+
+void Ppo::LoadFrom(const std::filesystem::path& path) {
+  ByteReader r(path);
+  const std::string kind = r.Str("algorithm");
+  if (kind != "ppo") r.Fail("algorithm " + kind + ", expected ppo");
+  const std::string pi = r.Str("policy architecture"), vf = r.Str("value architecture");
+  if (pi != pi_.Describe()) r.Fail("policy architecture " + pi + ", expected " + pi_.Describe());
+  if (vf != vf_.Describe()) r.Fail("value architecture " + vf + ", expected " + vf_.Describe());
+  for (int i = 0; i < 8; ++i) r.F64("hyper-parameters");
+  for (int i = 0; i < 4; ++i) r.U64("hyper-parameters");
+  pi_.params() = r.Floats("policy", pi_.params().size());
+  vf_.params() = r.Floats("value", vf_.params().size());
+  log_std_ = r.Floats("log std", act_dim_);
+  for (Optimizer* o : {&pi_opt_, &vf_opt_, &std_opt_}) {
+    o->m() = r.Floats("optimizer", o->m().size());
+    o->v() = r.Floats("optimizer", o->v().size());
+    o->t() = static_cast<long long>(r.U64("optimizer"));
+  }
+  norm_.mean() = r.Doubles("normaliser mean", obs_dim_);
+  norm_.m2() = r.Doubles("normaliser variance", obs_dim_);
+  norm_.count() = static_cast<long long>(r.U64("normaliser count"));
+  steps_ = static_cast<long long>(r.U64("steps"));
+  iterations_ = static_cast<long long>(r.U64("iterations"));
+  episodes_ = r.U64("episodes");
+  rng_.SetState(r.Str("random state"));
+  r.ExpectEnd();
+}
+
+}  // namespace ft
