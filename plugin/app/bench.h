@@ -65,3 +65,11 @@ struct BenchDdpgOptions {
 nlohmann::json BenchDdpg(const BenchDdpgOptions& options);
 
 }  // namespace ft
+
+namespace ft {
+
+/// Runs a comparison script (`command`, through the shell) and parses the JSON object it prints last.
+/// @throws RuntimeFailure naming `what` when it cannot run, fails, or prints no JSON.
+nlohmann::json RunJsonCommand(const std::string& command, const std::string& what);
+
+}  // namespace ft

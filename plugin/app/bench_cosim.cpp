@@ -73,16 +73,7 @@ nlohmann::json BenchCosim(const BenchCosimOptions& o) {
     // The peers' loop, run right after ours on the same machine.
     const std::string script = BundledFile("scripts/bench/peer_loop.py").string();
     const std::string cmd = o.python + " " + script + " " + s.file.string() + " " + std::to_string(o.repeats);
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (pipe == nullptr) throw RuntimeFailure("bench cosim --python: could not run " + cmd);
-    std::string text;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe) != nullptr) text += buf;
-    const int status = ::pclose(pipe);
-    if (status != 0 || text.find('{') == std::string::npos) {
-      throw RuntimeFailure("bench cosim --python: " + cmd + " failed (status " + std::to_string(status) + ")");
-    }
-    python_us = nlohmann::json::parse(text.substr(text.find('{')))["python_step_us"].get<double>();
+    python_us = RunJsonCommand(cmd, "bench cosim --python")["python_step_us"].get<double>();
   }
   const double bare_us = 1e6 * bare_total / static_cast<double>(bare_steps);
 

@@ -52,16 +52,10 @@ nlohmann::json BenchDdpg(const BenchDdpgOptions& o) {
     const std::string cmd = o.torch + " " + BundledFile("scripts/bench/ddpg_update_torch.py").string() + " --hidden " +
                             hidden + " --batch " + std::to_string(o.batch) + " --obs " + std::to_string(o.obs) +
                             " --act " + std::to_string(o.act);
-    FILE* pipe = ::popen(("OPENBLAS_CORETYPE= OPENBLAS_L2_SIZE= OMP_NUM_THREADS=1 " + cmd).c_str(), "r");
-    if (pipe == nullptr) throw RuntimeFailure("bench ddpg --torch: could not run " + cmd);
-    std::string text;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe) != nullptr) text += buf;
-    const int status = ::pclose(pipe);
-    if (status != 0 || text.find('{') == std::string::npos) {
-      throw RuntimeFailure("bench ddpg --torch: " + cmd + " failed (status " + std::to_string(status) + ")");
-    }
-    const double torch_rate = nlohmann::json::parse(text.substr(text.find('{')))["updates_per_s"].get<double>();
+    // OpenBLAS's core-type override slows current builds: unset for this command alone, one thread.
+    const double torch_rate =
+        RunJsonCommand("env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE OMP_NUM_THREADS=1 " + cmd, "bench ddpg --torch")
+            ["updates_per_s"].get<double>();
     out["torch_updates_per_s"] = torch_rate;
     out["ratio_to_torch"] = rate / torch_rate;
     std::printf("  PyTorch (same update, 1 thread): %.0f updates/s; ours is %.2fx\n", torch_rate, rate / torch_rate);

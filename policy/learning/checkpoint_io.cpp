@@ -107,45 +107,42 @@ std::string ByteReader::Str(const char* what) {
   pos_ += n;
   return s;
 }
-Eigen::VectorXf ByteReader::Floats(const char* what, Eigen::Index expected) {
+template <class Vec>
+Vec ByteReader::ReadVector(const char* what, Eigen::Index expected) {
+  using Scalar = typename Vec::Scalar;
   const std::uint64_t n = U64(what);
   if (expected >= 0 && n != static_cast<std::uint64_t>(expected)) {
     Fail(std::string(what) + ": " + std::to_string(n) + " values, expected " + std::to_string(expected));
   }
-  if (n > (end_ - pos_) / sizeof(float)) Fail(std::string(what) + ": truncated");
-  Eigen::VectorXf v(static_cast<Eigen::Index>(n));
-  Raw(v.data(), sizeof(float) * n, what);
+  if (n > (end_ - pos_) / sizeof(Scalar)) Fail(std::string(what) + ": truncated");
+  Vec v(static_cast<Eigen::Index>(n));
+  Raw(v.data(), sizeof(Scalar) * n, what);
   return v;
+}
+
+template <class Mat>
+Mat ByteReader::ReadMatrix(const char* what, Eigen::Index rows, Eigen::Index cols) {
+  const std::uint64_t r = U64(what), c = U64(what);
+  if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols)) {
+    Fail(std::string(what) + ": " + std::to_string(r) + "x" + std::to_string(c) + ", expected " +
+         std::to_string(rows) + "x" + std::to_string(cols));
+  }
+  Mat m(rows, cols);
+  Raw(m.data(), sizeof(typename Mat::Scalar) * static_cast<size_t>(m.size()), what);
+  return m;
+}
+
+Eigen::VectorXf ByteReader::Floats(const char* what, Eigen::Index expected) {
+  return ReadVector<Eigen::VectorXf>(what, expected);
 }
 Eigen::MatrixXf ByteReader::FloatsM(const char* what, Eigen::Index rows, Eigen::Index cols) {
-  const std::uint64_t r = U64(what), c = U64(what);
-  if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols)) {
-    Fail(std::string(what) + ": " + std::to_string(r) + "x" + std::to_string(c) + ", expected " +
-         std::to_string(rows) + "x" + std::to_string(cols));
-  }
-  Eigen::MatrixXf m(rows, cols);
-  Raw(m.data(), sizeof(float) * static_cast<size_t>(m.size()), what);
-  return m;
+  return ReadMatrix<Eigen::MatrixXf>(what, rows, cols);
 }
 Eigen::VectorXd ByteReader::Doubles(const char* what, Eigen::Index expected) {
-  const std::uint64_t n = U64(what);
-  if (expected >= 0 && n != static_cast<std::uint64_t>(expected)) {
-    Fail(std::string(what) + ": " + std::to_string(n) + " values, expected " + std::to_string(expected));
-  }
-  if (n > (end_ - pos_) / sizeof(double)) Fail(std::string(what) + ": truncated");
-  Eigen::VectorXd v(static_cast<Eigen::Index>(n));
-  Raw(v.data(), sizeof(double) * n, what);
-  return v;
+  return ReadVector<Eigen::VectorXd>(what, expected);
 }
 Eigen::MatrixXd ByteReader::DoublesM(const char* what, Eigen::Index rows, Eigen::Index cols) {
-  const std::uint64_t r = U64(what), c = U64(what);
-  if (r != static_cast<std::uint64_t>(rows) || c != static_cast<std::uint64_t>(cols)) {
-    Fail(std::string(what) + ": " + std::to_string(r) + "x" + std::to_string(c) + ", expected " +
-         std::to_string(rows) + "x" + std::to_string(cols));
-  }
-  Eigen::MatrixXd m(rows, cols);
-  Raw(m.data(), sizeof(double) * static_cast<size_t>(m.size()), what);
-  return m;
+  return ReadMatrix<Eigen::MatrixXd>(what, rows, cols);
 }
 void ByteReader::ExpectEnd() {
   if (pos_ != end_) Fail(std::to_string(end_ - pos_) + " unexpected bytes at the end");

@@ -50,6 +50,10 @@ class ByteReader {
 
  private:
   void Raw(void* p, size_t n, const char* what);
+  template <class Vec>
+  Vec ReadVector(const char* what, Eigen::Index expected);
+  template <class Mat>
+  Mat ReadMatrix(const char* what, Eigen::Index rows, Eigen::Index cols);
   std::string file_, data_;
   size_t pos_ = 0, end_ = 0;
 };
