@@ -28,7 +28,8 @@ target_link_libraries(ft_guard_probe PRIVATE Eigen3::Eigen)
 ft_pure_target(ft_guard_probe)
 
 # The SUMO session: the only code that talks to SUMO.
-add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/session_traci.cpp sumo/sumo_process.cpp)
+add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/session_traci.cpp sumo/sumo_process.cpp
+                           sumo/geo.cpp)
 target_include_directories(ft_sumo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp PROJ::proj)
 ft_target_defaults(ft_sumo)
@@ -42,9 +43,9 @@ ft_target_defaults(ft_scenario)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp)
+add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp)
 target_include_directories(ft_app PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
+target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml)
 ft_target_defaults(ft_app)
 
 add_executable(frenettrack app/main.cpp)

@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev              # metrics and bench JSON
   libgtest-dev libgmock-dev       # tests
   libbenchmark-dev                # micro-benchmarks
+  xvfb xauth                      # sumo-gui replays and screenshots in headless tests
 )
 
 missing=()

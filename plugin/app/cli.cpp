@@ -13,6 +13,8 @@
 
 #include "plugin/app/bench.h"
 #include "plugin/app/frenet_csv.h"
+#include "plugin/app/recording.h"
+#include "plugin/app/replay.h"
 #include "plugin/app/test_runner.h"
 #include "plugin/app/version.h"
 #include "plugin/app/metrics_json.h"
@@ -55,7 +57,6 @@ struct RunOptions {
 
 int CmdRun(const RunOptions& o) {
   if (!o.policy.empty()) NotBuiltYet("run --policy (learned controllers)");
-  if (!o.record.empty()) NotBuiltYet("run --record");
 
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
   const Scenario scenario = Scenario::Load(path);
@@ -74,10 +75,23 @@ int CmdRun(const RunOptions& o) {
   so.server = o.traci_server;
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
   auto controller = MakeController(controller_name, ControllerConfig{scenario.ego.vehicle, scenario.ego.actuator});
+  eo.gui = o.gui;
+  std::unique_ptr<RecordingWriter> recorder;
+  if (!o.record.empty()) {
+    recorder = std::make_unique<RecordingWriter>(o.record);
+    eo.extra_sumo_args = {"--fcd-output", recorder->fcd_partial().string(), "--precision", "6"};
+  }
   auto session = CreateSession(so);
   Episode episode(*session, scenario, eo);
-  const RunOutcome r = RunEpisode(episode, *controller, seed);
+  const RunOutcome r = RunEpisode(episode, *controller, seed, [&](const EpisodeStep& step, const ControlAction& a) {
+    if (recorder) recorder->AddStep(step, episode.vehicle(), a);
+  });
   session->Close();
+  if (recorder) {
+    RecordingInfo info{scenario.file, seed, controller_name, episode.target_speed(), episode.plant_actuator().lag,
+                       episode.plant_actuator().delay};
+    recorder->Finish(info, MetricsToJson(r.metrics), episode);
+  }
 
   const Metrics& m = r.metrics;
   std::printf("scenario   %s (seed %llu, %s)\n", scenario.file.c_str(), static_cast<unsigned long long>(seed),
@@ -95,6 +109,7 @@ int CmdRun(const RunOptions& o) {
   std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
               m.control_step_us);
   if (!o.json.empty()) WriteFileAtomic(o.json, MetricsToJson(m).dump(2) + "\n");
+  if (recorder) std::printf("recorded   %s\n", o.record.c_str());
   return kExitOk;
 }
 
@@ -175,12 +190,14 @@ int RunCli(int argc, char** argv) {
   cmd_train->add_flag("--resume", flag, "Continue from the last checkpoint in --out");
   cmd_train->callback([] { NotBuiltYet("`frenettrack train`"); });
 
+  ReplayOptions replay;
   CLI::App* cmd_replay = app.add_subcommand("replay", "Replay a recording, optionally in sumo-gui");
-  cmd_replay->add_option("dir", text, "Recording folder")->required();
-  cmd_replay->add_flag("--gui", flag, "Show in sumo-gui");
-  cmd_replay->add_option("--screenshots", out_dir, "Write screenshots to this folder");
-  cmd_replay->add_option("--screenshot-every", number, "Steps between screenshots");
-  cmd_replay->callback([] { NotBuiltYet("`frenettrack replay`"); });
+  cmd_replay->add_option("dir", replay.dir, "Recording folder (from run --record)")->required();
+  cmd_replay->add_flag("--gui", replay.gui, "Show in sumo-gui");
+  cmd_replay->add_option("--screenshots", replay.screenshots, "Write screenshots to this folder (with --gui)");
+  cmd_replay->add_option("--screenshot-every", replay.screenshot_every, "Steps between screenshots")
+      ->check(CLI::Range(1, 1000000));
+  cmd_replay->callback([&] { action = [&] { return RunReplay(replay); }; });
 
   TestOptions test_options;
   CLI::App* cmd_test = app.add_subcommand("test", "Run scenario files with pass/fail criteria");

@@ -51,7 +51,9 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
 EpisodeStep Episode::Reset(std::uint64_t seed) {
   wall0_ = Now();
   seed_ = seed;
-  session_.Load(BuildSumoArgs(scenario_, seed));
+  std::vector<std::string> args = BuildSumoArgs(scenario_, seed);
+  args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
+  session_.Load(args);
   const EgoSpec& ego = scenario_.ego;
   session_.AddRoute("ft_ego_route", ego.route);
   VehicleTypeSpec type;
@@ -90,6 +92,14 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   }
   session_.SubscribeNearby(options_.ego_id, options_.neighbour_range);
   other_hints_.clear();
+  if (options_.gui) {
+    std::vector<std::pair<double, double>> shape;
+    const ReferenceLine& line = reference_.line;
+    for (double d = 0.0; d <= line.length(); d += 2.0) shape.emplace_back(line.At(d).x, line.At(d).y);
+    session_.AddPolygon("ft_reference", shape, "0,120,255", 0.4);
+    session_.GuiTrack(options_.ego_id);
+    session_.GuiZoom(600.0);
+  }
   t0_ = session_.Time();
   acc_.Reset();
   steps_ = 0;
@@ -131,6 +141,16 @@ EpisodeStep Episode::Step(const ControlAction& action) {
   EpisodeStep out = Observe(false);
   control_s_ += (c1 - c0) + (Now() - c2);
   return out;
+}
+
+EpisodeStep Episode::StepTo(const VehicleState& next) {
+  if (done_) throw RuntimeFailure("Episode::StepTo called after the episode ended; call Reset first");
+  vehicle_->Reset(next);
+  PlaceEgo();
+  const double c1 = Now();
+  session_.Step();
+  sumo_s_ += Now() - c1;
+  return Observe(false);
 }
 
 TrafficContext Episode::Traffic(const TrackingState& s) {
@@ -237,6 +257,11 @@ EpisodeStep Episode::Observe(bool first) {
     out.reason = "time limit";
   }
   done_ = out.terminated || out.truncated;
+  if (options_.gui && !first) {
+    // Green on the line, red at half a metre or more.
+    const double e = std::min(1.0, std::abs(s.l) / 0.5);
+    session_.SetColor(options_.ego_id, static_cast<int>(255 * e), static_cast<int>(255 * (1 - e)), 0);
+  }
   return out;
 }
 
@@ -260,13 +285,14 @@ Metrics Episode::CurrentMetrics() const {
 
 namespace ft {
 
-RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t seed) {
+RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t seed, const StepObserver& observer) {
   controller.Reset();
   EpisodeStep step = episode.Reset(seed);
   RunOutcome out;
   while (!step.terminated && !step.truncated) {
     const ControlAction action = controller.Act(step.state);
     step = episode.Step(action);
+    if (observer) observer(step, action);
   }
   out.reason = step.reason;
   out.metrics = episode.CurrentMetrics();

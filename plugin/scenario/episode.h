@@ -8,6 +8,7 @@
 // SUMO steps to t + dt; collisions and the neighbours are read; the new tracking state is built.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,8 @@ struct EpisodeOptions {
   RewardWeights reward;
   double neighbour_range = 100.0;  ///< m around the ego that SUMO reports
   std::string ego_id = "ego";
+  std::vector<std::string> extra_sumo_args;  ///< e.g. --fcd-output for recordings
+  bool gui = false;  ///< the session is sumo-gui's: draw the reference, follow the ego, colour it by its error
 };
 
 /// Background traffic seen from the ego, in its reference's Frenet frame.
@@ -60,6 +63,8 @@ class Episode {
   /// Loads the scenario in SUMO with `seed`, inserts the ego and returns the first state.
   EpisodeStep Reset(std::uint64_t seed);
   EpisodeStep Step(const ControlAction& action);
+  /// A replay step: the ego is put at `next` (a recorded state) instead of being driven by the model.
+  EpisodeStep StepTo(const VehicleState& next);
 
   const RouteReference& reference() const { return reference_; }
   const VehicleState& vehicle() const { return vehicle_->state(); }
@@ -107,7 +112,11 @@ struct RunOutcome {
   std::string reason;  ///< why the episode ended
 };
 
+/// Called after each step with the step and the action that led to it.
+using StepObserver = std::function<void(const EpisodeStep&, const ControlAction&)>;
+
 /// Drives one whole episode with `controller`; the metrics carry the controller's name.
-RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t seed);
+RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t seed,
+                      const StepObserver& observer = nullptr);
 
 }  // namespace ft

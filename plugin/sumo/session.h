@@ -92,6 +92,8 @@ class Session {
   virtual void AddPolygon(const std::string& id, const std::vector<std::pair<double, double>>& shape,
                           const std::string& color, double line_width) = 0;
   virtual void SetColor(const std::string& vehicle, int r, int g, int b) = 0;
+  /// SUMO's own network -> lon/lat conversion (for checking ours).
+  virtual std::pair<double, double> ConvertGeo(double x, double y) = 0;
 };
 
 /// @throws InputError for a bad option combination (e.g. --gui with libsumo).

@@ -226,6 +226,12 @@ class SessionImpl final : public Session {
       api::Polygon::add(id, pv, c, false, "reference", 10, line_width);
     });
   }
+  std::pair<double, double> ConvertGeo(double x, double y) override {
+    return Guard("Simulation::convertGeo", "", [&] {
+      const libsumo::TraCIPosition p = api::Simulation::convertGeo(x, y, false);
+      return std::make_pair(p.x, p.y);
+    });
+  }
   void SetColor(const std::string& vehicle, int r, int g, int b) override {
     Guard("Vehicle::setColor", "vehicle " + vehicle, [&] {
       libsumo::TraCIColor c;

@@ -1,0 +1,155 @@
+#include "plugin/app/recording.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "plugin/sumo/geo.h"
+#include "policy/common/atomic_file.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+const char* const kColumns = "t,x,y,heading,v,accel,steering,s,l,l_dot,heading_error,action_steer,action_accel";
+
+std::string Full(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+nlohmann::json LineStringGeoJson(const std::vector<std::pair<double, double>>& xy, const NetFile& net,
+                                 const std::string& name) {
+  const NetLocation& loc = net.location();
+  const Geo geo(loc.proj_parameter, loc.offset_x, loc.offset_y, net.path().string());
+  nlohmann::json coords = nlohmann::json::array();
+  for (const auto& [x, y] : xy) {
+    if (geo.valid()) {
+      const LonLat ll = geo.ToLonLat(x, y);
+      coords.push_back({ll.lon, ll.lat});
+    } else {
+      coords.push_back({x, y});
+    }
+  }
+  nlohmann::json props{{"name", name}};
+  if (!geo.valid()) {
+    props["note"] = "the net has no projection (projParameter \"!\"): coordinates are network metres, not lon/lat";
+  } else {
+    props["projParameter"] = loc.proj_parameter;
+  }
+  return {{"type", "FeatureCollection"},
+          {"features", nlohmann::json::array({{{"type", "Feature"},
+                                               {"properties", props},
+                                               {"geometry", {{"type", "LineString"}, {"coordinates", coords}}}}})}};
+}
+
+RecordingWriter::RecordingWriter(const std::filesystem::path& dir) : dir_(dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw RuntimeFailure(dir.string() + ": cannot create the recording folder: " + ec.message());
+  }
+  csv_ = std::string(kColumns) + "\n";
+}
+
+void RecordingWriter::AddStep(const EpisodeStep& step, const VehicleState& v, const ControlAction& a) {
+  const TrackingState& s = step.state;
+  for (double value : {v.t, v.x, v.y, v.theta, v.v, v.a, v.steer, s.s, s.l, s.l_dot, s.dtheta, a.steer, a.accel}) {
+    csv_ += Full(value);
+    csv_ += ',';
+  }
+  csv_.back() = '\n';
+  path_.emplace_back(v.x, v.y);
+}
+
+void RecordingWriter::Finish(const RecordingInfo& info, const nlohmann::json& metrics, const Episode& episode) {
+  WriteFileAtomic(dir_ / "trajectory.csv", csv_);
+  WriteFileAtomic(dir_ / "metrics.json", metrics.dump(2) + "\n");
+  const nlohmann::json scenario{{"scenario", std::filesystem::absolute(info.scenario).lexically_normal().string()},
+                                {"seed", info.seed},
+                                {"controller", info.controller},
+                                {"speed", info.speed},
+                                {"lag", info.lag},
+                                {"delay", info.delay},
+                                {"format", 1}};
+  WriteFileAtomic(dir_ / "scenario.json", scenario.dump(2) + "\n");
+  const NetFile net = NetFile::Load(episode.scenario().net);
+  WriteFileAtomic(dir_ / "ego.geojson", LineStringGeoJson(path_, net, "ego").dump() + "\n");
+  std::vector<std::pair<double, double>> ref;
+  const ReferenceLine& line = episode.reference().line;
+  for (double s = 0.0; s <= line.length(); s += 1.0) {
+    const ReferencePoint p = line.At(s);
+    ref.emplace_back(p.x, p.y);
+  }
+  WriteFileAtomic(dir_ / "reference.geojson", LineStringGeoJson(ref, net, "reference").dump() + "\n");
+  std::error_code ec;
+  std::filesystem::rename(fcd_partial(), dir_ / "fcd.xml", ec);
+  if (ec) throw RuntimeFailure((dir_ / "fcd.xml").string() + ": could not move SUMO's FCD output into place: " + ec.message());
+}
+
+Recording LoadRecording(const std::filesystem::path& dir) {
+  Recording r;
+  r.dir = dir;
+  const std::string where = dir.string();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw InputError(where + ": not a recording folder (not found)");
+  for (const char* f : {"scenario.json", "trajectory.csv", "fcd.xml", "metrics.json"}) {
+    if (!std::filesystem::is_regular_file(dir / f, ec)) throw InputError(where + ": " + f + " is missing");
+  }
+  try {
+    std::ifstream in(dir / "scenario.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    r.info.scenario = j.at("scenario").get<std::string>();
+    r.info.seed = j.at("seed").get<unsigned long long>();
+    r.info.controller = j.at("controller").get<std::string>();
+    r.info.speed = j.at("speed").get<double>();
+    r.info.lag = j.at("lag").get<double>();
+    r.info.delay = j.at("delay").get<double>();
+  } catch (const std::exception& e) {
+    throw InputError(where + ": scenario.json is not a FrenetTrack recording header (" + std::string(e.what()) + ")");
+  }
+  std::ifstream csv(dir / "trajectory.csv");
+  std::string line;
+  std::getline(csv, line);
+  if (line != kColumns) throw InputError(where + ": trajectory.csv: expected the header " + std::string(kColumns));
+  long line_no = 1;
+  while (std::getline(csv, line)) {
+    ++line_no;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        size_t used = 0;
+        v.push_back(std::stod(cell, &used));
+        if (used != cell.size()) throw std::invalid_argument(cell);
+      } catch (const std::exception&) {
+        throw InputError(where + ": trajectory.csv: line " + std::to_string(line_no) + ": '" + cell +
+                         "' is not a number");
+      }
+    }
+    if (v.size() != 13) {
+      throw InputError(where + ": trajectory.csv: line " + std::to_string(line_no) + ": expected 13 columns, got " +
+                       std::to_string(v.size()));
+    }
+    RecordedStep st;
+    st.state.t = v[0];
+    st.state.x = v[1];
+    st.state.y = v[2];
+    st.state.theta = v[3];
+    st.state.v = v[4];
+    st.state.a = v[5];
+    st.state.steer = v[6];
+    st.s = v[7];
+    st.l = v[8];
+    r.steps.push_back(st);
+  }
+  if (r.steps.empty()) throw InputError(where + ": trajectory.csv has no steps");
+  return r;
+}
+
+}  // namespace ft

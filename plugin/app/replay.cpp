@@ -1,0 +1,118 @@
+#include "plugin/app/replay.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "plugin/app/recording.h"
+#include "plugin/scenario/episode.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+using Positions = std::map<std::pair<std::string, std::string>, std::pair<double, double>>;  // (time, id) -> xy
+
+Positions ReadFcd(const std::filesystem::path& file, const std::string& where) {
+  pugi::xml_document doc;
+  if (!doc.load_file(file.c_str())) throw InputError(where + ": " + file.filename().string() + " is not readable XML");
+  const pugi::xml_node root = doc.child("fcd-export");
+  if (!root) throw InputError(where + ": " + file.filename().string() + " is not SUMO FCD output (no <fcd-export>)");
+  Positions p;
+  for (const pugi::xml_node ts : root.children("timestep")) {
+    const std::string t = ts.attribute("time").value();
+    for (const pugi::xml_node v : ts.children("vehicle")) {
+      p[{t, v.attribute("id").value()}] = {v.attribute("x").as_double(), v.attribute("y").as_double()};
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+int RunReplay(const ReplayOptions& o) {
+  const Recording rec = LoadRecording(o.dir);
+  const Scenario scenario = Scenario::Load(rec.info.scenario);
+  const Positions recorded = ReadFcd(rec.dir / "fcd.xml", rec.dir.string());
+  if (!o.screenshots.empty()) {
+    if (!o.gui) throw InputError("--screenshots needs --gui (they are sumo-gui's)");
+    std::error_code ec;
+    std::filesystem::create_directories(o.screenshots, ec);
+    if (ec) throw RuntimeFailure(o.screenshots + ": cannot create the screenshot folder: " + ec.message());
+  }
+  if (o.screenshot_every < 1) throw InputError("--screenshot-every: expected at least 1, got " + std::to_string(o.screenshot_every));
+
+  char tmp_template[] = "/tmp/frenettrack-replay-XXXXXX";
+  if (::mkdtemp(tmp_template) == nullptr) throw RuntimeFailure("replay: could not create a temporary folder");
+  const std::filesystem::path tmp = tmp_template;
+  EpisodeOptions eo;
+  eo.speed = rec.info.speed;
+  eo.lag = rec.info.lag;
+  eo.delay = rec.info.delay;
+  eo.extra_sumo_args = {"--fcd-output", (tmp / "fcd.xml").string(), "--precision", "6"};
+  eo.gui = o.gui;
+  SessionOptions so;
+  so.backend = o.gui ? Backend::kTraci : Backend::kLibsumo;
+  so.gui = o.gui;
+  auto session = CreateSession(so);
+  Episode episode(*session, scenario, eo);
+  episode.Reset(rec.info.seed);
+  const VehicleParams& vp = scenario.ego.vehicle;
+  const double front = vp.wheelbase + vp.front_overhang();
+  double ego_dev = 0.0;
+  int shots = 0;
+  size_t k = 0;
+  for (; k < rec.steps.size(); ++k) {
+    const RecordedStep& r = rec.steps[k];
+    const EpisodeStep step = episode.StepTo(r.state);
+    const NearbyVehicle ego = session->GetVehicle("ego");
+    const double fx = r.state.x + front * std::cos(r.state.theta), fy = r.state.y + front * std::sin(r.state.theta);
+    ego_dev = std::max(ego_dev, std::hypot(ego.x - fx, ego.y - fy));
+    if (o.gui) {
+      if (!o.screenshots.empty() && k % static_cast<size_t>(o.screenshot_every) == 0) {
+        char name[64];
+        std::snprintf(name, sizeof name, "step_%05zu.png", k);
+        session->GuiScreenshot((std::filesystem::path(o.screenshots) / name).string(), o.width, o.height);
+        ++shots;
+      }
+    }
+    if (step.terminated || step.truncated) {
+      ++k;
+      break;
+    }
+  }
+  session->Close();
+  const Positions replayed = ReadFcd(tmp / "fcd.xml", tmp.string());
+  std::error_code ec;
+  std::filesystem::remove_all(tmp, ec);
+
+  long compared = 0, missing = 0;
+  double worst = 0.0;
+  std::string first_bad;
+  for (const auto& [key, xy] : recorded) {
+    const auto it = replayed.find(key);
+    if (it == replayed.end()) {
+      ++missing;
+      if (first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is missing";
+      continue;
+    }
+    ++compared;
+    const double d = std::hypot(it->second.first - xy.first, it->second.second - xy.second);
+    if (d > worst) worst = d;
+    if (d > 1e-3 && first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is " + std::to_string(d) + " m off";
+  }
+  const bool reproduced = missing == 0 && worst <= 1e-3 && replayed.size() == recorded.size() && ego_dev <= 1e-3;
+  std::printf("replay     %s: %zu of %zu recorded steps (%s, seed %llu)\n", o.dir.c_str(), k, rec.steps.size(),
+              rec.info.scenario.c_str(), rec.info.seed);
+  std::printf("ego        at most %.2e m from its recorded position (front bumper, as SUMO reports it)\n", ego_dev);
+  std::printf("traffic    %ld vehicle positions compared with the recorded FCD, max deviation %.2e m%s\n", compared,
+              worst, missing > 0 ? (", " + std::to_string(missing) + " missing").c_str() : "");
+  if (shots > 0) std::printf("screenshots %d written to %s\n", shots, o.screenshots.c_str());
+  std::printf("%s\n", reproduced ? "reproduced" : ("DIVERGED: " + (first_bad.empty() ? std::string("FCD sizes differ") : first_bad)).c_str());
+  return reproduced ? 0 : 1;
+}
+
+}  // namespace ft
