@@ -36,9 +36,10 @@ ft_target_defaults(ft_sumo)
 
 # Scenarios and episodes: files in, SUMO through ft_sumo.
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/scenario.cpp
-                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp)
+                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp)
 target_include_directories(ft_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml)
+target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml
+                      nlohmann_json::nlohmann_json)
 ft_target_defaults(ft_scenario)
 
 # The command line on top.

@@ -21,6 +21,7 @@ ft_add_test(cli_test unit SOURCES app/cli_test.cpp LIBS ft_app)
 add_dependencies(cli_test frenettrack)
 ft_add_test(scenario_test unit SOURCES scenario/scenario_test.cpp LIBS ft_scenario)
 ft_add_test(plain_run_test sumo SOURCES scenario/plain_run_test.cpp LIBS ft_scenario)
+ft_add_test(gps_track_test unit SOURCES scenario/gps_track_test.cpp LIBS ft_scenario)
 
 ft_add_test(geometry_test unit SOURCES geometry/reference_line_test.cpp geometry/path_matcher_test.cpp
                                        geometry/frenet_test.cpp LIBS ft_geometry)

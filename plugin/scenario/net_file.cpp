@@ -2,6 +2,7 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <set>
@@ -145,6 +146,33 @@ bool NetFile::Reachable(const std::string& from, const std::string& to) const {
     }
   }
   return false;
+}
+
+std::vector<const NetEdge*> NetFile::NormalEdges() const {
+  std::vector<const NetEdge*> out;
+  for (const auto& [id, edge] : edges_) {
+    if (!edge.internal()) out.push_back(&edge);
+  }
+  return out;
+}
+
+std::vector<std::string> NetFile::ShortestPath(const std::string& from, const std::string& to) const {
+  std::map<std::string, std::string> parent{{from, ""}};
+  std::deque<std::string> queue{from};
+  while (!queue.empty()) {
+    const std::string edge = queue.front();
+    queue.pop_front();
+    if (edge == to && edge != from) break;
+    const auto [begin, end] = successors_.equal_range(edge);
+    for (auto it = begin; it != end; ++it) {
+      if (parent.emplace(it->second, edge).second) queue.push_back(it->second);
+    }
+  }
+  if (parent.count(to) == 0 || to == from) return {};
+  std::vector<std::string> path;
+  for (std::string e = to; e != from; e = parent[e]) path.push_back(e);
+  std::reverse(path.begin(), path.end());
+  return path;
 }
 
 size_t NetFile::normal_edge_count() const {

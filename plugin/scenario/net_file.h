@@ -53,6 +53,10 @@ class NetFile {
   bool Reachable(const std::string& from, const std::string& to) const;
   const std::vector<NetConnection>& connections() const { return connections_; }
   size_t normal_edge_count() const;
+  std::vector<const NetEdge*> NormalEdges() const;
+  /// Fewest-edges path from `from` to `to` following connections: the edges after `from`, `to` included;
+  /// empty when there is none.
+  std::vector<std::string> ShortestPath(const std::string& from, const std::string& to) const;
 
  private:
   std::filesystem::path path_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "plugin/scenario/gps_track.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/errors.h"
@@ -38,8 +39,9 @@ void ReadVehicle(YamlMap& m, VehicleParams* v) {
   }
 }
 
-void ReadEgo(YamlMap& m, EgoSpec* ego) {
+void ReadEgo(YamlMap& m, const std::filesystem::path& scenario_file, EgoSpec* ego) {
   if (auto route = m.StringList("route")) ego->route = *route;
+  if (auto track = m.String("track")) ego->track = Resolve(scenario_file, *track);
   ego->from = m.String("from").value_or("");
   ego->to = m.String("to").value_or("");
   ego->lane = static_cast<int>(m.Integer("lane", 0, 64).value_or(0));
@@ -55,8 +57,10 @@ void ReadEgo(YamlMap& m, EgoSpec* ego) {
 
   const bool has_route = m.Has("route");
   const bool has_from_to = !ego->from.empty() || !ego->to.empty();
-  if (has_route == has_from_to) {
-    throw InputError(m.Where("route") + ": expected either ego.route (a list of edge ids) or ego.from + ego.to");
+  const bool has_track = !ego->track.empty();
+  if (static_cast<int>(has_route) + static_cast<int>(has_from_to) + static_cast<int>(has_track) != 1) {
+    throw InputError(m.Where("route") +
+                     ": expected one of ego.route (a list of edge ids), ego.from + ego.to, or ego.track (a GPS track)");
   }
   if (has_route && ego->route.empty()) throw InputError(m.Where("route") + ": expected at least one edge id");
   if (has_from_to && (ego->from.empty() || ego->to.empty())) {
@@ -157,6 +161,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     }
   }
   auto ego = top.Map("ego");
+  const bool ego_depart_pos_given = ego && ego->Has("depart_pos");
   if (!ego) throw InputError(file + ": ego: required key missing (with ego.route or ego.from + ego.to)");
   s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
   s.duration = top.Number("duration", 0.001, 86400.0);
@@ -187,7 +192,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
       throw InputError(file + ": policy: file not found: " + s.policy.string());
     }
   }
-  ReadEgo(*ego, &s.ego);
+  ReadEgo(*ego, s.file, &s.ego);
   top.Finish();
 
   std::error_code ec;
@@ -195,6 +200,12 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     throw InputError(file + ": net: file not found: " + s.net.string());
   }
   const NetFile net_file = NetFile::Load(s.net);
+  if (!s.ego.track.empty()) {
+    const TrackMatch m = MatchGpsTrack(net_file, s.ego.track, file + ": ego.track");
+    s.ego.route = m.route;
+    s.ego.lane = m.lane;
+    if (!ego_depart_pos_given) s.ego.depart_pos = m.depart_pos;
+  }
   CheckRouteAgainstNet(s, net_file);
   return s;
 }

@@ -17,6 +17,7 @@ namespace ft {
 struct EgoSpec {
   std::vector<std::string> route;  ///< edge ids; empty when from/to are given
   std::string from, to;            ///< routed by SUMO when route is empty
+  std::filesystem::path track;     ///< a GPS track (CSV lon,lat or GeoJSON) matched to route, lane and position
   int lane = 0;
   double depart_pos = 0.0;  ///< m along the first edge
   double speed = 10.0;      ///< desired speed, m/s

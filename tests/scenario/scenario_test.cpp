@@ -94,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"seed_fraction", kNet + "ego: {route: [e1]}\nseed: 1.5\n", "seed: expected a whole number"},
         BadCase{"route_not_list", kNet + "ego: {route: e1}\n", "ego.route: expected a list of strings"},
         BadCase{"route_empty", kNet + "ego: {route: []}\n", "ego.route: expected at least one edge id"},
-        BadCase{"route_and_from", kNet + "ego: {route: [e1], from: e1, to: e2}\n", "expected either ego.route"},
+        BadCase{"route_and_from", kNet + "ego: {route: [e1], from: e1, to: e2}\n", "expected one of ego.route"},
         BadCase{"from_without_to", kNet + "ego: {from: e1}\n", "ego.to: expected both"},
         BadCase{"edge_not_in_net", kNet + "ego: {route: [e1, zz]}\n", "ego.route[1]: edge 'zz' is not in the net"},
         BadCase{"internal_edge", kNet + "ego: {route: [':n1_2']}\n", "junction-internal"},
