@@ -14,6 +14,7 @@
 #include "plugin/scenario/scenario.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/common/parse.h"
 
 namespace ft {
 namespace {
@@ -29,16 +30,6 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   }
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
-}
-
-bool ParseNumber(const std::string& text, double* out) {
-  try {
-    size_t used = 0;
-    *out = std::stod(text, &used);
-    return used == text.size() && std::isfinite(*out);
-  } catch (const std::exception&) {
-    return false;
-  }
 }
 
 std::string Num(double v) {
@@ -76,7 +67,7 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = SplitCsv(line);
     double first = 0.0;
-    if (line_no == 1 && !cells.empty() && !ParseNumber(cells[0], &first)) continue;  // a header row
+    if (line_no == 1 && !cells.empty() && !ParseFinite(cells[0], &first)) continue;  // a header row
     if (cells.size() < required || cells.size() > names.size()) {
       throw InputError(input.string() + ": line " + std::to_string(line_no) + ": expected " +
                        std::to_string(required) + " to " + std::to_string(names.size()) + " columns (" +
@@ -85,7 +76,7 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
     }
     std::vector<double> v(names.size(), NAN);
     for (size_t c = 0; c < cells.size(); ++c) {
-      if (!ParseNumber(cells[c], &v[c])) {
+      if (!ParseFinite(cells[c], &v[c])) {
         throw InputError(input.string() + ": line " + std::to_string(line_no) + ": column '" + names[c] +
                          "': expected a finite number, got '" + cells[c] + "'");
       }

@@ -8,6 +8,7 @@
 #include "plugin/sumo/geo.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/common/parse.h"
 
 namespace ft {
 namespace {
@@ -123,14 +124,12 @@ Recording LoadRecording(const std::filesystem::path& dir) {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) {
-      try {
-        size_t used = 0;
-        v.push_back(std::stod(cell, &used));
-        if (used != cell.size()) throw std::invalid_argument(cell);
-      } catch (const std::exception&) {
+      double value = 0.0;
+      if (!ParseFinite(cell, &value)) {
         throw InputError(where + ": trajectory.csv: line " + std::to_string(line_no) + ": '" + cell +
-                         "' is not a number");
+                         "' is not a finite number");
       }
+      v.push_back(value);
     }
     if (v.size() != 13) {
       throw InputError(where + ": trajectory.csv: line " + std::to_string(line_no) + ": expected 13 columns, got " +

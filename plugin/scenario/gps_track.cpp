@@ -10,21 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "policy/common/errors.h"
+#include "policy/common/parse.h"
 
 namespace ft {
 namespace {
 
 constexpr double kMaxDistance = 10.0;
-
-bool Number(const std::string& text, double* out) {
-  try {
-    size_t used = 0;
-    *out = std::stod(text, &used);
-    return used == text.size() && std::isfinite(*out);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 struct Nearest {
   const NetEdge* edge = nullptr;
@@ -87,8 +78,8 @@ std::vector<LonLat> ReadGpsTrack(const std::filesystem::path& file, const std::s
       if (line.empty()) continue;
       const auto comma = line.find(',');
       double lon = 0, lat = 0;
-      const bool ok = comma != std::string::npos && Number(line.substr(0, comma), &lon) &&
-                      Number(line.substr(comma + 1, line.find(',', comma + 1) - comma - 1), &lat);
+      const bool ok = comma != std::string::npos && ParseFinite(line.substr(0, comma), &lon) &&
+                      ParseFinite(line.substr(comma + 1, line.find(',', comma + 1) - comma - 1), &lat);
       if (!ok) {
         if (n == 1) continue;  // a header
         throw InputError(where + ": " + file.string() + ": line " + std::to_string(n) + ": expected lon,lat, got '" +
