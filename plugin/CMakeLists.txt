@@ -36,7 +36,8 @@ ft_target_defaults(ft_sumo)
 
 # Scenarios and episodes: files in, SUMO through ft_sumo.
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/scenario.cpp
-                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp)
+                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
+                               scenario/sumo_env.cpp)
 target_include_directories(ft_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml
                       nlohmann_json::nlohmann_json)
@@ -44,7 +45,7 @@ ft_target_defaults(ft_scenario)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp)
+add_library(ft_app STATIC app/cli.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp)
 target_include_directories(ft_app PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml)
 ft_target_defaults(ft_app)

@@ -4,6 +4,7 @@ add_library(ft_policy STATIC
   classic/classic_controller.cpp classic/local_reference.cpp classic/linear_model.cpp classic/qp_admm.cpp
   classic/pure_pursuit.cpp classic/stanley.cpp classic/lqr.cpp classic/mpc.cpp
   learning/observation.cpp learning/mlp.cpp learning/optim.cpp learning/components.cpp learning/environment.cpp learning/checkpoint_io.cpp learning/ddpg.cpp learning/train_loop.cpp learning/ppo.cpp
+  learning/learned_controller.cpp
   controller_factory.cpp)
 target_include_directories(ft_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ft_policy PUBLIC Eigen3::Eigen)

@@ -41,7 +41,8 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const Contro
   if (std::find(classic.begin(), classic.end(), name) != classic.end()) return MakeClassicController(name, config);
   const auto& all = ControllerNames();
   if (std::find(all.begin(), all.end(), name) != all.end()) {
-    throw InputError("controller '" + name + "': learned controllers are not built yet");
+    throw InputError("controller '" + name + "': a learned controller is built from its policy file "
+                     "(LearnedController), not by name alone");
   }
   std::string known;
   for (const auto& n : all) known += (known.empty() ? "" : ", ") + n;

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <functional>
@@ -15,6 +16,7 @@
 #include "plugin/app/frenet_csv.h"
 #include "plugin/app/recording.h"
 #include "plugin/app/replay.h"
+#include "plugin/app/train.h"
 #include "plugin/app/test_runner.h"
 #include "plugin/app/version.h"
 #include "plugin/app/metrics_json.h"
@@ -24,6 +26,7 @@
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
+#include "policy/learning/learned_controller.h"
 
 namespace ft {
 namespace {
@@ -31,8 +34,9 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitRuntime = 3;
-// Until a trained policy ships, `run` drives the ego with the strongest classic controller.
-constexpr const char* kDefaultController = "mpc";
+// `run` with no controller drives with the bundled trained policy (DDPG on the Frenet observation).
+constexpr const char* kDefaultController = "ddpg";
+constexpr const char* kBundledPolicy = "policy/models/ddpg_frenet.policy";
 
 std::string OneLine(std::string text) {
   for (char& c : text) {
@@ -56,7 +60,6 @@ struct RunOptions {
 };
 
 int CmdRun(const RunOptions& o) {
-  if (!o.policy.empty()) NotBuiltYet("run --policy (learned controllers)");
 
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
   const Scenario scenario = Scenario::Load(path);
@@ -74,7 +77,23 @@ int CmdRun(const RunOptions& o) {
   so.gui = o.gui;
   so.server = o.traci_server;
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
-  auto controller = MakeController(controller_name, ControllerConfig{scenario.ego.vehicle, scenario.ego.actuator});
+  std::unique_ptr<Controller> controller;
+  const auto& classic = ClassicControllerNames();
+  if (std::find(classic.begin(), classic.end(), controller_name) != classic.end()) {
+    if (!o.policy.empty()) throw InputError("--policy: " + controller_name + " is a classic controller; it takes no policy");
+    controller = MakeController(controller_name, ControllerConfig{scenario.ego.vehicle, scenario.ego.actuator});
+  } else {
+    std::string policy = !o.policy.empty() ? o.policy : scenario.policy.string();
+    if (policy.empty() && controller_name == "ddpg") policy = BundledFile(kBundledPolicy).string();
+    const auto& all = ControllerNames();
+    if (std::find(all.begin(), all.end(), controller_name) == all.end()) {
+      MakeController(controller_name, ControllerConfig{});  // throws: unknown, with the list of names
+    }
+    if (policy.empty()) {
+      throw InputError("--controller " + controller_name + ": a learned controller needs --policy FILE (from train)");
+    }
+    controller = std::make_unique<LearnedController>(controller_name, policy, scenario.ego.vehicle);
+  }
   eo.gui = o.gui;
   std::unique_ptr<RecordingWriter> recorder;
   if (!o.record.empty()) {
@@ -170,7 +189,6 @@ int RunCli(int argc, char** argv) {
   std::string text, out_dir;
   long long number = 0;
   double value = 0.0;
-  bool flag = false;
 
   CLI::App* cmd_eval = app.add_subcommand("eval", "Evaluate controllers over scenarios and seeds");
   cmd_eval->add_option("--scenarios", files, "Scenario files")->required();
@@ -184,11 +202,12 @@ int RunCli(int argc, char** argv) {
   cmd_eval->add_option("--plots", out_dir, "Write PNG figures to this folder");
   cmd_eval->callback([] { NotBuiltYet("`frenettrack eval`"); });
 
+  TrainOptions train;
   CLI::App* cmd_train = app.add_subcommand("train", "Train a learned controller over road networks");
-  cmd_train->add_option("config", text, "Training config (.yaml)")->required();
-  cmd_train->add_option("--out", out_dir, "Output folder")->required();
-  cmd_train->add_flag("--resume", flag, "Continue from the last checkpoint in --out");
-  cmd_train->callback([] { NotBuiltYet("`frenettrack train`"); });
+  cmd_train->add_option("config", train.config, "Training config (.yaml)")->required();
+  cmd_train->add_option("--out", train.out, "Output folder")->required();
+  cmd_train->add_flag("--resume", train.resume, "Continue from the last checkpoint in --out");
+  cmd_train->callback([&] { action = [&] { return RunTrain(train); }; });
 
   ReplayOptions replay;
   CLI::App* cmd_replay = app.add_subcommand("replay", "Replay a recording, optionally in sumo-gui");

@@ -48,6 +48,12 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
   other_matcher_ = std::make_unique<PathMatcher>(reference_.line);
 }
 
+void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
+  speed_ = speed;
+  actuator_ = actuator;
+  vehicle_ = std::make_unique<VehicleModel>(options_.model, scenario_.ego.vehicle, actuator_);
+}
+
 EpisodeStep Episode::Reset(std::uint64_t seed) {
   wall0_ = Now();
   seed_ = seed;

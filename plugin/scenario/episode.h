@@ -60,6 +60,8 @@ class Episode {
   /// Reads the net and builds the route reference once; SUMO starts at the first Reset().
   Episode(Session& session, const Scenario& scenario, const EpisodeOptions& options);
 
+  /// Changes the desired speed and the ego's real actuator for the next Reset (domain randomisation).
+  void SetConditions(double speed, const ActuatorParams& actuator);
   /// Loads the scenario in SUMO with `seed`, inserts the ego and returns the first state.
   EpisodeStep Reset(std::uint64_t seed);
   EpisodeStep Step(const ControlAction& action);

@@ -38,9 +38,11 @@ void Rng::SetState(const std::string& state) {
   have_spare_ = spare != 0;
 }
 
+// Zeroed, not just allocated: unfilled slots go into checkpoints, which must be the same bytes every time.
 ReplayBuffer::ReplayBuffer(int capacity, int obs_dim, int act_dim)
-    : obs(obs_dim, capacity), next_obs(obs_dim, capacity), action(act_dim, capacity), reward(capacity),
-      done(capacity), capacity_(capacity) {}
+    : obs(Eigen::MatrixXd::Zero(obs_dim, capacity)), next_obs(Eigen::MatrixXd::Zero(obs_dim, capacity)),
+      action(Eigen::MatrixXf::Zero(act_dim, capacity)), reward(Eigen::VectorXf::Zero(capacity)),
+      done(Eigen::VectorXf::Zero(capacity)), capacity_(capacity) {}
 
 void ReplayBuffer::Add(const Eigen::VectorXd& o, const Eigen::VectorXf& a, double r, const Eigen::VectorXd& next,
                        bool terminated) {

@@ -249,6 +249,51 @@ void Ddpg::Save(const std::filesystem::path& path) const {
   w.Save(path);
 }
 
+void Ddpg::SavePolicy(const std::filesystem::path& path) const {
+  ByteWriter w;
+  w.Str("ddpg-policy");
+  w.Str(actor_.Describe());
+  w.Floats(actor_.params());
+  Normalizer& n = const_cast<Normalizer&>(norm_);
+  w.Doubles(n.mean());
+  w.Doubles(n.m2());
+  w.U64(static_cast<std::uint64_t>(n.count()));
+  w.Save(path);
+}
+
+std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim) {
+  ByteReader r(path);
+  const std::string kind = r.Str("algorithm");
+  if (kind == "ddpg-policy") {
+    DdpgConfig c;
+    const std::string arch = r.Str("actor architecture");
+    ParseArchitecture(arch, &c.hidden, &c.activation);
+    c.buffer = c.batch;
+    c.learning_starts = c.batch;
+    auto agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
+    if (arch != agent->actor_.Describe()) r.Fail("actor architecture " + arch + ", expected " + agent->actor_.Describe());
+    agent->actor_.params() = r.Floats("actor", agent->actor_.params().size());
+    agent->norm_.mean() = r.Doubles("normaliser mean", obs_dim);
+    agent->norm_.m2() = r.Doubles("normaliser variance", obs_dim);
+    agent->norm_.count() = static_cast<long long>(r.U64("normaliser count"));
+    r.ExpectEnd();
+    return agent;
+  }
+  if (kind != "ddpg" && kind != "td3") r.Fail("algorithm " + kind + ", expected ddpg or td3");
+  DdpgConfig c = kind == "td3" ? DdpgConfig::Td3() : DdpgConfig();
+  ParseArchitecture(r.Str("actor architecture"), &c.hidden, &c.activation);
+  r.Str("critic architecture");
+  r.U64("obs_dim");
+  r.U64("act_dim");
+  for (int i = 0; i < 12; ++i) r.F64("hyper-parameters");
+  c.batch = static_cast<int>(r.U64("batch"));
+  c.buffer = static_cast<int>(r.U64("buffer"));
+  c.learning_starts = static_cast<int>(r.U64("learning_starts"));
+  auto agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
+  agent->Load(path);
+  return agent;
+}
+
 void Ddpg::Load(const std::filesystem::path& path) {
   // Into a copy first: a file that fails half-way leaves this agent as it was.
   Ddpg next(*this);

@@ -58,7 +58,12 @@ class Ddpg {
   void Update();
   void ResetNoise() { noise_.Reset(); }
 
+  /// Loads a checkpoint into an agent built to its own architecture (for driving with a trained policy).
+  static std::unique_ptr<Ddpg> FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim);
+
   void Save(const std::filesystem::path& path) const;
+  /// The deployable part only: algorithm "ddpg-policy", the actor and the normaliser (no replay).
+  void SavePolicy(const std::filesystem::path& path) const;
   /// @throws InputError for a file that is not a matching checkpoint.
   void Load(const std::filesystem::path& path);
 

@@ -23,6 +23,23 @@ const char* ActivationName(Activation a) {
   return "?";
 }
 
+void ParseArchitecture(const std::string& text, std::vector<int>* hidden, std::string* activation) {
+  const auto space = text.find(' ');
+  std::vector<int> sizes;
+  std::stringstream ss(text.substr(0, space));
+  std::string cell;
+  try {
+    while (std::getline(ss, cell, '-')) sizes.push_back(std::stoi(cell));
+  } catch (const std::exception&) {
+    sizes.clear();
+  }
+  if (space == std::string::npos || sizes.size() < 3) throw InputError("network architecture '" + text + "' is malformed");
+  hidden->assign(sizes.begin() + 1, sizes.end() - 1);
+  const std::string acts = text.substr(space + 1);
+  *activation = acts.substr(0, acts.find(','));
+  ParseActivation(*activation);
+}
+
 template <class Scalar>
 Mlp<Scalar>::Mlp(std::vector<int> sizes, std::vector<Activation> activations)
     : sizes_(std::move(sizes)), activations_(std::move(activations)) {

@@ -20,6 +20,10 @@ enum class Activation { kLinear, kRelu, kTanh };
 Activation ParseActivation(const std::string& name);  ///< "linear", "relu", "tanh"; @throws InputError
 const char* ActivationName(Activation a);
 
+/// The hidden widths and hidden activation of an architecture written by Mlp::Describe()
+/// ("17-64-64-1 relu,relu,tanh" -> {64, 64}, "relu"). @throws InputError when it is not one.
+void ParseArchitecture(const std::string& text, std::vector<int>* hidden, std::string* activation);
+
 template <class Scalar>
 class Mlp {
  public:

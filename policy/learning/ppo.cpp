@@ -250,6 +250,17 @@ void Ppo::Save(const std::filesystem::path& path) const {
   w.Save(path);
 }
 
+std::unique_ptr<Ppo> Ppo::FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim) {
+  ByteReader r(path);
+  const std::string kind = r.Str("algorithm");
+  if (kind != "ppo") r.Fail("algorithm " + kind + ", expected ppo");
+  PpoConfig c;
+  ParseArchitecture(r.Str("policy architecture"), &c.hidden, &c.activation);
+  auto agent = std::make_unique<Ppo>(obs_dim, act_dim, c);
+  agent->Load(path);
+  return agent;
+}
+
 void Ppo::Load(const std::filesystem::path& path) {
   Ppo next(*this);
   next.LoadFrom(path);

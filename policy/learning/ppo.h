@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,7 @@ class Ppo {
   /// The mean action (deterministic policy), clipped to [-1, 1].
   Eigen::VectorXf Act(const Eigen::VectorXd& obs);
 
+  static std::unique_ptr<Ppo> FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim);
   void Save(const std::filesystem::path& path) const;
   void Load(const std::filesystem::path& path);
 

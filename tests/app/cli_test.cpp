@@ -68,13 +68,11 @@ TEST(Cli, BadValuesAreUsageErrors) {
 
 TEST(Cli, UnbuiltSubcommandsSaySoAndExit2) {
   ExpectUsageError("eval --scenarios a.yaml --controllers pure_pursuit", "not built yet");
-  ExpectUsageError("train cfg.yaml --out dir", "not built yet");
-  ExpectUsageError("run --policy p.bin", "not built yet");
   ExpectUsageError("bench frenet --length 5", "--length");
 }
 
 TEST(Cli, RunRefusesFlagsItCannotHonourYet) {
-  ExpectUsageError("run --controller ddpg", "learned controllers are not built yet");
+  ExpectUsageError("run --controller td3", "a learned controller needs --policy FILE");
   ExpectUsageError("run --controller bang_bang", "unknown controller 'bang_bang'");
   ExpectUsageError("run --gui", "--gui needs --backend traci");
 }

@@ -16,7 +16,7 @@ TEST_P(BundledScenario, RunsToTheRouteEndWithoutIncident) {
   TempDir dir;
   const auto json = dir.path() / "m.json";
   const CommandResult r = RunFrenettrack("run " + (SourceDir() / "scenarios" / (GetParam() + ".yaml")).string() +
-                                         " --json " + json.string());
+                                         " --controller mpc --json " + json.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(json);
   const nlohmann::json m = nlohmann::json::parse(in);
@@ -34,7 +34,21 @@ TEST_P(BundledScenario, RunsToTheRouteEndWithoutIncident) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BundledScenario,
-                         ::testing::Values("default", "hairpin", "ring", "highway", "urban"));
+                         ::testing::Values("default", "hairpin", "ring", "highway", "urban", "geo_road"));
+
+TEST(BundledPolicy, DefaultRunDrivesWithTheTrainedDdpgPolicy) {
+  TempDir dir;
+  const auto json = dir.path() / "m.json";
+  const CommandResult r = RunFrenettrack("run --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["controller"].get<std::string>(), "ddpg");
+  EXPECT_TRUE(m["completed"].get<bool>());
+  EXPECT_EQ(m["collisions"].get<long>(), 0);
+  EXPECT_EQ(m["off_lane_steps"].get<long>(), 0);
+  EXPECT_LT(m["lateral_rmse_m"].get<double>(), 0.1);
+}
 
 }  // namespace
 }  // namespace ft::test

@@ -54,7 +54,7 @@ TEST(PlainRun, CliDefaultRunDrivesTheEgoAndPrintsSummary) {
   const CommandResult r = RunFrenettrack("run");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("scenarios/default.yaml (seed 42, libsumo)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("controller mpc"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("controller ddpg"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("route end after"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("route completed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 collisions"), std::string::npos) << r.out;

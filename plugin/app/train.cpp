@@ -1,0 +1,240 @@
+#include "plugin/app/train.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "plugin/scenario/sumo_env.h"
+#include "plugin/scenario/yaml_reader.h"
+#include "policy/common/atomic_file.h"
+#include "policy/common/errors.h"
+#include "policy/learning/learned_controller.h"
+#include "policy/learning/train_loop.h"
+
+namespace ft {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+struct TrainConfig {
+  std::string algorithm = "ddpg";
+  std::vector<Scenario> scenarios, eval_scenarios;
+  long long steps = 100000;
+  long long checkpoint_every = 10000;
+  long long eval_every = 20000;
+  std::uint64_t seed = 1;
+  Randomisation randomisation;
+  DdpgConfig ddpg;
+  PpoConfig ppo;
+  RewardWeights reward;
+};
+
+std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, double hi) {
+  auto v = m.StringList(key);
+  if (!v) return {-1.0, -1.0};
+  if (v->size() != 2) throw InputError(m.Where(key) + ": expected [min, max]");
+  double a = 0, b = 0;
+  try {
+    a = std::stod((*v)[0]);
+    b = std::stod((*v)[1]);
+  } catch (const std::exception&) {
+    throw InputError(m.Where(key) + ": expected two numbers");
+  }
+  if (!(a >= lo && b <= hi && a <= b)) {
+    throw InputError(m.Where(key) + ": expected lo <= hi within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return {a, b};
+}
+
+TrainConfig LoadConfig(const std::string& path) {
+  TrainConfig c;
+  YamlMap top = YamlMap::LoadFile(path);
+  const auto base = std::filesystem::path(path).parent_path();
+  c.algorithm = top.String("algorithm").value_or("ddpg");
+  const std::vector<std::string> algos{"ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian"};
+  if (std::find(algos.begin(), algos.end(), c.algorithm) == algos.end()) {
+    throw InputError(top.Where("algorithm") + ": expected ddpg, td3, ppo, ddpg_cartesian or ppo_cartesian, got '" +
+                     c.algorithm + "'");
+  }
+  const auto scenarios = [&](const char* key) {
+    std::vector<Scenario> out;
+    for (const std::string& f : top.StringList(key).value_or(std::vector<std::string>{})) {
+      const auto p = std::filesystem::path(f).is_absolute() ? std::filesystem::path(f) : base / f;
+      out.push_back(Scenario::Load(p.lexically_normal()));
+    }
+    return out;
+  };
+  c.scenarios = scenarios("scenarios");
+  if (c.scenarios.empty()) throw InputError(top.Where("scenarios") + ": expected at least one training scenario");
+  c.eval_scenarios = scenarios("eval_scenarios");
+  c.steps = top.Integer("steps", 1, 100000000).value_or(c.steps);
+  c.checkpoint_every = top.Integer("checkpoint_every", 100, 100000000).value_or(c.checkpoint_every);
+  c.eval_every = top.Integer("eval_every", 100, 100000000).value_or(c.eval_every);
+  c.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
+  if (auto r = top.Map("randomize")) {
+    c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
+    c.randomisation.lag = Range(*r, "lag", 0.0, 5.0);
+    c.randomisation.delay = Range(*r, "delay", 0.0, 5.0);
+    r->Finish();
+  }
+  if (c.algorithm == "td3") c.ddpg = DdpgConfig::Td3();
+  if (auto d = top.Map("ddpg")) {
+    if (auto h = d->StringList("hidden")) {
+      c.ddpg.hidden.clear();
+      for (const auto& x : *h) c.ddpg.hidden.push_back(std::stoi(x));
+    }
+    c.ddpg.actor_lr = d->Number("actor_lr", 1e-7, 1.0).value_or(c.ddpg.actor_lr);
+    c.ddpg.critic_lr = d->Number("critic_lr", 1e-7, 1.0).value_or(c.ddpg.critic_lr);
+    c.ddpg.gamma = d->Number("gamma", 0.0, 0.9999).value_or(c.ddpg.gamma);
+    c.ddpg.tau = d->Number("tau", 1e-6, 1.0).value_or(c.ddpg.tau);
+    c.ddpg.batch = static_cast<int>(d->Integer("batch", 1, 65536).value_or(c.ddpg.batch));
+    c.ddpg.buffer = static_cast<int>(d->Integer("buffer", 1, 100000000).value_or(c.ddpg.buffer));
+    c.ddpg.learning_starts = static_cast<int>(d->Integer("learning_starts", 1, 100000000).value_or(c.ddpg.learning_starts));
+    c.ddpg.noise_sigma = d->Number("noise_sigma", 0.0, 2.0).value_or(c.ddpg.noise_sigma);
+    c.ddpg.reward_scale = d->Number("reward_scale", 1e-6, 1e6).value_or(c.ddpg.reward_scale);
+    d->Finish();
+  }
+  if (auto p = top.Map("ppo")) {
+    c.ppo.rollout = static_cast<int>(p->Integer("rollout", 1, 10000000).value_or(c.ppo.rollout));
+    c.ppo.lr = p->Number("lr", 1e-7, 1.0).value_or(c.ppo.lr);
+    c.ppo.gamma = p->Number("gamma", 0.0, 0.9999).value_or(c.ppo.gamma);
+    p->Finish();
+  }
+  c.ddpg.seed = c.ppo.seed = c.seed;
+  try {
+    c.ddpg.Validate();
+    c.ppo.Validate();
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  top.Finish();
+  return c;
+}
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, (static_cast<int>(s) / 60) % 60);
+  return buf;
+}
+
+}  // namespace
+
+int RunTrain(const TrainOptions& o) {
+  const TrainConfig cfg = LoadConfig(o.config);
+  const std::filesystem::path out = o.out;
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw RuntimeFailure(o.out + ": cannot create the output folder: " + ec.message());
+  const auto ckpt = out / "checkpoint.ckpt", best = out / "best.ckpt", state = out / "state.json",
+             log = out / "log.csv";
+  if (!o.resume && std::filesystem::exists(ckpt)) {
+    throw InputError(o.out + ": holds a training already (checkpoint.ckpt); use --resume or another --out");
+  }
+
+  auto session = CreateSession(Backend::kLibsumo);
+  const ObservationKind kind = ObservationFor(cfg.algorithm);
+  SumoEnvironment env(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward);
+  std::unique_ptr<Ddpg> ddpg;
+  std::unique_ptr<Ppo> ppo;
+  if (IsPpo(cfg.algorithm)) {
+    ppo = std::make_unique<Ppo>(env.obs_dim(), 1, cfg.ppo);
+  } else {
+    ddpg = std::make_unique<Ddpg>(env.obs_dim(), 1, cfg.ddpg);
+  }
+  double best_rmse = INFINITY;
+  std::string csv = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
+  if (o.resume) {
+    if (!std::filesystem::exists(ckpt)) throw InputError(o.out + ": nothing to resume (no checkpoint.ckpt)");
+    if (ppo) ppo->Load(ckpt);
+    else ddpg->Load(ckpt);
+    std::ifstream s(state);
+    const nlohmann::json j = nlohmann::json::parse(s);
+    best_rmse = j.value("best_eval_lateral_rmse_m", INFINITY);
+    std::ifstream l(log);
+    std::stringstream ls;
+    ls << l.rdbuf();
+    csv = ls.str();
+  }
+  const auto steps_done = [&] { return ppo ? ppo->steps() : ddpg->steps(); };
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const auto t0 = std::chrono::steady_clock::now();
+  const long long start = steps_done();
+  double last_return = NAN;
+  const auto save = [&] {
+    if (ppo) ppo->Save(ckpt);
+    else ddpg->Save(ckpt);
+    WriteFileAtomic(log, csv);
+    WriteFileAtomic(state, nlohmann::json{{"steps", steps_done()}, {"best_eval_lateral_rmse_m",
+                                           std::isfinite(best_rmse) ? nlohmann::json(best_rmse) : nlohmann::json()}}
+                               .dump(2) + "\n");
+  };
+  const auto evaluate = [&](double* ret) {
+    const std::vector<Scenario>& list = cfg.eval_scenarios.empty() ? cfg.scenarios : cfg.eval_scenarios;
+    SumoEnvironment eval(*session, list, kind, Randomisation{}, cfg.reward);
+    double rmse = 0.0, total = 0.0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      Eigen::VectorXd obs = eval.Reset(1000000 + i);
+      for (;;) {
+        const EnvStep st = eval.Step(ppo ? ppo->Act(obs) : ddpg->Act(obs, false));
+        total += st.reward;
+        obs = st.obs;
+        if (st.terminated || st.truncated) break;
+      }
+      rmse += eval.current().CurrentMetrics().lateral_rmse_m;
+    }
+    *ret = total / static_cast<double>(list.size());
+    return rmse / static_cast<double>(list.size());
+  };
+  long long next_ckpt = (steps_done() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
+  long long next_eval = (steps_done() / cfg.eval_every + 1) * cfg.eval_every;
+  while (steps_done() < cfg.steps && !g_stop) {
+    const long long chunk = std::min<long long>({1000, cfg.steps - steps_done(), next_ckpt - steps_done()});
+    if (ppo) {
+      last_return = ppo->Iterate(env, cfg.seed);
+    } else {
+      last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = static_cast<double>(steps_done() - start) / std::max(wall, 1e-9);
+    double eval_return = NAN, eval_rmse = NAN;
+    if (steps_done() >= next_eval || steps_done() >= cfg.steps) {
+      eval_rmse = evaluate(&eval_return);
+      next_eval += cfg.eval_every;
+      if (eval_rmse < best_rmse) {
+        best_rmse = eval_rmse;
+        if (ppo) ppo->Save(best);
+        else ddpg->SavePolicy(best);
+      }
+    }
+    char row[256];
+    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps_done(), wall, rate, last_return,
+                  eval_return, eval_rmse);
+    csv += row;
+    const int filled = static_cast<int>(30.0 * static_cast<double>(steps_done()) / static_cast<double>(cfg.steps));
+    std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m ",
+                 std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
+                 steps_done(), cfg.steps, rate, Duration(static_cast<double>(cfg.steps - steps_done()) / std::max(rate, 1e-9)).c_str(),
+                 last_return, best_rmse);
+    if (steps_done() >= next_ckpt) {
+      save();
+      next_ckpt += cfg.checkpoint_every;
+    }
+  }
+  save();
+  session->Close();
+  std::fprintf(stderr, "\n");
+  std::printf("train      %s: %lld steps of %s%s; best eval lateral RMSE %.4f m\n", o.out.c_str(), steps_done(),
+              cfg.algorithm.c_str(), g_stop ? " (stopped by a signal, checkpoint saved)" : "", best_rmse);
+  return 0;
+}
+
+}  // namespace ft

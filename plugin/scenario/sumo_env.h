@@ -1,0 +1,41 @@
+#pragma once
+// The learning environment over SUMO: episodes drawn from a list of scenarios, with the desired speed and
+// the steering actuator randomised per episode; the action is the learned steering residual
+// (MapLearnedAction), the observation the Frenet or Cartesian one, the reward the Episode's.
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "plugin/scenario/episode.h"
+#include "policy/learning/environment.h"
+#include "policy/learning/observation.h"
+
+namespace ft {
+
+struct Randomisation {
+  std::pair<double, double> speed{0.0, 0.0};  ///< m/s; (0, 0) = each scenario's own
+  std::pair<double, double> lag{-1.0, -1.0};  ///< s; negative = each scenario's own
+  std::pair<double, double> delay{-1.0, -1.0};
+};
+
+class SumoEnvironment final : public Environment {
+ public:
+  SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
+                  const Randomisation& randomisation, const RewardWeights& reward);
+  int obs_dim() const override { return ObservationSize(kind_); }
+  int act_dim() const override { return 1; }
+  Eigen::VectorXd Reset(std::uint64_t seed) override;
+  EnvStep Step(const Eigen::VectorXf& action) override;
+  /// The episode now running (for its metrics).
+  Episode& current() { return *episodes_[current_]; }
+
+ private:
+  ObservationKind kind_;
+  Randomisation rand_;
+  std::vector<std::unique_ptr<Episode>> episodes_;
+  size_t current_ = 0;
+  TrackingState state_;
+};
+
+}  // namespace ft

@@ -1,0 +1,44 @@
+#include "policy/learning/learned_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "policy/common/errors.h"
+
+namespace ft {
+
+ObservationKind ObservationFor(const std::string& name) {
+  return name.find("_cartesian") != std::string::npos ? ObservationKind::kCartesian : ObservationKind::kFrenet;
+}
+
+bool IsPpo(const std::string& name) { return name.rfind("ppo", 0) == 0; }
+
+ControlAction MapLearnedAction(float a, const TrackingState& s, const VehicleParams& vehicle) {
+  // Feed-forward from the curvature one wheelbase ahead of the rear axle (where the front wheels are).
+  const int i = std::clamp(static_cast<int>(std::lround(vehicle.wheelbase / std::max(s.preview_step, 1e-3))), 0,
+                           kPreviewPoints - 1);
+  const double ff = std::atan(vehicle.wheelbase * s.preview[static_cast<size_t>(i)].kappa);
+  ControlAction c;
+  c.steer = std::clamp(ff + static_cast<double>(std::clamp(a, -1.0f, 1.0f)) * kResidualSteer, -vehicle.max_steer,
+                       vehicle.max_steer);
+  c.accel = LongitudinalAccel(s, vehicle, LongitudinalGains());
+  return c;
+}
+
+LearnedController::LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle)
+    : name_(name), vehicle_(vehicle), obs_kind_(ObservationFor(name)) {
+  const int obs = ObservationSize(obs_kind_);
+  if (IsPpo(name)) {
+    ppo_ = Ppo::FromCheckpoint(policy, obs, 1);
+  } else {
+    ddpg_ = Ddpg::FromCheckpoint(policy, obs, 1);
+  }
+}
+
+ControlAction LearnedController::Act(const TrackingState& state) {
+  BuildObservation(obs_kind_, state, &obs_);
+  const Eigen::VectorXf a = ppo_ ? ppo_->Act(obs_) : ddpg_->Act(obs_, false);
+  return MapLearnedAction(a(0), state, vehicle_);
+}
+
+}  // namespace ft

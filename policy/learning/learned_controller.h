@@ -1,0 +1,46 @@
+#pragma once
+// Learned steering on the tracking state. The policy sees the Frenet or the Cartesian observation
+// (observation.h) and outputs a in [-1, 1]: the steering command is the curvature feed-forward of the
+// road just ahead plus a * kResidualSteer, clamped (a residual on geometry the reference already knows).
+// Speed stays with the shared longitudinal law (curvature cap, gap keeping), as for every controller.
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+
+#include "policy/classic/classic_controller.h"
+#include "policy/learning/ddpg.h"
+#include "policy/learning/observation.h"
+#include "policy/learning/ppo.h"
+
+namespace ft {
+
+/// The steering residual's range, rad: a small range keeps exploration and corrections smooth.
+constexpr double kResidualSteer = 0.15;
+
+/// The action -> command mapping shared by training and driving.
+ControlAction MapLearnedAction(float a, const TrackingState& s, const VehicleParams& vehicle);
+
+class LearnedController final : public Controller {
+ public:
+  /// `name` is one of ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian; `policy` a checkpoint written by
+  /// `frenettrack train`. @throws InputError when the file does not hold that kind of policy.
+  LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle);
+  std::string name() const override { return name_; }
+  ControlAction Act(const TrackingState& state) override;
+
+ private:
+  std::string name_;
+  VehicleParams vehicle_;
+  ObservationKind obs_kind_;
+  std::unique_ptr<Ddpg> ddpg_;
+  std::unique_ptr<Ppo> ppo_;
+  Eigen::VectorXd obs_;
+};
+
+/// ddpg, td3, ppo -> Frenet; *_cartesian -> Cartesian.
+ObservationKind ObservationFor(const std::string& name);
+bool IsPpo(const std::string& name);
+
+}  // namespace ft
