@@ -17,6 +17,7 @@
 #include "plugin/app/recording.h"
 #include "plugin/app/replay.h"
 #include "plugin/app/train.h"
+#include "plugin/app/eval.h"
 #include "plugin/app/test_runner.h"
 #include "plugin/app/version.h"
 #include "plugin/app/metrics_json.h"
@@ -43,10 +44,6 @@ std::string OneLine(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   }
   return text;
-}
-
-[[noreturn]] void NotBuiltYet(const std::string& what) {
-  throw InputError(what + " is not built yet in this version of frenettrack");
 }
 
 struct RunOptions {
@@ -184,23 +181,20 @@ int RunCli(int argc, char** argv) {
   cmd_run->add_option("--json", run.json, "Write the metrics JSON to this file");
   cmd_run->callback([&] { action = [&] { return CmdRun(run); }; });
 
-  // Registered so that --help shows the whole interface; each says so when it is not built yet.
-  std::vector<std::string> files;
-  std::string text, out_dir;
-  long long number = 0;
-  double value = 0.0;
-
+  EvalOptions ev;
   CLI::App* cmd_eval = app.add_subcommand("eval", "Evaluate controllers over scenarios and seeds");
-  cmd_eval->add_option("--scenarios", files, "Scenario files")->required();
-  cmd_eval->add_option("--controllers", text, "Comma-separated controller names")->required();
-  cmd_eval->add_option("--policy", out_dir, "Trained policy file");
-  cmd_eval->add_option("--seeds", number, "Number of seeds");
-  cmd_eval->add_option("--speed", value, "Ego target speed(s), m/s");
-  cmd_eval->add_option("--lag", value, "Steering lag(s), s");
-  cmd_eval->add_option("--delay", value, "Steering delay(s), s");
-  cmd_eval->add_option("--json", out_dir, "Write all metrics to this JSON file");
-  cmd_eval->add_option("--plots", out_dir, "Write PNG figures to this folder");
-  cmd_eval->callback([] { NotBuiltYet("`frenettrack eval`"); });
+  cmd_eval->add_option("--scenarios", ev.scenarios, "Scenario files")->required()->check(CLI::ExistingFile);
+  cmd_eval->add_option("--controllers", ev.controllers, "Comma-separated controller names")->required()->delimiter(',');
+  cmd_eval->add_option("--policy", ev.policies, "Policy file for the learned controllers, or name=FILE,...")
+      ->delimiter(',');
+  cmd_eval->add_option("--seeds", ev.seeds, "Seeds 1..N per condition (default 5)")->check(CLI::Range(1, 1000));
+  cmd_eval->add_option("--speed", ev.speeds, "Ego target speeds, m/s (comma-separated)")->delimiter(',')
+      ->check(CLI::Range(0.5, 70.0));
+  cmd_eval->add_option("--lag", ev.lags, "Steering lags, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
+  cmd_eval->add_option("--delay", ev.delays, "Steering delays, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
+  cmd_eval->add_option("--json", ev.json, "Write all metrics to this JSON file");
+  cmd_eval->add_option("--plots", ev.plots, "Write PNG figures to this folder (not built yet)");
+  cmd_eval->callback([&] { action = [&] { return RunEval(ev); }; });
 
   TrainOptions train;
   CLI::App* cmd_train = app.add_subcommand("train", "Train a learned controller over road networks");
@@ -305,7 +299,7 @@ int RunCli(int argc, char** argv) {
         if (!bench_args.empty()) throw InputError("bench track: takes no positional arguments");
         result = BenchTrack(bench_track);
       } else {
-        NotBuiltYet("`frenettrack bench " + bench_kind + "`");
+        throw InputError("bench: unknown kind '" + bench_kind + "'");
       }
       if (!bench_json.empty()) WriteFileAtomic(bench_json, result.dump(2) + "\n");
       return kExitOk;

@@ -66,8 +66,12 @@ TEST(Cli, BadValuesAreUsageErrors) {
   ExpectUsageError("run /no/such/scenario.yaml", "/no/such/scenario.yaml");
 }
 
-TEST(Cli, UnbuiltSubcommandsSaySoAndExit2) {
-  ExpectUsageError("eval --scenarios a.yaml --controllers pure_pursuit", "not built yet");
+TEST(Cli, EvalAndBenchArgumentErrors) {
+  const std::string scenario = (SourceDir() / "scenarios/default.yaml").string();
+  ExpectUsageError("eval --scenarios /no/such.yaml --controllers pure_pursuit", "/no/such.yaml");
+  ExpectUsageError("eval --scenarios " + scenario + " --controllers bang_bang", "unknown controller 'bang_bang'");
+  ExpectUsageError("eval --scenarios " + scenario + " --controllers td3", "needs a policy");
+  ExpectUsageError("eval --scenarios " + scenario + " --controllers mpc --plots figs", "--plots is not built yet");
   ExpectUsageError("bench frenet --length 5", "--length");
 }
 

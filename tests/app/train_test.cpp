@@ -8,6 +8,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/common/test_util.h"
 
 namespace ft::test {
@@ -107,6 +109,28 @@ TEST(Train, BadConfigsAreClearErrors) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
   }
   EXPECT_EQ(RunFrenettrack("train " + dir.Write("ok.yaml", Config(100)).string() + " --out " + out + " --resume").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+TEST(Eval, EveryControllerSeedAndConditionIsOneJsonEntry) {
+  TempDir dir;
+  const auto json = dir.path() / "e.json";
+  const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/geo_road.yaml").string() +
+                                         " --controllers ddpg,lqr --seeds 2 --speed 10,14 --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.size(), 2u * 2u * 2u);
+  for (const auto& m : j) {
+    EXPECT_TRUE(m["completed"].get<bool>());
+    EXPECT_TRUE(m.contains("speed") && m.contains("lag") && m.contains("delay"));
+  }
+  EXPECT_NE(r.out.find("| geo_road | 14.0 | 0.20/0.10 |"), std::string::npos) << r.out;
 }
 
 }  // namespace
