@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev       # tests
   libbenchmark-dev                # micro-benchmarks
   xvfb xauth                      # sumo-gui replays and screenshots in headless tests
+  gnuplot-nox                     # eval --plots (pngcairo)
 )
 
 missing=()

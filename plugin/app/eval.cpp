@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "plugin/app/cli.h"
 #include "plugin/app/metrics_json.h"
+#include "plugin/app/plots.h"
 #include "plugin/scenario/episode.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
@@ -38,7 +41,11 @@ std::string PolicyFor(const std::string& controller, const std::vector<std::stri
 }  // namespace
 
 int RunEval(const EvalOptions& o) {
-  if (!o.plots.empty()) throw InputError("eval --plots is not built yet in this version of frenettrack");
+  if (!o.plots.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.plots, ec);
+    if (ec) throw RuntimeFailure(o.plots + ": cannot create the plot folder: " + ec.message());
+  }
   if (o.seeds < 1) throw InputError("--seeds: expected at least 1, got " + std::to_string(o.seeds));
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(Scenario::Load(f));
@@ -57,6 +64,10 @@ int RunEval(const EvalOptions& o) {
   };
   std::map<std::string, std::map<std::string, Cell>> table;  // row (scenario, condition) -> controller -> cell
   std::vector<std::string> row_order;
+  // For the figures: seed 1 of the first condition of each scenario, per controller.
+  std::map<std::string, std::vector<PlotSeries>> paths, errors;
+  std::map<std::string, std::vector<std::pair<double, double>>> references;
+  std::map<std::string, std::string> logs;  // learned controller -> its training log
   for (const Scenario& s : scenarios) {
     const std::vector<double> speeds = o.speeds.empty() ? std::vector<double>{s.ego.speed} : o.speeds;
     const std::vector<double> lags = o.lags.empty() ? std::vector<double>{s.ego.actuator.lag} : o.lags;
@@ -77,11 +88,34 @@ int RunEval(const EvalOptions& o) {
             if (std::find(classic.begin(), classic.end(), name) != classic.end()) {
               c = MakeController(name, ControllerConfig{s.ego.vehicle, s.ego.actuator});
             } else {
-              c = std::make_unique<LearnedController>(name, PolicyFor(name, o.policies), s.ego.vehicle);
+              const std::filesystem::path policy = PolicyFor(name, o.policies);
+              c = std::make_unique<LearnedController>(name, policy.string(), s.ego.vehicle);
+              // Its training curve: log.csv beside it (a train --out folder) or <stem>_training_log.csv.
+              for (const auto& candidate : {policy.parent_path() / "log.csv",
+                                            policy.parent_path() / (policy.stem().string() + "_training_log.csv")}) {
+                if (std::filesystem::exists(candidate)) logs[name] = candidate.string();
+              }
             }
             Cell& cell = table[row][name];
+            const bool first_condition = v == speeds.front() && lag == lags.front() && delay == delays.front();
             for (int seed = 1; seed <= o.seeds; ++seed) {
-              const RunOutcome r = RunEpisode(episode, *c, static_cast<std::uint64_t>(seed));
+              PlotSeries path{name, {}}, error{name, {}};
+              const bool keep = !o.plots.empty() && seed == 1 && first_condition;
+              const RunOutcome r = RunEpisode(episode, *c, static_cast<std::uint64_t>(seed),
+                                              [&](const EpisodeStep& st, const ControlAction&) {
+                                                if (!keep) return;
+                                                path.points.emplace_back(st.state.x, st.state.y);
+                                                error.points.emplace_back(st.state.s, st.state.l);
+                                              });
+              if (keep) {
+                const std::string key = s.file.stem().string();
+                paths[key].push_back(path);
+                errors[key].push_back(error);
+                if (references[key].empty()) {
+                  const ReferenceLine& line = episode.reference().line;
+                  for (double d = 0.0; d <= line.length(); d += 1.0) references[key].emplace_back(line.At(d).x, line.At(d).y);
+                }
+              }
               nlohmann::json j = MetricsToJson(r.metrics);
               j["speed"] = v;
               j["lag"] = lag;
@@ -120,6 +154,39 @@ int RunEval(const EvalOptions& o) {
     std::printf("\n");
   }
   if (!o.json.empty()) WriteFileAtomic(o.json, results.dump(2) + "\n");
+  if (!o.plots.empty()) {
+    const std::filesystem::path dir = o.plots;
+    int written = 0;
+    for (auto& [key, series] : paths) {
+      std::vector<PlotSeries> with_ref{{"reference", references[key]}};
+      with_ref.insert(with_ref.end(), series.begin(), series.end());
+      PlotLines(dir / ("path_" + key + ".png"), "Tracked path, " + key, "x (m)", "y (m)", with_ref, true);
+      PlotLines(dir / ("lateral_error_" + key + ".png"), "Lateral error along the reference, " + key, "s (m)",
+                "l (m, rear axle)", errors[key]);
+      written += 2;
+    }
+    std::vector<PlotSeries> curves;
+    for (const auto& [name, file] : logs) {
+      PlotSeries curve{name, {}};
+      std::ifstream in(file);
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line)) {
+        // steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+        if (cells.size() == 6 && cells[5] != "nan") curve.points.emplace_back(std::stod(cells[0]), std::stod(cells[5]));
+      }
+      if (!curve.points.empty()) curves.push_back(curve);
+    }
+    if (!curves.empty()) {
+      PlotLines(dir / "training_curves.png", "Held-out lateral RMSE during training", "environment steps",
+                "lateral RMSE (m)", curves);
+      ++written;
+    }
+    std::printf("plots      %d figures in %s\n", written, o.plots.c_str());
+  }
   return 0;
 }
 

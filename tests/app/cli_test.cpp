@@ -71,7 +71,6 @@ TEST(Cli, EvalAndBenchArgumentErrors) {
   ExpectUsageError("eval --scenarios /no/such.yaml --controllers pure_pursuit", "/no/such.yaml");
   ExpectUsageError("eval --scenarios " + scenario + " --controllers bang_bang", "unknown controller 'bang_bang'");
   ExpectUsageError("eval --scenarios " + scenario + " --controllers td3", "needs a policy");
-  ExpectUsageError("eval --scenarios " + scenario + " --controllers mpc --plots figs", "--plots is not built yet");
   ExpectUsageError("bench frenet --length 5", "--length");
 }
 

@@ -135,3 +135,22 @@ TEST(Eval, EveryControllerSeedAndConditionIsOneJsonEntry) {
 
 }  // namespace
 }  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+TEST(Eval, PlotsArePngFigures) {
+  TempDir dir;
+  const auto figs = dir.path() / "figs";
+  const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/geo_road.yaml").string() +
+                                         " --controllers ddpg,mpc --seeds 1 --plots " + figs.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"path_geo_road.png", "lateral_error_geo_road.png", "training_curves.png"}) {
+    const std::string bytes = Bytes(figs / f);
+    ASSERT_GT(bytes.size(), 5000u) << f;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << f;
+  }
+}
+
+}  // namespace
+}  // namespace ft::test
