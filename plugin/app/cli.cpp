@@ -37,7 +37,6 @@ constexpr int kExitUsage = 2;
 constexpr int kExitRuntime = 3;
 // `run` with no controller drives with the bundled trained policy (DDPG on the Frenet observation).
 constexpr const char* kDefaultController = "ddpg";
-constexpr const char* kBundledPolicy = "policy/models/ddpg_frenet.policy";
 
 std::string OneLine(std::string text) {
   for (char& c : text) {
@@ -81,7 +80,7 @@ int CmdRun(const RunOptions& o) {
     controller = MakeController(controller_name, ControllerConfig{scenario.ego.vehicle, scenario.ego.actuator});
   } else {
     std::string policy = !o.policy.empty() ? o.policy : scenario.policy.string();
-    if (policy.empty() && controller_name == "ddpg") policy = BundledFile(kBundledPolicy).string();
+    if (policy.empty()) policy = BundledPolicy(controller_name);
     const auto& all = ControllerNames();
     if (std::find(all.begin(), all.end(), controller_name) == all.end()) {
       MakeController(controller_name, ControllerConfig{});  // throws: unknown, with the list of names
@@ -148,6 +147,16 @@ std::filesystem::path BundledFile(const std::string& relative) {
     }
   }
   throw RuntimeFailure("bundled file " + relative + " not found next to the binary or in " + kSourceDir);
+}
+
+std::string BundledPolicy(const std::string& controller) {
+  const std::string stem = controller.find("_cartesian") != std::string::npos ? controller : controller + "_frenet";
+  const std::string relative = "policy/models/" + stem + ".policy";
+  std::error_code ec;
+  for (const std::filesystem::path& root : {ExecutableDir() / "..", std::filesystem::path(kSourceDir)}) {
+    if (std::filesystem::exists(root / relative, ec)) return BundledFile(relative).string();
+  }
+  return "";
 }
 
 int RunCli(int argc, char** argv) {

@@ -13,4 +13,8 @@ int RunCli(int argc, char** argv);
 /// first, then in the source tree the binary was built from.
 std::filesystem::path BundledFile(const std::string& relative);
 
+/// The bundled trained policy of a learned controller (policy/models/<name>[_frenet].policy), or "" when
+/// none ships for it.
+std::string BundledPolicy(const std::string& controller);
+
 }  // namespace ft

@@ -33,7 +33,8 @@ std::string PolicyFor(const std::string& controller, const std::vector<std::stri
     }
   }
   if (!any.empty()) return any;
-  if (controller == "ddpg") return BundledFile("policy/models/ddpg_frenet.policy").string();
+  const std::string bundled = BundledPolicy(controller);
+  if (!bundled.empty()) return bundled;
   throw InputError("--policy: " + controller + " is a learned controller and needs a policy (--policy " + controller +
                    "=FILE)");
 }

@@ -36,6 +36,18 @@ TEST_P(BundledScenario, RunsToTheRouteEndWithoutIncident) {
 INSTANTIATE_TEST_SUITE_P(All, BundledScenario,
                          ::testing::Values("default", "hairpin", "ring", "highway", "urban", "geo_road"));
 
+class BundledLearned : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BundledLearned, PolicyLoadsAndDrivesTheHeldOutUrbanLoop) {
+  const CommandResult r =
+      RunFrenettrack("run " + (SourceDir() / "scenarios/urban.yaml").string() + " --controller " + GetParam());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("controller " + GetParam()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ended      "), std::string::npos) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, BundledLearned, ::testing::Values("ddpg", "td3", "ppo", "ddpg_cartesian"));
+
 TEST(BundledPolicy, DefaultRunDrivesWithTheTrainedDdpgPolicy) {
   TempDir dir;
   const auto json = dir.path() / "m.json";
