@@ -70,7 +70,7 @@ TEST(Cli, EvalAndBenchArgumentErrors) {
   const std::string scenario = (SourceDir() / "scenarios/default.yaml").string();
   ExpectUsageError("eval --scenarios /no/such.yaml --controllers pure_pursuit", "/no/such.yaml");
   ExpectUsageError("eval --scenarios " + scenario + " --controllers bang_bang", "unknown controller 'bang_bang'");
-  ExpectUsageError("eval --scenarios " + scenario + " --controllers td3", "needs a policy");
+  ExpectUsageError("eval --scenarios " + scenario + " --controllers td3 --policy /no/such.policy", "/no/such.policy: checkpoint not found");
   ExpectUsageError("bench frenet --length 5", "--length");
 }
 
