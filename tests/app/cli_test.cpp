@@ -75,7 +75,8 @@ TEST(Cli, EvalAndBenchArgumentErrors) {
 }
 
 TEST(Cli, RunRefusesFlagsItCannotHonourYet) {
-  ExpectUsageError("run --controller td3", "a learned controller needs --policy FILE");
+  ExpectUsageError("run --controller td3 --policy /no/such.policy", "/no/such.policy: checkpoint not found");
+  ExpectUsageError("run --controller mpc --policy x.policy", "mpc is a classic controller");
   ExpectUsageError("run --controller bang_bang", "unknown controller 'bang_bang'");
   ExpectUsageError("run --gui", "--gui needs --backend traci");
 }
