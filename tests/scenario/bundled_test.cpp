@@ -46,7 +46,8 @@ TEST_P(BundledLearned, PolicyLoadsAndDrivesTheHeldOutUrbanLoop) {
   EXPECT_NE(r.out.find("ended      "), std::string::npos) << r.out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, BundledLearned, ::testing::Values("ddpg", "td3", "ppo", "ddpg_cartesian"));
+INSTANTIATE_TEST_SUITE_P(Models, BundledLearned,
+                         ::testing::Values("ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian"));
 
 TEST(BundledPolicy, DefaultRunDrivesWithTheTrainedDdpgPolicy) {
   TempDir dir;
