@@ -13,6 +13,7 @@
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/common/parse.h"
 #include "policy/learning/learned_controller.h"
 #include "policy/learning/train_loop.h"
 
@@ -40,12 +41,7 @@ std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, d
   if (!v) return {-1.0, -1.0};
   if (v->size() != 2) throw InputError(m.Where(key) + ": expected [min, max]");
   double a = 0, b = 0;
-  try {
-    a = std::stod((*v)[0]);
-    b = std::stod((*v)[1]);
-  } catch (const std::exception&) {
-    throw InputError(m.Where(key) + ": expected two numbers");
-  }
+  if (!ParseFinite((*v)[0], &a) || !ParseFinite((*v)[1], &b)) throw InputError(m.Where(key) + ": expected two numbers");
   if (!(a >= lo && b <= hi && a <= b)) {
     throw InputError(m.Where(key) + ": expected lo <= hi within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
