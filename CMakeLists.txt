@@ -34,6 +34,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

@@ -17,6 +17,7 @@ packages=(
   libbenchmark-dev                # micro-benchmarks
   xvfb xauth                      # sumo-gui replays and screenshots in headless tests
   gnuplot-nox                     # eval --plots (pngcairo)
+  libopenmpi-dev openmpi-bin      # parallel training rollouts (mpirun -np N frenettrack train ...)
 )
 
 missing=()

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
+#include "plugin/parallel/mpi_world.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/atomic_file.h"
@@ -121,20 +123,44 @@ std::string Duration(double s) {
   return buf;
 }
 
-}  // namespace
+// Parallel rollouts, one round at a time: rank 0 broadcasts the round's size and the behaviour policy,
+// every rank explores its share with its own libsumo, rank 0 learns from its own share as it goes and then
+// from each other rank's transitions in rank order. A fixed schedule: the same seed and number of ranks
+// give the same training, and rounds end on checkpoint boundaries so --resume continues exactly.
+constexpr long long kStepsPerRankRound = 1000;
 
-int RunTrain(const TrainOptions& o) {
-  const TrainConfig cfg = LoadConfig(o.config);
+std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
+  // Kept below 2^31 (SUMO's --seed is an int); rank 0 keeps the single-process sequence.
+  if (rank == 0) return seed;
+  return (seed + static_cast<std::uint64_t>(steps_done) + 0x5bd1e995ULL * static_cast<std::uint64_t>(rank)) % 0x7fffffffULL;
+}
+
+// A rank > 0: acts with the broadcast policy and sends its transitions until rank 0 says stop.
+void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
+  auto session = CreateSession(Backend::kLibsumo);
+  SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward);
+  DdpgConfig acting = cfg.ddpg;
+  acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
+  Ddpg agent(env.obs_dim(), 1, acting);
+  std::vector<long long> control;
+  std::vector<double> behaviour, packed;
+  for (;;) {
+    world.Broadcast(&control);
+    if (control.at(0) == 0) break;
+    world.Broadcast(&behaviour);
+    agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
+    const std::uint64_t seed = RankSeed(cfg.seed, world.rank(), control[1]);
+    agent.ReseedNoise(seed ^ 0x9e3779b97f4a7c15ULL);
+    CollectOffPolicy(agent, env, control[0] / world.size(), seed, &packed);
+    world.Send(packed, 0);
+  }
+  session->Close();
+}
+
+int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world) {
   const std::filesystem::path out = o.out;
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw RuntimeFailure(o.out + ": cannot create the output folder: " + ec.message());
   const auto ckpt = out / "checkpoint.ckpt", best = out / "best.ckpt", state = out / "state.json",
              log = out / "log.csv";
-  if (!o.resume && std::filesystem::exists(ckpt)) {
-    throw InputError(o.out + ": holds a training already (checkpoint.ckpt); use --resume or another --out");
-  }
-
   auto session = CreateSession(Backend::kLibsumo);
   const ObservationKind kind = ObservationFor(cfg.algorithm);
   SumoEnvironment env(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward);
@@ -148,7 +174,6 @@ int RunTrain(const TrainOptions& o) {
   double best_rmse = INFINITY;
   std::string csv = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
   if (o.resume) {
-    if (!std::filesystem::exists(ckpt)) throw InputError(o.out + ": nothing to resume (no checkpoint.ckpt)");
     if (ppo) ppo->Load(ckpt);
     else ddpg->Load(ckpt);
     std::ifstream s(state);
@@ -190,14 +215,30 @@ int RunTrain(const TrainOptions& o) {
     *ret = total / static_cast<double>(list.size());
     return rmse / static_cast<double>(list.size());
   };
+  const long long ranks = world.size();
+  std::vector<long long> control(2);
+  std::vector<double> behaviour, packed;
   long long next_ckpt = (steps_done() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
   long long next_eval = (steps_done() / cfg.eval_every + 1) * cfg.eval_every;
   while (steps_done() < cfg.steps && !g_stop) {
-    const long long chunk = std::min<long long>({1000, cfg.steps - steps_done(), next_ckpt - steps_done()});
+    const long long chunk = std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - steps_done(),
+                                                 next_ckpt - steps_done()});
     if (ppo) {
       last_return = ppo->Iterate(env, cfg.seed);
-    } else {
+    } else if (ranks == 1) {
       last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
+    } else {
+      control = {chunk, steps_done()};
+      world.Broadcast(&control);
+      const Eigen::VectorXd b = ddpg->BehaviourState();
+      behaviour.assign(b.data(), b.data() + b.size());
+      world.Broadcast(&behaviour);
+      const LoopStats own = TrainOffPolicy(*ddpg, env, chunk - (ranks - 1) * (chunk / ranks), cfg.seed);
+      if (own.episodes > 0) last_return = own.last_return;
+      for (int r = 1; r < ranks; ++r) {
+        world.Receive(&packed, r);
+        ObservePacked(*ddpg, packed, env.obs_dim(), env.act_dim());
+      }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = static_cast<double>(steps_done() - start) / std::max(wall, 1e-9);
@@ -225,12 +266,71 @@ int RunTrain(const TrainOptions& o) {
       next_ckpt += cfg.checkpoint_every;
     }
   }
+  if (world.parallel()) {
+    control = {0, steps_done()};
+    world.Broadcast(&control);
+  }
   save();
   session->Close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "\n");
-  std::printf("train      %s: %lld steps of %s%s; best eval lateral RMSE %.4f m\n", o.out.c_str(), steps_done(),
-              cfg.algorithm.c_str(), g_stop ? " (stopped by a signal, checkpoint saved)" : "", best_rmse);
+  std::printf("train      %s: %lld steps of %s on %lld rank%s%s (%.0f steps/s); best eval lateral RMSE %.4f m\n",
+              o.out.c_str(), steps_done(), cfg.algorithm.c_str(), ranks, ranks == 1 ? "" : "s",
+              g_stop ? ", stopped by a signal, checkpoint saved" : "",
+              static_cast<double>(steps_done() - start) / std::max(wall, 1e-9), best_rmse);
   return 0;
+}
+
+// Checks the output folder before anything runs (rank 0 only: the others write nothing).
+void Prepare(const TrainOptions& o) {
+  const std::filesystem::path out = o.out;
+  const auto ckpt = out / "checkpoint.ckpt";
+  if (!o.resume && std::filesystem::exists(ckpt)) {
+    throw InputError(o.out + ": holds a training already (checkpoint.ckpt); use --resume or another --out");
+  }
+  if (o.resume && !std::filesystem::exists(ckpt)) throw InputError(o.out + ": nothing to resume (no checkpoint.ckpt)");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw RuntimeFailure(o.out + ": cannot create the output folder: " + ec.message());
+}
+
+}  // namespace
+
+int RunTrain(const TrainOptions& o) {
+  MpiWorld world;
+  if (!world.parallel()) {
+    const TrainConfig cfg = LoadConfig(o.config);
+    Prepare(o);
+    return RunLearner(o, cfg, world);
+  }
+  // Under mpirun: set-up errors are agreed on first, so no rank waits for one that has given up; rank 0
+  // reports a shared error once. After that a failing rank ends the whole job.
+  TrainConfig cfg;
+  std::exception_ptr setup_error;
+  try {
+    cfg = LoadConfig(o.config);
+    if (IsPpo(cfg.algorithm)) {
+      throw InputError(o.config + ": algorithm " + cfg.algorithm +
+                       " is on-policy; parallel rollouts (mpirun -np N > 1) are for ddpg, td3 and ddpg_cartesian");
+    }
+    if (world.rank() == 0) Prepare(o);
+  } catch (...) {
+    setup_error = std::current_exception();
+  }
+  std::vector<long long> learner_ok{world.rank() == 0 && !setup_error ? 1 : 0};
+  world.Broadcast(&learner_ok);
+  if (!world.AllOk(!setup_error)) {
+    if (setup_error && (world.rank() == 0 || learner_ok[0] == 1)) std::rethrow_exception(setup_error);
+    return 2;
+  }
+  try {
+    if (world.rank() == 0) return RunLearner(o, cfg, world);
+    RunRolloutRank(world, cfg);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "frenettrack: failure on rank %d of %d: %s\n", world.rank(), world.size(), e.what());
+    world.Abort(dynamic_cast<const InputError*>(&e) ? 2 : 3);
+  }
 }
 
 }  // namespace ft

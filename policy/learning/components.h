@@ -77,6 +77,9 @@ class Normalizer {
   Eigen::VectorXd& mean() { return mean_; }
   Eigen::VectorXd& m2() { return m2_; }
   long long& count() { return count_; }
+  const Eigen::VectorXd& mean() const { return mean_; }
+  const Eigen::VectorXd& m2() const { return m2_; }
+  long long count() const { return count_; }
 
  private:
   Eigen::VectorXd mean_, m2_;

@@ -122,6 +122,33 @@ Eigen::VectorXf Ddpg::Act(const Eigen::VectorXd& obs, bool explore) {
   return a.cwiseMax(-1.0f).cwiseMin(1.0f);
 }
 
+Eigen::VectorXd Ddpg::BehaviourState() const {
+  const Eigen::VectorXf& w = actor_.params();
+  Eigen::VectorXd out(w.size() + 2 * obs_dim_ + 1);
+  out.head(w.size()) = w.cast<double>();
+  out.segment(w.size(), obs_dim_) = norm_.mean();
+  out.segment(w.size() + obs_dim_, obs_dim_) = norm_.m2();
+  out(out.size() - 1) = static_cast<double>(norm_.count());
+  return out;
+}
+
+void Ddpg::SetBehaviourState(const Eigen::VectorXd& state) {
+  const Eigen::Index nw = actor_.params().size();
+  if (state.size() != nw + 2 * obs_dim_ + 1) {
+    throw RuntimeFailure("behaviour state of " + std::to_string(state.size()) + " numbers, expected " +
+                         std::to_string(nw + 2 * obs_dim_ + 1));
+  }
+  actor_.params() = state.head(nw).cast<float>();
+  norm_.mean() = state.segment(nw, obs_dim_);
+  norm_.m2() = state.segment(nw + obs_dim_, obs_dim_);
+  norm_.count() = static_cast<long long>(state(state.size() - 1));
+}
+
+void Ddpg::ReseedNoise(std::uint64_t seed) {
+  rng_ = Rng(seed);
+  noise_.Reset();
+}
+
 void Ddpg::Observe(const Eigen::VectorXd& obs, const Eigen::VectorXf& action, double reward,
                    const Eigen::VectorXd& next_obs, bool terminated) {
   norm_.Update(obs);

@@ -58,6 +58,14 @@ class Ddpg {
   void Update();
   void ResetNoise() { noise_.Reset(); }
 
+  /// Parallel rollouts: what acting needs (actor weights, then the normaliser's mean, m2 and count) as
+  /// one vector for the learner to broadcast, and its inverse for the ranks that only act.
+  Eigen::VectorXd BehaviourState() const;
+  /// @throws RuntimeFailure when the vector does not fit this agent's architecture.
+  void SetBehaviourState(const Eigen::VectorXd& state);
+  /// Restarts the exploration noise's random stream (each rollout rank draws its own).
+  void ReseedNoise(std::uint64_t seed);
+
   /// Loads a checkpoint into an agent built to its own architecture (for driving with a trained policy).
   static std::unique_ptr<Ddpg> FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim);
 

@@ -1,19 +1,24 @@
 #include "policy/learning/train_loop.h"
 
-namespace ft {
+#include <string>
 
-LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed) {
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+// The exploring loop both callers share. The episode in progress is not part of the agent's state:
+// every call starts a fresh one, seeded through `episode_seed(k)` with k the steps taken so far.
+template <class EpisodeSeed, class OnStep>
+LoopStats Explore(Ddpg& agent, Environment& env, long long steps, EpisodeSeed episode_seed, OnStep on_step) {
   LoopStats stats;
-  // The episode in progress is not part of the agent's state: every call starts a fresh one, numbered
-  // by the agent's step count so a resume from a checkpoint taken here repeats the same sequence.
-  std::uint64_t episode = static_cast<std::uint64_t>(agent.steps());
-  Eigen::VectorXd obs = env.Reset(seed + episode);
+  Eigen::VectorXd obs = env.Reset(episode_seed(0));
   agent.ResetNoise();
   double ret = 0.0;
   for (long long k = 0; k < steps; ++k) {
     const Eigen::VectorXf a = agent.Act(obs, true);
     const EnvStep s = env.Step(a);
-    agent.Observe(obs, a, s.reward, s.obs, s.terminated);
+    on_step(obs, a, s);
     ret += s.reward;
     ++stats.steps;
     obs = s.obs;
@@ -21,12 +26,58 @@ LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::ui
       ++stats.episodes;
       stats.last_return = ret;
       ret = 0.0;
-      episode = static_cast<std::uint64_t>(agent.steps());
-      obs = env.Reset(seed + episode);
+      obs = env.Reset(episode_seed(k + 1));
       agent.ResetNoise();
     }
   }
   return stats;
+}
+
+}  // namespace
+
+LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed) {
+  // Numbered by the agent's step count, so a resume from a checkpoint taken here repeats the sequence.
+  return Explore(
+      agent, env, steps, [&](long long) { return seed + static_cast<std::uint64_t>(agent.steps()); },
+      [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) {
+        agent.Observe(obs, a, s.reward, s.obs, s.terminated);
+      });
+}
+
+int PackedTransitionSize(int obs_dim, int act_dim) { return 2 * obs_dim + act_dim + 2; }
+
+LoopStats CollectOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
+                           std::vector<double>* packed) {
+  packed->clear();
+  packed->reserve(static_cast<size_t>(steps) *
+                  static_cast<size_t>(PackedTransitionSize(env.obs_dim(), env.act_dim())));
+  return Explore(
+      agent, env, steps, [&](long long k) { return seed + static_cast<std::uint64_t>(k); },
+      [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) {
+        packed->insert(packed->end(), obs.data(), obs.data() + obs.size());
+        for (Eigen::Index i = 0; i < a.size(); ++i) packed->push_back(static_cast<double>(a(i)));
+        packed->push_back(s.reward);
+        packed->insert(packed->end(), s.obs.data(), s.obs.data() + s.obs.size());
+        packed->push_back(s.terminated ? 1.0 : 0.0);
+      });
+}
+
+void ObservePacked(Ddpg& agent, const std::vector<double>& packed, int obs_dim, int act_dim) {
+  const size_t n = static_cast<size_t>(PackedTransitionSize(obs_dim, act_dim));
+  if (packed.size() % n != 0) {
+    throw RuntimeFailure("packed transitions: " + std::to_string(packed.size()) + " numbers is not a multiple of " +
+                         std::to_string(n));
+  }
+  Eigen::VectorXd obs(obs_dim), next(obs_dim);
+  Eigen::VectorXf a(act_dim);
+  for (size_t off = 0; off < packed.size(); off += n) {
+    const double* p = packed.data() + off;
+    obs = Eigen::Map<const Eigen::VectorXd>(p, obs_dim);
+    a = Eigen::Map<const Eigen::VectorXd>(p + obs_dim, act_dim).cast<float>();
+    const double reward = p[obs_dim + act_dim];
+    next = Eigen::Map<const Eigen::VectorXd>(p + obs_dim + act_dim + 1, obs_dim);
+    agent.Observe(obs, a, reward, next, p[n - 1] != 0.0);
+  }
 }
 
 double Evaluate(Ddpg& agent, Environment& env, int episodes, std::uint64_t seed) {

@@ -2,6 +2,7 @@
 // Driving a learner through an Environment: the off-policy loop (act, step, observe) and evaluation.
 
 #include <cstdint>
+#include <vector>
 
 #include "policy/learning/ddpg.h"
 #include "policy/learning/environment.h"
@@ -17,6 +18,17 @@ struct LoopStats {
 /// Runs `steps` environment steps with exploration, episode k seeded by `seed + k`. Continues from
 /// the agent's own step count, so a resumed agent picks up the same episode sequence.
 LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed);
+
+/// Parallel rollouts: like TrainOffPolicy, but the agent only acts (with noise) and each transition is
+/// appended to `packed` as obs | action | reward | next_obs | terminated. Episode k of the call (k counted
+/// in steps from its start, as TrainOffPolicy counts) is seeded by `seed + k`.
+LoopStats CollectOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
+                           std::vector<double>* packed);
+/// Numbers per packed transition.
+int PackedTransitionSize(int obs_dim, int act_dim);
+/// Feeds packed transitions to the learner in order (each Observe may run an update).
+/// @throws RuntimeFailure when the size is not a whole number of transitions.
+void ObservePacked(Ddpg& agent, const std::vector<double>& packed, int obs_dim, int act_dim);
 
 /// Mean return of `episodes` deterministic episodes seeded seed, seed + 1, ...
 double Evaluate(Ddpg& agent, Environment& env, int episodes, std::uint64_t seed);
