@@ -137,6 +137,9 @@ std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
 
 // A rank > 0: acts with the broadcast policy and sends its transitions until rank 0 says stop.
 void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
+  // mpirun passes SIGINT/SIGTERM to every rank; the learner decides when to stop and says so.
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
   auto session = CreateSession(Backend::kLibsumo);
   SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward);
   DdpgConfig acting = cfg.ddpg;

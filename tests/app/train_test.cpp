@@ -90,6 +90,47 @@ TEST(Train, SigtermSavesAndExitsZero) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// Two ranks under mpirun: rank 1 explores with its own libsumo, rank 0 learns from both.
+CommandResult Mpirun(int ranks, const std::string& args) {
+  return RunCommand(std::string(FT_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
+                    FrenetTrackBinary() + " " + args);
+}
+
+TEST(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) {
+  TempDir dir;
+  const auto full = dir.Write("full.yaml", Config(3000)), part = dir.Write("part.yaml", Config(2000));
+  const auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c", one = dir.path() / "one";
+  const CommandResult ra = Mpirun(2, "train " + full.string() + " --out " + a.string());
+  ASSERT_EQ(ra.exit_code, 0) << ra.out << ra.err;
+  EXPECT_NE(ra.out.find("3000 steps of ddpg on 2 ranks"), std::string::npos) << ra.out;
+  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + b.string()).exit_code, 0);
+  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(b / "checkpoint.ckpt"));
+  ASSERT_EQ(Mpirun(2, "train " + part.string() + " --out " + c.string()).exit_code, 0);
+  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + c.string() + " --resume").exit_code, 0);
+  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(c / "checkpoint.ckpt"));
+  // Rank 1's transitions really are in it: one process with the same seed learns something else.
+  ASSERT_EQ(RunFrenettrack("train " + full.string() + " --out " + one.string()).exit_code, 0);
+  EXPECT_NE(Bytes(a / "checkpoint.ckpt"), Bytes(one / "checkpoint.ckpt"));
+}
+
+TEST(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
+  TempDir dir;
+  const CommandResult r = Mpirun(2, "train " + dir.Write("bad.yaml", "algorithm: ddpg\nscenarios: [nowhere.yaml]\n").string() +
+                                        " --out " + (dir.path() / "o").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  size_t count = 0;
+  for (size_t at = r.err.find("nowhere.yaml: file not found"); at != std::string::npos;
+       at = r.err.find("nowhere.yaml: file not found", at + 1)) {
+    ++count;
+  }
+  EXPECT_EQ(count, 1u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "o"));
+  const CommandResult ppo = Mpirun(2, "train " + dir.Write("ppo.yaml", "algorithm: ppo\n" + Config(100).substr(16)).string() +
+                                          " --out " + (dir.path() / "p").string());
+  EXPECT_EQ(ppo.exit_code, 2) << ppo.err;
+  EXPECT_NE(ppo.err.find("on-policy"), std::string::npos) << ppo.err;
+}
+
 TEST(Train, BadConfigsAreClearErrors) {
   TempDir dir;
   const auto out = (dir.path() / "o").string();

@@ -44,11 +44,15 @@ static std::string Slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-CommandResult RunFrenettrack(const std::string& args) {
+std::string FrenetTrackBinary() { return FT_BINARY; }
+
+CommandResult RunFrenettrack(const std::string& args) { return RunCommand(std::string(FT_BINARY) + " " + args); }
+
+CommandResult RunCommand(const std::string& command) {
   TempDir dir;
   const auto out = dir.path() / "out";
   const auto err = dir.path() / "err";
-  const std::string cmd = std::string(FT_BINARY) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
+  const std::string cmd = command + " </dev/null >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -33,6 +33,9 @@ struct CommandResult {
 
 /// Runs `build/frenettrack` with `args` (a shell-quoted string), no standard input.
 CommandResult RunFrenettrack(const std::string& args);
+/// Runs a shell command line, no standard input; `build/frenettrack` is FrenetTrackBinary().
+CommandResult RunCommand(const std::string& command);
+std::string FrenetTrackBinary();
 
 /// Number of lines in `text` (a final newline does not start a new one).
 int LineCount(const std::string& text);
