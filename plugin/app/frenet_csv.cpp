@@ -41,8 +41,7 @@ std::string Num(double v) {
 
 }  // namespace
 
-long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::filesystem::path& input,
-                      const std::filesystem::path& output, bool inverse) {
+FrenetCsvReference::FrenetCsvReference(const std::filesystem::path& scenario_file) {
   const Scenario scenario = Scenario::Load(scenario_file);
   if (scenario.ego.route.empty()) {
     throw InputError(scenario_file.string() + ": ego.route: the frenet command needs an explicit route");
@@ -50,10 +49,16 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
   const NetFile net = NetFile::Load(scenario.net);
   const RouteReference ref = BuildRouteReference(net, scenario.ego.route, scenario.ego.lane, scenario.ego.depart_pos,
                                                  scenario_file.string() + ": ego.route");
-  const PathMatcher matcher(ref.line);
+  line = ref.line;
+  matcher = std::make_unique<PathMatcher>(line);
+}
 
-  std::ifstream in(input);
-  if (!in) throw InputError(input.string() + ": cannot open the input CSV");
+FrenetCsvReference::~FrenetCsvReference() = default;
+
+std::string ConvertFrenetRows(const FrenetCsvReference& reference, std::istream& in, const std::string& input_name,
+                              bool inverse, long* converted) {
+  const ReferenceLine& road = reference.line;
+  const PathMatcher& matcher = *reference.matcher;
   const std::vector<std::string> names = inverse ? std::vector<std::string>{"s", "l", "l_prime"}
                                                  : std::vector<std::string>{"x", "y", "heading", "v", "a"};
   const size_t required = 2;
@@ -69,7 +74,7 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
     double first = 0.0;
     if (line_no == 1 && !cells.empty() && !ParseFinite(cells[0], &first)) continue;  // a header row
     if (cells.size() < required || cells.size() > names.size()) {
-      throw InputError(input.string() + ": line " + std::to_string(line_no) + ": expected " +
+      throw InputError(input_name + ": line " + std::to_string(line_no) + ": expected " +
                        std::to_string(required) + " to " + std::to_string(names.size()) + " columns (" +
                        names[0] + "," + names[1] + "[," + names[2] + (inverse ? "" : ",v,a") + "]), got " +
                        std::to_string(cells.size()));
@@ -77,12 +82,12 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
     std::vector<double> v(names.size(), NAN);
     for (size_t c = 0; c < cells.size(); ++c) {
       if (!ParseFinite(cells[c], &v[c])) {
-        throw InputError(input.string() + ": line " + std::to_string(line_no) + ": column '" + names[c] +
+        throw InputError(input_name + ": line " + std::to_string(line_no) + ": column '" + names[c] +
                          "': expected a finite number, got '" + cells[c] + "'");
       }
     }
     if (inverse) {
-      const ReferencePoint r = ref.line.At(v[0]);
+      const ReferencePoint r = road.At(v[0]);
       FrenetState f;
       f.s = v[0];
       f.l = v[1];
@@ -107,7 +112,19 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
     }
     ++rows;
   }
-  WriteFileAtomic(output, out.str());
+  *converted = rows;
+  return out.str();
+}
+
+
+long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::filesystem::path& input,
+                      const std::filesystem::path& output, bool inverse) {
+  const FrenetCsvReference reference(scenario_file);
+  std::ifstream in(input);
+  if (!in) throw InputError(input.string() + ": cannot open the input CSV");
+  long rows = 0;
+  const std::string text = ConvertFrenetRows(reference, in, input.string(), inverse, &rows);
+  WriteFileAtomic(output, text);
   return rows;
 }
 
