@@ -18,13 +18,24 @@ if(FRENETTRACK_NATIVE)
   add_compile_options(-march=native)
   # GCC 12 warns spuriously about its own AVX-512 intrinsics once Eigen inlines them (maybe-uninitialized
   # in avx512fintrin.h); the warning says nothing about our code there.
-  add_compile_options(-Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
+# Sanitized builds stop at the first report (no recovery), so a test or fuzzer run cannot pass past one.
 option(FRENETTRACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(FRENETTRACK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+# libFuzzer harnesses (fuzz/): needs clang; every library gets coverage instrumentation for them.
+option(FRENETTRACK_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+if(FRENETTRACK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FRENETTRACK_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -72,3 +83,6 @@ add_subdirectory(plugin)
 
 enable_testing()
 add_subdirectory(tests)
+if(FRENETTRACK_FUZZ)
+  add_subdirectory(fuzz)
+endif()

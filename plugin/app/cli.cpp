@@ -202,7 +202,7 @@ int RunCli(int argc, char** argv) {
   cmd_eval->add_option("--lag", ev.lags, "Steering lags, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
   cmd_eval->add_option("--delay", ev.delays, "Steering delays, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
   cmd_eval->add_option("--json", ev.json, "Write all metrics to this JSON file");
-  cmd_eval->add_option("--plots", ev.plots, "Write PNG figures to this folder (not built yet)");
+  cmd_eval->add_option("--plots", ev.plots, "Write PNG figures to this folder (gnuplot)");
   cmd_eval->callback([&] { action = [&] { return RunEval(ev); }; });
 
   TrainOptions train;

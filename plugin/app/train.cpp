@@ -299,6 +299,8 @@ void Prepare(const TrainOptions& o) {
 
 }  // namespace
 
+void CheckTrainConfig(const std::string& path) { (void)LoadConfig(path); }
+
 int RunTrain(const TrainOptions& o) {
   MpiWorld world;
   if (!world.parallel()) {

@@ -16,4 +16,8 @@ struct TrainOptions {
 
 int RunTrain(const TrainOptions& options);
 
+/// Loads and validates a training config and the scenarios it names, without training.
+/// @throws InputError naming the file and key.
+void CheckTrainConfig(const std::string& path);
+
 }  // namespace ft

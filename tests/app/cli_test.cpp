@@ -20,7 +20,7 @@ TEST(Cli, VersionNamesProjectSumoAndBuildType) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("frenettrack 0."), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("SUMO 1.15"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("build type Release"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(std::string("build type ") + FT_BUILD_TYPE), std::string::npos) << r.out;
 }
 
 TEST(Cli, HelpListsEverySubcommand) {

@@ -1,0 +1,9 @@
+# Merge from the on-ramp onto a curved three-lane highway (the reference changes lane on h2).
+net: ../networks/highway/highway.net.xml
+routes: [highway.rou.xml]
+ego:
+  route: [ramp, h2, h3]
+  depart_pos: 10.0
+  speed: 25.0
+duration: 90
+seed: 3

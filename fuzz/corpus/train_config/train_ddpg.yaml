@@ -1,0 +1,10 @@
+# Training config for the bundled DDPG + Frenet policy: frenettrack train policy/models/train_ddpg.yaml --out DIR
+algorithm: ddpg
+scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml]
+eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml]
+steps: 600000
+seed: 1
+checkpoint_every: 20000
+eval_every: 20000
+randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}
+ddpg: {hidden: [64, 64], batch: 128, buffer: 200000, learning_starts: 2000, gamma: 0.98, noise_sigma: 0.1, reward_scale: 0.1}

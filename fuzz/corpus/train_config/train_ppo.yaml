@@ -1,0 +1,10 @@
+# Training config for the bundled ppo policy: frenettrack train policy/models/train_ppo.yaml --out DIR
+algorithm: ppo
+scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml]
+eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml]
+steps: 600000
+seed: 1
+checkpoint_every: 20000
+eval_every: 20000
+randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}
+ppo: {rollout: 2048, lr: 0.0003, gamma: 0.98}
