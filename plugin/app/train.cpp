@@ -115,6 +115,46 @@ TrainConfig LoadConfig(const std::string& path) {
   return c;
 }
 
+void RemoveStaleTemporaries(const std::filesystem::path& out) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(out, ec)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* f : {"checkpoint.ckpt.tmp", "best.ckpt.tmp", "log.csv.tmp", "state.json.tmp"}) {
+      if (name.rfind(f, 0) == 0) std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
+double ReadBestRmse(const std::filesystem::path& state) {
+  std::ifstream in(state);
+  if (!in) return INFINITY;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const auto it = j.find("best_eval_lateral_rmse_m");
+    return it != j.end() && it->is_number() ? it->get<double>() : INFINITY;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(state.string() + ": not a training state file (" + e.what() + ")");
+  }
+}
+
+// The log's header and its rows up to `steps` (the checkpoint's), or `fresh` when there is no log.
+std::string LogUpTo(const std::filesystem::path& log, long long steps, const std::string& fresh) {
+  std::ifstream in(log);
+  if (!in) return fresh;
+  std::string out, line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      out = line + "\n";
+      header = false;
+      continue;
+    }
+    long long row_steps = 0;
+    if (std::sscanf(line.c_str(), "%lld,", &row_steps) == 1 && row_steps <= steps) out += line + "\n";
+  }
+  return out.empty() ? fresh : out;
+}
+
 std::string Duration(double s) {
   char buf[32];
   if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
@@ -176,30 +216,32 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   }
   double best_rmse = INFINITY;
   std::string csv = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
+  const auto steps_done = [&] { return ppo ? ppo->steps() : ddpg->steps(); };
   if (o.resume) {
+    // The checkpoint is the commit point (written last): the log may hold rows past it, which the
+    // resumed run will write again, and a killed write may have left a temporary file.
+    RemoveStaleTemporaries(out);
     if (ppo) ppo->Load(ckpt);
     else ddpg->Load(ckpt);
-    std::ifstream s(state);
-    const nlohmann::json j = nlohmann::json::parse(s);
-    best_rmse = j.value("best_eval_lateral_rmse_m", INFINITY);
-    std::ifstream l(log);
-    std::stringstream ls;
-    ls << l.rdbuf();
-    csv = ls.str();
+    best_rmse = ReadBestRmse(state);
+    csv = LogUpTo(log, steps_done(), csv);
+    std::fprintf(stderr, "train      resuming %s at step %lld\n", o.out.c_str(), steps_done());
   }
-  const auto steps_done = [&] { return ppo ? ppo->steps() : ddpg->steps(); };
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const auto t0 = std::chrono::steady_clock::now();
   const long long start = steps_done();
   double last_return = NAN;
-  const auto save = [&] {
-    if (ppo) ppo->Save(ckpt);
-    else ddpg->Save(ckpt);
-    WriteFileAtomic(log, csv);
+  const auto save_state = [&] {
     WriteFileAtomic(state, nlohmann::json{{"steps", steps_done()}, {"best_eval_lateral_rmse_m",
                                            std::isfinite(best_rmse) ? nlohmann::json(best_rmse) : nlohmann::json()}}
                                .dump(2) + "\n");
+  };
+  const auto save = [&] {
+    WriteFileAtomic(log, csv);
+    save_state();
+    if (ppo) ppo->Save(ckpt);
+    else ddpg->Save(ckpt);
   };
   const auto evaluate = [&](double* ret) {
     const std::vector<Scenario>& list = cfg.eval_scenarios.empty() ? cfg.scenarios : cfg.eval_scenarios;
@@ -253,6 +295,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
         best_rmse = eval_rmse;
         if (ppo) ppo->Save(best);
         else ddpg->SavePolicy(best);
+        save_state();  // so a resume after a crash knows what best.ckpt holds
       }
     }
     char row[256];

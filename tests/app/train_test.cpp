@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <random>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -64,32 +66,6 @@ TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) {
   EXPECT_EQ(first, a.size()) << "checkpoints differ from byte " << first;
 }
 
-TEST(Train, SigtermSavesAndExitsZero) {
-  TempDir dir;
-  const auto cfg = dir.Write("long.yaml", Config(10000000));
-  const auto out = dir.path() / "out";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, 1);
-    ::dup2(null_fd, 2);
-    execl(FT_BINARY, FT_BINARY, "train", cfg.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait for the first checkpoint, then stop it.
-  for (int i = 0; i < 300 && !std::filesystem::exists(out / "checkpoint.ckpt"); ++i) usleep(50000);
-  ASSERT_TRUE(std::filesystem::exists(out / "checkpoint.ckpt"));
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
-  // The saved state loads: resuming with a budget already spent saves it again and stops.
-  const auto done = dir.Write("done.yaml", Config(1));
-  const CommandResult r = RunFrenettrack("train " + done.string() + " --out " + out.string() + " --resume");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-}
-
 // Two ranks under mpirun: rank 1 explores with its own libsumo, rank 0 learns from both.
 CommandResult Mpirun(int ranks, const std::string& args) {
   return RunCommand(std::string(FT_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
@@ -129,6 +105,120 @@ TEST(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
                                           " --out " + (dir.path() / "p").string());
   EXPECT_EQ(ppo.exit_code, 2) << ppo.err;
   EXPECT_NE(ppo.err.find("on-policy"), std::string::npos) << ppo.err;
+}
+
+pid_t StartTrain(const std::filesystem::path& cfg, const std::filesystem::path& out, bool resume,
+                 const std::filesystem::path& err) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(null_fd, 1);
+    ::dup2(err_fd, 2);
+    if (resume) {
+      execl(FT_BINARY, FT_BINARY, "train", cfg.c_str(), "--out", out.c_str(), "--resume", static_cast<char*>(nullptr));
+    } else {
+      execl(FT_BINARY, FT_BINARY, "train", cfg.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    }
+    _exit(127);
+  }
+  return pid;
+}
+
+// The last step count the progress bar showed, and the step a resume started from (-1 if absent).
+long long LastProgress(const std::string& err) {
+  static const std::regex bar("\\] ([0-9]+)/[0-9]+ steps");
+  long long last = -1;
+  for (auto it = std::sregex_iterator(err.begin(), err.end(), bar); it != std::sregex_iterator(); ++it) {
+    last = std::stoll((*it)[1]);
+  }
+  return last;
+}
+
+long long ResumedAt(const std::string& err) {
+  std::smatch m;
+  static const std::regex line("resuming .* at step ([0-9]+)");
+  return std::regex_search(err, m, line) ? std::stoll(m[1]) : -1;
+}
+
+TEST(TrainCrash, KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval) {
+  TempDir dir;
+  const long long interval = 500;
+  std::string text = Config(10000000);
+  text.replace(text.find("checkpoint_every: 1000"), 22, "checkpoint_every: " + std::to_string(interval));
+  const auto cfg = dir.Write("long.yaml", text);
+  const auto out = dir.path() / "out";
+  std::mt19937 rng(20261213);  // fixed, so a failure repeats with the same kill times
+  std::uniform_int_distribution<int> wait_ms(200, 1500);
+  long long progress_at_kill = -1;
+  for (int kill_no = 0; kill_no <= 5; ++kill_no) {
+    const auto err = dir.path() / ("err" + std::to_string(kill_no) + ".txt");  // each run its own
+    const pid_t pid = StartTrain(cfg, out, kill_no > 0, err);
+    if (kill_no > 0) {
+      // The previous run's checkpoint loaded: the resume says where it starts, within one interval.
+      for (int i = 0; i < 200 && ResumedAt(Bytes(err)) < 0; ++i) usleep(20000);
+      const long long resumed = ResumedAt(Bytes(err));
+      ASSERT_GE(resumed, 0) << "kill " << kill_no << ": no resume line\n" << Bytes(err);
+      EXPECT_GE(resumed, progress_at_kill - interval) << "kill " << kill_no;
+      EXPECT_EQ(resumed % interval, 0) << "kill " << kill_no;
+      if (kill_no == 5) {
+        kill(pid, SIGKILL);
+        waitpid(pid, nullptr, 0);
+        break;
+      }
+    } else {
+      for (int i = 0; i < 300 && !std::filesystem::exists(out / "checkpoint.ckpt"); ++i) usleep(20000);
+    }
+    usleep(static_cast<useconds_t>(wait_ms(rng)) * 1000);
+    progress_at_kill = LastProgress(Bytes(err));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "kill " << kill_no << " came after the run ended";
+  }
+  // A last resume with a budget just past the checkpoint runs to the end and leaves a clean folder.
+  const CommandResult r = RunFrenettrack("train " + dir.Write("end.yaml", Config(interval)).string() + " --out " +
+                                         out.string() + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+  // The log's steps only increase: rows past the checkpoint at a kill were dropped, not duplicated.
+  std::ifstream log(out / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  long long previous = 0;
+  int rows = 0;
+  while (std::getline(log, line)) {
+    const long long steps = std::stoll(line.substr(0, line.find(',')));
+    EXPECT_GT(steps, previous) << line;
+    previous = steps;
+    ++rows;
+  }
+  EXPECT_GT(rows, 5);
+}
+
+// Ctrl-C and SIGTERM save the current state (nothing lost, not even part of an interval) and exit 0.
+TEST(Train, SigintAndSigtermSaveAndExitZero) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    TempDir dir;
+    const auto cfg = dir.Write("long.yaml", Config(10000000));
+    const auto out = dir.path() / "out", err = dir.path() / "err.txt";
+    const pid_t pid = StartTrain(cfg, out, false, err);
+    for (int i = 0; i < 300 && !std::filesystem::exists(out / "checkpoint.ckpt"); ++i) usleep(50000);
+    ASSERT_TRUE(std::filesystem::exists(out / "checkpoint.ckpt"));
+    usleep(300000);
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << sig;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << sig;
+    const long long shown = LastProgress(Bytes(err));
+    const CommandResult r = RunFrenettrack("train " + dir.Write("done.yaml", Config(1)).string() + " --out " +
+                                           out.string() + " --resume");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(ResumedAt(r.err), shown) << sig << ": the signal's save is the last step shown\n" << r.err;
+  }
 }
 
 TEST(Train, BadConfigsAreClearErrors) {
