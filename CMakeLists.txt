@@ -82,7 +82,5 @@ add_subdirectory(policy)
 add_subdirectory(plugin)
 
 enable_testing()
+add_subdirectory(fuzz)
 add_subdirectory(tests)
-if(FRENETTRACK_FUZZ)
-  add_subdirectory(fuzz)
-endif()

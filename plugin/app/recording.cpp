@@ -105,11 +105,18 @@ Recording LoadRecording(const std::filesystem::path& dir) {
     std::ifstream in(dir / "scenario.json");
     const nlohmann::json j = nlohmann::json::parse(in);
     r.info.scenario = j.at("scenario").get<std::string>();
+    // nlohmann converts a float to an integer with a plain cast (undefined when out of range): check first.
+    if (!j.at("seed").is_number_unsigned()) throw InputError(where + ": scenario.json: seed: expected a non-negative integer");
     r.info.seed = j.at("seed").get<unsigned long long>();
     r.info.controller = j.at("controller").get<std::string>();
     r.info.speed = j.at("speed").get<double>();
     r.info.lag = j.at("lag").get<double>();
     r.info.delay = j.at("delay").get<double>();
+    for (const auto& [key, v] : {std::pair{"speed", r.info.speed}, {"lag", r.info.lag}, {"delay", r.info.delay}}) {
+      if (!(v >= 0.0)) throw InputError(where + ": scenario.json: " + key + ": expected a number >= 0");
+    }
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(where + ": scenario.json is not a FrenetTrack recording header (" + std::string(e.what()) + ")");
   }

@@ -89,8 +89,10 @@ MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) c
   const Eigen::Vector2d dir = std::isnan(heading) ? Eigen::Vector2d::Zero()
                                                   : Eigen::Vector2d(std::cos(heading), std::sin(heading));
 
-  const int cx = static_cast<int>(std::floor((p.x() - x0_) / cell_));
-  const int cy = static_cast<int>(std::floor((p.y() - y0_) / cell_));
+  // Searched from the grid cell nearest the point: for a point outside the grid, the distance to any cell
+  // is at least its distance from that cell's point in the box, so the ring bound still holds.
+  const int cx = static_cast<int>(std::clamp(std::floor((p.x() - x0_) / cell_), 0.0, static_cast<double>(nx_ - 1)));
+  const int cy = static_cast<int>(std::clamp(std::floor((p.y() - y0_) / cell_), 0.0, static_cast<double>(ny_ - 1)));
   const int max_ring = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy, 0}) + 1;
   const double slack = h;  // a segment may reach out of the cell that holds its midpoint
   for (int ring = 0; ring <= max_ring; ++ring) {

@@ -42,7 +42,7 @@ class MetricsAccumulator {
   double sum_l2_ = 0, sum_h2_ = 0, sum_f2_ = 0, max_f_ = 0, sum_rate2_ = 0, sum_jerk2_ = 0, sum_v_ = 0;
   long rate_n_ = 0, jerk_n_ = 0, off_lane_ = 0;
   double prev_steer_ = 0, prev_lat_ = 0;
-  bool have_prev_ = false, have_prev_lat_ = false;
+  bool have_prev_ = false;
 };
 
 }  // namespace ft

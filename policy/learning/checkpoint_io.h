@@ -45,6 +45,8 @@ class ByteReader {
   Eigen::VectorXd Doubles(const char* what, Eigen::Index expected);
   Eigen::MatrixXd DoublesM(const char* what, Eigen::Index rows, Eigen::Index cols);
   void ExpectEnd();
+  /// Bytes not read yet (before the checksum).
+  size_t remaining() const { return end_ - pos_; }
   [[noreturn]] void Fail(const std::string& what) const;
   const std::string& file() const { return file_; }
 
@@ -59,5 +61,11 @@ class ByteReader {
 };
 
 std::uint64_t Fnv1a(const char* data, size_t n);
+
+/// Parses a network architecture read from `r` ("17-64-64-1 relu,relu,tanh") into hidden widths and the
+/// hidden activation, refusing (naming the file) one whose weights could not fit in the bytes left, so
+/// a corrupt size never turns into a huge allocation.
+void ReadArchitectureThatFits(ByteReader& r, const std::string& text, std::vector<int>* hidden,
+                              std::string* activation);
 
 }  // namespace ft

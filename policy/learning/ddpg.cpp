@@ -294,7 +294,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
   if (kind == "ddpg-policy") {
     DdpgConfig c;
     const std::string arch = r.Str("actor architecture");
-    ParseArchitecture(arch, &c.hidden, &c.activation);
+    ReadArchitectureThatFits(r, arch, &c.hidden, &c.activation);
     c.buffer = c.batch;
     c.learning_starts = c.batch;
     auto agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
@@ -308,7 +308,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
   }
   if (kind != "ddpg" && kind != "td3") r.Fail("algorithm " + kind + ", expected ddpg or td3");
   DdpgConfig c = kind == "td3" ? DdpgConfig::Td3() : DdpgConfig();
-  ParseArchitecture(r.Str("actor architecture"), &c.hidden, &c.activation);
+  ReadArchitectureThatFits(r, r.Str("actor architecture"), &c.hidden, &c.activation);
   r.Str("critic architecture");
   r.U64("obs_dim");
   r.U64("act_dim");
@@ -316,7 +316,15 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
   c.batch = static_cast<int>(r.U64("batch"));
   c.buffer = static_cast<int>(r.U64("buffer"));
   c.learning_starts = static_cast<int>(r.U64("learning_starts"));
-  auto agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
+  // The replay is stored at full capacity (two observation matrices of doubles at least).
+  const std::uint64_t buffer_bytes = static_cast<std::uint64_t>(std::max(c.buffer, 0)) * 16u * static_cast<unsigned>(obs_dim);
+  if (buffer_bytes > r.remaining()) r.Fail("replay buffer of " + std::to_string(c.buffer) + " transitions is larger than the file");
+  std::unique_ptr<Ddpg> agent;
+  try {
+    agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
+  } catch (const InputError& e) {
+    r.Fail(e.what());
+  }
   agent->Load(path);
   return agent;
 }
