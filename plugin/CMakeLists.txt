@@ -29,7 +29,7 @@ ft_pure_target(ft_guard_probe)
 
 # The SUMO session: the only code that talks to SUMO.
 add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/session_traci.cpp sumo/sumo_process.cpp
-                           sumo/geo.cpp)
+                           sumo/sumo_log.cpp sumo/geo.cpp)
 target_include_directories(ft_sumo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp PROJ::proj)
 ft_target_defaults(ft_sumo)

@@ -72,6 +72,8 @@ int CmdRun(const RunOptions& o) {
   so.backend = ParseBackend(o.backend);
   so.gui = o.gui;
   so.server = o.traci_server;
+  so.max_warnings = scenario.max_sumo_warnings;
+  if (!o.record.empty()) so.log_file = (std::filesystem::path(o.record) / "sumo.log").string();
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
   std::unique_ptr<Controller> controller;
   const auto& classic = ClassicControllerNames();
@@ -98,15 +100,35 @@ int CmdRun(const RunOptions& o) {
   }
   auto session = CreateSession(so);
   Episode episode(*session, scenario, eo);
-  const RunOutcome r = RunEpisode(episode, *controller, seed, [&](const EpisodeStep& step, const ControlAction& a) {
-    if (recorder) recorder->AddStep(step, episode.vehicle(), a);
-  });
-  session->Close();
-  if (recorder) {
-    RecordingInfo info{scenario.file, seed, controller_name, episode.target_speed(), episode.plant_actuator().lag,
-                       episode.plant_actuator().delay};
-    recorder->Finish(info, MetricsToJson(r.metrics), episode);
+  const auto info = [&](const std::string& failure) {
+    return RecordingInfo{scenario.file, seed, controller_name, episode.target_speed(), episode.plant_actuator().lag,
+                         episode.plant_actuator().delay, failure};
+  };
+  RunOutcome r;
+  try {
+    r = RunEpisode(episode, *controller, seed, [&](const EpisodeStep& step, const ControlAction& a) {
+      if (recorder) recorder->AddStep(step, episode.vehicle(), a);
+    });
+  } catch (const RuntimeFailure& e) {
+    // SUMO failed mid-run: keep what was recorded up to there (marked incomplete), then report.
+    try {
+      session->Close();
+    } catch (const std::exception&) {
+    }
+    if (!recorder) throw;
+    if (recorder->steps() == 0) {
+      recorder->Discard();
+      throw;
+    }
+    try {
+      recorder->Finish(info(e.what()), MetricsToJson(episode.CurrentMetrics()), episode);
+    } catch (const std::exception& f) {
+      throw RuntimeFailure(std::string(e.what()) + "; the recording could not be saved either: " + f.what());
+    }
+    throw RuntimeFailure(std::string(e.what()) + "; recording up to the failure in " + o.record);
   }
+  session->Close();
+  if (recorder) recorder->Finish(info(""), MetricsToJson(r.metrics), episode);
 
   const Metrics& m = r.metrics;
   std::printf("scenario   %s (seed %llu, %s)\n", scenario.file.c_str(), static_cast<unsigned long long>(seed),

@@ -50,6 +50,7 @@ nlohmann::json LineStringGeoJson(const std::vector<std::pair<double, double>>& x
 
 RecordingWriter::RecordingWriter(const std::filesystem::path& dir) : dir_(dir) {
   std::error_code ec;
+  created_ = !std::filesystem::exists(dir, ec);
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
     throw RuntimeFailure(dir.string() + ": cannot create the recording folder: " + ec.message());
@@ -67,6 +68,13 @@ void RecordingWriter::AddStep(const EpisodeStep& step, const VehicleState& v, co
   path_.emplace_back(v.x, v.y);
 }
 
+void RecordingWriter::Discard() {
+  std::error_code ec;
+  std::filesystem::remove(fcd_partial(), ec);
+  std::filesystem::remove(dir_ / "sumo.log", ec);
+  if (created_ && std::filesystem::is_empty(dir_, ec)) std::filesystem::remove(dir_, ec);
+}
+
 void RecordingWriter::Finish(const RecordingInfo& info, const nlohmann::json& metrics, const Episode& episode) {
   WriteFileAtomic(dir_ / "trajectory.csv", csv_);
   WriteFileAtomic(dir_ / "metrics.json", metrics.dump(2) + "\n");
@@ -77,7 +85,12 @@ void RecordingWriter::Finish(const RecordingInfo& info, const nlohmann::json& me
                                 {"lag", info.lag},
                                 {"delay", info.delay},
                                 {"format", 1}};
-  WriteFileAtomic(dir_ / "scenario.json", scenario.dump(2) + "\n");
+  nlohmann::json header = scenario;
+  if (!info.failure.empty()) {
+    header["complete"] = false;
+    header["failure"] = info.failure;
+  }
+  WriteFileAtomic(dir_ / "scenario.json", header.dump(2) + "\n");
   const NetFile net = NetFile::Load(episode.scenario().net);
   WriteFileAtomic(dir_ / "ego.geojson", LineStringGeoJson(path_, net, "ego").dump() + "\n");
   std::vector<std::pair<double, double>> ref;
@@ -89,6 +102,7 @@ void RecordingWriter::Finish(const RecordingInfo& info, const nlohmann::json& me
   WriteFileAtomic(dir_ / "reference.geojson", LineStringGeoJson(ref, net, "reference").dump() + "\n");
   std::error_code ec;
   std::filesystem::rename(fcd_partial(), dir_ / "fcd.xml", ec);
+  if (ec && !info.failure.empty()) return;  // SUMO died before writing any FCD: nothing to move
   if (ec) throw RuntimeFailure((dir_ / "fcd.xml").string() + ": could not move SUMO's FCD output into place: " + ec.message());
 }
 

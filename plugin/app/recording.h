@@ -24,6 +24,7 @@ struct RecordingInfo {
   unsigned long long seed = 0;
   std::string controller;
   double speed = 0.0, lag = 0.0, delay = 0.0;
+  std::string failure;  ///< non-empty: the run stopped on this runtime failure (the files end there)
 };
 
 class RecordingWriter {
@@ -33,11 +34,17 @@ class RecordingWriter {
   /// Where SUMO writes its FCD while running (renamed into place by Finish).
   std::filesystem::path fcd_partial() const { return dir_ / ".fcd.xml.partial"; }
   void AddStep(const EpisodeStep& step, const VehicleState& vehicle, const ControlAction& action);
+  /// Steps recorded so far.
+  size_t steps() const { return path_.size(); }
+  /// Leaves nothing behind (a run that failed before its first step): SUMO's partial FCD, and the
+  /// folder if this writer made it.
+  void Discard();
   /// Writes everything; call after the SUMO session is closed (so the FCD is complete).
   void Finish(const RecordingInfo& info, const nlohmann::json& metrics, const Episode& episode);
 
  private:
   std::filesystem::path dir_;
+  bool created_ = false;
   std::string csv_;
   std::vector<std::pair<double, double>> path_;
 };

@@ -265,6 +265,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   std::vector<double> behaviour, packed;
   long long next_ckpt = (steps_done() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
   long long next_eval = (steps_done() / cfg.eval_every + 1) * cfg.eval_every;
+  try {
   while (steps_done() < cfg.steps && !g_stop) {
     const long long chunk = std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - steps_done(),
                                                  next_ckpt - steps_done()});
@@ -311,6 +312,17 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
       save();
       next_ckpt += cfg.checkpoint_every;
     }
+  }
+  } catch (const RuntimeFailure& e) {
+    // SUMO failed mid-training: the learner holds whole transitions only, so keep what it has learnt.
+    std::fprintf(stderr, "\n");
+    try {
+      save();
+    } catch (const std::exception& f) {
+      throw RuntimeFailure(std::string(e.what()) + "; the checkpoint could not be saved either: " + f.what());
+    }
+    throw RuntimeFailure(std::string(e.what()) + "; checkpoint and log saved at step " + std::to_string(steps_done()) +
+                         " in " + o.out + " (--resume continues)");
   }
   if (world.parallel()) {
     control = {0, steps_done()};

@@ -33,6 +33,7 @@ struct Scenario {
   double step_length = 0.1;         ///< s
   std::optional<double> duration;   ///< s; none = until the ego ends its route (capped at kMaxDuration)
   std::uint64_t seed = 1;
+  long max_sumo_warnings = 1000;  ///< a run stops (exit 3) when SUMO prints more; 0 = no limit
   double lateral_resolution = 0.8;  ///< m, SUMO's sublane model (neighbours see a straddling ego); 0 = off
   std::vector<std::string> sumo_args;
   std::vector<Criterion> criteria;  ///< for `frenettrack test`

@@ -21,6 +21,12 @@ struct SessionOptions {
   bool gui = false;          ///< traci only: spawn sumo-gui (--start --quit-on-end)
   std::string server;        ///< traci only: "host:port" of a running server; empty = spawn one
   std::string binary;        ///< override of "sumo" / "sumo-gui"
+  /// SUMO's warnings and errors also go to this file (--error-log); empty = a temporary file of the
+  /// session's. Not used with `server` (that SUMO was started by someone else).
+  std::string log_file;
+  /// More warnings than this in one simulation (a load) stop it with a RuntimeFailure: a flood means
+  /// something is badly wrong, and would bury everything else on the terminal. 0 = no limit.
+  long max_warnings = 1000;
 };
 
 /// A vehicle near the ego, as SUMO reports it (front bumper position, navigational angle).

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "plugin/sumo/session.h"
+#include "plugin/sumo/sumo_log.h"
 #include "plugin/sumo/sumo_process.h"
 #include "policy/common/errors.h"
 
@@ -13,7 +14,7 @@ namespace {
 
 class SessionImpl final : public Session {
  public:
-  explicit SessionImpl(const SessionOptions& options) : options_(options) {}
+  explicit SessionImpl(const SessionOptions& options) : options_(options), log_(options.log_file) {}
   ~SessionImpl() override {
     try {
       Close();
@@ -23,7 +24,12 @@ class SessionImpl final : public Session {
 
   Backend backend() const override { return kBackend; }
 
-  void Load(const std::vector<std::string>& args) override {
+  void Load(const std::vector<std::string>& given) override {
+    std::vector<std::string> args = given;
+    if (options_.server.empty()) args.insert(args.end(), {"--error-log", log_.path().string()});
+    log_.Restart();
+    steps_since_poll_ = 0;
+    load_args_ = args;
     if (loaded_) {
       Guard("Simulation::load", "", [&] { api::Simulation::load(args); });
       SubscribeSimulation();
@@ -53,6 +59,15 @@ class SessionImpl final : public Session {
   void Step() override {
     Guard("Simulation::step", "", [] { api::Simulation::step(); });
     ReadSimulation();
+    if (++steps_since_poll_ >= 10 && options_.server.empty()) {
+      steps_since_poll_ = 0;
+      if (options_.max_warnings > 0 && log_.Poll() > options_.max_warnings) {
+        throw RuntimeFailure("SUMO (" + std::string(BackendName(kBackend)) + ") printed more than " +
+                             std::to_string(options_.max_warnings) + " warnings by t=" + std::to_string(time_) +
+                             " s (the last: " + log_.last_warning() + "); stopped; all of them are in " +
+                             log_.path().string());
+      }
+    }
   }
   void Close() override {
     if (loaded_) {
@@ -315,6 +330,15 @@ class SessionImpl final : public Session {
         }
       }
       msg << ": " << what;
+      // A dropped connection usually means the server died; give the kernel a moment to report it.
+      process_.WaitForExit(std::chrono::milliseconds(500));
+      log_.Poll();
+      std::string reason = log_.last_error();
+#ifndef FT_SESSION_TRACI
+      const std::string name = call;
+      if (reason.empty() && (name == "Simulation::start" || name == "Simulation::load")) reason = SumoLoadError(load_args_);
+#endif
+      if (!reason.empty()) msg << "; SUMO says: " << reason;
       const std::string exit_note = process_.ExitNote();
       if (!exit_note.empty()) msg << " (" << exit_note << ")";
       throw RuntimeFailure(msg.str());
@@ -330,6 +354,9 @@ class SessionImpl final : public Session {
   }
 
   SessionOptions options_;
+  SumoLog log_;
+  int steps_since_poll_ = 0;
+  std::vector<std::string> load_args_;
   SumoProcess process_;
   bool loaded_ = false;
   long calls_ = 0;

@@ -60,6 +60,51 @@ int FreeLoopbackPort() {
   return ntohs(addr.sin_port);
 }
 
+std::string SumoLoadError(const std::vector<std::string>& args) {
+  char log_template[] = "/tmp/frenettrack-sumo-check-XXXXXX";
+  const int log_fd = ::mkstemp(log_template);
+  if (log_fd < 0) return "";
+  std::vector<std::string> argv_s{"sumo"};
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool output = a.size() > 7 && (a.compare(a.size() - 7, 7, "-output") == 0 || a == "--error-log");
+    if (output && i + 1 < args.size()) {
+      ++i;  // this check must not touch the run's output files
+      continue;
+    }
+    argv_s.push_back(a);
+  }
+  argv_s.insert(argv_s.end(), {"--end", "0"});
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null_fd = ::open("/dev/null", O_RDONLY);
+    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
+    ::dup2(log_fd, STDOUT_FILENO);
+    ::dup2(log_fd, STDERR_FILENO);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(log_fd);
+  std::string error;
+  if (pid > 0) {
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    std::ifstream in(log_template);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("Error: ", 0) == 0) {
+        error = line.substr(7);
+        break;
+      }
+    }
+  }
+  ::unlink(log_template);
+  return error;
+}
+
 int SumoProcess::Start(const std::string& binary, const std::vector<std::string>& args) {
   Stop();
   binary_ = binary;
@@ -130,6 +175,12 @@ std::string SumoProcess::LastLogLine() const {
     if (!line.empty()) last = line;
   }
   return last;
+}
+
+void SumoProcess::WaitForExit(std::chrono::milliseconds limit) {
+  if (pid_ <= 0) return;
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (Alive() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
 std::string SumoProcess::ExitNote() {

@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ class SumoProcess {
   void Stop();
   /// True when no process was started or it still runs.
   bool Alive();
+  /// Waits up to `limit` for a started process to end (returns at once when none runs).
+  void WaitForExit(std::chrono::milliseconds limit);
   /// "sumo exited with status N: <last line>" once the process has ended abnormally; "" otherwise.
   std::string ExitNote();
   pid_t pid() const { return pid_; }
@@ -37,6 +40,11 @@ class SumoProcess {
   bool reaped_ = false;
   std::string binary_, log_path_;
 };
+
+/// Why SUMO refuses `args`: runs the `sumo` binary on them (outputs dropped, ending at once) and returns
+/// its first "Error:" message, "" if it has none. For libsumo, whose own messages stay buffered in the
+/// process after a failed load.
+std::string SumoLoadError(const std::vector<std::string>& args);
 
 /// A TCP port on 127.0.0.1 that is free now.
 int FreeLoopbackPort();

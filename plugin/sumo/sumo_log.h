@@ -1,0 +1,40 @@
+#pragma once
+// SUMO's --error-log file, read as the simulation runs: how many warnings it has printed since the last
+// load, and its last error (the reason a load failed, for the one-line message). SUMO still prints to
+// stderr as well; the file is what the session counts and quotes.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace ft {
+
+class SumoLog {
+ public:
+  SumoLog() = default;
+  /// `path` empty: a file of our own in the temporary folder, removed by the destructor.
+  explicit SumoLog(std::filesystem::path path);
+  ~SumoLog();
+  SumoLog(const SumoLog&) = delete;
+  SumoLog& operator=(const SumoLog&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  /// SUMO truncates the file at each load: counting starts again.
+  void Restart();
+  /// Reads what SUMO appended; returns the warnings since the last Restart.
+  long Poll();
+  long warnings() const { return warnings_; }
+  const std::string& last_warning() const { return last_warning_; }
+  /// The last "Error: ..." line (without the prefix), "" if none.
+  const std::string& last_error() const { return last_error_; }
+
+ private:
+  std::filesystem::path path_;
+  bool owned_ = false;
+  std::uintmax_t offset_ = 0;
+  std::string partial_;
+  long warnings_ = 0;
+  std::string last_warning_, last_error_;
+};
+
+}  // namespace ft
