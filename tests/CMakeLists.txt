@@ -54,3 +54,6 @@ ft_add_test(bad_input_test sumo SOURCES app/bad_input_test.cpp LIBS ft_test_util
 target_compile_definitions(bad_input_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")
 add_dependencies(bad_input_test frenettrack)
 ft_add_test(fuzz_regression_test unit SOURCES fuzz/regression_test.cpp LIBS ft_fuzz_targets)
+ft_add_test(sumo_failure_test sumo SOURCES scenario/sumo_failure_test.cpp LIBS ft_test_util nlohmann_json::nlohmann_json)
+target_compile_definitions(sumo_failure_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")
+add_dependencies(sumo_failure_test frenettrack)

@@ -1,8 +1,10 @@
 #include "tests/common/test_util.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -59,6 +61,67 @@ CommandResult RunCommand(const std::string& command) {
   r.out = Slurp(out);
   r.err = Slurp(err);
   return r;
+}
+
+int SpawnFrenettrack(const std::vector<std::string>& args, const std::filesystem::path& out,
+                     const std::filesystem::path& err) {
+  std::vector<std::string> argv_s{FT_BINARY};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int in_fd = ::open("/dev/null", O_RDONLY);
+    const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(in_fd, 0);
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int WaitExit(int pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::vector<ProcessInfo> Processes() {
+  std::vector<ProcessInfo> out;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const auto open = line.find('('), close = line.rfind(')');
+    if (open == std::string::npos || close == std::string::npos || close + 2 >= line.size()) continue;
+    ProcessInfo p;
+    p.pid = std::stoi(name);
+    p.name = line.substr(open + 1, close - open - 1);
+    std::istringstream rest(line.substr(close + 2));
+    rest >> p.state >> p.ppid;
+    std::ifstream cmd(entry.path() / "cmdline", std::ios::binary);
+    p.cmdline.assign(std::istreambuf_iterator<char>(cmd), {});
+    for (char& c : p.cmdline) {
+      if (c == '\0') c = ' ';
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<ProcessInfo> ProcessesMentioning(const std::string& text) {
+  std::vector<ProcessInfo> out;
+  for (const ProcessInfo& p : Processes()) {
+    if (p.cmdline.find(text) != std::string::npos) out.push_back(p);
+  }
+  return out;
 }
 
 int LineCount(const std::string& text) {

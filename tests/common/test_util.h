@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace ft::test {
 
@@ -36,6 +37,22 @@ CommandResult RunFrenettrack(const std::string& args);
 /// Runs a shell command line, no standard input; `build/frenettrack` is FrenetTrackBinary().
 CommandResult RunCommand(const std::string& command);
 std::string FrenetTrackBinary();
+
+/// Starts `build/frenettrack` with `args` in the background, stdout and stderr to the given files.
+int SpawnFrenettrack(const std::vector<std::string>& args, const std::filesystem::path& out,
+                     const std::filesystem::path& err);
+/// Waits for a spawned process; returns its exit code (128 + signal when killed).
+int WaitExit(int pid);
+
+struct ProcessInfo {
+  int pid = 0, ppid = 0;
+  char state = '?';  ///< 'Z' = zombie
+  std::string name, cmdline;
+};
+/// Every process on the machine, from /proc.
+std::vector<ProcessInfo> Processes();
+/// The processes whose command line contains `text` (e.g. a test's own temporary folder).
+std::vector<ProcessInfo> ProcessesMentioning(const std::string& text);
 
 /// Number of lines in `text` (a final newline does not start a new one).
 int LineCount(const std::string& text);

@@ -1,0 +1,146 @@
+// SUMO failing under a run, through the CLI as a user meets it: the sumo server killed mid-episode
+// (libtraci), a net SUMO rejects (both backends), a warnings flood. Each must exit 3 with one clear line,
+// keep the recording up to the failure (when there was one), and leave no sumo process behind.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/common/test_util.h"
+
+namespace ft::test {
+namespace {
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The last line of stderr that is ours (SUMO's own warnings and errors come before it).
+std::string OurLine(const std::string& err) {
+  std::string last, line;
+  std::istringstream in(err);
+  while (std::getline(in, line)) {
+    if (line.rfind("frenettrack", 0) == 0) last = line;
+  }
+  return last;
+}
+
+int OurLines(const std::string& err) {
+  int n = 0;
+  std::string line;
+  std::istringstream in(err);
+  while (std::getline(in, line)) n += line.rfind("frenettrack", 0) == 0;
+  return n;
+}
+
+void ExpectNoSumoLeft(const TempDir& dir) {
+  // Every sumo of these runs names a file in the test's folder on its command line.
+  for (int i = 0; i < 50 && !ProcessesMentioning(dir.path().string()).empty(); ++i) usleep(20000);
+  for (const ProcessInfo& p : ProcessesMentioning(dir.path().string())) {
+    ADD_FAILURE() << "left behind: pid " << p.pid << " (" << p.name << ", state " << p.state << "): " << p.cmdline;
+  }
+}
+
+// The ring road for 30 laps: long enough to kill its server while it runs.
+std::filesystem::path LongRing(const TempDir& dir) {
+  std::string route;
+  for (int lap = 0; lap < 30; ++lap) route += std::string(lap ? ", " : "") + "e1, e2, e3, e4";
+  return dir.Write("ring_long.yaml", "net: " + (SourceDir() / "networks/ring/ring.net.xml").string() + "\nroutes: [" +
+                                         (SourceDir() / "scenarios/ring.rou.xml").string() + "]\nego: {route: [" + route +
+                                         "], lane: 1, depart_pos: 60.0, speed: 18.0}\nduration: 80000\nseed: 11\n");
+}
+
+TEST(SumoFailure, ServerKilledMidEpisodeExitsThreeAndKeepsTheRecording) {
+  TempDir dir;
+  const auto rec = dir.path() / "rec";
+  const int pid = SpawnFrenettrack({"run", LongRing(dir).string(), "--controller", "mpc", "--backend", "traci",
+                                    "--record", rec.string()},
+                                   dir.path() / "out.txt", dir.path() / "err.txt");
+  // Wait for its sumo (a child of that run), let it drive a while, then kill the server.
+  int sumo = -1;
+  for (int i = 0; i < 500 && sumo < 0; ++i) {
+    for (const ProcessInfo& p : Processes()) {
+      if (p.ppid == pid && p.name == "sumo") sumo = p.pid;
+    }
+    usleep(10000);
+  }
+  ASSERT_GT(sumo, 0) << "no sumo child seen";
+  usleep(1500000);
+  kill(sumo, SIGKILL);
+  EXPECT_EQ(WaitExit(pid), 3);
+  const std::string err = Slurp(dir.path() / "err.txt");
+  EXPECT_EQ(OurLines(err), 1) << err;
+  const std::string line = OurLine(err);
+  EXPECT_NE(line.find("sumo was killed by signal 9"), std::string::npos) << line;
+  EXPECT_NE(line.find("recording up to the failure in " + rec.string()), std::string::npos) << line;
+  // The recording holds the steps driven until then, says it is incomplete and why.
+  std::ifstream csv(rec / "trajectory.csv");
+  int rows = 0;
+  for (std::string l; std::getline(csv, l);) ++rows;
+  EXPECT_GT(rows, 100);
+  const nlohmann::json header = nlohmann::json::parse(Slurp(rec / "scenario.json"));
+  EXPECT_EQ(header.value("complete", true), false);
+  EXPECT_NE(header.value("failure", std::string()).find("killed by signal 9"), std::string::npos);
+  const nlohmann::json metrics = nlohmann::json::parse(Slurp(rec / "metrics.json"));
+  EXPECT_EQ(metrics.at("steps").get<long>(), rows - 1);
+  EXPECT_TRUE(std::filesystem::exists(rec / "fcd.xml"));
+  EXPECT_TRUE(std::filesystem::exists(rec / "sumo.log"));
+  ExpectNoSumoLeft(dir);
+}
+
+TEST(SumoFailure, NetThatSumoRejectsExitsThreeWithSumosReason) {
+  TempDir dir;
+  // A junction removed: our own reading of the net does not need it, SUMO's does.
+  std::string net = Slurp(SourceDir() / "networks/s_curve/s_curve.net.xml");
+  net = std::regex_replace(net, std::regex("<junction id=\"n2\"[^]*?</junction>\\n"), "");
+  dir.Write("broken.net.xml", net);
+  const auto scenario = dir.Write("broken.yaml", "net: broken.net.xml\nroutes: [" +
+                                                     (SourceDir() / "scenarios/s_curve.rou.xml").string() +
+                                                     "]\nego: {route: [e1, e2, e3, e4], depart_pos: 40.0}\n");
+  for (const char* backend : {"libsumo", "traci"}) {
+    const auto rec = dir.path() / (std::string("rec_") + backend);
+    const CommandResult r = RunFrenettrack("run " + scenario.string() + " --controller mpc --backend " + backend +
+                                           " --record " + rec.string());
+    EXPECT_EQ(r.exit_code, 3) << backend << r.err;
+    EXPECT_EQ(OurLines(r.err), 1) << r.err;
+    EXPECT_NE(OurLine(r.err).find("SUMO says: Unknown from-node 'n2'"), std::string::npos) << backend << r.err;
+    EXPECT_FALSE(std::filesystem::exists(rec)) << backend << ": a run that never started leaves no recording";
+  }
+  ExpectNoSumoLeft(dir);
+}
+
+TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
+  TempDir dir;
+  // 1,500 vehicle types that each make SUMO warn (tau below the step length): a real flood from SUMO.
+  std::string routes = "<routes>\n";
+  for (int i = 0; i < 1500; ++i) routes += "  <vType id=\"t" + std::to_string(i) + "\" tau=\"0.05\"/>\n";
+  routes += "</routes>\n";
+  dir.Write("flood.rou.xml", routes);
+  const auto scenario = dir.Write("flood.yaml", "net: " + (SourceDir() / "networks/s_curve/s_curve.net.xml").string() +
+                                                    "\nroutes: [flood.rou.xml]\nego: {route: [e1, e2, e3, e4], "
+                                                    "depart_pos: 40.0}\n");
+  const auto rec = dir.path() / "rec";
+  const CommandResult r = RunFrenettrack("run " + scenario.string() + " --controller mpc --record " + rec.string());
+  EXPECT_EQ(r.exit_code, 3) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  EXPECT_EQ(OurLines(r.err), 1);
+  EXPECT_NE(OurLine(r.err).find("printed more than 1000 warnings"), std::string::npos) << OurLine(r.err);
+  EXPECT_NE(OurLine(r.err).find((rec / "sumo.log").string()), std::string::npos) << OurLine(r.err);
+  int warnings = 0;
+  std::ifstream log(rec / "sumo.log");
+  for (std::string l; std::getline(log, l);) warnings += l.rfind("Warning:", 0) == 0;
+  EXPECT_GE(warnings, 1500);
+  EXPECT_TRUE(std::filesystem::exists(rec / "trajectory.csv"));
+  // The same scenario with the limit lifted runs to its end.
+  const auto lifted = dir.Write("lifted.yaml", Slurp(scenario) + "max_sumo_warnings: 0\n");
+  EXPECT_EQ(RunFrenettrack("run " + lifted.string() + " --controller mpc").exit_code, 0);
+  ExpectNoSumoLeft(dir);
+}
+
+}  // namespace
+}  // namespace ft::test
