@@ -18,6 +18,8 @@ packages=(
   xvfb xauth                      # sumo-gui replays and screenshots in headless tests
   gnuplot-nox                     # eval --plots (pngcairo)
   libopenmpi-dev openmpi-bin      # parallel training rollouts (mpirun -np N frenettrack train ...)
+  clang libclang-rt-14-dev        # fuzzers (libFuzzer) and the sanitized test build
+  iproute2                        # ss, for the network-exposure test
 )
 
 missing=()

@@ -57,3 +57,11 @@ ft_add_test(fuzz_regression_test unit SOURCES fuzz/regression_test.cpp LIBS ft_f
 ft_add_test(sumo_failure_test sumo SOURCES scenario/sumo_failure_test.cpp LIBS ft_test_util nlohmann_json::nlohmann_json)
 target_compile_definitions(sumo_failure_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")
 add_dependencies(sumo_failure_test frenettrack)
+
+# Memory stays flat over episode resets (the benchmark exits 1 past the budget); the README quotes the
+# 1,000-episode figures of the same command.
+foreach(backend libsumo traci)
+  add_test(NAME Soak.FlatMemoryOverResets_${backend}
+           COMMAND frenettrack bench soak --episodes 300 --backend ${backend} --max-growth-mb 10)
+  set_tests_properties(Soak.FlatMemoryOverResets_${backend} PROPERTIES LABELS sumo ENVIRONMENT "${FT_TEST_ENV}")
+endforeach()

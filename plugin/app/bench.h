@@ -73,3 +73,19 @@ namespace ft {
 nlohmann::json RunJsonCommand(const std::string& command, const std::string& what);
 
 }  // namespace ft
+
+namespace ft {
+
+struct BenchSoakOptions {
+  std::string scenario;
+  std::string backend = "libsumo";
+  int episodes = 1000;
+  int steps = 20;              ///< steps driven per episode before the next reset
+  double max_growth_mb = -1;   ///< >= 0: fail (exit 1) when RSS grows more than this after warm-up
+};
+
+/// Episode resets in one process: resident memory (ours, and the sumo server's with traci) after the
+/// warm-up (episode 100) and at the end; flat means it stops growing once SUMO's caches are warm.
+nlohmann::json BenchSoak(const BenchSoakOptions& options, bool* within_budget);
+
+}  // namespace ft

@@ -270,9 +270,9 @@ int RunCli(int argc, char** argv) {
   std::string bench_kind, bench_json;
   std::vector<std::string> bench_args;
   BenchFrenetOptions bench_frenet;
-  CLI::App* cmd_bench = app.add_subcommand("bench", "Benchmarks: frenet, track, cosim, ddpg");
-  cmd_bench->add_option("kind", bench_kind, "frenet, track, cosim or ddpg")->required()
-      ->check(CLI::IsMember({"frenet", "track", "cosim", "ddpg"}));
+  CLI::App* cmd_bench = app.add_subcommand("bench", "Benchmarks: frenet, track, cosim, ddpg, soak");
+  cmd_bench->add_option("kind", bench_kind, "frenet, track, cosim, ddpg or soak")->required()
+      ->check(CLI::IsMember({"frenet", "track", "cosim", "ddpg", "soak"}));
   cmd_bench->add_option("args", bench_args, "Arguments of the benchmark (e.g. the scenario for cosim)");
   cmd_bench->add_option("--json", bench_json, "Write the results to this JSON file");
   cmd_bench->add_option("--length", bench_frenet.length, "frenet: reference length, m")
@@ -310,6 +310,14 @@ int RunCli(int argc, char** argv) {
   cmd_bench->add_option("--torch", bench_ddpg.torch, "ddpg: also time the PyTorch script with this python3");
   cmd_bench->add_option("--python", bench_python,
                         "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
+  BenchSoakOptions bench_soak;
+  cmd_bench->add_option("--episodes", bench_soak.episodes, "soak: episode resets (default 1000)")
+      ->check(CLI::Range(200, 1000000));
+  cmd_bench->add_option("--backend", bench_soak.backend, "soak: libsumo or traci")
+      ->check(CLI::IsMember({"libsumo", "traci"}));
+  cmd_bench->add_option("--max-growth-mb", bench_soak.max_growth_mb,
+                        "soak: exit 1 when RSS grows more than this after the first 100 episodes")
+      ->check(CLI::NonNegativeNumber);
   cmd_bench->callback([&] {
     action = [&] {
       nlohmann::json result;
@@ -326,6 +334,13 @@ int RunCli(int argc, char** argv) {
       } else if (bench_kind == "ddpg") {
         if (!bench_args.empty()) throw InputError("bench ddpg: takes no positional arguments");
         result = BenchDdpg(bench_ddpg);
+      } else if (bench_kind == "soak") {
+        if (bench_args.size() > 1) throw InputError("bench soak: expected one scenario file");
+        bench_soak.scenario = bench_args.empty() ? BundledFile("scenarios/default.yaml").string() : bench_args[0];
+        bool within = true;
+        result = BenchSoak(bench_soak, &within);
+        if (!bench_json.empty()) WriteFileAtomic(bench_json, result.dump(2) + "\n");
+        return within ? kExitOk : 1;  // like a failed criterion
       } else if (bench_kind == "track") {
         if (!bench_args.empty()) throw InputError("bench track: takes no positional arguments");
         result = BenchTrack(bench_track);

@@ -3,7 +3,10 @@
 // keep the recording up to the failure (when there was one), and leave no sumo process behind.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -139,6 +142,72 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
   // The same scenario with the limit lifted runs to its end.
   const auto lifted = dir.Write("lifted.yaml", Slurp(scenario) + "max_sumo_warnings: 0\n");
   EXPECT_EQ(RunFrenettrack("run " + lifted.string() + " --controller mpc").exit_code, 0);
+  ExpectNoSumoLeft(dir);
+}
+
+// Sockets a process holds open (its fd table).
+int Sockets(int pid) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& fd : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+    std::error_code lec;
+    n += std::filesystem::read_symlink(fd.path(), lec).string().rfind("socket:", 0) == 0;
+  }
+  return n;
+}
+
+std::string Ss(const std::string& args) { return RunCommand("ss -H " + args).out; }
+
+TEST(NetworkExposure, LibsumoRunOpensNoSocket) {
+  TempDir dir;
+  const int pid = SpawnFrenettrack({"run", LongRing(dir).string(), "--controller", "mpc"}, dir.path() / "out.txt",
+                                   dir.path() / "err.txt");
+  usleep(1500000);
+  EXPECT_EQ(Sockets(pid), 0);
+  EXPECT_EQ(Ss("-ltnup").find("pid=" + std::to_string(pid) + ","), std::string::npos) << Ss("-ltnup");
+  kill(pid, SIGKILL);
+  WaitExit(pid);
+}
+
+TEST(NetworkExposure, TraciServerAdmitsOnlyUsOnLoopbackAndNoPortStaysOpen) {
+  TempDir dir;
+  const int pid = SpawnFrenettrack({"run", LongRing(dir).string(), "--controller", "mpc", "--backend", "traci"},
+                                   dir.path() / "out.txt", dir.path() / "err.txt");
+  int sumo = -1;
+  std::string port;
+  for (int i = 0; i < 500 && port.empty(); ++i) {  // the command line may lag the name during exec
+    for (const ProcessInfo& p : Processes()) {
+      if (p.ppid == pid && p.name == "sumo") {
+        sumo = p.pid;
+        std::smatch m;
+        if (std::regex_search(p.cmdline, m, std::regex("--remote-port ([0-9]+)"))) port = m[1];
+      }
+    }
+    usleep(10000);
+  }
+  ASSERT_GT(sumo, 0);
+  ASSERT_FALSE(port.empty());
+  usleep(1000000);
+  // Connected over loopback; SUMO stopped listening once its one client (us) was in.
+  const std::string established = Ss("-tnp state established '( sport = :" + port + " )'");
+  EXPECT_NE(established.find("127.0.0.1:" + port), std::string::npos) << established;
+  EXPECT_NE(established.find("pid=" + std::to_string(sumo) + ","), std::string::npos) << established;
+  EXPECT_EQ(Ss("-ltn '( sport = :" + port + " )'"), "");
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(std::stoi(port)));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  EXPECT_NE(connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << "a second client got in";
+  close(fd);
+  kill(pid, SIGKILL);
+  WaitExit(pid);
+  ExpectNoSumoLeft(dir);
+  // A whole traci run from start to end leaves no listening socket of its sumo behind either.
+  const std::string scenario = dir.Write("short.yaml", "net: " + (SourceDir() / "networks/s_curve/s_curve.net.xml").string() +
+                                                           "\nego: {route: [e1, e2, e3, e4], depart_pos: 40.0}\n").string();
+  EXPECT_EQ(RunFrenettrack("run " + scenario + " --controller mpc --backend traci").exit_code, 0);
+  EXPECT_EQ(Ss("-ltn '( sport = :" + port + " )'"), "");
   ExpectNoSumoLeft(dir);
 }
 
