@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
 # Builds build-sanitize/ with clang, AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the
-# test) and the libFuzzer harnesses, then runs ctest there. Arguments go to ctest:
-#   bash scripts/sanitize.sh -L unit     the unit tests (what CI runs)
-#   bash scripts/sanitize.sh -L sumo     the SUMO suite
-#   bash scripts/sanitize.sh             everything
-# Needs scripts/setup.sh's packages (clang and its libFuzzer/sanitizer runtimes are among them).
+# test that caused it, leaks included) and the libFuzzer harnesses, then runs a label of the suite there:
+#   bash scripts/sanitize.sh unit     the unit tests (what CI runs; builds only what they need)
+#   bash scripts/sanitize.sh sumo     the SUMO suite
+#   bash scripts/sanitize.sh all      everything
+# Needs scripts/setup.sh's packages (clang and its sanitizer/libFuzzer runtimes are among them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+label="${1:-unit}"
 export SUMO_HOME=/usr/share/sumo
 if [ ! -f build-sanitize/CMakeCache.txt ]; then
   cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize \
     -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DFRENETTRACK_SANITIZE=ON -DFRENETTRACK_FUZZ=ON >/dev/null
 fi
-cmake --build build-sanitize -j2
-# Leaks are checked too (LeakSanitizer); a report or a UB finding aborts the test that caused it.
+case "$label" in
+  unit) cmake --build build-sanitize -j2 --target unit_tests; select=(-L unit) ;;
+  sumo) cmake --build build-sanitize -j2; select=(-L sumo) ;;
+  all) cmake --build build-sanitize -j2; select=() ;;
+  *) echo "sanitize.sh: expected unit, sumo or all, got '$label'" >&2; exit 2 ;;
+esac
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-ctest --test-dir build-sanitize --output-on-failure -j2 "$@"
+ctest --test-dir build-sanitize --output-on-failure -j2 "${select[@]}"

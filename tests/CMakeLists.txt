@@ -15,6 +15,7 @@ function(ft_add_test name label)
   target_compile_definitions(${name} PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   ft_target_defaults(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${FT_TEST_ENV}" DISCOVERY_TIMEOUT 30)
+  set_property(GLOBAL APPEND PROPERTY FT_TESTS_${label} ${name})
 endfunction()
 
 ft_add_test(cli_test unit SOURCES app/cli_test.cpp LIBS ft_app)
@@ -65,3 +66,7 @@ foreach(backend libsumo traci)
            COMMAND frenettrack bench soak --episodes 300 --backend ${backend} --max-growth-mb 10)
   set_tests_properties(Soak.FlatMemoryOverResets_${backend} PROPERTIES LABELS sumo ENVIRONMENT "${FT_TEST_ENV}")
 endforeach()
+
+# `cmake --build B --target unit_tests` builds just what `ctest -L unit` runs (the sanitized CI job).
+get_property(_unit_tests GLOBAL PROPERTY FT_TESTS_unit)
+add_custom_target(unit_tests DEPENDS ${_unit_tests} frenettrack)

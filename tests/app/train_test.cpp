@@ -68,8 +68,9 @@ TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) {
 
 // Two ranks under mpirun: rank 1 explores with its own libsumo, rank 0 learns from both.
 CommandResult Mpirun(int ranks, const std::string& args) {
-  return RunCommand(std::string(FT_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
-                    FrenetTrackBinary() + " " + args);
+  // Shared memory between the ranks: they open no TCP ports (see the README's network exposure).
+  return RunCommand(std::string(FT_MPIEXEC) + " --allow-run-as-root --oversubscribe --mca btl self,vader -np " +
+                    std::to_string(ranks) + " " + FrenetTrackBinary() + " " + args);
 }
 
 TEST(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) {

@@ -169,7 +169,7 @@ TEST(NetworkExposure, LibsumoRunOpensNoSocket) {
   WaitExit(pid);
 }
 
-TEST(NetworkExposure, TraciServerAdmitsOnlyUsOnLoopbackAndNoPortStaysOpen) {
+TEST(NetworkExposure, TraciServerAdmitsOnlyUsAndNoPortStaysOpen) {
   TempDir dir;
   const int pid = SpawnFrenettrack({"run", LongRing(dir).string(), "--controller", "mpc", "--backend", "traci"},
                                    dir.path() / "out.txt", dir.path() / "err.txt");
@@ -188,7 +188,8 @@ TEST(NetworkExposure, TraciServerAdmitsOnlyUsOnLoopbackAndNoPortStaysOpen) {
   ASSERT_GT(sumo, 0);
   ASSERT_FALSE(port.empty());
   usleep(1000000);
-  // Connected over loopback; SUMO stopped listening once its one client (us) was in.
+  // Connected over loopback; SUMO (which listens on every interface until then) stopped listening once
+  // its one client, us, was in.
   const std::string established = Ss("-tnp state established '( sport = :" + port + " )'");
   EXPECT_NE(established.find("127.0.0.1:" + port), std::string::npos) << established;
   EXPECT_NE(established.find("pid=" + std::to_string(sumo) + ","), std::string::npos) << established;
