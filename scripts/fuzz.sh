@@ -10,11 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-300}"
 export SUMO_HOME=/usr/share/sumo
-if [ ! -f build-sanitize/CMakeCache.txt ]; then
-  cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize \
-    -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DFRENETTRACK_SANITIZE=ON -DFRENETTRACK_FUZZ=ON >/dev/null
-fi
-cmake --build build-sanitize -j2 --target fuzzers
+bash scripts/sanitize_build.sh --target fuzzers
 findings=build-sanitize/fuzz-findings
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT

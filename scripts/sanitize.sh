@@ -9,14 +9,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 label="${1:-unit}"
 export SUMO_HOME=/usr/share/sumo
-if [ ! -f build-sanitize/CMakeCache.txt ]; then
-  cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize \
-    -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DFRENETTRACK_SANITIZE=ON -DFRENETTRACK_FUZZ=ON >/dev/null
-fi
 case "$label" in
-  unit) cmake --build build-sanitize -j2 --target unit_tests; select=(-L unit) ;;
-  sumo) cmake --build build-sanitize -j2; select=(-L sumo) ;;
-  all) cmake --build build-sanitize -j2; select=() ;;
+  unit) bash scripts/sanitize_build.sh --target unit_tests; select=(-L unit) ;;
+  sumo) bash scripts/sanitize_build.sh; select=(-L sumo) ;;
+  all) bash scripts/sanitize_build.sh; select=() ;;
   *) echo "sanitize.sh: expected unit, sumo or all, got '$label'" >&2; exit 2 ;;
 esac
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"

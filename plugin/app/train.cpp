@@ -266,53 +266,53 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   long long next_ckpt = (steps_done() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
   long long next_eval = (steps_done() / cfg.eval_every + 1) * cfg.eval_every;
   try {
-  while (steps_done() < cfg.steps && !g_stop) {
-    const long long chunk = std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - steps_done(),
-                                                 next_ckpt - steps_done()});
-    if (ppo) {
-      last_return = ppo->Iterate(env, cfg.seed);
-    } else if (ranks == 1) {
-      last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
-    } else {
-      control = {chunk, steps_done()};
-      world.Broadcast(&control);
-      const Eigen::VectorXd b = ddpg->BehaviourState();
-      behaviour.assign(b.data(), b.data() + b.size());
-      world.Broadcast(&behaviour);
-      const LoopStats own = TrainOffPolicy(*ddpg, env, chunk - (ranks - 1) * (chunk / ranks), cfg.seed);
-      if (own.episodes > 0) last_return = own.last_return;
-      for (int r = 1; r < ranks; ++r) {
-        world.Receive(&packed, r);
-        ObservePacked(*ddpg, packed, env.obs_dim(), env.act_dim());
+    while (steps_done() < cfg.steps && !g_stop) {
+      const long long chunk = std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - steps_done(),
+                                                   next_ckpt - steps_done()});
+      if (ppo) {
+        last_return = ppo->Iterate(env, cfg.seed);
+      } else if (ranks == 1) {
+        last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
+      } else {
+        control = {chunk, steps_done()};
+        world.Broadcast(&control);
+        const Eigen::VectorXd b = ddpg->BehaviourState();
+        behaviour.assign(b.data(), b.data() + b.size());
+        world.Broadcast(&behaviour);
+        const LoopStats own = TrainOffPolicy(*ddpg, env, chunk - (ranks - 1) * (chunk / ranks), cfg.seed);
+        if (own.episodes > 0) last_return = own.last_return;
+        for (int r = 1; r < ranks; ++r) {
+          world.Receive(&packed, r);
+          ObservePacked(*ddpg, packed, env.obs_dim(), env.act_dim());
+        }
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = static_cast<double>(steps_done() - start) / std::max(wall, 1e-9);
+      double eval_return = NAN, eval_rmse = NAN;
+      if (steps_done() >= next_eval || steps_done() >= cfg.steps) {
+        eval_rmse = evaluate(&eval_return);
+        next_eval += cfg.eval_every;
+        if (eval_rmse < best_rmse) {
+          best_rmse = eval_rmse;
+          if (ppo) ppo->Save(best);
+          else ddpg->SavePolicy(best);
+          save_state();  // so a resume after a crash knows what best.ckpt holds
+        }
+      }
+      char row[256];
+      std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps_done(), wall, rate, last_return,
+                    eval_return, eval_rmse);
+      csv += row;
+      const int filled = static_cast<int>(30.0 * static_cast<double>(steps_done()) / static_cast<double>(cfg.steps));
+      std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m ",
+                   std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
+                   steps_done(), cfg.steps, rate, Duration(static_cast<double>(cfg.steps - steps_done()) / std::max(rate, 1e-9)).c_str(),
+                   last_return, best_rmse);
+      if (steps_done() >= next_ckpt) {
+        save();
+        next_ckpt += cfg.checkpoint_every;
       }
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double rate = static_cast<double>(steps_done() - start) / std::max(wall, 1e-9);
-    double eval_return = NAN, eval_rmse = NAN;
-    if (steps_done() >= next_eval || steps_done() >= cfg.steps) {
-      eval_rmse = evaluate(&eval_return);
-      next_eval += cfg.eval_every;
-      if (eval_rmse < best_rmse) {
-        best_rmse = eval_rmse;
-        if (ppo) ppo->Save(best);
-        else ddpg->SavePolicy(best);
-        save_state();  // so a resume after a crash knows what best.ckpt holds
-      }
-    }
-    char row[256];
-    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps_done(), wall, rate, last_return,
-                  eval_return, eval_rmse);
-    csv += row;
-    const int filled = static_cast<int>(30.0 * static_cast<double>(steps_done()) / static_cast<double>(cfg.steps));
-    std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m ",
-                 std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
-                 steps_done(), cfg.steps, rate, Duration(static_cast<double>(cfg.steps - steps_done()) / std::max(rate, 1e-9)).c_str(),
-                 last_return, best_rmse);
-    if (steps_done() >= next_ckpt) {
-      save();
-      next_ckpt += cfg.checkpoint_every;
-    }
-  }
   } catch (const RuntimeFailure& e) {
     // SUMO failed mid-training: the learner holds whole transitions only, so keep what it has learnt.
     std::fprintf(stderr, "\n");

@@ -60,6 +60,30 @@ int FreeLoopbackPort() {
   return ntohs(addr.sin_port);
 }
 
+namespace {
+
+// Forks and execs argv_s[0] (searched on PATH) with no standard input and both outputs to `log_fd`, which
+// the parent's side closes. Returns the child's pid, or -1 when fork failed.
+pid_t SpawnWithLog(std::vector<std::string> argv_s, int log_fd) {
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null_fd = ::open("/dev/null", O_RDONLY);
+    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
+    ::dup2(log_fd, STDOUT_FILENO);
+    ::dup2(log_fd, STDERR_FILENO);
+    ::execvp(argv[0], argv.data());
+    std::fprintf(stderr, "could not run %s: %s\n", argv[0], std::strerror(errno));
+    ::_exit(127);
+  }
+  ::close(log_fd);
+  return pid;
+}
+
+}  // namespace
+
 std::string SumoLoadError(const std::vector<std::string>& args) {
   char log_template[] = "/tmp/frenettrack-sumo-check-XXXXXX";
   const int log_fd = ::mkstemp(log_template);
@@ -75,19 +99,7 @@ std::string SumoLoadError(const std::vector<std::string>& args) {
     argv_s.push_back(a);
   }
   argv_s.insert(argv_s.end(), {"--end", "0"});
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    ::dup2(log_fd, STDOUT_FILENO);
-    ::dup2(log_fd, STDERR_FILENO);
-    ::execvp(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(log_fd);
+  const pid_t pid = SpawnWithLog(argv_s, log_fd);
   std::string error;
   if (pid > 0) {
     int status = 0;
@@ -117,26 +129,8 @@ int SumoProcess::Start(const std::string& binary, const std::vector<std::string>
   std::vector<std::string> argv_s{binary};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   argv_s.insert(argv_s.end(), {"--remote-port", std::to_string(port), "--num-clients", "1"});
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(log_fd);
-    throw RuntimeFailure(std::string("fork for sumo failed: ") + std::strerror(errno));
-  }
-  if (pid == 0) {
-    // Child: output to the log, no standard input, then become sumo.
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    ::dup2(log_fd, STDOUT_FILENO);
-    ::dup2(log_fd, STDERR_FILENO);
-    ::execvp(argv[0], argv.data());
-    std::fprintf(stderr, "could not run %s: %s\n", argv[0], std::strerror(errno));
-    ::_exit(127);
-  }
-  ::close(log_fd);
+  const pid_t pid = SpawnWithLog(argv_s, log_fd);
+  if (pid < 0) throw RuntimeFailure(std::string("fork for sumo failed: ") + std::strerror(errno));
   pid_ = pid;
   reaped_ = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "policy/learning/checkpoint_io.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {
@@ -20,16 +21,6 @@ std::string Bytes(const std::filesystem::path& p) {
 void WriteBytes(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   out << bytes;
-}
-
-// FNV-1a 64 over `n` bytes, as the checkpoint container computes it (to forge a well-summed wrong version).
-std::uint64_t Fnv1a(const char* data, size_t n) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
 }
 
 struct Case {
@@ -205,7 +196,7 @@ const Case kCases[] = {
        std::string b = Bytes(Policy("ddpg_frenet.policy"));
        const std::uint32_t v = 2;
        std::memcpy(&b[8], &v, sizeof v);
-       const std::uint64_t sum = Fnv1a(b.data(), b.size() - 8);
+       const std::uint64_t sum = ft::Fnv1a(b.data(), b.size() - 8);  // a valid checksum on the wrong version
        std::memcpy(&b[b.size() - 8], &sum, sizeof sum);
        return RunPolicy(d, "ddpg", b);
      },
