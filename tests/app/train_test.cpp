@@ -186,19 +186,19 @@ TEST(TrainCrash, KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval) {
   for (const auto& entry : std::filesystem::directory_iterator(out)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
   }
-  // The log's steps only increase: rows past the checkpoint at a kill were dropped, not duplicated.
+  // One log row per interval, none twice, none missing: rows past the checkpoint at a kill were dropped
+  // and written again by the resumed run.
+  const long long final_steps = nlohmann::json::parse(Bytes(out / "state.json")).at("steps").get<long long>();
   std::ifstream log(out / "log.csv");
   std::string line;
   std::getline(log, line);
-  long long previous = 0;
-  int rows = 0;
+  long long expected = 0;
   while (std::getline(log, line)) {
-    const long long steps = std::stoll(line.substr(0, line.find(',')));
-    EXPECT_GT(steps, previous) << line;
-    previous = steps;
-    ++rows;
+    expected += interval;
+    EXPECT_EQ(std::stoll(line.substr(0, line.find(','))), expected) << line;
   }
-  EXPECT_GT(rows, 5);
+  EXPECT_EQ(expected, final_steps);
+  EXPECT_GE(final_steps, 2 * interval);
 }
 
 // Ctrl-C and SIGTERM save the current state (nothing lost, not even part of an interval) and exit 0.

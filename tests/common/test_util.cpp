@@ -106,8 +106,12 @@ std::vector<ProcessInfo> Processes() {
     p.name = line.substr(open + 1, close - open - 1);
     std::istringstream rest(line.substr(close + 2));
     rest >> p.state >> p.ppid;
-    std::ifstream cmd(entry.path() / "cmdline", std::ios::binary);
-    p.cmdline.assign(std::istreambuf_iterator<char>(cmd), {});
+    try {  // the process may end while we read it
+      std::ifstream cmd(entry.path() / "cmdline", std::ios::binary);
+      p.cmdline.assign(std::istreambuf_iterator<char>(cmd), {});
+    } catch (const std::exception&) {
+      continue;
+    }
     for (char& c : p.cmdline) {
       if (c == '\0') c = ' ';
     }
