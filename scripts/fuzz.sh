@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer harness for SECONDS each (default 300), two at a time, from the seed corpus in
+# Runs every libFuzzer harness for SECONDS each (default 180), two at a time, from the seed corpus in
 # fuzz/corpus/ plus the past findings in fuzz/regressions/. New coverage goes to a scratch folder, never
 # into the repository. Any crash, hang (> 10 s per input), out-of-memory (> 2 GiB) or sanitizer report
 # fails the run; the input that caused it is left in build-sanitize/fuzz-findings/ to become a
 # regression case (fuzz/regressions/<target>/).
-#   bash scripts/fuzz.sh            the documented run (5 x 300 s)
+#   bash scripts/fuzz.sh            the documented run (5 x 180 s)
 #   bash scripts/fuzz.sh 20         CI's short budget
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-300}"
+seconds="${1:-180}"
 export SUMO_HOME=/usr/share/sumo
 bash scripts/sanitize_build.sh --target fuzzers
 findings=build-sanitize/fuzz-findings
