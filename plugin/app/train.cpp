@@ -85,7 +85,14 @@ TrainConfig LoadConfig(const std::string& path) {
   if (auto d = top.Map("ddpg")) {
     if (auto h = d->StringList("hidden")) {
       c.ddpg.hidden.clear();
-      for (const auto& x : *h) c.ddpg.hidden.push_back(std::stoi(x));
+      for (const auto& x : *h) {
+        double width = 0;
+        if (!ParseFinite(x, &width) || width != std::floor(width) || width < 1 || width > 4096) {
+          throw InputError(d->Where("hidden") + ": expected layer widths, whole numbers in [1, 4096], got '" + x + "'");
+        }
+        c.ddpg.hidden.push_back(static_cast<int>(width));
+      }
+      if (c.ddpg.hidden.empty()) throw InputError(d->Where("hidden") + ": expected at least one layer width");
     }
     c.ddpg.actor_lr = d->Number("actor_lr", 1e-7, 1.0).value_or(c.ddpg.actor_lr);
     c.ddpg.critic_lr = d->Number("critic_lr", 1e-7, 1.0).value_or(c.ddpg.critic_lr);

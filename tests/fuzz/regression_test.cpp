@@ -40,7 +40,7 @@ TEST(FuzzRegression, CorpusAndPastFindingsLoadOrAreRefusedCleanly) {
     corpus += seeds;
     findings += Replay(target, SourceDir() / "fuzz/regressions" / target);
   }
-  EXPECT_GE(findings, 3);  // the three findings so far (checkpoint, recording, frenet_csv)
+  EXPECT_GE(findings, 4);  // the findings so far (checkpoint, recording, frenet_csv, train_config)
   std::printf("replayed %d corpus seeds and %d past findings\n", corpus, findings);
 }
 
