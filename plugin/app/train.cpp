@@ -189,11 +189,28 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   std::signal(SIGTERM, OnSignal);
   auto session = CreateSession(Backend::kLibsumo);
   SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward);
+  std::vector<long long> control;
+  std::vector<double> behaviour;
+  if (IsPpo(cfg.algorithm)) {
+    // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
+    Ppo agent(env.obs_dim(), 1, cfg.ppo);
+    for (;;) {
+      world.Broadcast(&control);
+      if (control.at(0) == 0) break;
+      world.Broadcast(&behaviour);
+      agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
+      const std::uint64_t seed = RankSeed(cfg.seed, world.rank(), control[1]);
+      agent.Reseed(seed ^ 0x9e3779b97f4a7c15ULL);
+      std::uint64_t episodes = 0;
+      world.Send(PackRollout(agent.Collect(env, seed, static_cast<int>(control[0] / world.size()), &episodes)), 0);
+    }
+    session->Close();
+    return;
+  }
   DdpgConfig acting = cfg.ddpg;
   acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
   Ddpg agent(env.obs_dim(), 1, acting);
-  std::vector<long long> control;
-  std::vector<double> behaviour, packed;
+  std::vector<double> packed;
   for (;;) {
     world.Broadcast(&control);
     if (control.at(0) == 0) break;
@@ -276,8 +293,23 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
     while (steps_done() < cfg.steps && !g_stop) {
       const long long chunk = std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - steps_done(),
                                                    next_ckpt - steps_done()});
-      if (ppo) {
+      if (ppo && ranks == 1) {
         last_return = ppo->Iterate(env, cfg.seed);
+      } else if (ppo) {
+        // One PPO iteration split across the ranks: the same rollout length as one process.
+        const long long rollout = cfg.ppo.rollout;
+        control = {rollout, steps_done()};
+        world.Broadcast(&control);
+        const Eigen::VectorXd b = ppo->BehaviourState();
+        behaviour.assign(b.data(), b.data() + b.size());
+        world.Broadcast(&behaviour);
+        std::vector<PpoRollout> parts;
+        parts.push_back(ppo->Collect(env, cfg.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks))));
+        for (int r = 1; r < ranks; ++r) {
+          world.Receive(&packed, r);
+          parts.push_back(UnpackRollout(packed, env.obs_dim(), env.act_dim()));
+        }
+        last_return = ppo->Learn(parts);
       } else if (ranks == 1) {
         last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
       } else {
@@ -376,10 +408,6 @@ int RunTrain(const TrainOptions& o) {
   std::exception_ptr setup_error;
   try {
     cfg = LoadConfig(o.config);
-    if (IsPpo(cfg.algorithm)) {
-      throw InputError(o.config + ": algorithm " + cfg.algorithm +
-                       " is on-policy; parallel rollouts (mpirun -np N > 1) are for ddpg, td3 and ddpg_cartesian");
-    }
     if (world.rank() == 0) Prepare(o);
   } catch (...) {
     setup_error = std::current_exception();

@@ -52,6 +52,14 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
     const std::string where = prefix_.empty() ? file_ : file_ + ": " + prefix_;
     throw InputError(where + ": expected a mapping of keys, got " + Describe(node_));
   }
+  // Keys must be plain words: a sequence or mapping as a key ({[1, 2]: x}) has no name to check.
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) {
+      const std::string where = prefix_.empty() ? file_ : file_ + ": " + prefix_;
+      throw InputError(where + ": line " + std::to_string(entry.first.Mark().line + 1) + ": expected a key name, got " +
+                       Describe(entry.first));
+    }
+  }
 }
 
 YamlMap YamlMap::LoadFile(const std::filesystem::path& path) {

@@ -123,25 +123,33 @@ Eigen::VectorXf Ppo::Act(const Eigen::VectorXd& obs) {
 }
 
 double Ppo::Iterate(Environment& env, std::uint64_t seed) {
-  const int T = config_.rollout;
-  Eigen::VectorXd obs_now = env.Reset(seed + episodes_);
+  std::vector<PpoRollout> parts(1);
+  parts[0] = Collect(env, seed, config_.rollout);
+  return Learn(parts);
+}
+
+PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64_t* episodes) {
+  if (episodes == nullptr) episodes = &episodes_;
+  PpoRollout r;
+  r.own = true;
+  Eigen::VectorXd obs_now = env.Reset(seed + *episodes);
   double episode_return = 0.0;
-  std::vector<Eigen::VectorXd> obs(static_cast<size_t>(T));
-  Eigen::MatrixXf act(act_dim_, T);
-  Eigen::VectorXf logp(T);
-  std::vector<double> rewards(static_cast<size_t>(T)), values(static_cast<size_t>(T));
-  std::vector<bool> terminated(static_cast<size_t>(T)), ended(static_cast<size_t>(T));
-  std::vector<double> next_values(static_cast<size_t>(T));
-  double returns = 0.0;
-  int finished = 0;
+  r.obs.resize(static_cast<size_t>(T));
+  r.act.resize(act_dim_, T);
+  r.logp.resize(T);
+  r.rewards.resize(static_cast<size_t>(T));
+  r.values.resize(static_cast<size_t>(T));
+  r.terminated.resize(static_cast<size_t>(T));
+  r.ended.resize(static_cast<size_t>(T));
+  r.next_values.resize(static_cast<size_t>(T));
   const Eigen::VectorXf std_dev = log_std_.array().exp();
   for (int t = 0; t < T; ++t) {
     norm_.Update(obs_now);
-    obs[static_cast<size_t>(t)] = obs_now;
+    r.obs[static_cast<size_t>(t)] = obs_now;
     Eigen::MatrixXf x(obs_dim_, 1);
     norm_.Apply(obs_now, x.data());
     const Eigen::VectorXf mean = pi_.Forward(x).col(0);
-    values[static_cast<size_t>(t)] = vf_.Forward(x)(0, 0);
+    r.values[static_cast<size_t>(t)] = vf_.Forward(x)(0, 0);
     Eigen::VectorXf a(act_dim_);
     double lp = 0.0;
     for (int i = 0; i < act_dim_; ++i) {
@@ -149,25 +157,60 @@ double Ppo::Iterate(Environment& env, std::uint64_t seed) {
       a(i) = mean(i) + std_dev(i) * static_cast<float>(eps);
       lp += -0.5 * eps * eps - log_std_(i) - 0.5 * kLog2Pi;
     }
-    act.col(t) = a;
-    logp(t) = static_cast<float>(lp);
+    r.act.col(t) = a;
+    r.logp(t) = static_cast<float>(lp);
     const EnvStep s = env.Step(a.cwiseMax(-1.0f).cwiseMin(1.0f));
-    rewards[static_cast<size_t>(t)] = s.reward;
-    terminated[static_cast<size_t>(t)] = s.terminated;
-    ended[static_cast<size_t>(t)] = s.terminated || s.truncated || t + 1 == T;
+    r.rewards[static_cast<size_t>(t)] = s.reward;
+    r.terminated[static_cast<size_t>(t)] = s.terminated;
+    r.ended[static_cast<size_t>(t)] = s.terminated || s.truncated || t + 1 == T;
     episode_return += s.reward;
     ++steps_;
     // The value after this step: of the real next observation (also when truncated).
-    next_values[static_cast<size_t>(t)] = s.terminated ? 0.0 : Value(s.obs);
+    r.next_values[static_cast<size_t>(t)] = s.terminated ? 0.0 : Value(s.obs);
     if (s.terminated || s.truncated) {
-      returns += episode_return;
-      ++finished;
-      ++episodes_;
-      obs_now = env.Reset(seed + episodes_);
+      r.returns += episode_return;
+      ++r.finished;
+      ++*episodes;
+      obs_now = env.Reset(seed + *episodes);
       episode_return = 0.0;
     } else {
       obs_now = s.obs;
     }
+  }
+  return r;
+}
+
+double Ppo::Learn(const std::vector<PpoRollout>& parts) {
+  // The parts one after the other; each ends its own last episode (ended), so GAE never crosses them.
+  int T = 0;
+  double returns = 0.0;
+  int finished = 0;
+  for (const PpoRollout& p : parts) {
+    T += static_cast<int>(p.obs.size());
+    returns += p.returns;
+    finished += p.finished;
+  }
+  std::vector<Eigen::VectorXd> obs;
+  Eigen::MatrixXf act(act_dim_, T);
+  Eigen::VectorXf logp(T);
+  std::vector<double> rewards, values, next_values;
+  std::vector<bool> terminated, ended;
+  int at = 0;
+  for (const PpoRollout& p : parts) {
+    const int n = static_cast<int>(p.obs.size());
+    if (!p.own) {  // another rank's steps: the normaliser and the step count learn of them here
+      for (const auto& o : p.obs) norm_.Update(o);
+      steps_ += n;
+    }
+    obs.insert(obs.end(), p.obs.begin(), p.obs.end());
+    act.middleCols(at, n) = p.act;
+    logp.segment(at, n) = p.logp;
+    rewards.insert(rewards.end(), p.rewards.begin(), p.rewards.end());
+    values.insert(values.end(), p.values.begin(), p.values.end());
+    next_values.insert(next_values.end(), p.next_values.begin(), p.next_values.end());
+    terminated.insert(terminated.end(), p.terminated.begin(), p.terminated.end());
+    ended.insert(ended.end(), p.ended.begin(), p.ended.end());
+    at += n;
   }
   std::vector<double> adv;
   Gae(rewards, values, next_values, terminated, ended, config_.gamma, config_.lambda, &adv);
@@ -216,6 +259,73 @@ double Ppo::Iterate(Environment& env, std::uint64_t seed) {
   ++iterations_;
   return finished > 0 ? returns / finished : NAN;
 }
+
+std::vector<double> PackRollout(const PpoRollout& r) {
+  std::vector<double> out;
+  for (size_t t = 0; t < r.obs.size(); ++t) {
+    out.insert(out.end(), r.obs[t].data(), r.obs[t].data() + r.obs[t].size());
+    for (Eigen::Index i = 0; i < r.act.rows(); ++i) out.push_back(static_cast<double>(r.act(i, static_cast<Eigen::Index>(t))));
+    out.insert(out.end(), {static_cast<double>(r.logp(static_cast<Eigen::Index>(t))), r.rewards[t], r.values[t],
+                           r.next_values[t], r.terminated[t] ? 1.0 : 0.0, r.ended[t] ? 1.0 : 0.0});
+  }
+  out.insert(out.end(), {r.returns, static_cast<double>(r.finished)});
+  return out;
+}
+
+PpoRollout UnpackRollout(const std::vector<double>& packed, int obs_dim, int act_dim) {
+  const size_t step = static_cast<size_t>(obs_dim + act_dim + 6);
+  if (packed.size() < 2 || (packed.size() - 2) % step != 0) {
+    throw RuntimeFailure("PPO rollout of " + std::to_string(packed.size()) + " numbers is not whole steps of " +
+                         std::to_string(step));
+  }
+  const size_t T = (packed.size() - 2) / step;
+  PpoRollout r;
+  r.act.resize(act_dim, static_cast<Eigen::Index>(T));
+  r.logp.resize(static_cast<Eigen::Index>(T));
+  for (size_t t = 0; t < T; ++t) {
+    const double* p = packed.data() + t * step;
+    r.obs.emplace_back(Eigen::Map<const Eigen::VectorXd>(p, obs_dim));
+    for (int i = 0; i < act_dim; ++i) r.act(i, static_cast<Eigen::Index>(t)) = static_cast<float>(p[obs_dim + i]);
+    const double* q = p + obs_dim + act_dim;
+    r.logp(static_cast<Eigen::Index>(t)) = static_cast<float>(q[0]);
+    r.rewards.push_back(q[1]);
+    r.values.push_back(q[2]);
+    r.next_values.push_back(q[3]);
+    r.terminated.push_back(q[4] != 0.0);
+    r.ended.push_back(q[5] != 0.0);
+  }
+  r.returns = packed[packed.size() - 2];
+  r.finished = static_cast<int>(packed.back());
+  return r;
+}
+
+Eigen::VectorXd Ppo::BehaviourState() const {
+  const Eigen::Index np = pi_.params().size(), nv = vf_.params().size(), ns = log_std_.size();
+  Eigen::VectorXd out(np + nv + ns + 2 * obs_dim_ + 1);
+  out.head(np) = pi_.params().cast<double>();
+  out.segment(np, nv) = vf_.params().cast<double>();
+  out.segment(np + nv, ns) = log_std_.cast<double>();
+  out.segment(np + nv + ns, obs_dim_) = norm_.mean();
+  out.segment(np + nv + ns + obs_dim_, obs_dim_) = norm_.m2();
+  out(out.size() - 1) = static_cast<double>(norm_.count());
+  return out;
+}
+
+void Ppo::SetBehaviourState(const Eigen::VectorXd& state) {
+  const Eigen::Index np = pi_.params().size(), nv = vf_.params().size(), ns = log_std_.size();
+  if (state.size() != np + nv + ns + 2 * obs_dim_ + 1) {
+    throw RuntimeFailure("PPO behaviour state of " + std::to_string(state.size()) + " numbers, expected " +
+                         std::to_string(np + nv + ns + 2 * obs_dim_ + 1));
+  }
+  pi_.params() = state.head(np).cast<float>();
+  vf_.params() = state.segment(np, nv).cast<float>();
+  log_std_ = state.segment(np + nv, ns).cast<float>();
+  norm_.mean() = state.segment(np + nv + ns, obs_dim_);
+  norm_.m2() = state.segment(np + nv + ns + obs_dim_, obs_dim_);
+  norm_.count() = static_cast<long long>(state(state.size() - 1));
+}
+
+void Ppo::Reseed(std::uint64_t seed) { rng_ = Rng(seed); }
 
 void Ppo::Save(const std::filesystem::path& path) const {
   ByteWriter w;

@@ -52,6 +52,23 @@ void Gae(const std::vector<double>& rewards, const std::vector<double>& values, 
          const std::vector<bool>& terminated, const std::vector<bool>& ended, double gamma, double lambda,
          std::vector<double>* advantages);
 
+/// One rank's share of a PPO iteration: its steps with what the update needs of each.
+struct PpoRollout {
+  bool own = false;  ///< collected by the learner itself (its normaliser and step count saw it already)
+  std::vector<Eigen::VectorXd> obs;
+  Eigen::MatrixXf act;
+  Eigen::VectorXf logp;
+  std::vector<double> rewards, values, next_values;
+  std::vector<bool> terminated, ended;  ///< ended is true at the share's last step
+  double returns = 0.0;  ///< sum of the returns of the episodes that ended in it
+  int finished = 0;
+};
+
+/// A share as numbers for sending between ranks, and back.
+std::vector<double> PackRollout(const PpoRollout& rollout);
+/// @throws RuntimeFailure when the numbers do not make whole steps of these sizes.
+PpoRollout UnpackRollout(const std::vector<double>& packed, int obs_dim, int act_dim);
+
 class Ppo {
  public:
   Ppo(int obs_dim, int act_dim, const PpoConfig& config);
@@ -61,6 +78,17 @@ class Ppo {
   /// at its end is bootstrapped as truncated, so the learner's state alone, not the environment's,
   /// decides what comes next: a checkpoint resumes exactly.
   double Iterate(Environment& env, std::uint64_t seed);
+  /// Parallel rollouts: `T` steps with the current policy, episodes seeded seed + *episodes (counted
+  /// up; nullptr = the learner's own count, as Iterate uses).
+  PpoRollout Collect(Environment& env, std::uint64_t seed, int T, std::uint64_t* episodes = nullptr);
+  /// The update on the shares in order (the learner's own first); returns their mean episode return.
+  double Learn(const std::vector<PpoRollout>& parts);
+  /// What a rank that only collects needs (policy, value, log-std, normaliser) as one vector.
+  Eigen::VectorXd BehaviourState() const;
+  /// @throws RuntimeFailure when the vector does not fit this agent's architecture.
+  void SetBehaviourState(const Eigen::VectorXd& state);
+  void Reseed(std::uint64_t seed);
+  std::uint64_t episodes() const { return episodes_; }
   /// The mean action (deterministic policy), clipped to [-1, 1].
   Eigen::VectorXf Act(const Eigen::VectorXd& obs);
 

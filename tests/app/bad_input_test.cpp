@@ -111,6 +111,8 @@ const Case kCases[] = {
      "rec"},
     {"scenario: unknown key", [](const TempDir& d) { return RunScenario(d, Scenario() + "egoo: 1\n"); }, "bad.yaml",
      "egoo: unknown key", "rec"},
+    {"scenario: a list as a key", [](const TempDir& d) { return RunScenario(d, Scenario() + "? [1, 2]\n: 3\n"); },
+     "bad.yaml", "expected a key name", "rec"},
     {"scenario: wrong type", [](const TempDir& d) { return RunScenario(d, Scenario("duration:", "duration: abc")); },
      "bad.yaml", "duration", "rec"},
     {"scenario: negative step", [](const TempDir& d) { return RunScenario(d, Scenario("step_length:", "step_length: -0.1")); },

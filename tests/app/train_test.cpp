@@ -104,10 +104,6 @@ TEST(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
   }
   EXPECT_EQ(count, 1u) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "o"));
-  const CommandResult ppo = Mpirun(2, "train " + dir.Write("ppo.yaml", "algorithm: ppo\n" + Config(100).substr(16)).string() +
-                                          " --out " + (dir.path() / "p").string());
-  EXPECT_EQ(ppo.exit_code, 2) << ppo.err;
-  EXPECT_NE(ppo.err.find("on-policy"), std::string::npos) << ppo.err;
 }
 
 pid_t StartTrain(const std::filesystem::path& cfg, const std::filesystem::path& out, bool resume,
@@ -224,6 +220,25 @@ TEST(Train, SigintAndSigtermSaveAndExitZero) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(ResumedAt(r.err), shown) << sig << ": the signal's save is the last step shown\n" << r.err;
   }
+}
+
+// PPO under mpirun: one iteration's rollout split between the ranks, the same length as one process.
+TEST(TrainMpi, PpoTwoRanksAreDeterministicAndResumeExactly) {
+  TempDir dir;
+  const std::string ppo = "ppo: {rollout: 500}\n";
+  const auto full = dir.Write("full.yaml", "algorithm: ppo\n" + Config(3000, ppo).substr(16));
+  const auto part = dir.Write("part.yaml", "algorithm: ppo\n" + Config(2000, ppo).substr(16));
+  const auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c", one = dir.path() / "one";
+  const CommandResult ra = Mpirun(2, "train " + full.string() + " --out " + a.string());
+  ASSERT_EQ(ra.exit_code, 0) << ra.out << ra.err;
+  EXPECT_NE(ra.out.find("3000 steps of ppo on 2 ranks"), std::string::npos) << ra.out;
+  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + b.string()).exit_code, 0);
+  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(b / "checkpoint.ckpt"));
+  ASSERT_EQ(Mpirun(2, "train " + part.string() + " --out " + c.string()).exit_code, 0);
+  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + c.string() + " --resume").exit_code, 0);
+  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(c / "checkpoint.ckpt"));
+  ASSERT_EQ(RunFrenettrack("train " + full.string() + " --out " + one.string()).exit_code, 0);
+  EXPECT_NE(Bytes(a / "checkpoint.ckpt"), Bytes(one / "checkpoint.ckpt"));
 }
 
 TEST(Train, BadConfigsAreClearErrors) {

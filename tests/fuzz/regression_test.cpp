@@ -40,7 +40,7 @@ TEST(FuzzRegression, CorpusAndPastFindingsLoadOrAreRefusedCleanly) {
     corpus += seeds;
     findings += Replay(target, SourceDir() / "fuzz/regressions" / target);
   }
-  EXPECT_GE(findings, 4);  // the findings so far (checkpoint, recording, frenet_csv, train_config)
+  EXPECT_GE(findings, 5);  // the findings so far (checkpoint, recording, frenet_csv, train_config x2)
   std::printf("replayed %d corpus seeds and %d past findings\n", corpus, findings);
 }
 

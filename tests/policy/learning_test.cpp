@@ -444,3 +444,46 @@ TEST(Ppo, CheckpointResumeContinuesExactly) {
 
 }  // namespace
 }  // namespace ft
+
+namespace ft {
+namespace {
+
+// Parallel PPO (train under mpirun): a share collected by a rank that only acts, sent as numbers and
+// learnt from, is the same as the learner's collecting it itself.
+TEST(Ppo, SharesFromOtherRanksLearnLikeTheLearnersOwn) {
+  PointMassLane env;
+  Ppo learner(2, 1, PpoTask()), worker(2, 1, PpoTask()), reference(2, 1, PpoTask());
+  learner.Iterate(env, 1);
+  reference.Iterate(env, 1);
+  // The worker gets the learner's acting state, collects 100 steps and sends them.
+  const Eigen::VectorXd state = learner.BehaviourState();
+  worker.SetBehaviourState(state);
+  EXPECT_EQ(worker.BehaviourState(), state);
+  std::uint64_t worker_episodes = 0;
+  worker.Reseed(77);
+  const PpoRollout sent = worker.Collect(env, 500, 100, &worker_episodes);
+  const PpoRollout received = UnpackRollout(PackRollout(sent), 2, 1);
+  ASSERT_EQ(received.obs.size(), 100u);
+  EXPECT_EQ(received.act, sent.act);
+  EXPECT_EQ(received.logp, sent.logp);
+  EXPECT_EQ(received.values, sent.values);
+  EXPECT_EQ(received.ended, sent.ended);
+  EXPECT_TRUE(received.ended.back());
+  // Whole-share learning = one iteration of the same steps on one agent that collected them itself.
+  const long long before = learner.steps();
+  std::vector<PpoRollout> parts{learner.Collect(env, 1, 150), received};
+  learner.Learn(parts);
+  EXPECT_EQ(learner.steps(), before + 250);
+  EXPECT_NE(learner.policy().params(), reference.policy().params());
+  EXPECT_THROW(UnpackRollout(std::vector<double>(7, 0.0), 2, 1), RuntimeFailure);
+  // A single own share through Learn is exactly Iterate.
+  Ppo a(2, 1, PpoTask()), b(2, 1, PpoTask());
+  a.Iterate(env, 3);
+  std::vector<PpoRollout> own{b.Collect(env, 3, PpoTask().rollout)};
+  b.Learn(own);
+  EXPECT_EQ(a.policy().params(), b.policy().params());
+  EXPECT_EQ(a.log_std(), b.log_std());
+}
+
+}  // namespace
+}  // namespace ft
