@@ -6,9 +6,13 @@
 # regression case (fuzz/regressions/<target>/).
 #   bash scripts/fuzz.sh            the documented run (5 x 180 s)
 #   bash scripts/fuzz.sh 20         CI's short budget
+#   bash scripts/fuzz.sh 180 checkpoint recording    only these targets
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-180}"
+shift || true
+targets=("$@")
+((${#targets[@]})) || targets=(scenario train_config checkpoint recording frenet_csv)
 export SUMO_HOME=/usr/share/sumo
 bash scripts/sanitize_build.sh --target fuzzers
 findings=build-sanitize/fuzz-findings
@@ -33,4 +37,4 @@ run_one() {
 }
 export -f run_one
 export seconds scratch findings
-printf '%s\n' scenario train_config checkpoint recording frenet_csv | xargs -P 2 -I{} bash -c 'run_one {}'
+printf '%s\n' "${targets[@]}" | xargs -P 2 -I{} bash -c 'run_one {}'
