@@ -145,6 +145,38 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
   ExpectNoSumoLeft(dir);
 }
 
+// Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
+TEST(SumoFailure, TrainingSavesItsCheckpointAndLogBeforeReportingAFailure) {
+  TempDir dir;
+  std::string routes = "<routes>\n";
+  for (int i = 0; i < 1500; ++i) routes += "  <vType id=\"t" + std::to_string(i) + "\" tau=\"0.05\"/>\n";
+  dir.Write("flood.rou.xml", routes + "</routes>\n");
+  const std::string net = (SourceDir() / "networks/s_curve/s_curve.net.xml").string();
+  dir.Write("good.yaml", "net: " + net + "\nego: {route: [e1, e2, e3, e4], depart_pos: 40.0}\n");
+  dir.Write("flood.yaml", "net: " + net + "\nroutes: [flood.rou.xml]\nego: {route: [e1, e2, e3, e4], depart_pos: 40.0}\n");
+  // Episodes are drawn from both; the first flooded one fails.
+  const auto cfg = dir.Write("train.yaml", "algorithm: ddpg\nscenarios: [good.yaml, flood.yaml]\nsteps: 100000\nseed: 2\n"
+                                           "checkpoint_every: 100\neval_every: 100000\n"
+                                           "ddpg: {hidden: [8], batch: 8, buffer: 64, learning_starts: 8}\n");
+  const auto out = dir.path() / "out";
+  const CommandResult r = RunFrenettrack("train " + cfg.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  const std::string line = OurLine(r.err);
+  EXPECT_NE(line.find("printed more than 1000 warnings"), std::string::npos) << line;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(line, m, std::regex("checkpoint and log saved at step ([0-9]+)"))) << line;
+  const long long saved = std::stoll(m[1]);
+  EXPECT_GT(saved, 0);
+  // What was saved is the training up to the failure: it resumes from exactly there.
+  const auto good_only = dir.Write("resume.yaml", "algorithm: ddpg\nscenarios: [good.yaml]\nsteps: " + std::to_string(saved + 50) +
+                                                      "\nseed: 2\ncheckpoint_every: 100\neval_every: 100000\n"
+                                                      "ddpg: {hidden: [8], batch: 8, buffer: 64, learning_starts: 8}\n");
+  const CommandResult again = RunFrenettrack("train " + good_only.string() + " --out " + out.string() + " --resume");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("at step " + std::to_string(saved)), std::string::npos) << again.err;
+  ExpectNoSumoLeft(dir);
+}
+
 // Sockets a process holds open (its fd table).
 int Sockets(int pid) {
   int n = 0;
