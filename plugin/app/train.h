@@ -1,6 +1,7 @@
 #pragma once
 // `frenettrack train CONFIG.yaml --out DIR [--resume]`: trains a learned steering controller over SUMO
-// scenarios, single process. DIR gets checkpoint.ckpt (every checkpoint_every steps, atomically),
+// scenarios, in one process or, under mpirun, with rollouts on every rank. DIR gets checkpoint.ckpt
+// (every checkpoint_every steps, atomically, written last: the commit point),
 // best.ckpt (the best evaluation so far: a policy file for `run --policy`; for DDPG/TD3 the actor and
 // normaliser only), log.csv and state.json.
 // SIGINT/SIGTERM save and exit 0; --resume continues from checkpoint.ckpt exactly.
