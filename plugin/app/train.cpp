@@ -122,16 +122,6 @@ TrainConfig LoadConfig(const std::string& path) {
   return c;
 }
 
-void RemoveStaleTemporaries(const std::filesystem::path& out) {
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(out, ec)) {
-    const std::string name = entry.path().filename().string();
-    for (const char* f : {"checkpoint.ckpt.tmp", "best.ckpt.tmp", "log.csv.tmp", "state.json.tmp"}) {
-      if (name.rfind(f, 0) == 0) std::filesystem::remove(entry.path(), ec);
-    }
-  }
-}
-
 double ReadBestRmse(const std::filesystem::path& state) {
   std::ifstream in(state);
   if (!in) return INFINITY;
@@ -182,44 +172,57 @@ std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
   return (seed + static_cast<std::uint64_t>(steps_done) + 0x5bd1e995ULL * static_cast<std::uint64_t>(rank)) % 0x7fffffffULL;
 }
 
-// A rank > 0: acts with the broadcast policy and sends its transitions until rank 0 says stop.
+// A rank's exploration noise, drawn apart from the episode seeds it is mixed from.
+constexpr std::uint64_t kNoiseSeedMix = 0x9e3779b97f4a7c15ULL;
+
+// A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done} (0 steps = stop) and the
+// behaviour state; `share(seed, steps)` explores this rank's part and returns it packed for rank 0.
+template <class Agent, class Share>
+void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, Share share) {
+  std::vector<long long> control;
+  std::vector<double> behaviour;
+  for (;;) {
+    world.Broadcast(&control);
+    if (control.at(0) == 0) break;
+    world.Broadcast(&behaviour);
+    agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
+    world.Send(share(RankSeed(base_seed, world.rank(), control[1]), control[0] / world.size()), 0);
+  }
+}
+
+// Rank 0 opens a round: its size, where training stands, and the behaviour state to act with.
+void StartRound(const MpiWorld& world, long long steps, long long steps_done, const Eigen::VectorXd& behaviour) {
+  std::vector<long long> control{steps, steps_done};
+  world.Broadcast(&control);
+  std::vector<double> state(behaviour.data(), behaviour.data() + behaviour.size());
+  world.Broadcast(&state);
+}
+
+// A rank > 0: acts with the broadcast policy and sends what it drove until rank 0 says stop.
 void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   // mpirun passes SIGINT/SIGTERM to every rank; the learner decides when to stop and says so.
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   auto session = CreateSession(Backend::kLibsumo);
   SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward);
-  std::vector<long long> control;
-  std::vector<double> behaviour;
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
     Ppo agent(env.obs_dim(), 1, cfg.ppo);
-    for (;;) {
-      world.Broadcast(&control);
-      if (control.at(0) == 0) break;
-      world.Broadcast(&behaviour);
-      agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
-      const std::uint64_t seed = RankSeed(cfg.seed, world.rank(), control[1]);
-      agent.Reseed(seed ^ 0x9e3779b97f4a7c15ULL);
+    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps) {
+      agent.Reseed(seed ^ kNoiseSeedMix);
       std::uint64_t episodes = 0;
-      world.Send(PackRollout(agent.Collect(env, seed, static_cast<int>(control[0] / world.size()), &episodes)), 0);
-    }
-    session->Close();
-    return;
-  }
-  DdpgConfig acting = cfg.ddpg;
-  acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
-  Ddpg agent(env.obs_dim(), 1, acting);
-  std::vector<double> packed;
-  for (;;) {
-    world.Broadcast(&control);
-    if (control.at(0) == 0) break;
-    world.Broadcast(&behaviour);
-    agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
-    const std::uint64_t seed = RankSeed(cfg.seed, world.rank(), control[1]);
-    agent.ReseedNoise(seed ^ 0x9e3779b97f4a7c15ULL);
-    CollectOffPolicy(agent, env, control[0] / world.size(), seed, &packed);
-    world.Send(packed, 0);
+      return PackRollout(agent.Collect(env, seed, static_cast<int>(steps), &episodes));
+    });
+  } else {
+    DdpgConfig acting = cfg.ddpg;
+    acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
+    Ddpg agent(env.obs_dim(), 1, acting);
+    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps) {
+      agent.ReseedNoise(seed ^ kNoiseSeedMix);
+      std::vector<double> packed;
+      CollectOffPolicy(agent, env, steps, seed, &packed);
+      return packed;
+    });
   }
   session->Close();
 }
@@ -244,7 +247,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   if (o.resume) {
     // The checkpoint is the commit point (written last): the log may hold rows past it, which the
     // resumed run will write again, and a killed write may have left a temporary file.
-    RemoveStaleTemporaries(out);
+    for (const auto& f : {ckpt, best, state, log}) RemoveAtomicLeftovers(f);
     if (ppo) ppo->Load(ckpt);
     else ddpg->Load(ckpt);
     best_rmse = ReadBestRmse(state);
@@ -285,8 +288,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
     return rmse / static_cast<double>(list.size());
   };
   const long long ranks = world.size();
-  std::vector<long long> control(2);
-  std::vector<double> behaviour, packed;
+  std::vector<double> packed;
   long long next_ckpt = (steps_done() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
   long long next_eval = (steps_done() / cfg.eval_every + 1) * cfg.eval_every;
   try {
@@ -298,11 +300,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
       } else if (ppo) {
         // One PPO iteration split across the ranks: the same rollout length as one process.
         const long long rollout = cfg.ppo.rollout;
-        control = {rollout, steps_done()};
-        world.Broadcast(&control);
-        const Eigen::VectorXd b = ppo->BehaviourState();
-        behaviour.assign(b.data(), b.data() + b.size());
-        world.Broadcast(&behaviour);
+        StartRound(world, rollout, steps_done(), ppo->BehaviourState());
         std::vector<PpoRollout> parts;
         parts.push_back(ppo->Collect(env, cfg.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks))));
         for (int r = 1; r < ranks; ++r) {
@@ -313,11 +311,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
       } else if (ranks == 1) {
         last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
       } else {
-        control = {chunk, steps_done()};
-        world.Broadcast(&control);
-        const Eigen::VectorXd b = ddpg->BehaviourState();
-        behaviour.assign(b.data(), b.data() + b.size());
-        world.Broadcast(&behaviour);
+        StartRound(world, chunk, steps_done(), ddpg->BehaviourState());
         const LoopStats own = TrainOffPolicy(*ddpg, env, chunk - (ranks - 1) * (chunk / ranks), cfg.seed);
         if (own.episodes > 0) last_return = own.last_return;
         for (int r = 1; r < ranks; ++r) {
@@ -364,8 +358,8 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
                          " in " + o.out + " (--resume continues)");
   }
   if (world.parallel()) {
-    control = {0, steps_done()};
-    world.Broadcast(&control);
+    std::vector<long long> stop{0, steps_done()};
+    world.Broadcast(&stop);
   }
   save();
   session->Close();

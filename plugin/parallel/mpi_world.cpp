@@ -21,6 +21,15 @@ void Check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw RuntimeFailure(std::string("MPI ") + what + " failed");
 }
 
+// Rank 0's vector to every rank: the length first, so the receivers can size theirs.
+template <class T>
+void BroadcastVector(std::vector<T>* values, MPI_Datatype type) {
+  long long n = static_cast<long long>(values->size());
+  Check(MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD), "broadcast");
+  values->resize(static_cast<size_t>(n));
+  Check(MPI_Bcast(values->data(), static_cast<int>(n), type, 0, MPI_COMM_WORLD), "broadcast");
+}
+
 }  // namespace
 
 MpiWorld::MpiWorld() {
@@ -36,19 +45,11 @@ MpiWorld::~MpiWorld() {
 }
 
 void MpiWorld::Broadcast(std::vector<double>* values) const {
-  if (!parallel()) return;
-  long long n = static_cast<long long>(values->size());
-  Check(MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD), "broadcast");
-  values->resize(static_cast<size_t>(n));
-  Check(MPI_Bcast(values->data(), static_cast<int>(n), MPI_DOUBLE, 0, MPI_COMM_WORLD), "broadcast");
+  if (parallel()) BroadcastVector(values, MPI_DOUBLE);
 }
 
 void MpiWorld::Broadcast(std::vector<long long>* values) const {
-  if (!parallel()) return;
-  long long n = static_cast<long long>(values->size());
-  Check(MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD), "broadcast");
-  values->resize(static_cast<size_t>(n));
-  Check(MPI_Bcast(values->data(), static_cast<int>(n), MPI_LONG_LONG, 0, MPI_COMM_WORLD), "broadcast");
+  if (parallel()) BroadcastVector(values, MPI_LONG_LONG);
 }
 
 void MpiWorld::Send(const std::vector<double>& values, int to) const {

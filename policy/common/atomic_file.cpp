@@ -10,8 +10,14 @@
 
 namespace ft {
 
+namespace {
+
+const char* const kTemporarySuffix = ".tmp";  // then the writer's pid
+
+}  // namespace
+
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(getpid());
+  const std::filesystem::path tmp = path.string() + kTemporarySuffix + std::to_string(getpid());
   const auto fail = [&](const char* what) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
@@ -35,6 +41,15 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
   }
   if (::close(fd) != 0) fail("close");
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
+}
+
+void RemoveAtomicLeftovers(const std::filesystem::path& path) {
+  const std::string prefix = path.filename().string() + kTemporarySuffix;
+  std::error_code ec;
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove(entry.path(), ec);
+  }
 }
 
 }  // namespace ft

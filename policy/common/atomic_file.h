@@ -10,4 +10,7 @@ namespace ft {
 /// Writes `content` to `path` atomically. @throws RuntimeFailure naming the file on any I/O error.
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
 
+/// Removes the temporaries a WriteFileAtomic of `path` killed mid-write left behind (any process's).
+void RemoveAtomicLeftovers(const std::filesystem::path& path);
+
 }  // namespace ft

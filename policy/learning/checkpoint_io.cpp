@@ -1,6 +1,5 @@
 #include "policy/learning/checkpoint_io.h"
 
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -150,23 +149,23 @@ void ByteReader::ExpectEnd() {
   if (pos_ != end_) Fail(std::to_string(end_ - pos_) + " unexpected bytes at the end");
 }
 
-void ReadArchitectureThatFits(ByteReader& r, const std::string& text, std::vector<int>* hidden,
-                              std::string* activation) {
+void ReadArchitectureThatFits(ByteReader& r, const std::string& text, int inputs, int outputs,
+                              std::vector<int>* hidden, std::string* activation) {
   std::vector<int> inner;
   try {
     ParseArchitecture(text, &inner, activation);
   } catch (const InputError& e) {
     r.Fail(e.what());
   }
-  // The whole size list (input and output too), as ParseArchitecture reads it.
-  std::vector<double> sizes;
-  std::stringstream ss(text.substr(0, text.find(' ')));
-  for (std::string cell; std::getline(ss, cell, '-');) sizes.push_back(std::atof(cell.c_str()));
-  double weights = 0.0;
-  for (size_t l = 0; l + 1 < sizes.size(); ++l) {
-    if (sizes[l] <= 0 || sizes[l + 1] <= 0) r.Fail("network architecture '" + text + "': layer sizes must be positive");
-    weights += sizes[l] * sizes[l + 1] + sizes[l + 1];
+  // The weights of the network the agent will build: these inputs and outputs, the file's hidden widths.
+  double weights = 0.0, width = inputs;
+  inner.push_back(outputs);
+  for (const int next : inner) {
+    if (next <= 0) r.Fail("network architecture '" + text + "': layer sizes must be positive");
+    weights += width * next + next;
+    width = next;
   }
+  inner.pop_back();
   if (weights * sizeof(float) > static_cast<double>(r.remaining())) {
     r.Fail("network architecture '" + text + "' needs more weights than the file holds");
   }

@@ -63,9 +63,9 @@ class ByteReader {
 std::uint64_t Fnv1a(const char* data, size_t n);
 
 /// Parses a network architecture read from `r` ("17-64-64-1 relu,relu,tanh") into hidden widths and the
-/// hidden activation, refusing (naming the file) one whose weights could not fit in the bytes left, so
-/// a corrupt size never turns into a huge allocation.
-void ReadArchitectureThatFits(ByteReader& r, const std::string& text, std::vector<int>* hidden,
-                              std::string* activation);
+/// hidden activation, refusing (naming the file) one whose weights, with `inputs` and `outputs`, could
+/// not fit in the bytes left, so a corrupt size never turns into a huge allocation.
+void ReadArchitectureThatFits(ByteReader& r, const std::string& text, int inputs, int outputs,
+                              std::vector<int>* hidden, std::string* activation);
 
 }  // namespace ft

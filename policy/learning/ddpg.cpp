@@ -294,7 +294,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
   if (kind == "ddpg-policy") {
     DdpgConfig c;
     const std::string arch = r.Str("actor architecture");
-    ReadArchitectureThatFits(r, arch, &c.hidden, &c.activation);
+    ReadArchitectureThatFits(r, arch, obs_dim, act_dim, &c.hidden, &c.activation);
     c.buffer = c.batch;
     c.learning_starts = c.batch;
     auto agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
@@ -308,7 +308,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
   }
   if (kind != "ddpg" && kind != "td3") r.Fail("algorithm " + kind + ", expected ddpg or td3");
   DdpgConfig c = kind == "td3" ? DdpgConfig::Td3() : DdpgConfig();
-  ReadArchitectureThatFits(r, r.Str("actor architecture"), &c.hidden, &c.activation);
+  ReadArchitectureThatFits(r, r.Str("actor architecture"), obs_dim, act_dim, &c.hidden, &c.activation);
   r.Str("critic architecture");
   r.U64("obs_dim");
   r.U64("act_dim");

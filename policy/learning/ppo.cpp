@@ -365,7 +365,7 @@ std::unique_ptr<Ppo> Ppo::FromCheckpoint(const std::filesystem::path& path, int 
   const std::string kind = r.Str("algorithm");
   if (kind != "ppo") r.Fail("algorithm " + kind + ", expected ppo");
   PpoConfig c;
-  ReadArchitectureThatFits(r, r.Str("policy architecture"), &c.hidden, &c.activation);
+  ReadArchitectureThatFits(r, r.Str("policy architecture"), obs_dim, act_dim, &c.hidden, &c.activation);
   auto agent = std::make_unique<Ppo>(obs_dim, act_dim, c);
   agent->Load(path);
   return agent;
