@@ -13,11 +13,6 @@
 namespace ft::test {
 namespace {
 
-std::string Bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 void WriteBytes(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   out << bytes;
@@ -90,7 +85,7 @@ std::string Replay(const TempDir& d, const std::function<void(const std::filesys
 }
 
 void ReplaceInFile(const std::filesystem::path& p, const std::string& from, const std::string& to) {
-  std::string s = Bytes(p);
+  std::string s = ReadFile(p);
   const size_t at = s.find(from);
   ASSERT_NE(at, std::string::npos) << from;
   s.replace(at, from.size(), to);
@@ -185,20 +180,20 @@ const Case kCases[] = {
      "not a FrenetTrack checkpoint", "rec"},
     {"checkpoint: truncated",
      [](const TempDir& d) {
-       const std::string b = Bytes(Policy("ddpg_frenet.policy"));
+       const std::string b = ReadFile(Policy("ddpg_frenet.policy"));
        return RunPolicy(d, "ddpg", b.substr(0, b.size() / 2));
      },
      "bad.policy", "checksum", "rec"},
     {"checkpoint: flipped byte",
      [](const TempDir& d) {
-       std::string b = Bytes(Policy("ddpg_frenet.policy"));
+       std::string b = ReadFile(Policy("ddpg_frenet.policy"));
        b[b.size() / 2] = static_cast<char>(b[b.size() / 2] ^ 0x40);
        return RunPolicy(d, "ddpg", b);
      },
      "bad.policy", "checksum", "rec"},
     {"checkpoint: wrong version",
      [](const TempDir& d) {
-       std::string b = Bytes(Policy("ddpg_frenet.policy"));
+       std::string b = ReadFile(Policy("ddpg_frenet.policy"));
        const std::uint32_t v = 2;
        std::memcpy(&b[8], &v, sizeof v);
        const std::uint64_t sum = ft::Fnv1a(b.data(), b.size() - 8);  // a valid checksum on the wrong version
@@ -207,10 +202,10 @@ const Case kCases[] = {
      },
      "bad.policy", "version 2", "rec"},
     {"checkpoint: wrong architecture (Cartesian policy for the Frenet controller)",
-     [](const TempDir& d) { return RunPolicy(d, "ddpg", Bytes(Policy("ddpg_cartesian.policy"))); }, "bad.policy", "",
+     [](const TempDir& d) { return RunPolicy(d, "ddpg", ReadFile(Policy("ddpg_cartesian.policy"))); }, "bad.policy", "",
      "rec"},
     {"checkpoint: wrong algorithm (PPO policy for DDPG)",
-     [](const TempDir& d) { return RunPolicy(d, "ddpg", Bytes(Policy("ppo_frenet.policy"))); }, "bad.policy", "", "rec"},
+     [](const TempDir& d) { return RunPolicy(d, "ddpg", ReadFile(Policy("ppo_frenet.policy"))); }, "bad.policy", "", "rec"},
     {"checkpoint: resume from a corrupt training checkpoint",
      [](const TempDir& d) {
        std::filesystem::create_directories(d.path() / "run");

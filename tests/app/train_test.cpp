@@ -25,11 +25,6 @@ std::string Config(long steps, const std::string& extra = "") {
          "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n" + extra;
 }
 
-std::string Bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 TEST(Train, ShortRunWritesItsFilesAndAPolicyThatDrives) {
   TempDir dir;
   const auto cfg = dir.Write("train.yaml", Config(3000));
@@ -59,7 +54,7 @@ TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) {
   const CommandResult r = RunFrenettrack("train " + dir.Write("c.yaml", Config(3000)).string() + " --out " +
                                          parts.string() + " --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string a = Bytes(whole / "checkpoint.ckpt"), b = Bytes(parts / "checkpoint.ckpt");
+  const std::string a = ReadFile(whole / "checkpoint.ckpt"), b = ReadFile(parts / "checkpoint.ckpt");
   ASSERT_EQ(a.size(), b.size());
   size_t first = 0;
   while (first < a.size() && a[first] == b[first]) ++first;
@@ -75,22 +70,26 @@ CommandResult Mpirun(int ranks, const std::string& args) {
                     std::to_string(ranks) + " " + FrenetTrackBinary() + " " + args);
 }
 
-TEST(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) {
+// Two 2-rank runs give the same checkpoint, a run resumed half-way the same again, and one process with
+// the same seed another (the other rank's steps really are in it).
+void ExpectTwoRanksDeterministicAndResumable(const std::string& algorithm, const std::string& extra) {
   TempDir dir;
-  const auto full = dir.Write("full.yaml", Config(3000)), part = dir.Write("part.yaml", Config(2000));
+  const auto config = [&](long steps) { return "algorithm: " + algorithm + "\n" + Config(steps, extra).substr(16); };
+  const auto full = dir.Write("full.yaml", config(3000)), part = dir.Write("part.yaml", config(2000));
   const auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c", one = dir.path() / "one";
   const CommandResult ra = Mpirun(2, "train " + full.string() + " --out " + a.string());
   ASSERT_EQ(ra.exit_code, 0) << ra.out << ra.err;
-  EXPECT_NE(ra.out.find("3000 steps of ddpg on 2 ranks"), std::string::npos) << ra.out;
+  EXPECT_NE(ra.out.find("3000 steps of " + algorithm + " on 2 ranks"), std::string::npos) << ra.out;
   ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + b.string()).exit_code, 0);
-  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(b / "checkpoint.ckpt"));
+  EXPECT_EQ(ReadFile(a / "checkpoint.ckpt"), ReadFile(b / "checkpoint.ckpt"));
   ASSERT_EQ(Mpirun(2, "train " + part.string() + " --out " + c.string()).exit_code, 0);
   ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + c.string() + " --resume").exit_code, 0);
-  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(c / "checkpoint.ckpt"));
-  // Rank 1's transitions really are in it: one process with the same seed learns something else.
+  EXPECT_EQ(ReadFile(a / "checkpoint.ckpt"), ReadFile(c / "checkpoint.ckpt"));
   ASSERT_EQ(RunFrenettrack("train " + full.string() + " --out " + one.string()).exit_code, 0);
-  EXPECT_NE(Bytes(a / "checkpoint.ckpt"), Bytes(one / "checkpoint.ckpt"));
+  EXPECT_NE(ReadFile(a / "checkpoint.ckpt"), ReadFile(one / "checkpoint.ckpt"));
 }
+
+TEST(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) { ExpectTwoRanksDeterministicAndResumable("ddpg", ""); }
 
 TEST(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
   TempDir dir;
@@ -108,20 +107,9 @@ TEST(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
 
 pid_t StartTrain(const std::filesystem::path& cfg, const std::filesystem::path& out, bool resume,
                  const std::filesystem::path& err) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(null_fd, 1);
-    ::dup2(err_fd, 2);
-    if (resume) {
-      execl(FT_BINARY, FT_BINARY, "train", cfg.c_str(), "--out", out.c_str(), "--resume", static_cast<char*>(nullptr));
-    } else {
-      execl(FT_BINARY, FT_BINARY, "train", cfg.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
-    }
-    _exit(127);
-  }
-  return pid;
+  std::vector<std::string> args{"train", cfg.string(), "--out", out.string()};
+  if (resume) args.push_back("--resume");
+  return SpawnFrenettrack(args, "/dev/null", err);
 }
 
 // The last step count the progress bar showed, and the step a resume started from (-1 if absent).
@@ -155,9 +143,9 @@ TEST(TrainCrash, KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval) {
     const pid_t pid = StartTrain(cfg, out, kill_no > 0, err);
     if (kill_no > 0) {
       // The previous run's checkpoint loaded: the resume says where it starts, within one interval.
-      for (int i = 0; i < 200 && ResumedAt(Bytes(err)) < 0; ++i) usleep(20000);
-      const long long resumed = ResumedAt(Bytes(err));
-      ASSERT_GE(resumed, 0) << "kill " << kill_no << ": no resume line\n" << Bytes(err);
+      for (int i = 0; i < 200 && ResumedAt(ReadFile(err)) < 0; ++i) usleep(20000);
+      const long long resumed = ResumedAt(ReadFile(err));
+      ASSERT_GE(resumed, 0) << "kill " << kill_no << ": no resume line\n" << ReadFile(err);
       EXPECT_GE(resumed, progress_at_kill - interval) << "kill " << kill_no;
       EXPECT_EQ(resumed % interval, 0) << "kill " << kill_no;
       if (kill_no == 5) {
@@ -166,12 +154,12 @@ TEST(TrainCrash, KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval) {
         break;
       }
       // Kill it while it trains, not while it starts (a sanitized build starts slowly).
-      for (int i = 0; i < 1500 && LastProgress(Bytes(err)) <= resumed; ++i) usleep(20000);
+      for (int i = 0; i < 1500 && LastProgress(ReadFile(err)) <= resumed; ++i) usleep(20000);
     } else {
       for (int i = 0; i < 1500 && !std::filesystem::exists(out / "checkpoint.ckpt"); ++i) usleep(20000);
     }
     usleep(static_cast<useconds_t>(wait_ms(rng)) * 1000);
-    progress_at_kill = LastProgress(Bytes(err));
+    progress_at_kill = LastProgress(ReadFile(err));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
@@ -186,7 +174,7 @@ TEST(TrainCrash, KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval) {
   }
   // One log row per interval, none twice, none missing: rows past the checkpoint at a kill were dropped
   // and written again by the resumed run.
-  const long long final_steps = nlohmann::json::parse(Bytes(out / "state.json")).at("steps").get<long long>();
+  const long long final_steps = nlohmann::json::parse(ReadFile(out / "state.json")).at("steps").get<long long>();
   std::ifstream log(out / "log.csv");
   std::string line;
   std::getline(log, line);
@@ -214,7 +202,7 @@ TEST(Train, SigintAndSigtermSaveAndExitZero) {
     waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFEXITED(status)) << sig;
     EXPECT_EQ(WEXITSTATUS(status), 0) << sig;
-    const long long shown = LastProgress(Bytes(err));
+    const long long shown = LastProgress(ReadFile(err));
     const CommandResult r = RunFrenettrack("train " + dir.Write("done.yaml", Config(1)).string() + " --out " +
                                            out.string() + " --resume");
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -224,21 +212,7 @@ TEST(Train, SigintAndSigtermSaveAndExitZero) {
 
 // PPO under mpirun: one iteration's rollout split between the ranks, the same length as one process.
 TEST(TrainMpi, PpoTwoRanksAreDeterministicAndResumeExactly) {
-  TempDir dir;
-  const std::string ppo = "ppo: {rollout: 500}\n";
-  const auto full = dir.Write("full.yaml", "algorithm: ppo\n" + Config(3000, ppo).substr(16));
-  const auto part = dir.Write("part.yaml", "algorithm: ppo\n" + Config(2000, ppo).substr(16));
-  const auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c", one = dir.path() / "one";
-  const CommandResult ra = Mpirun(2, "train " + full.string() + " --out " + a.string());
-  ASSERT_EQ(ra.exit_code, 0) << ra.out << ra.err;
-  EXPECT_NE(ra.out.find("3000 steps of ppo on 2 ranks"), std::string::npos) << ra.out;
-  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + b.string()).exit_code, 0);
-  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(b / "checkpoint.ckpt"));
-  ASSERT_EQ(Mpirun(2, "train " + part.string() + " --out " + c.string()).exit_code, 0);
-  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + c.string() + " --resume").exit_code, 0);
-  EXPECT_EQ(Bytes(a / "checkpoint.ckpt"), Bytes(c / "checkpoint.ckpt"));
-  ASSERT_EQ(RunFrenettrack("train " + full.string() + " --out " + one.string()).exit_code, 0);
-  EXPECT_NE(Bytes(a / "checkpoint.ckpt"), Bytes(one / "checkpoint.ckpt"));
+  ExpectTwoRanksDeterministicAndResumable("ppo", "ppo: {rollout: 500}\n");
 }
 
 TEST(Train, BadConfigsAreClearErrors) {
@@ -297,7 +271,7 @@ TEST(Eval, PlotsArePngFigures) {
                                          " --controllers ddpg,mpc --seeds 1 --plots " + figs.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"path_geo_road.png", "lateral_error_geo_road.png", "training_curves.png"}) {
-    const std::string bytes = Bytes(figs / f);
+    const std::string bytes = ReadFile(figs / f);
     ASSERT_GT(bytes.size(), 5000u) << f;
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << f;
   }

@@ -32,6 +32,9 @@ struct CommandResult {
   std::string out, err;
 };
 
+/// The whole file, bytes as they are ("" when it cannot be read).
+std::string ReadFile(const std::filesystem::path& path);
+
 /// Runs `build/frenettrack` with `args` (a shell-quoted string), no standard input.
 CommandResult RunFrenettrack(const std::string& args);
 /// Runs a shell command line, no standard input; `build/frenettrack` is FrenetTrackBinary().

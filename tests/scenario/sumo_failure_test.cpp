@@ -19,11 +19,6 @@
 namespace ft::test {
 namespace {
 
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // The last line of stderr that is ours (SUMO's own warnings and errors come before it).
 std::string OurLine(const std::string& err) {
   std::string last, line;
@@ -50,6 +45,25 @@ void ExpectNoSumoLeft(const TempDir& dir) {
   }
 }
 
+// 1,500 vehicle types that each make SUMO warn (tau below the step length): a real flood from SUMO.
+std::string FloodRoutes() {
+  std::string routes = "<routes>\n";
+  for (int i = 0; i < 1500; ++i) routes += "  <vType id=\"t" + std::to_string(i) + "\" tau=\"0.05\"/>\n";
+  return routes + "</routes>\n";
+}
+
+// The sumo server a run spawned, once its exec is complete (its command line names the port); pid 0
+// if none appeared within 5 s.
+ProcessInfo WaitForSumoChild(int run_pid) {
+  for (int i = 0; i < 500; ++i) {
+    for (const ProcessInfo& p : Processes()) {
+      if (p.ppid == run_pid && p.name == "sumo" && p.cmdline.find("--remote-port") != std::string::npos) return p;
+    }
+    usleep(10000);
+  }
+  return ProcessInfo{};
+}
+
 // The ring road for 30 laps: long enough to kill its server while it runs.
 std::filesystem::path LongRing(const TempDir& dir) {
   std::string route;
@@ -66,18 +80,12 @@ TEST(SumoFailure, ServerKilledMidEpisodeExitsThreeAndKeepsTheRecording) {
                                     "--record", rec.string()},
                                    dir.path() / "out.txt", dir.path() / "err.txt");
   // Wait for its sumo (a child of that run), let it drive a while, then kill the server.
-  int sumo = -1;
-  for (int i = 0; i < 500 && sumo < 0; ++i) {
-    for (const ProcessInfo& p : Processes()) {
-      if (p.ppid == pid && p.name == "sumo") sumo = p.pid;
-    }
-    usleep(10000);
-  }
+  const int sumo = WaitForSumoChild(pid).pid;
   ASSERT_GT(sumo, 0) << "no sumo child seen";
   usleep(1500000);
   kill(sumo, SIGKILL);
   EXPECT_EQ(WaitExit(pid), 3);
-  const std::string err = Slurp(dir.path() / "err.txt");
+  const std::string err = ReadFile(dir.path() / "err.txt");
   EXPECT_EQ(OurLines(err), 1) << err;
   const std::string line = OurLine(err);
   EXPECT_NE(line.find("sumo was killed by signal 9"), std::string::npos) << line;
@@ -87,10 +95,10 @@ TEST(SumoFailure, ServerKilledMidEpisodeExitsThreeAndKeepsTheRecording) {
   int rows = 0;
   for (std::string l; std::getline(csv, l);) ++rows;
   EXPECT_GT(rows, 100);
-  const nlohmann::json header = nlohmann::json::parse(Slurp(rec / "scenario.json"));
+  const nlohmann::json header = nlohmann::json::parse(ReadFile(rec / "scenario.json"));
   EXPECT_EQ(header.value("complete", true), false);
   EXPECT_NE(header.value("failure", std::string()).find("killed by signal 9"), std::string::npos);
-  const nlohmann::json metrics = nlohmann::json::parse(Slurp(rec / "metrics.json"));
+  const nlohmann::json metrics = nlohmann::json::parse(ReadFile(rec / "metrics.json"));
   EXPECT_EQ(metrics.at("steps").get<long>(), rows - 1);
   EXPECT_TRUE(std::filesystem::exists(rec / "fcd.xml"));
   EXPECT_TRUE(std::filesystem::exists(rec / "sumo.log"));
@@ -100,7 +108,7 @@ TEST(SumoFailure, ServerKilledMidEpisodeExitsThreeAndKeepsTheRecording) {
 TEST(SumoFailure, NetThatSumoRejectsExitsThreeWithSumosReason) {
   TempDir dir;
   // A junction removed: our own reading of the net does not need it, SUMO's does.
-  std::string net = Slurp(SourceDir() / "networks/s_curve/s_curve.net.xml");
+  std::string net = ReadFile(SourceDir() / "networks/s_curve/s_curve.net.xml");
   net = std::regex_replace(net, std::regex("<junction id=\"n2\"[^]*?</junction>\\n"), "");
   dir.Write("broken.net.xml", net);
   const auto scenario = dir.Write("broken.yaml", "net: broken.net.xml\nroutes: [" +
@@ -120,11 +128,7 @@ TEST(SumoFailure, NetThatSumoRejectsExitsThreeWithSumosReason) {
 
 TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
   TempDir dir;
-  // 1,500 vehicle types that each make SUMO warn (tau below the step length): a real flood from SUMO.
-  std::string routes = "<routes>\n";
-  for (int i = 0; i < 1500; ++i) routes += "  <vType id=\"t" + std::to_string(i) + "\" tau=\"0.05\"/>\n";
-  routes += "</routes>\n";
-  dir.Write("flood.rou.xml", routes);
+  dir.Write("flood.rou.xml", FloodRoutes());
   const auto scenario = dir.Write("flood.yaml", "net: " + (SourceDir() / "networks/s_curve/s_curve.net.xml").string() +
                                                     "\nroutes: [flood.rou.xml]\nego: {route: [e1, e2, e3, e4], "
                                                     "depart_pos: 40.0}\n");
@@ -140,7 +144,7 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
   EXPECT_GE(warnings, 1500);
   EXPECT_TRUE(std::filesystem::exists(rec / "trajectory.csv"));
   // The same scenario with the limit lifted runs to its end.
-  const auto lifted = dir.Write("lifted.yaml", Slurp(scenario) + "max_sumo_warnings: 0\n");
+  const auto lifted = dir.Write("lifted.yaml", ReadFile(scenario) + "max_sumo_warnings: 0\n");
   EXPECT_EQ(RunFrenettrack("run " + lifted.string() + " --controller mpc").exit_code, 0);
   ExpectNoSumoLeft(dir);
 }
@@ -148,9 +152,7 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
 // Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
 TEST(SumoFailure, TrainingSavesItsCheckpointAndLogBeforeReportingAFailure) {
   TempDir dir;
-  std::string routes = "<routes>\n";
-  for (int i = 0; i < 1500; ++i) routes += "  <vType id=\"t" + std::to_string(i) + "\" tau=\"0.05\"/>\n";
-  dir.Write("flood.rou.xml", routes + "</routes>\n");
+  dir.Write("flood.rou.xml", FloodRoutes());
   const std::string net = (SourceDir() / "networks/s_curve/s_curve.net.xml").string();
   dir.Write("good.yaml", "net: " + net + "\nego: {route: [e1, e2, e3, e4], depart_pos: 40.0}\n");
   dir.Write("flood.yaml", "net: " + net + "\nroutes: [flood.rou.xml]\nego: {route: [e1, e2, e3, e4], depart_pos: 40.0}\n");
@@ -205,20 +207,12 @@ TEST(NetworkExposure, TraciServerAdmitsOnlyUsAndNoPortStaysOpen) {
   TempDir dir;
   const int pid = SpawnFrenettrack({"run", LongRing(dir).string(), "--controller", "mpc", "--backend", "traci"},
                                    dir.path() / "out.txt", dir.path() / "err.txt");
-  int sumo = -1;
-  std::string port;
-  for (int i = 0; i < 500 && port.empty(); ++i) {  // the command line may lag the name during exec
-    for (const ProcessInfo& p : Processes()) {
-      if (p.ppid == pid && p.name == "sumo") {
-        sumo = p.pid;
-        std::smatch m;
-        if (std::regex_search(p.cmdline, m, std::regex("--remote-port ([0-9]+)"))) port = m[1];
-      }
-    }
-    usleep(10000);
-  }
+  const ProcessInfo server = WaitForSumoChild(pid);
+  const int sumo = server.pid;
   ASSERT_GT(sumo, 0);
-  ASSERT_FALSE(port.empty());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(server.cmdline, m, std::regex("--remote-port ([0-9]+)"))) << server.cmdline;
+  const std::string port = m[1];
   usleep(1000000);
   // Connected over loopback; SUMO (which listens on every interface until then) stopped listening once
   // its one client, us, was in.
