@@ -330,8 +330,9 @@ class SessionImpl final : public Session {
         }
       }
       msg << ": " << what;
-      // A dropped connection usually means the server died; give the kernel a moment to report it.
-      process_.WaitForExit(std::chrono::milliseconds(500));
+      // A dropped connection usually means the server died; give the kernel a moment to report it. A
+      // refused command (TraCIException) comes from a server that is alive: nothing to wait for.
+      if (dynamic_cast<const libsumo::TraCIException*>(&e) == nullptr) process_.WaitForExit(std::chrono::milliseconds(500));
       log_.Poll();
       std::string reason = log_.last_error();
 #ifndef FT_SESSION_TRACI
