@@ -72,7 +72,6 @@ int CmdRun(const RunOptions& o) {
   so.backend = ParseBackend(o.backend);
   so.gui = o.gui;
   so.server = o.traci_server;
-  so.max_warnings = scenario.max_sumo_warnings;
   if (!o.record.empty()) so.log_file = (std::filesystem::path(o.record) / "sumo.log").string();
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
   std::unique_ptr<Controller> controller;

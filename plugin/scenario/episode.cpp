@@ -59,6 +59,7 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   seed_ = seed;
   std::vector<std::string> args = BuildSumoArgs(scenario_, seed);
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
+  session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
   const EgoSpec& ego = scenario_.ego;
   session_.AddRoute("ft_ego_route", ego.route);

@@ -27,6 +27,7 @@ std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t s
 
 PlainRunSummary RunPlain(Session& session, const Scenario& scenario, std::uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
+  session.SetWarningLimit(scenario.max_sumo_warnings);
   session.Load(BuildSumoArgs(scenario, seed));
   PlainRunSummary summary;
   summary.sumo_version = session.SumoVersion();

@@ -24,9 +24,6 @@ struct SessionOptions {
   /// SUMO's warnings and errors also go to this file (--error-log); empty = a temporary file of the
   /// session's. Not used with `server` (that SUMO was started by someone else).
   std::string log_file;
-  /// More warnings than this in one simulation (a load) stop it with a RuntimeFailure: a flood means
-  /// something is badly wrong, and would bury everything else on the terminal. 0 = no limit.
-  long max_warnings = 1000;
 };
 
 /// A vehicle near the ego, as SUMO reports it (front bumper position, navigational angle).
@@ -53,6 +50,10 @@ class Session {
 
   /// Starts (first call) or reloads a simulation with SUMO options `args` (no binary name).
   virtual void Load(const std::vector<std::string>& args) = 0;
+  /// More warnings than this in one simulation (from the next Load on) stop it with a RuntimeFailure: a
+  /// flood means something is badly wrong, and would bury everything else on the terminal. 0 = no limit;
+  /// the default is 1000 (a scenario's max_sumo_warnings).
+  virtual void SetWarningLimit(long limit) = 0;
   virtual void Step() = 0;
   /// Ends the simulation (and the spawned process, waited for). Safe to call twice.
   virtual void Close() = 0;

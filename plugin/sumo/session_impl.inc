@@ -56,14 +56,15 @@ class SessionImpl final : public Session {
     loaded_ = true;
     SubscribeSimulation();
   }
+  void SetWarningLimit(long limit) override { max_warnings_ = limit; }
   void Step() override {
     Guard("Simulation::step", "", [] { api::Simulation::step(); });
     ReadSimulation();
     if (++steps_since_poll_ >= 10 && options_.server.empty()) {
       steps_since_poll_ = 0;
-      if (options_.max_warnings > 0 && log_.Poll() > options_.max_warnings) {
+      if (max_warnings_ > 0 && log_.Poll() > max_warnings_) {
         throw RuntimeFailure("SUMO (" + std::string(BackendName(kBackend)) + ") printed more than " +
-                             std::to_string(options_.max_warnings) + " warnings by t=" + std::to_string(time_) +
+                             std::to_string(max_warnings_) + " warnings by t=" + std::to_string(time_) +
                              " s (the last: " + log_.last_warning() + "); stopped; all of them are in " +
                              log_.path().string());
       }
@@ -357,6 +358,7 @@ class SessionImpl final : public Session {
   SessionOptions options_;
   SumoLog log_;
   int steps_since_poll_ = 0;
+  long max_warnings_ = 1000;
   std::vector<std::string> load_args_;
   SumoProcess process_;
   bool loaded_ = false;
