@@ -6,7 +6,9 @@
 
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/learning/components.h"
 #include "policy/learning/mlp.h"
+#include "policy/learning/optim.h"
 
 namespace ft {
 namespace {
@@ -170,6 +172,30 @@ void ReadArchitectureThatFits(ByteReader& r, const std::string& text, int inputs
     r.Fail("network architecture '" + text + "' needs more weights than the file holds");
   }
   *hidden = inner;
+}
+
+void WriteOptimizer(ByteWriter& w, const Optimizer& o) {
+  w.Floats(o.m());
+  w.Floats(o.v());
+  w.U64(static_cast<std::uint64_t>(o.t()));
+}
+
+void ReadOptimizer(ByteReader& r, const char* what, Optimizer* o) {
+  o->m() = r.Floats(what, o->m().size());
+  o->v() = r.Floats(what, o->v().size());
+  o->t() = static_cast<long long>(r.U64(what));
+}
+
+void WriteNormalizer(ByteWriter& w, const Normalizer& n) {
+  w.Doubles(n.mean());
+  w.Doubles(n.m2());
+  w.U64(static_cast<std::uint64_t>(n.count()));
+}
+
+void ReadNormalizer(ByteReader& r, Eigen::Index dim, Normalizer* n) {
+  n->mean() = r.Doubles("normaliser mean", dim);
+  n->m2() = r.Doubles("normaliser variance", dim);
+  n->count() = static_cast<long long>(r.U64("normaliser count"));
 }
 
 }  // namespace ft

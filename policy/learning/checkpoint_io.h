@@ -62,6 +62,15 @@ class ByteReader {
 
 std::uint64_t Fnv1a(const char* data, size_t n);
 
+class Optimizer;
+class Normalizer;
+/// The learners' shared parts, in the same layout in every checkpoint: an optimiser's moments and step
+/// count, a normaliser's mean, m2 and count. `what` names the field in a reader's error.
+void WriteOptimizer(ByteWriter& w, const Optimizer& o);
+void ReadOptimizer(ByteReader& r, const char* what, Optimizer* o);
+void WriteNormalizer(ByteWriter& w, const Normalizer& n);
+void ReadNormalizer(ByteReader& r, Eigen::Index dim, Normalizer* n);
+
 /// Parses a network architecture read from `r` ("17-64-64-1 relu,relu,tanh") into hidden widths and the
 /// hidden activation, refusing (naming the file) one whose weights, with `inputs` and `outputs`, could
 /// not fit in the bytes left, so a corrupt size never turns into a huge allocation.

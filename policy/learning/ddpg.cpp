@@ -246,19 +246,10 @@ void Ddpg::Save(const std::filesystem::path& path) const {
     net(critic2_);
     net(critic2_target_);
   }
-  const auto opt = [&](const Optimizer& o) {
-    Optimizer& m = const_cast<Optimizer&>(o);
-    w.Floats(m.m());
-    w.Floats(m.v());
-    w.U64(static_cast<std::uint64_t>(m.t()));
-  };
-  opt(actor_opt_);
-  opt(critic1_opt_);
-  if (config_.twin_critics) opt(critic2_opt_);
-  Normalizer& n = const_cast<Normalizer&>(norm_);
-  w.Doubles(n.mean());
-  w.Doubles(n.m2());
-  w.U64(static_cast<std::uint64_t>(n.count()));
+  WriteOptimizer(w, actor_opt_);
+  WriteOptimizer(w, critic1_opt_);
+  if (config_.twin_critics) WriteOptimizer(w, critic2_opt_);
+  WriteNormalizer(w, norm_);
   ActionNoise& noise = const_cast<ActionNoise&>(noise_);
   w.Floats(noise.state());
   w.U64(static_cast<std::uint64_t>(updates_));
@@ -281,10 +272,7 @@ void Ddpg::SavePolicy(const std::filesystem::path& path) const {
   w.Str("ddpg-policy");
   w.Str(actor_.Describe());
   w.Floats(actor_.params());
-  Normalizer& n = const_cast<Normalizer&>(norm_);
-  w.Doubles(n.mean());
-  w.Doubles(n.m2());
-  w.U64(static_cast<std::uint64_t>(n.count()));
+  WriteNormalizer(w, norm_);
   w.Save(path);
 }
 
@@ -300,9 +288,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
     auto agent = std::make_unique<Ddpg>(obs_dim, act_dim, c);
     if (arch != agent->actor_.Describe()) r.Fail("actor architecture " + arch + ", expected " + agent->actor_.Describe());
     agent->actor_.params() = r.Floats("actor", agent->actor_.params().size());
-    agent->norm_.mean() = r.Doubles("normaliser mean", obs_dim);
-    agent->norm_.m2() = r.Doubles("normaliser variance", obs_dim);
-    agent->norm_.count() = static_cast<long long>(r.U64("normaliser count"));
+    ReadNormalizer(r, obs_dim, &agent->norm_);
     r.ExpectEnd();
     return agent;
   }
@@ -375,17 +361,10 @@ void Ddpg::LoadFrom(const std::filesystem::path& path) {
     net(critic2_, "critic 2");
     net(critic2_target_, "critic 2 target");
   }
-  const auto opt = [&](Optimizer& o, const char* what) {
-    o.m() = r.Floats(what, o.m().size());
-    o.v() = r.Floats(what, o.v().size());
-    o.t() = static_cast<long long>(r.U64(what));
-  };
-  opt(actor_opt_, "actor optimizer");
-  opt(critic1_opt_, "critic optimizer");
-  if (config_.twin_critics) opt(critic2_opt_, "critic 2 optimizer");
-  norm_.mean() = r.Doubles("normaliser mean", obs_dim_);
-  norm_.m2() = r.Doubles("normaliser variance", obs_dim_);
-  norm_.count() = static_cast<long long>(r.U64("normaliser count"));
+  ReadOptimizer(r, "actor optimizer", &actor_opt_);
+  ReadOptimizer(r, "critic optimizer", &critic1_opt_);
+  if (config_.twin_critics) ReadOptimizer(r, "critic 2 optimizer", &critic2_opt_);
+  ReadNormalizer(r, obs_dim_, &norm_);
   noise_.state() = r.Floats("noise state", act_dim_);
   updates_ = static_cast<long long>(r.U64("updates"));
   steps_ = static_cast<long long>(r.U64("steps"));

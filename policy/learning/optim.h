@@ -27,6 +27,9 @@ class Optimizer {
   Eigen::VectorXf& m() { return m_; }
   Eigen::VectorXf& v() { return v_; }
   long long& t() { return t_; }
+  const Eigen::VectorXf& m() const { return m_; }
+  const Eigen::VectorXf& v() const { return v_; }
+  long long t() const { return t_; }
 
  private:
   OptimizerConfig config_;

@@ -343,16 +343,8 @@ void Ppo::Save(const std::filesystem::path& path) const {
   w.Floats(pi_.params());
   w.Floats(vf_.params());
   w.Floats(log_std_);
-  for (const Optimizer* o : {&pi_opt_, &vf_opt_, &std_opt_}) {
-    Optimizer& m = const_cast<Optimizer&>(*o);
-    w.Floats(m.m());
-    w.Floats(m.v());
-    w.U64(static_cast<std::uint64_t>(m.t()));
-  }
-  Normalizer& n = const_cast<Normalizer&>(norm_);
-  w.Doubles(n.mean());
-  w.Doubles(n.m2());
-  w.U64(static_cast<std::uint64_t>(n.count()));
+  for (const Optimizer* o : {&pi_opt_, &vf_opt_, &std_opt_}) WriteOptimizer(w, *o);
+  WriteNormalizer(w, norm_);
   w.U64(static_cast<std::uint64_t>(steps_));
   w.U64(static_cast<std::uint64_t>(iterations_));
   w.U64(episodes_);
@@ -389,14 +381,8 @@ void Ppo::LoadFrom(const std::filesystem::path& path) {
   pi_.params() = r.Floats("policy", pi_.params().size());
   vf_.params() = r.Floats("value", vf_.params().size());
   log_std_ = r.Floats("log std", act_dim_);
-  for (Optimizer* o : {&pi_opt_, &vf_opt_, &std_opt_}) {
-    o->m() = r.Floats("optimizer", o->m().size());
-    o->v() = r.Floats("optimizer", o->v().size());
-    o->t() = static_cast<long long>(r.U64("optimizer"));
-  }
-  norm_.mean() = r.Doubles("normaliser mean", obs_dim_);
-  norm_.m2() = r.Doubles("normaliser variance", obs_dim_);
-  norm_.count() = static_cast<long long>(r.U64("normaliser count"));
+  for (Optimizer* o : {&pi_opt_, &vf_opt_, &std_opt_}) ReadOptimizer(r, "optimizer", o);
+  ReadNormalizer(r, obs_dim_, &norm_);
   steps_ = static_cast<long long>(r.U64("steps"));
   iterations_ = static_cast<long long>(r.U64("iterations"));
   episodes_ = r.U64("episodes");
