@@ -326,7 +326,19 @@ def geo_road():
                geo_origin=(11.58, 48.14))
 
 
-NETWORKS = {"s_curve": s_curve, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
+def overpass():
+    # A one-way road that loops back over itself: 250 m east, a 270 deg left loop (R = 40 m, clothoids),
+    # then south across its own start. The crossing has no junction: in the plane it is an overpass, as
+    # a cloverleaf ramp is. Five edges, so the branch that crosses is three edges on from the one below it.
+    segments = [(250.0, 0.0, 0.0)] + arc(40.0, 270.0, transition=20.0, left=True) + [(200.0, 0.0, 0.0)]
+    total = sum(seg[0] for seg in segments)
+    loop = total - 450.0
+    splits = [125.0, 250.0, round(250.0 + loop / 2, 3), round(250.0 + loop, 3)]
+    write_road("overpass", (0.0, 0.0, 0.0), segments, splits, lanes=1, speed=16.67, width=3.5, bidirectional=False,
+               description="One-way road looping over itself (an overpass without a junction), R 40 m loop.")
+
+
+NETWORKS = {"s_curve": s_curve, "overpass": overpass, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
 
 if __name__ == "__main__":
     names = sys.argv[1:] or list(NETWORKS)

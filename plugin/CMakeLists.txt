@@ -2,7 +2,7 @@
 
 # Pure math: Eigen only (the guard makes a SUMO or PROJ include a compile error).
 add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/path_matcher.cpp
-                               geometry/frenet.cpp geometry/curves.cpp)
+                               geometry/frenet.cpp geometry/curves.cpp geometry/polyline_clean.cpp)
 target_include_directories(ft_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_policy)
 ft_pure_target(ft_geometry)

@@ -25,7 +25,7 @@ ft_add_test(scenario_test unit SOURCES scenario/scenario_test.cpp LIBS ft_scenar
 ft_add_test(plain_run_test sumo SOURCES scenario/plain_run_test.cpp LIBS ft_scenario)
 ft_add_test(gps_track_test unit SOURCES scenario/gps_track_test.cpp LIBS ft_scenario)
 
-ft_add_test(geometry_test unit SOURCES geometry/reference_line_test.cpp geometry/path_matcher_test.cpp
+ft_add_test(geometry_test unit SOURCES geometry/reference_line_test.cpp geometry/path_matcher_test.cpp geometry/polyline_clean_test.cpp
                                        geometry/frenet_test.cpp LIBS ft_geometry)
 
 # The layering is enforced by the build: pure code that includes SUMO must not compile.
@@ -40,6 +40,7 @@ ft_add_test(observation_test unit SOURCES policy/observation_test.cpp LIBS ft_tr
 ft_add_test(learning_test unit SOURCES policy/learning_test.cpp LIBS ft_policy)
 ft_add_test(tracking_test unit SOURCES tracking/tracking_test.cpp LIBS ft_tracking)
 ft_add_test(episode_test sumo SOURCES scenario/episode_test.cpp LIBS ft_scenario)
+ft_add_test(real_network_test sumo SOURCES scenario/real_network_test.cpp LIBS ft_scenario)
 ft_add_test(bundled_test sumo SOURCES scenario/bundled_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(bundled_test frenettrack)
 add_dependencies(plain_run_test frenettrack)

@@ -24,7 +24,13 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           {"front_lateral_rmse_m", m.front_lateral_rmse_m},
           {"front_lateral_max_m", m.front_lateral_max_m},
           // JSON has no infinity: null when the ego never closed on a leader.
-          {"min_ttc_s", m.min_ttc_s < 1e299 ? nlohmann::json(m.min_ttc_s) : nlohmann::json(nullptr)}};
+          {"min_ttc_s", m.min_ttc_s < 1e299 ? nlohmann::json(m.min_ttc_s) : nlohmann::json(nullptr)},
+          {"insertion_wait_s", m.insertion_wait_s},
+          {"insertion_collisions", m.insertion_collisions},
+          {"ego_jumps", m.ego_jumps},
+          {"sumo_s_max_error_m", m.sumo_s_max_error_m},
+          {"reference_repairs", m.reference_repairs},
+          {"reference_max_ease_m", m.reference_max_ease_m}};
 }
 
 }  // namespace ft

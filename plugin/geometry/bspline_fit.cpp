@@ -71,7 +71,7 @@ void CubicBSpline2d::Eval(double u, Eigen::Vector2d* r, Eigen::Vector2d* d1, Eig
 }
 
 SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, bool closed, double target,
-                                   double knot_spacing) {
+                                   double knot_spacing, const std::vector<double>& u_weight, double u_step) {
   // Data: the vertices (on the true curve, weight 1) plus fill points every du/4 along each chord, weighted
   // lightly: they keep the spline near long chords without pulling it onto the chords of a curve.
   std::vector<double> seg_len;
@@ -89,6 +89,12 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
 
   std::vector<Eigen::Vector2d> data;
   std::vector<double> data_u, weight;
+  std::vector<char> is_vertex;
+  const auto weight_at = [&](double u) {
+    if (u_weight.empty()) return 1.0;
+    const long j = std::lround(u / u_step);
+    return u_weight[static_cast<size_t>(std::clamp(j, 0L, static_cast<long>(u_weight.size()) - 1))];
+  };
   double u0 = 0.0;
   for (size_t i = 0; i < nseg; ++i) {
     const Eigen::Vector2d& a = points[i];
@@ -98,14 +104,16 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
       const double w = static_cast<double>(k) / pieces;
       data.push_back(a + w * (b - a));
       data_u.push_back(u0 + w * seg_len[i]);
-      weight.push_back(k == 0 ? 1.0 : kFillWeight);
+      weight.push_back((k == 0 ? 1.0 : kFillWeight) * weight_at(u0 + w * seg_len[i]));
+      is_vertex.push_back(k == 0);
     }
     u0 += seg_len[i];
   }
   if (!closed) {
     data.push_back(points.back());
     data_u.push_back(total);
-    weight.push_back(1.0);
+    weight.push_back(weight_at(total));
+    is_vertex.push_back(1);
   }
 
   const int n = closed ? spans : spans + 3;
@@ -144,8 +152,8 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
   DtD.setFromTriplets(dtd.begin(), dtd.end());
 
   // Scale the penalty with the data weight per span so the ladder means the same on any line.
-  double total_weight = 0.0;
-  for (double w : weight) total_weight += w;
+  double total_weight = 0.0;  // as if no vertex were eased, so easing one corner leaves the rest alone
+  for (size_t m = 0; m < data.size(); ++m) total_weight += is_vertex[m] ? 1.0 : kFillWeight;
   const double rows_per_span = total_weight / spans;
   SplineFitResult best;
   bool have = false;
@@ -158,7 +166,7 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
     for (size_t m = 0; m < data.size(); ++m) {
       Eigen::Vector2d r = Eigen::Vector2d::Zero();
       for (int i = 0; i < 4; ++i) r += rows_b[m][static_cast<size_t>(i)] * c.row(index(rows_span[m] + i)).transpose();
-      if (weight[m] == 1.0) dev = std::max(dev, (r - data[m]).norm());
+      if (is_vertex[m] && weight[m] == 1.0) dev = std::max(dev, (r - data[m]).norm());
     }
     std::vector<Eigen::Vector2d> control(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) control[static_cast<size_t>(i)] = c.row(i).transpose();

@@ -45,7 +45,10 @@ struct SplineFitResult {
 /// uses up a large deviation biases the curvature of tight arcs. `points` are distinct consecutive polyline vertices; when `closed`, the last
 /// point connects back to the first. `knot_spacing` is the target du (m).
 /// @pre points.size() >= 2, total length > 0.
+/// `u_weight` (empty = all 1) scales the pull of the data along the line: the data at chord length u weigh
+/// u_weight[round(u / u_step)] times their usual weight. Only vertices at full weight count towards the
+/// deviation the target bounds (lighter ones are being eased, see ReferenceLine::Options::max_curvature).
 SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, bool closed, double target,
-                                   double knot_spacing);
+                                   double knot_spacing, const std::vector<double>& u_weight = {}, double u_step = 1.0);
 
 }  // namespace ft

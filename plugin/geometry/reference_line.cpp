@@ -30,6 +30,9 @@ double ArcLength(const CubicBSpline2d& spline, double u0, double u1) {
 }
 
 constexpr double kMaxVertexTurn = 3.0 * 3.14159265358979323846 / 4.0;
+// Easing aims at max_curvature; a corner it brings within 10% of that is accepted (the aim has a margin
+// over what the car can steer).
+constexpr double kCurvatureSlack = 1.1;
 
 std::string Num(double v) {
   std::ostringstream out;
@@ -45,16 +48,21 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
     throw InputError("reference line: options must be positive (tolerance, knot_spacing, span)");
   }
   std::vector<Eigen::Vector2d> pts;
+  std::vector<size_t> input_index;
   for (size_t i = 0; i < input.size(); ++i) {
     if (!input[i].allFinite()) {
       throw InputError("reference line: point " + std::to_string(i) + " is not finite (" + Num(input[i].x()) +
                        ", " + Num(input[i].y()) + ")");
     }
-    if (pts.empty() || (input[i] - pts.back()).norm() > options.merge_distance) pts.push_back(input[i]);
+    if (pts.empty() || (input[i] - pts.back()).norm() > options.merge_distance) {
+      pts.push_back(input[i]);
+      input_index.push_back(i);
+    }
   }
   bool closed = options.closure == Closure::kClosed;
   if (pts.size() >= 3 && (pts.back() - pts.front()).norm() <= options.merge_distance) {
     pts.pop_back();  // the closing point duplicates the first
+    input_index.pop_back();
     closed = options.closure != Closure::kOpen;
   }
   if (pts.size() < 2 || (closed && pts.size() < 3)) {
@@ -66,7 +74,7 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
   const size_t nv = pts.size();
   for (size_t i = closed ? 0 : 1; i < (closed ? nv : nv - 1); ++i) {
     const Eigen::Vector2d in = pts[i] - pts[(i + nv - 1) % nv], out = pts[(i + 1) % nv] - pts[i];
-    if (in.dot(out) < -std::cos(kMaxVertexTurn) * in.norm() * out.norm()) {
+    if (in.dot(out) < std::cos(kMaxVertexTurn) * in.norm() * out.norm()) {
       throw InputError("reference line: the polyline turns back on itself at point " + std::to_string(i) +
                        " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) + "): more than 135 degrees at one vertex");
     }
@@ -79,12 +87,94 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
   }
 
   const double knot = std::min(options.knot_spacing, poly_length / (closed ? 6.0 : 4.0));
-  const SplineFitResult fit = FitSmoothingSpline(pts, closed, std::min(options.fit_target, options.tolerance), knot);
+  const double target = std::min(options.fit_target, options.tolerance);
+  std::vector<double> weight;
+  SplineFitResult fit = FitSmoothingSpline(pts, closed, target, knot);
+  std::vector<EasedVertex> eased;
+  if (options.max_curvature > 0) {
+    // Ease the corners the fit bends too sharply: lighten the vertices near each such spot and refit.
+    std::vector<double> vertex_u(pts.size(), 0.0);
+    for (size_t i = 1; i < pts.size(); ++i) vertex_u[i] = vertex_u[i - 1] + (pts[i] - pts[i - 1]).norm();
+    // Each round lightens the vertices within a growing window (m of chord length) of every sharp spot:
+    // a tight corner needs room on both sides to become a wider one.
+    constexpr int kRounds = 24;
+    constexpr double kStep = 0.25;  // m of chord length per weight cell
+    std::vector<double> u_weight(static_cast<size_t>(std::ceil(poly_length / kStep)) + 2, 1.0);
+    double worst = 0.0, worst_u = 0.0;
+    for (int round = 0; round <= kRounds; ++round) {
+      const CubicBSpline2d& sp = fit.spline;
+      std::vector<char> lighten(u_weight.size(), 0);
+      bool any = false;
+      worst = 0.0;
+      const double window = std::min(20.0, 2.0 + 1.0 * round);  // m each side of a sharp spot
+      const int samples = 4 * sp.spans();
+      for (int k = 0; k <= samples; ++k) {
+        const double u = sp.u_max() * k / samples;
+        Eigen::Vector2d d1, d2;
+        sp.Eval(u, nullptr, &d1, &d2);
+        const double speed = d1.norm();
+        const double kappa = std::abs(d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
+        if (kappa > worst) {
+          worst = kappa;
+          worst_u = u;
+        }
+        if (kappa <= options.max_curvature) continue;
+        any = true;
+        const long lo = std::max(0L, std::lround((u - window) / kStep));
+        const long hi = std::min(static_cast<long>(u_weight.size()) - 1, std::lround((u + window) / kStep));
+        for (long j = lo; j <= hi; ++j) lighten[static_cast<size_t>(j)] = 1;
+      }
+      if (!any || round == kRounds) break;
+      for (size_t j = 0; j < u_weight.size(); ++j) {
+        if (lighten[j]) u_weight[j] = std::max(1e-10, u_weight[j] * 0.2);
+      }
+      fit = FitSmoothingSpline(pts, closed, target, knot, u_weight, kStep);
+    }
+    if (worst > options.max_curvature * kCurvatureSlack) {
+      Eigen::Vector2d at;
+      fit.spline.Eval(worst_u, &at, nullptr, nullptr);
+      throw InputError("reference line: a corner near (" + Num(at.x()) + ", " + Num(at.y()) + ") stays sharper than radius " +
+                       Num(1.0 / options.max_curvature) + " m (radius " + Num(1.0 / worst) + " m) after easing");
+    }
+    for (size_t i = 0; i < pts.size(); ++i) {
+      weight.push_back(u_weight[static_cast<size_t>(std::lround(vertex_u[i] / kStep))]);
+    }
+  }
+  const CubicBSpline2d& spline = fit.spline;
+  if (!weight.empty()) {
+    // Eased vertices: measure how far the line now passes from each (Newton on the spline from its chord u).
+    double u_acc = 0.0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (i > 0) u_acc += (pts[i] - pts[i - 1]).norm();
+      if (weight[i] == 1.0) continue;
+      double u = std::clamp(u_acc, 0.0, spline.u_max());  // the spline's parameter is chord length
+      for (int it = 0; it < 30; ++it) {
+        Eigen::Vector2d r, d1, d2;
+        spline.Eval(u, &r, &d1, &d2);
+        const Eigen::Vector2d e = pts[i] - r;
+        const double den = d1.squaredNorm() - e.dot(d2);
+        const double step = den > 1e-9 ? e.dot(d1) / den : e.dot(d1) / d1.squaredNorm();
+        u = std::clamp(u + std::clamp(step, -2.0, 2.0), 0.0, spline.u_max());
+        if (std::abs(step) < 1e-9) break;
+      }
+      Eigen::Vector2d r;
+      spline.Eval(u, &r, nullptr, nullptr);
+      const double dev = (pts[i] - r).norm();
+      if (dev > target) eased.push_back(EasedVertex{input_index[i], dev});
+      const double allowed = options.ease_tolerances.empty() ? options.ease_tolerance
+                                                             : options.ease_tolerances.at(input_index[i]);
+      if (dev > allowed) {
+        throw InputError("reference line: easing the corner at point " + std::to_string(input_index[i]) + " (" +
+                         Num(pts[i].x()) + ", " + Num(pts[i].y()) + ") to radius " +
+                         Num(1.0 / options.max_curvature) + " m leaves the lane by " + Num(dev) + " m (at most " +
+                         Num(allowed) + " m allowed)");
+      }
+    }
+  }
   if (fit.max_deviation > options.tolerance) {
     throw InputError("reference line: the polyline cannot be smoothed within " + Num(options.tolerance) +
                      " m (best fit deviates " + Num(fit.max_deviation) + " m); it has too sharp a corner");
   }
-  const CubicBSpline2d& spline = fit.spline;
 
   // Cumulative arc length at the knots.
   const int nspans = spline.spans();
@@ -97,6 +187,7 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
   line.closed_ = closed;
   line.length_ = knot_s.back();
   line.fit_deviation_ = fit.max_deviation;
+  line.eased_ = std::move(eased);
   const int n = std::max(1, static_cast<int>(std::ceil(line.length_ / options.span)));
   line.h_ = line.length_ / n;
 
@@ -104,15 +195,15 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
   std::vector<Eigen::Vector2d> pos(static_cast<size_t>(n) + 1), tan(pos.size()), acc(pos.size());
   int j = 0;
   for (int k = 0; k <= n; ++k) {
-    const double target = k * line.h_;
-    while (j + 1 < nspans && knot_s[static_cast<size_t>(j) + 1] < target) ++j;
-    // Newton on the arc length from the knot: F(u) = knot_s[j] + L(u_j, u) - target.
+    const double s_target = k * line.h_;
+    while (j + 1 < nspans && knot_s[static_cast<size_t>(j) + 1] < s_target) ++j;
+    // Newton on the arc length from the knot: F(u) = knot_s[j] + L(u_j, u) - s_target.
     const double uj = j * spline.du();
-    double u = uj + spline.du() * std::clamp((target - knot_s[static_cast<size_t>(j)]) /
+    double u = uj + spline.du() * std::clamp((s_target - knot_s[static_cast<size_t>(j)]) /
                                                  (knot_s[static_cast<size_t>(j) + 1] - knot_s[static_cast<size_t>(j)]),
                                              0.0, 1.0);
     for (int it = 0; it < 20; ++it) {
-      const double f = knot_s[static_cast<size_t>(j)] + ArcLength(spline, uj, u) - target;
+      const double f = knot_s[static_cast<size_t>(j)] + ArcLength(spline, uj, u) - s_target;
       const double step = f / SpeedAt(spline, u);
       u -= step;
       if (std::abs(step) < 1e-13) break;

@@ -39,6 +39,17 @@ class ReferenceLine {
     double span = 0.5;          ///< m, max length of one evaluation span
     double merge_distance = 1e-3;  ///< m, consecutive points closer than this are merged
     Closure closure = Closure::kAuto;  ///< kAuto: closed when the first and last points coincide
+    /// 1/m; when > 0, corners sharper than this are eased: the vertices around them lose weight until the
+    /// line's curvature stays within it (a kink of an imported net is no curve a car can follow).
+    double max_curvature = 0.0;
+    double ease_tolerance = 2.0;  ///< m, hard bound on an eased vertex's distance from the line
+    /// Per input point, overriding ease_tolerance (empty = none); e.g. wider inside junctions.
+    std::vector<double> ease_tolerances;
+  };
+  /// An input vertex the line was allowed to leave by more than fit_target, to keep within max_curvature.
+  struct EasedVertex {
+    size_t index = 0;       ///< into the input points
+    double deviation = 0.0; ///< m from the line
   };
 
   ReferenceLine() = default;
@@ -56,6 +67,8 @@ class ReferenceLine {
   int span_count() const { return static_cast<int>(coef_.size()); }
   /// Max deviation of the smoothed line from the input data points (m), as measured at construction.
   double fit_deviation() const { return fit_deviation_; }
+  /// Vertices eased to respect Options::max_curvature (empty when none was needed).
+  const std::vector<EasedVertex>& eased() const { return eased_; }
 
   /// The reference point at arc length s (wrapped when closed, extrapolated straight beyond open ends).
   ReferencePoint At(double s) const;
@@ -79,6 +92,7 @@ class ReferenceLine {
   double length_ = 0.0;
   bool closed_ = false;
   double fit_deviation_ = 0.0;
+  std::vector<EasedVertex> eased_;
 };
 
 }  // namespace ft

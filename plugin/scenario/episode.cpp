@@ -62,7 +62,8 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
   const EgoSpec& ego = scenario_.ego;
-  session_.AddRoute("ft_ego_route", ego.route);
+  window_start_ = 0;
+  session_.AddRoute("ft_ego_route", RouteWindow(0));
   VehicleTypeSpec type;
   type.id = "ft_ego_type";
   type.length = ego.vehicle.length;
@@ -86,17 +87,25 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   vehicle_->Reset(vs);
   builder_->Reset();
 
+  // SUMO inserts the ego itself, where and when there is room at the departure position for its speed (it
+  // checks the leader and the follower); placing it by moveToXY first would force it in on top of a car.
   session_.AddVehicle(options_.ego_id, "ft_ego_route", type.id, ego.lane, ego.depart_pos, vs.v);
   session_.SetSpeedMode(options_.ego_id, 0);
   session_.SetLaneChangeMode(options_.ego_id, 0);
-  PlaceEgo();
+  const double t_add = session_.Time();
   const double t_sumo = Now();
-  session_.Step();
-  sumo_s_ = Now() - t_sumo;
-  if (!session_.HasVehicle(options_.ego_id)) {
-    throw RuntimeFailure(scenario_.file.string() + ": SUMO did not insert the ego at t=" +
-                         std::to_string(session_.Time()) + " s (is its departure position occupied?)");
+  for (;;) {
+    session_.Step();
+    if (session_.HasVehicle(options_.ego_id)) break;
+    if (session_.Time() - t_add >= scenario_.EffectiveDuration() - 1e-9) {
+      throw RuntimeFailure(scenario_.file.string() + ": the ego could not be inserted on edge '" + ego.route.front() +
+                           "' lane " + std::to_string(ego.lane) + " at " + std::to_string(ego.depart_pos) +
+                           " m within the scenario's " + std::to_string(scenario_.EffectiveDuration()) +
+                           " s: traffic never left room there");
+    }
   }
+  sumo_s_ = Now() - t_sumo;
+  insertion_wait_ = session_.Time() - t_add - scenario_.step_length;
   session_.SubscribeNearby(options_.ego_id, options_.neighbour_range);
   other_hints_.clear();
   if (options_.gui) {
@@ -111,6 +120,9 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   acc_.Reset();
   steps_ = 0;
   collisions_ = 0;
+  insertion_collisions_ = 0;
+  ego_jumps_ = 0;
+  sumo_s_err_ = 0.0;
   min_ttc_ = 1e300;
   completed_ = false;
   done_ = false;
@@ -160,26 +172,71 @@ EpisodeStep Episode::StepTo(const VehicleState& next) {
   return Observe(false);
 }
 
-TrafficContext Episode::Traffic(const TrackingState& s) {
+std::vector<std::string> Episode::RouteWindow(int k) const {
+  constexpr double kAhead = 30.0;  // m beyond the current edge: a few steps of travel at any speed
+  const std::vector<std::string>& route = scenario_.ego.route;
+  std::vector<std::string> out;
+  double ahead = 0.0;
+  for (size_t i = static_cast<size_t>(k); i < route.size(); ++i) {
+    out.push_back(route[i]);
+    if (i > static_cast<size_t>(k)) {
+      const NetEdge* e = net_.FindEdge(route[i]);
+      ahead += e != nullptr && !e->lanes.empty() ? e->lanes.front().length : 0.0;
+      if (ahead >= kAhead) break;
+    }
+  }
+  return out;
+}
+
+void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
+  if (self.road.empty()) return;
+  const double s_sumo = reference_.SFromLanePosition(self.road, self.lane_pos, s_front);
+  const double err = std::isnan(s_sumo) ? INFINITY : std::abs(s_sumo - s_front);
+  if (err > 1.0) ++ego_jumps_;
+  sumo_s_err_ = std::max(sumo_s_err_, std::isfinite(err) ? err : 1e9);
+  if (self.road[0] == ':' || std::isnan(s_sumo)) return;
+  // On a new route edge: move the window so SUMO's route starts at the edge the ego is on.
+  const LaneSpan& span = reference_.SpanAt(s_sumo);
+  if (span.edge_id == self.road && span.route_index != window_start_) {
+    window_start_ = span.route_index;
+    session_.SetRoute(options_.ego_id, RouteWindow(window_start_));
+  }
+}
+
+TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby) {
   TrafficContext t;
   const VehicleParams& vp = scenario_.ego.vehicle;
   const double ego_front = s.s + vp.wheelbase + vp.front_overhang();
   const double ego_rear = s.s - (vp.length - vp.wheelbase - vp.front_overhang());
   const LaneSpan& span = reference_.SpanAt(s.s);
   const double half = span.width / 2;
-  for (const NearbyVehicle& v : session_.Nearby(options_.ego_id)) {
+  for (const NearbyVehicle& v : nearby) {
     ++t.neighbours;
     const double heading = HeadingFromSumo(v.angle_deg);
     const Eigen::Vector2d front(v.x, v.y);
-    // Each vehicle keeps its own warm start; new ones are matched globally.
-    const auto hint = other_hints_.find(v.id);
-    // No heading gate: oncoming traffic is as real as traffic ahead.
-    const MatchResult mf = other_matcher_->Match(front, NAN, hint == other_hints_.end() ? NAN : hint->second);
-    other_hints_[v.id] = mf.ref.s;
+    // A vehicle on the route's edges is placed by its lane position (the occurrence nearest the ego), so it
+    // can never land on another lap or on the other level of an overpass; l comes from a local projection.
+    const double s_lane = reference_.SFromLanePosition(v.road, v.lane_pos, ego_front);
+    MatchResult mf;
+    bool on_route = false;
+    if (!std::isnan(s_lane)) {
+      double s_proj = s_lane;
+      const bool ok = other_matcher_->Project(front, s_lane, &s_proj) && std::abs(s_proj - s_lane) < 5.0;
+      const ReferencePoint r = reference_.line.At(ok ? s_proj : s_lane);
+      mf.ref = r;
+      mf.l = (front.y() - r.y) * std::cos(r.theta) - (front.x() - r.x) * std::sin(r.theta);
+      on_route = true;
+    } else {
+      // Elsewhere (crossing roads, oncoming lanes): matched by geometry, heading-gated, for the side gaps only.
+      const auto hint = other_hints_.find(v.id);
+      mf = other_matcher_->Match(front, heading, hint == other_hints_.end() ? NAN : hint->second);
+      other_hints_[v.id] = mf.ref.s;
+      if (std::abs(mf.ref.s - ego_front) > options_.neighbour_range + v.length) continue;
+    }
     const double other_front = mf.ref.s;
     const double other_rear = other_front - v.length;
     const double along = v.speed * std::cos(WrapAngle(heading - mf.ref.theta));
-    if (std::abs(mf.l) < half) {
+    if (on_route && std::abs(mf.l) < half) {
       if (other_rear >= ego_front && other_rear - ego_front < t.leader_gap) {
         t.leader_gap = other_rear - ego_front;
         t.leader_speed = along;
@@ -187,7 +244,7 @@ TrafficContext Episode::Traffic(const TrackingState& s) {
         t.follower_gap = ego_rear - other_front;
         t.follower_speed = along;
       }
-    } else if (std::abs(mf.l) < half + span.width) {
+    } else if (std::abs(mf.l) >= half && std::abs(mf.l) < half + span.width) {
       const double gap = other_rear > ego_front ? other_rear - ego_front
                          : other_front < ego_rear ? ego_rear - other_front
                                                   : 0.0;
@@ -210,14 +267,18 @@ EpisodeStep Episode::Observe(bool first) {
   }
   // Traffic first (for the leader), then the state with it.
   TrackingState s = builder_->Build(vehicle_->state(), speed_, scenario_.step_length, prev_action_);
-  out.traffic = Traffic(s);
+  NearbyVehicle self;
+  const std::vector<NearbyVehicle> nearby = session_.Nearby(options_.ego_id, &self);
+  const VehicleParams& vp = scenario_.ego.vehicle;
+  const double front = vp.wheelbase + vp.front_overhang();
+  if (!first) CheckEgoInSumo(self, s.s + front);
+  out.traffic = Traffic(s, nearby);
   if (!first) min_ttc_ = std::min(min_ttc_, out.traffic.ttc);
   s.leader_gap = out.traffic.leader_gap;
   s.leader_speed = out.traffic.leader_speed;
   s.t = vehicle_->state().t;
   out.state = s;
 
-  const VehicleParams& vp = scenario_.ego.vehicle;
   const LaneSpan& span = reference_.SpanAt(s.s);
   const double reach = std::max(std::abs(s.l), std::abs(s.front_l)) + vp.width / 2;
   out.off_lane = reach > span.width / 2;
@@ -244,8 +305,12 @@ EpisodeStep Episode::Observe(bool first) {
     prev_lat_ = lat;
     prev_steer_ = s.steer;
   }
-  const double front = vp.wheelbase + vp.front_overhang();
-  if (collision) {
+  if (collision && steps_ == 1) {
+    // SUMO inserted the ego where it judged there was room; a crash in the very next step is the spawn's.
+    ++insertion_collisions_;
+    out.terminated = true;
+    out.reason = "insertion collision";
+  } else if (collision) {
     ++collisions_;
     out.terminated = true;
     out.reason = "collision";
@@ -282,6 +347,12 @@ Metrics Episode::CurrentMetrics() const {
   m.completed = completed_;
   m.collisions = collisions_;
   m.min_ttc_s = min_ttc_;
+  m.insertion_wait_s = insertion_wait_;
+  m.insertion_collisions = insertion_collisions_;
+  m.ego_jumps = ego_jumps_;
+  m.sumo_s_max_error_m = sumo_s_err_;
+  m.reference_repairs = static_cast<long>(reference_.repairs.size());
+  for (const ReferenceRepair& r : reference_.repairs) m.reference_max_ease_m = std::max(m.reference_max_ease_m, r.distance);
   m.wall_time_s = Now() - wall0_;
   m.sumo_step_us = steps_ > 0 ? 1e6 * sumo_s_ / static_cast<double>(steps_ + 1) : 0.0;
   m.control_step_us = steps_ > 0 ? 1e6 * control_s_ / static_cast<double>(steps_) : 0.0;

@@ -82,7 +82,12 @@ class Episode {
  private:
   EpisodeStep Observe(bool first);
   void PlaceEgo();
-  TrafficContext Traffic(const TrackingState& s);
+  TrafficContext Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
+  /// The SUMO route the ego carries from route edge k: a short window ahead, so that moveToXY, which maps
+  /// onto the route's edges, can never pick another lap or the other branch of an overpass.
+  std::vector<std::string> RouteWindow(int k) const;
+  /// Compares SUMO's idea of the ego with our s and moves the route window along.
+  void CheckEgoInSumo(const NearbyVehicle& self, double s_front);
 
   Session& session_;
   Scenario scenario_;
@@ -98,6 +103,9 @@ class Episode {
   MetricsAccumulator acc_;
   ControlAction prev_action_;
   std::uint64_t seed_ = 0;
+  int window_start_ = 0;
+  long ego_jumps_ = 0, insertion_collisions_ = 0;
+  double sumo_s_err_ = 0.0, insertion_wait_ = 0.0;
   long steps_ = 0, collisions_ = 0;
   double min_ttc_ = 1e300;
   bool completed_ = false, done_ = false;

@@ -90,6 +90,8 @@ NetFile NetFile::Load(const std::filesystem::path& path) {
       lane.width = NumberAttribute(l, "width", 3.2, lane_where);
       lane.speed = NumberAttribute(l, "speed", 13.89, lane_where);
       lane.shape = ParseShape(l.attribute("shape").value(), lane_where);
+      lane.allow = l.attribute("allow").value();
+      lane.disallow = l.attribute("disallow").value();
       if (lane.index != static_cast<int>(edge.lanes.size())) {
         throw InputError(lane_where + ": lane index " + std::to_string(lane.index) + " out of order");
       }
@@ -108,6 +110,7 @@ NetFile NetFile::Load(const std::filesystem::path& path) {
     con.from_lane = static_cast<int>(NumberAttribute(c, "fromLane", 0, where));
     con.to_lane = static_cast<int>(NumberAttribute(c, "toLane", 0, where));
     con.via = c.attribute("via").value();
+    con.dir = c.attribute("dir").value();
     const NetEdge* from = net.FindEdge(con.from);
     const NetEdge* to = net.FindEdge(con.to);
     if (from == nullptr || to == nullptr) throw InputError(where + " names an edge the net does not have");
@@ -118,6 +121,19 @@ NetFile NetFile::Load(const std::filesystem::path& path) {
   }
   if (net.normal_edge_count() == 0) throw InputError(file + ": the net has no edges");
   return net;
+}
+
+bool NetLane::Allows(const std::string& vclass) const {
+  const auto has = [&](const std::string& list) {
+    std::istringstream in(list);
+    std::string token;
+    while (in >> token) {
+      if (token == vclass || token == "all") return true;
+    }
+    return false;
+  };
+  if (!allow.empty()) return has(allow);
+  return disallow.empty() || !has(disallow);
 }
 
 const NetEdge* NetFile::FindEdge(const std::string& id) const {

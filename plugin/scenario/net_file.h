@@ -18,6 +18,9 @@ struct NetLane {
   double width = 3.2;   ///< m
   double speed = 0.0;   ///< m/s, speed limit
   std::vector<std::pair<double, double>> shape;  ///< centre line, m
+  std::string allow, disallow;  ///< SUMO's vehicle-class lists as written ("" = not given)
+  /// Whether a vehicle of class `vclass` ("passenger") may use the lane (SUMO's allow/disallow rules).
+  bool Allows(const std::string& vclass) const;
 };
 
 struct NetEdge {
@@ -31,6 +34,7 @@ struct NetConnection {
   std::string from, to;
   int from_lane = 0, to_lane = 0;
   std::string via;  ///< internal lane id, "" when none
+  std::string dir;  ///< SUMO's direction: s, l, r, L, R, t (turnaround), ...
 };
 
 struct NetLocation {

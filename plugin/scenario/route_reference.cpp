@@ -3,15 +3,29 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <map>
 
 #include "plugin/geometry/path_matcher.h"
+#include "plugin/geometry/polyline_clean.h"
 #include "policy/common/errors.h"
 
 namespace ft {
 namespace {
 
 using Points = std::vector<Eigen::Vector2d>;
+
+// Consecutive lanes of a route meet within this (OSM imports overlap by about a metre); more is a gap.
+constexpr double kMaxJointGap = 3.0;
+// m: how far an eased corner may take the reference from the lane centre, on an edge and in a junction.
+constexpr double kEdgeEaseTolerance = 3.5;
+constexpr double kJunctionEaseTolerance = 5.0;
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
 
 Points ToPoints(const std::vector<std::pair<double, double>>& shape) {
   Points out;
@@ -61,9 +75,11 @@ void Extents(const NetEdge& edge, int lane, LaneSpan* span) {
   span->left_extent = left + span->width / 2;
 }
 
-const NetConnection* FindConnection(const NetFile& net, const std::string& from, int from_lane, const std::string& to) {
+// The connection from lane `from_lane` of `from` to `to` (to its lane `to_lane` when that is >= 0).
+const NetConnection* FindConnection(const NetFile& net, const std::string& from, int from_lane, const std::string& to,
+                                    int to_lane = -1) {
   for (const NetConnection& c : net.connections()) {
-    if (c.from == from && c.from_lane == from_lane && c.to == to) return &c;
+    if (c.from == from && c.from_lane == from_lane && c.to == to && (to_lane < 0 || c.to_lane == to_lane)) return &c;
   }
   return nullptr;
 }
@@ -103,8 +119,21 @@ const LaneSpan& RouteReference::SpanAt(double s) const {
   return *it;
 }
 
+double RouteReference::SFromLanePosition(const std::string& road, double lane_pos, double near_s) const {
+  double best = NAN;
+  for (size_t i = 0; i < spans.size(); ++i) {
+    const LaneSpan& sp = spans[i];
+    if (sp.edge_id != road) continue;
+    const double s0 = i == 0 ? 0.0 : sp.s0;
+    const double s1 = i + 1 == spans.size() ? line.length() : sp.s1;
+    const double s = s0 + (sp.lane_length > 0 ? lane_pos * (s1 - s0) / sp.lane_length : lane_pos);
+    if (std::isnan(best) || std::abs(s - near_s) < std::abs(best - near_s)) best = s;
+  }
+  return best;
+}
+
 RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
-                                   double depart_pos, const std::string& where) {
+                                   double depart_pos, const std::string& where, double max_curvature) {
   const size_t n = route.size();
   std::vector<const NetEdge*> edges;
   for (const std::string& id : route) {
@@ -180,11 +209,17 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
     p.span.lane_id = e.lanes[static_cast<size_t>(exit_lane[k])].id;
     p.span.edge_id = e.id;
     p.span.lane_index = exit_lane[k];
+    p.span.lane_length = e.lanes[static_cast<size_t>(exit_lane[k])].length;
+    p.span.route_index = static_cast<int>(k);
     Extents(e, exit_lane[k], &p.span);
     pieces.push_back(p);
     if (k + 1 == n) break;
-    const NetConnection* c = FindConnection(net, route[k], exit_lane[k], route[k + 1]);
+    const NetConnection* c = FindConnection(net, route[k], exit_lane[k], route[k + 1], entry_lane[k + 1]);
     if (c == nullptr) throw InputError(where + ": internal error: lost the connection " + route[k] + " -> " + route[k + 1]);
+    if (c->dir == "t") {
+      throw InputError(where + ": edge '" + route[k] + "' -> '" + route[k + 1] +
+                       "' is a U-turn (a turnaround connection); expected a route that does not turn back");
+    }
     for (const std::string& via : ViaChain(net, *c)) {
       const NetLane& lane = LaneById(net, via, where);
       Piece q;
@@ -194,45 +229,115 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
       q.span.edge_id = via.substr(0, via.rfind('_'));
       q.span.internal = true;
       q.span.width = lane.width;
+      q.span.lane_length = lane.length;
       pieces.push_back(q);
     }
   }
 
   RouteReference ref;
   ref.lanes = exit_lane;
-  std::vector<size_t> piece_start;
-  for (const Piece& p : pieces) {
-    piece_start.push_back(ref.polyline.size());
-    for (const Eigen::Vector2d& pt : p.points) {
-      if (ref.polyline.empty() || (pt - ref.polyline.back()).norm() > 1e-3) ref.polyline.push_back(pt);
+  std::vector<Eigen::Vector2d> raw;
+  std::vector<int> raw_piece;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const Points& pts = pieces[i].points;
+    if (i > 0 && !raw.empty()) {
+      const double gap = (pts.front() - raw.back()).norm();
+      if (gap > kMaxJointGap) {
+        throw InputError(where + ": the lanes of '" + pieces[i - 1].span.edge_id + "' and '" + pieces[i].span.edge_id +
+                         "' are " + Fixed(gap, 1) + " m apart where they should join (expected at most " +
+                         Fixed(kMaxJointGap, 1) + " m); the net's geometry has a gap there");
+      }
+    }
+    for (const Eigen::Vector2d& pt : pts) {
+      raw.push_back(pt);
+      raw_piece.push_back(static_cast<int>(i));
     }
   }
+  const CleanedPolyline clean = CleanPolyline(raw, raw_piece);
+  ref.polyline = clean.points;
+  for (const PolylineRepair& r : clean.repairs) {
+    ref.repairs.push_back(ReferenceRepair{RepairKindName(r.kind), pieces[static_cast<size_t>(r.piece)].span.edge_id,
+                                          r.at, r.distance});
+  }
+  const auto piece_near = [&](const Eigen::Vector2d& at) {
+    size_t best = 0;
+    for (size_t i = 1; i < clean.points.size(); ++i) {
+      if ((clean.points[i] - at).squaredNorm() < (clean.points[best] - at).squaredNorm()) best = i;
+    }
+    return clean.points.empty() ? std::string("?") : pieces[static_cast<size_t>(clean.piece[best])].span.edge_id;
+  };
   ReferenceLine::Options options;
   options.closure = ReferenceLine::Closure::kOpen;  // a route that ends where it began is still driven once
+  options.max_curvature = max_curvature;
+  // A junction is wider than its lanes: a car swings wide through a tight turn there.
+  for (const int piece : clean.piece) {
+    options.ease_tolerances.push_back(pieces[static_cast<size_t>(piece)].span.internal ? kJunctionEaseTolerance : kEdgeEaseTolerance);
+  }
   try {
     ref.line = ReferenceLine::FromPolyline(ref.polyline, options);
   } catch (const InputError& e) {
-    throw InputError(where + ": the lanes along the route do not make a smooth reference: " + e.what());
+    std::string what = e.what();
+    // Name the edge nearest the spot the geometry code reports, when it gives one.
+    const auto open = what.find(" (");
+    const auto comma = what.find(", ", open == std::string::npos ? 0 : open);
+    std::string edge;
+    if (open != std::string::npos && comma != std::string::npos) {
+      try {
+        const Eigen::Vector2d at(std::stod(what.substr(open + 2)), std::stod(what.substr(comma + 2)));
+        edge = piece_near(at);
+      } catch (const std::exception&) {
+      }
+    }
+    throw InputError(where + ": the lanes along the route do not make a drivable reference" +
+                     (edge.empty() ? std::string() : " at edge '" + edge + "'") + ": " + what);
+  }
+  for (const ReferenceLine::EasedVertex& v : ref.line.eased()) {
+    ref.repairs.push_back(ReferenceRepair{"corner eased", pieces[static_cast<size_t>(clean.piece[v.index])].span.edge_id,
+                                          clean.points[v.index], v.deviation});
   }
 
-  // Spans: each piece's first point projected onto the line gives where it begins.
+  // Spans: each piece begins at the arc length of its first kept point, scaled from the polyline's chord
+  // length to the line's and refined by a local projection (a global match could land on another lap or
+  // on the other branch of an overpass).
   const PathMatcher matcher(ref.line);
-  double hint = 0.0;
+  std::vector<double> chord(clean.points.size(), 0.0);
+  for (size_t i = 1; i < chord.size(); ++i) chord[i] = chord[i - 1] + (clean.points[i] - clean.points[i - 1]).norm();
+  const double scale = chord.back() > 0 ? ref.line.length() / chord.back() : 1.0;
+  const auto local_s = [&](const Eigen::Vector2d& p, double estimate) {
+    double s = estimate;
+    return matcher.Project(p, estimate, &s) && std::abs(s - estimate) < 5.0 ? s : estimate;
+  };
+  size_t k = 0;
   for (size_t i = 0; i < pieces.size(); ++i) {
     LaneSpan span = pieces[i].span;
-    const Eigen::Vector2d& first = pieces[i].points.front();
-    span.s0 = i == 0 ? -1e9 : matcher.Match(first, NAN, hint).ref.s;
-    hint = std::max(hint, span.s0);
+    while (k < clean.piece.size() && clean.piece[k] < static_cast<int>(i)) ++k;
+    if (i == 0) {
+      span.s0 = -1e9;
+    } else {
+      // The piece's own first point may have been merged into the previous piece's last: place it on the
+      // cleaned segment that holds it.
+      const Eigen::Vector2d& p = pieces[i].points.front();
+      double estimate = chord.back();
+      if (k < clean.points.size()) {
+        estimate = chord[k];
+        if (k > 0) {
+          const Eigen::Vector2d seg = clean.points[k] - clean.points[k - 1];
+          const double w = std::clamp((p - clean.points[k - 1]).dot(seg) / std::max(seg.squaredNorm(), 1e-12), 0.0, 1.0);
+          estimate = chord[k - 1] + w * seg.norm();
+        }
+      }
+      span.s0 = std::max(ref.spans.back().s0, local_s(p, estimate * scale));
+    }
     ref.spans.push_back(span);
   }
   for (size_t i = 0; i + 1 < ref.spans.size(); ++i) ref.spans[i].s1 = ref.spans[i + 1].s0;
   ref.spans.back().s1 = 1e9;
 
-  // The departure point: depart_pos in SUMO's lane length, scaled to the shape's length.
+  // The departure point: depart_pos in SUMO's lane length, scaled to the shape's length, on the first edge.
   const NetLane& first_lane = edges[0]->lanes[static_cast<size_t>(start_lane)];
   const Points first_shape = ToPoints(first_lane.shape);
-  const double scale = first_lane.length > 0 ? Length(first_shape) / first_lane.length : 1.0;
-  ref.start_s = matcher.MatchGlobal(PointAt(first_shape, depart_pos * scale), NAN).ref.s;
+  const double lane_scale = first_lane.length > 0 ? Length(first_shape) / first_lane.length : 1.0;
+  ref.start_s = std::max(0.0, local_s(PointAt(first_shape, depart_pos * lane_scale), depart_pos * lane_scale * scale));
   return ref;
 }
 

@@ -15,6 +15,9 @@
 
 namespace ft {
 
+/// 1/m: the sharpest reference a route gets (radius 6 m; the default car turns at 5 m at full lock).
+constexpr double kReferenceMaxCurvature = 1.0 / 6.0;
+
 struct LaneSpan {
   double s0 = 0.0, s1 = 0.0;  ///< m along the reference line
   std::string lane_id;        ///< "e1_0", or ":n1_2_0" on a junction
@@ -24,6 +27,16 @@ struct LaneSpan {
   double width = 3.2;         ///< m
   double left_extent = 1.6;   ///< m from the lane centre to the carriageway's left edge
   double right_extent = 1.6;  ///< m from the lane centre to its right edge
+  double lane_length = 0.0;   ///< m, SUMO's length of the lane (lane positions are in these units)
+  int route_index = 0;        ///< the route edge this piece is, or follows (junction lanes)
+};
+
+/// A spot where the lanes' geometry was repaired to make the reference.
+struct ReferenceRepair {
+  std::string kind;     ///< "back-tracking point dropped", "near-duplicate point merged", "corner eased"
+  std::string edge_id;  ///< the edge (or junction lane's edge) the spot belongs to
+  Eigen::Vector2d at;   ///< m, the lane point concerned
+  double distance = 0.0;  ///< m: how far the reference passes from that lane point
 };
 
 struct RouteReference {
@@ -32,14 +45,21 @@ struct RouteReference {
   std::vector<Eigen::Vector2d> polyline;  ///< the stitched lane centre lines before smoothing
   double start_s = 0.0;                   ///< s of the ego's departure point (front bumper at depart_pos)
   std::vector<int> lanes;                 ///< the lane index chosen on each route edge (at its exit)
+  std::vector<ReferenceRepair> repairs;   ///< what was repaired in the lanes' geometry, in route order
 
   /// The span holding s (clamped to the first and last).
   const LaneSpan& SpanAt(double s) const;
+  /// s of a position SUMO reports (`road` edge id, `lane_pos` m along its lane), on the occurrence of that
+  /// edge nearest `near_s` (a route may pass an edge twice); NaN when the route does not use that edge.
+  double SFromLanePosition(const std::string& road, double lane_pos, double near_s) const;
 };
 
-/// @throws InputError naming `where` when an edge has no connection to the next, or the lanes cannot be
-/// stitched into a smooth line.
+/// The lanes' centre lines are cleaned (near-duplicate and back-tracking points dropped, so overlaps at lane
+/// joints and micro-edges go) and corners sharper than `max_curvature` (1/m) are eased, within
+/// ReferenceLine::Options::ease_tolerance of the lanes; every repair is listed in `repairs`.
+/// @throws InputError naming `where` and the edge when an edge has no connection to the next, the route
+/// makes a U-turn, consecutive lanes leave a gap, or a corner cannot be eased within the tolerance.
 RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
-                                   double depart_pos, const std::string& where);
+                                   double depart_pos, const std::string& where, double max_curvature = kReferenceMaxCurvature);
 
 }  // namespace ft

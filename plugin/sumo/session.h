@@ -34,6 +34,8 @@ struct NearbyVehicle {
   double speed = 0.0;       ///< m/s
   double length = 0.0, width = 0.0;
   std::string lane;
+  std::string road;       ///< edge id (":junction_..." on a junction)
+  double lane_pos = 0.0;  ///< m along the lane, front bumper, in SUMO's lane length
 };
 
 struct VehicleTypeSpec {
@@ -87,8 +89,11 @@ class Session {
   virtual NearbyVehicle GetVehicle(const std::string& id) = 0;
   /// Subscribes to the vehicles within `range` m of `ego` (one round trip per step with libtraci).
   virtual void SubscribeNearby(const std::string& ego, double range) = 0;
-  /// The subscribed vehicles after the last step, the ego excluded.
-  virtual std::vector<NearbyVehicle> Nearby(const std::string& ego) = 0;
+  /// The subscribed vehicles after the last step, the ego excluded; the ego's own entry goes to `self`.
+  virtual std::vector<NearbyVehicle> Nearby(const std::string& ego, NearbyVehicle* self) = 0;
+  std::vector<NearbyVehicle> Nearby(const std::string& ego) { return Nearby(ego, nullptr); }
+  /// Replaces the vehicle's route; the first edge must be the one it is on.
+  virtual void SetRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
   /// Socket round trips since the session started (0 for libsumo).
   virtual long RoundTrips() const = 0;
 

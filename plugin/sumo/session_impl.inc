@@ -168,6 +168,8 @@ class SessionImpl final : public Session {
       v.length = api::Vehicle::getLength(id);
       v.width = api::Vehicle::getWidth(id);
       v.lane = api::Vehicle::getLaneID(id);
+      v.road = api::Vehicle::getRoadID(id);
+      v.lane_pos = api::Vehicle::getLanePosition(id);
       return v;
     });
   }
@@ -175,17 +177,22 @@ class SessionImpl final : public Session {
     Guard("Vehicle::subscribeContext", "vehicle " + ego, [&] {
       api::Vehicle::subscribeContext(ego, libsumo::CMD_GET_VEHICLE_VARIABLE, range,
                                      {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
-                                      libsumo::VAR_LENGTH, libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID});
+                                      libsumo::VAR_LENGTH, libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID,
+                                      libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION});
     });
   }
-  std::vector<NearbyVehicle> Nearby(const std::string& ego) override {
+  void SetRoute(const std::string& id, const std::vector<std::string>& edges) override {
+    Guard("Vehicle::setRoute", "vehicle " + id + " from edge " + (edges.empty() ? std::string() : edges.front()),
+          [&] { api::Vehicle::setRoute(id, edges); });
+  }
+  std::vector<NearbyVehicle> Nearby(const std::string& ego, NearbyVehicle* self) override {
     --calls_;  // read from the step's answer, not a round trip
     return Guard("Vehicle::getContextSubscriptionResults", "vehicle " + ego, [&] {
       std::vector<NearbyVehicle> out;
       const libsumo::SubscriptionResults results = api::Vehicle::getContextSubscriptionResults(ego);
       out.reserve(results.size());
+      if (self != nullptr) *self = NearbyVehicle();
       for (const auto& [id, vars] : results) {
-        if (id == ego) continue;
         NearbyVehicle v;
         v.id = id;
         for (const auto& [var, value] : vars) {
@@ -203,8 +210,14 @@ class SessionImpl final : public Session {
             case libsumo::VAR_LENGTH: v.length = Double(value); break;
             case libsumo::VAR_WIDTH: v.width = Double(value); break;
             case libsumo::VAR_LANE_ID: v.lane = value->getString(); break;
+            case libsumo::VAR_ROAD_ID: v.road = value->getString(); break;
+            case libsumo::VAR_LANEPOSITION: v.lane_pos = Double(value); break;
             default: break;
           }
+        }
+        if (id == ego) {
+          if (self != nullptr) *self = std::move(v);
+          continue;
         }
         out.push_back(std::move(v));
       }

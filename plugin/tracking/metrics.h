@@ -25,6 +25,13 @@ struct Metrics {
   double control_step_us = 0.0;  ///< mean wall time of observe + act + move
   double front_lateral_rmse_m = 0.0, front_lateral_max_m = 0.0;
   double min_ttc_s = 1e300;  ///< smallest time to collision with the leader; 1e300 = never closing on one
+  // Co-simulation health (SUMO runs only).
+  double insertion_wait_s = 0.0;   ///< s the ego waited for SUMO to find room at its departure position
+  long insertion_collisions = 0;   ///< collisions in the first step after insertion (not the controller's)
+  long ego_jumps = 0;              ///< steps where SUMO's lane position of the ego disagreed with our s by > 1 m
+  double sumo_s_max_error_m = 0.0; ///< m, the largest such disagreement
+  long reference_repairs = 0;      ///< spots where the lanes' geometry was repaired to build the reference
+  double reference_max_ease_m = 0.0;  ///< m, the farthest the reference passes from a lane point it eased
 };
 
 class MetricsAccumulator {

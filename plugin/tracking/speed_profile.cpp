@@ -5,16 +5,23 @@
 
 namespace ft {
 
-SpeedProfile::SpeedProfile(const ReferenceLine& line, double max_lat_accel, double decel, double step)
+SpeedProfile::SpeedProfile(const ReferenceLine& line, double max_lat_accel, double decel, double step,
+                           double max_curvature_rate)
     : length_(line.length()), closed_(line.closed()) {
   const int n = std::max(2, static_cast<int>(std::ceil(line.length() / step)) + 1);
   step_ = line.length() / (n - 1);
   v_.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     // The worst curvature over the sample's neighbourhood, so no sharp peak hides between samples.
-    double k = 0.0;
-    for (double d = -0.5; d <= 0.5; d += 0.25) k = std::max(k, std::abs(line.At(i * step_ + d * step_).kappa));
-    v_[static_cast<size_t>(i)] = std::sqrt(max_lat_accel / std::max(k, 1e-6));
+    double k = 0.0, dk = 0.0;
+    for (double d = -0.5; d <= 0.5; d += 0.25) {
+      const ReferencePoint r = line.At(i * step_ + d * step_);
+      k = std::max(k, std::abs(r.kappa));
+      dk = std::max(dk, std::abs(r.dkappa));
+    }
+    double v = std::sqrt(max_lat_accel / std::max(k, 1e-6));
+    if (max_curvature_rate > 0) v = std::min(v, std::max(1.0, max_curvature_rate / std::max(dk, 1e-9)));
+    v_[static_cast<size_t>(i)] = v;
   }
   // Backward pass for braking; twice round on a loop so the seam sees what lies beyond it.
   const int passes = closed_ ? 2 : 1;

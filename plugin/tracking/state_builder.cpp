@@ -6,7 +6,9 @@
 namespace ft {
 
 StateBuilder::StateBuilder(const ReferenceLine& line, const VehicleParams& vehicle, double comfort_decel)
-    : line_(&line), matcher_(line), vehicle_(vehicle), profile_(line, vehicle.max_lat_accel, comfort_decel) {}
+    : line_(&line), matcher_(line), vehicle_(vehicle), profile_(line, vehicle.max_lat_accel, comfort_decel, 1.0,
+               // Half the steering rate's worth of curvature change per second (dkappa/dt ~ rate / L).
+               0.5 * vehicle.max_steer_rate / vehicle.wheelbase) {}
 
 void StateBuilder::Reset() {
   hint_rear_ = NAN;

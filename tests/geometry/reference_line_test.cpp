@@ -234,7 +234,7 @@ TEST(ReferenceLine, DegenerateInputIsClearError) {
   ExpectInputError({{0, 0}, {INFINITY, 1}}, "point 1 is not finite");
   ExpectInputError({{0, 0}, {0.004, 0}}, "at least 1 cm long");
   ExpectInputError({{0, 0}, {10, 0}, {0, 0.5}, {10, 0.5}}, "turns back on itself at point 1");  // reversals
-  ExpectInputError({{0, 0}, {10, 0}, {10.001, 0.000}, {10.0, 0.5}, {0, 0.6}}, "turns back on itself");
+  ExpectInputError({{0, 0}, {10, 0}, {10.001, 0.000}, {0, 0.3}}, "turns back on itself");
 }
 
 }  // namespace

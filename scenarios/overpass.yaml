@@ -1,0 +1,8 @@
+# A road that loops over itself (an overpass without a junction) among random traffic.
+net: ../networks/overpass/overpass.net.xml
+routes: [overpass.rou.xml]
+ego:
+  route: [e1, e2, e3, e4, e5]
+  depart_pos: 20.0
+  speed: 12.0
+seed: 3
