@@ -44,7 +44,7 @@ void ReadEgo(YamlMap& m, const std::filesystem::path& scenario_file, EgoSpec* eg
   if (auto track = m.String("track")) ego->track = Resolve(scenario_file, *track);
   ego->from = m.String("from").value_or("");
   ego->to = m.String("to").value_or("");
-  ego->lane = static_cast<int>(m.Integer("lane", 0, 64).value_or(0));
+  ego->lane = static_cast<int>(m.Integer("lane", 0, 64).value_or(-1));  // -1: the rightmost the ego may use
   ego->depart_pos = m.Number("depart_pos", 0.0, kInf).value_or(0.0);
   ego->speed = m.Number("speed", 0.0, 70.0).value_or(ego->speed);
   if (auto vehicle = m.Map("vehicle")) ReadVehicle(*vehicle, &ego->vehicle);
@@ -206,6 +206,19 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     s.ego.route = m.route;
     s.ego.lane = m.lane;
     if (!ego_depart_pos_given) s.ego.depart_pos = m.depart_pos;
+  }
+  if (s.ego.lane < 0) {
+    // Lane 0 of a real net is often a sidewalk or a bus lane: take the rightmost a passenger car may use.
+    s.ego.lane = 0;
+    const std::string& first = s.ego.route.empty() ? s.ego.from : s.ego.route.front();
+    if (const NetEdge* e = net_file.FindEdge(first)) {
+      for (const NetLane& l : e->lanes) {
+        if (l.Allows("passenger")) {
+          s.ego.lane = l.index;
+          break;
+        }
+      }
+    }
   }
   CheckRouteAgainstNet(s, net_file);
   return s;
