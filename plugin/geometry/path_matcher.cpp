@@ -79,6 +79,12 @@ MatchResult PathMatcher::Match(const Eigen::Vector2d& p, double heading, double 
   return MatchGlobal(p, heading);
 }
 
+MatchResult PathMatcher::MatchNear(const Eigen::Vector2d& p, double s_estimate, double max_move) const {
+  double s = s_estimate;
+  const bool ok = Project(p, s_estimate, &s) && std::abs(line_->Delta(s_estimate, s)) < max_move;
+  return Finish(p, ok ? s : s_estimate, false);
+}
+
 MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) const {
   const auto& pts = line_->sample_points();
   const auto& tans = line_->sample_tangents();

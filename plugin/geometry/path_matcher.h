@@ -40,6 +40,10 @@ class PathMatcher {
   /// Warm start from `hint` (previous s), falling back to MatchGlobal when the checks fail.
   MatchResult Match(const Eigen::Vector2d& p, double heading, double hint) const;
 
+  /// The foot point near a known position `s_estimate` (e.g. from a lane position): Newton from there,
+  /// kept only if it converged within `max_move` m of the estimate, else the estimate itself. Never global,
+  /// so it cannot land on another lap or on the other level of an overpass.
+  MatchResult MatchNear(const Eigen::Vector2d& p, double s_estimate, double max_move) const;
   /// Newton projection from `s0`; returns false when it did not converge.
   bool Project(const Eigen::Vector2d& p, double s0, double* s) const;
 

@@ -18,13 +18,12 @@ CleanedPolyline CleanPolyline(const std::vector<Eigen::Vector2d>& points, const 
   if (points.size() != piece.size()) throw std::invalid_argument("CleanPolyline: points and piece differ in size");
   CleanedPolyline out;
   const double cos_max = std::cos(options.max_turn);
+  const auto record = [&](PolylineRepair::Kind kind, int piece_of, const Eigen::Vector2d& at,
+                          const Eigen::Vector2d& neighbour) {
+    out.repairs.push_back(PolylineRepair{kind, piece_of, at, (at - neighbour).norm()});
+  };
   const auto drop = [&](PolylineRepair::Kind kind, size_t k, const Eigen::Vector2d& neighbour) {
-    PolylineRepair r;
-    r.kind = kind;
-    r.piece = out.piece[k];
-    r.at = out.points[k];
-    r.distance = (out.points[k] - neighbour).norm();
-    out.repairs.push_back(r);
+    record(kind, out.piece[k], out.points[k], neighbour);
   };
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
@@ -47,12 +46,7 @@ CleanedPolyline CleanPolyline(const std::vector<Eigen::Vector2d>& points, const 
         out.points.back() = p;
         out.piece.back() = piece[i];
       } else if ((p - out.points.back()).norm() > 1e-3) {  // exact joints of consecutive lanes are no repair
-        PolylineRepair r;
-        r.kind = PolylineRepair::Kind::kMerged;
-        r.piece = piece[i];
-        r.at = p;
-        r.distance = (p - out.points.back()).norm();
-        out.repairs.push_back(r);
+        record(PolylineRepair::Kind::kMerged, piece[i], p, out.points.back());
       }
       continue;
     }

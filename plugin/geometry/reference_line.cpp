@@ -23,6 +23,12 @@ double SpeedAt(const CubicBSpline2d& spline, double u) {
   return d1.norm();
 }
 
+// Signed curvature of a parametric curve from its first two derivatives.
+double Curvature(const Eigen::Vector2d& d1, const Eigen::Vector2d& d2) {
+  const double speed = d1.norm();
+  return (d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
+}
+
 double ArcLength(const CubicBSpline2d& spline, double u0, double u1) {
   double sum = 0.0;
   for (int i = 0; i < 5; ++i) sum += kGlW[i] * SpeedAt(spline, u0 + kGlX[i] * (u1 - u0));
@@ -75,8 +81,9 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
   for (size_t i = closed ? 0 : 1; i < (closed ? nv : nv - 1); ++i) {
     const Eigen::Vector2d in = pts[i] - pts[(i + nv - 1) % nv], out = pts[(i + 1) % nv] - pts[i];
     if (in.dot(out) < std::cos(kMaxVertexTurn) * in.norm() * out.norm()) {
-      throw InputError("reference line: the polyline turns back on itself at point " + std::to_string(i) +
-                       " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) + "): more than 135 degrees at one vertex");
+      throw ReferenceLineError("reference line: the polyline turns back on itself at point " + std::to_string(i) +
+                                   " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) +
+                                   "): more than 135 degrees at one vertex", pts[i]);
     }
   }
   double poly_length = 0.0;
@@ -88,18 +95,20 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
 
   const double knot = std::min(options.knot_spacing, poly_length / (closed ? 6.0 : 4.0));
   const double target = std::min(options.fit_target, options.tolerance);
-  std::vector<double> weight;
   SplineFitResult fit = FitSmoothingSpline(pts, closed, target, knot);
   std::vector<EasedVertex> eased;
+  // Easing: the data's weight per kStep of chord length u (the spline's parameter), lowered around corners.
+  constexpr double kStep = 0.25;
+  std::vector<double> u_weight;
+  std::vector<double> vertex_u(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i) vertex_u[i] = vertex_u[i - 1] + (pts[i] - pts[i - 1]).norm();
+  const auto vertex_weight = [&](size_t i) { return u_weight[static_cast<size_t>(std::lround(vertex_u[i] / kStep))]; };
   if (options.max_curvature > 0) {
-    // Ease the corners the fit bends too sharply: lighten the vertices near each such spot and refit.
-    std::vector<double> vertex_u(pts.size(), 0.0);
-    for (size_t i = 1; i < pts.size(); ++i) vertex_u[i] = vertex_u[i - 1] + (pts[i] - pts[i - 1]).norm();
-    // Each round lightens the vertices within a growing window (m of chord length) of every sharp spot:
-    // a tight corner needs room on both sides to become a wider one.
+    // Ease the corners the fit bends too sharply: lighten the data near each such spot and refit. Each
+    // round lightens a growing window (m of chord length) round every sharp spot: a tight corner needs room
+    // on both sides to become a wider one.
     constexpr int kRounds = 24;
-    constexpr double kStep = 0.25;  // m of chord length per weight cell
-    std::vector<double> u_weight(static_cast<size_t>(std::ceil(poly_length / kStep)) + 2, 1.0);
+    u_weight.assign(static_cast<size_t>(std::ceil(poly_length / kStep)) + 2, 1.0);
     double worst = 0.0, worst_u = 0.0;
     for (int round = 0; round <= kRounds; ++round) {
       const CubicBSpline2d& sp = fit.spline;
@@ -112,8 +121,7 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
         const double u = sp.u_max() * k / samples;
         Eigen::Vector2d d1, d2;
         sp.Eval(u, nullptr, &d1, &d2);
-        const double speed = d1.norm();
-        const double kappa = std::abs(d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
+        const double kappa = std::abs(Curvature(d1, d2));
         if (kappa > worst) {
           worst = kappa;
           worst_u = u;
@@ -133,21 +141,17 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
     if (worst > options.max_curvature * kCurvatureSlack) {
       Eigen::Vector2d at;
       fit.spline.Eval(worst_u, &at, nullptr, nullptr);
-      throw InputError("reference line: a corner near (" + Num(at.x()) + ", " + Num(at.y()) + ") stays sharper than radius " +
-                       Num(1.0 / options.max_curvature) + " m (radius " + Num(1.0 / worst) + " m) after easing");
-    }
-    for (size_t i = 0; i < pts.size(); ++i) {
-      weight.push_back(u_weight[static_cast<size_t>(std::lround(vertex_u[i] / kStep))]);
+      throw ReferenceLineError("reference line: a corner near (" + Num(at.x()) + ", " + Num(at.y()) +
+                                   ") stays sharper than radius " + Num(1.0 / options.max_curvature) + " m (radius " +
+                                   Num(1.0 / worst) + " m) after easing", at);
     }
   }
   const CubicBSpline2d& spline = fit.spline;
-  if (!weight.empty()) {
+  if (!u_weight.empty()) {
     // Eased vertices: measure how far the line now passes from each (Newton on the spline from its chord u).
-    double u_acc = 0.0;
     for (size_t i = 0; i < pts.size(); ++i) {
-      if (i > 0) u_acc += (pts[i] - pts[i - 1]).norm();
-      if (weight[i] == 1.0) continue;
-      double u = std::clamp(u_acc, 0.0, spline.u_max());  // the spline's parameter is chord length
+      if (vertex_weight(i) == 1.0) continue;
+      double u = std::clamp(vertex_u[i], 0.0, spline.u_max());
       for (int it = 0; it < 30; ++it) {
         Eigen::Vector2d r, d1, d2;
         spline.Eval(u, &r, &d1, &d2);
@@ -164,10 +168,10 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
       const double allowed = options.ease_tolerances.empty() ? options.ease_tolerance
                                                              : options.ease_tolerances.at(input_index[i]);
       if (dev > allowed) {
-        throw InputError("reference line: easing the corner at point " + std::to_string(input_index[i]) + " (" +
-                         Num(pts[i].x()) + ", " + Num(pts[i].y()) + ") to radius " +
-                         Num(1.0 / options.max_curvature) + " m leaves the lane by " + Num(dev) + " m (at most " +
-                         Num(allowed) + " m allowed)");
+        throw ReferenceLineError("reference line: easing the corner at point " + std::to_string(input_index[i]) +
+                                     " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) + ") to radius " +
+                                     Num(1.0 / options.max_curvature) + " m leaves the lane by " + Num(dev) +
+                                     " m (at most " + Num(allowed) + " m allowed)", pts[i]);
       }
     }
   }
@@ -211,9 +215,8 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
     if (k == n) u = closed ? spline.u_max() : std::min(u, spline.u_max());
     Eigen::Vector2d r, d1, d2;
     spline.Eval(u, &r, &d1, &d2);
-    const double speed = d1.norm();
-    const Eigen::Vector2d t = d1 / speed;
-    const double kappa = (d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
+    const Eigen::Vector2d t = d1.normalized();
+    const double kappa = Curvature(d1, d2);
     pos[static_cast<size_t>(k)] = r;
     tan[static_cast<size_t>(k)] = t;
     acc[static_cast<size_t>(k)] = kappa * Eigen::Vector2d(-t.y(), t.x());

@@ -18,7 +18,20 @@
 #include <array>
 #include <vector>
 
+#include "policy/common/errors.h"
+
 namespace ft {
+
+/// A polyline the reference cannot be built from, with the spot where it fails (network coordinates, m),
+/// so a caller can say which lane or edge is at fault.
+class ReferenceLineError : public InputError {
+ public:
+  ReferenceLineError(const std::string& what, const Eigen::Vector2d& at) : InputError(what), at_(at) {}
+  const Eigen::Vector2d& at() const { return at_; }
+
+ private:
+  Eigen::Vector2d at_;
+};
 
 struct ReferencePoint {
   double s = 0.0;       ///< m

@@ -220,11 +220,7 @@ TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<Nearby
     MatchResult mf;
     bool on_route = false;
     if (!std::isnan(s_lane)) {
-      double s_proj = s_lane;
-      const bool ok = other_matcher_->Project(front, s_lane, &s_proj) && std::abs(s_proj - s_lane) < 5.0;
-      const ReferencePoint r = reference_.line.At(ok ? s_proj : s_lane);
-      mf.ref = r;
-      mf.l = (front.y() - r.y) * std::cos(r.theta) - (front.x() - r.x) * std::sin(r.theta);
+      mf = other_matcher_->MatchNear(front, s_lane, 5.0);
       on_route = true;
     } else {
       // Elsewhere (crossing roads, oncoming lanes): matched by geometry, heading-gated, for the side gaps only.

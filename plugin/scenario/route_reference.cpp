@@ -275,21 +275,11 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
   }
   try {
     ref.line = ReferenceLine::FromPolyline(ref.polyline, options);
+  } catch (const ReferenceLineError& e) {
+    throw InputError(where + ": the lanes along the route do not make a drivable reference at edge '" +
+                     piece_near(e.at()) + "': " + e.what());
   } catch (const InputError& e) {
-    std::string what = e.what();
-    // Name the edge nearest the spot the geometry code reports, when it gives one.
-    const auto open = what.find(" (");
-    const auto comma = what.find(", ", open == std::string::npos ? 0 : open);
-    std::string edge;
-    if (open != std::string::npos && comma != std::string::npos) {
-      try {
-        const Eigen::Vector2d at(std::stod(what.substr(open + 2)), std::stod(what.substr(comma + 2)));
-        edge = piece_near(at);
-      } catch (const std::exception&) {
-      }
-    }
-    throw InputError(where + ": the lanes along the route do not make a drivable reference" +
-                     (edge.empty() ? std::string() : " at edge '" + edge + "'") + ": " + what);
+    throw InputError(where + ": the lanes along the route do not make a drivable reference: " + e.what());
   }
   for (const ReferenceLine::EasedVertex& v : ref.line.eased()) {
     ref.repairs.push_back(ReferenceRepair{"corner eased", pieces[static_cast<size_t>(clean.piece[v.index])].span.edge_id,
@@ -303,10 +293,7 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
   std::vector<double> chord(clean.points.size(), 0.0);
   for (size_t i = 1; i < chord.size(); ++i) chord[i] = chord[i - 1] + (clean.points[i] - clean.points[i - 1]).norm();
   const double scale = chord.back() > 0 ? ref.line.length() / chord.back() : 1.0;
-  const auto local_s = [&](const Eigen::Vector2d& p, double estimate) {
-    double s = estimate;
-    return matcher.Project(p, estimate, &s) && std::abs(s - estimate) < 5.0 ? s : estimate;
-  };
+  const auto local_s = [&](const Eigen::Vector2d& p, double estimate) { return matcher.MatchNear(p, estimate, 5.0).ref.s; };
   size_t k = 0;
   for (size_t i = 0; i < pieces.size(); ++i) {
     LaneSpan span = pieces[i].span;
