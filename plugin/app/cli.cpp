@@ -97,8 +97,18 @@ int CmdRun(const RunOptions& o) {
     recorder = std::make_unique<RecordingWriter>(o.record);
     eo.extra_sumo_args = {"--fcd-output", recorder->fcd_partial().string(), "--precision", "6"};
   }
-  auto session = CreateSession(so);
-  Episode episode(*session, scenario, eo);
+  // Building the route reference can still refuse the route (a U-turn, a corner that cannot be eased):
+  // then the recording folder made for this run goes again.
+  std::unique_ptr<Session> session;
+  std::unique_ptr<Episode> episode_owner;
+  try {
+    session = CreateSession(so);
+    episode_owner = std::make_unique<Episode>(*session, scenario, eo);
+  } catch (...) {
+    if (recorder) recorder->Discard();
+    throw;
+  }
+  Episode& episode = *episode_owner;
   const auto info = [&](const std::string& failure) {
     return RecordingInfo{scenario.file, seed, controller_name, episode.target_speed(), episode.plant_actuator().lag,
                          episode.plant_actuator().delay, failure};

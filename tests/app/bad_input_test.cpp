@@ -97,7 +97,23 @@ std::string Frenet(const TempDir& d, const std::string& csv, bool inverse = fals
          d.Write("in.csv", csv).string() + " --output " + (d.path() / "out.csv").string() + (inverse ? " --inverse" : "");
 }
 
+// A scenario on acosta, an OpenStreetMap import of Bologna that ships with sumo-tools.
+std::string Acosta(const std::string& route) {
+  return "net: /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml\n"
+         "ego: {route: [" + route + "]}\n";
+}
+
 const Case kCases[] = {
+    // Routes on a real net that no reference can follow.
+    {"scenario: route with a U-turn",
+     [](const TempDir& d) { return RunScenario(d, Acosta("\"43[1]\", \"134\", \"134b\", \"133\", \"31\"")); },
+     "bad.yaml", "edge '134b' -> '133' is a U-turn", "rec"},
+    {"scenario: corner too tight to ease",
+     [](const TempDir& d) {
+       return RunScenario(d, Acosta("\"10\", \"13\", \"104\", \"24\", \"22\", \"59\", \"53cd\", \"53[0]\", "
+                                    "\"53[1][0]\", \"79\", \"74\", \"72[1]\""));
+     },
+     "bad.yaml", "drivable reference at edge '10'", "rec"},
     // Scenarios.
     {"scenario: not YAML", [](const TempDir& d) { return RunScenario(d, "net: [unclosed\n"); }, "bad.yaml", "", "rec"},
     {"scenario: file missing", [](const TempDir& d) { return "run " + (d.path() / "absent.yaml").string(); }, "absent.yaml",
