@@ -21,6 +21,12 @@ PathMatcher::PathMatcher(const ReferenceLine& line, const Options& options)
   nx_ = static_cast<int>((hi.x() - lo.x()) / cell_) + 1;
   ny_ = static_cast<int>((hi.y() - lo.y()) / cell_) + 1;
   const int nseg = line.span_count();
+  for (int k = 1; k < nseg; ++k) {
+    const Eigen::Vector2d a = pts[static_cast<size_t>(k)] - pts[static_cast<size_t>(k) - 1];
+    const Eigen::Vector2d b = pts[static_cast<size_t>(k) + 1] - pts[static_cast<size_t>(k)];
+    const double turn = std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+    chord_sagitta_ = std::max(chord_sagitta_, 0.25 * turn * b.norm());  // twice h * angle / 8, for margin
+  }
   std::vector<int> cell_of(static_cast<size_t>(nseg));
   cell_start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
   for (int k = 0; k < nseg; ++k) {
@@ -74,9 +80,39 @@ MatchResult PathMatcher::Match(const Eigen::Vector2d& p, double heading, double 
   double s = 0.0;
   if (std::isfinite(hint) && Project(p, hint, &s) && std::abs(line_->Delta(hint, s)) <= options_.max_jump) {
     MatchResult m = Finish(p, s, true);
-    if (HeadingOk(m.ref.theta, heading) && 1.0 - m.ref.kappa * m.l > 0.0) return m;
+    // With a heading the warm start is kept for continuity (the same spot on a later lap, the other level
+    // of an overpass are not taken); without one, only the globally nearest point will do.
+    const bool nearest = !std::isnan(heading) || !CloserExists(p, std::abs(m.l));
+    if (HeadingOk(m.ref.theta, heading) && 1.0 - m.ref.kappa * m.l > 0.0 && nearest) return m;
   }
   return MatchGlobal(p, heading);
+}
+
+bool PathMatcher::CloserExists(const Eigen::Vector2d& p, double d) const {
+  // The grid holds chords, which lie inside the curve by at most the sagitta: nearer by more than that
+  // means a genuinely nearer leg, not the same curve sampled at other points (a second lap).
+  const double margin = chord_sagitta_ + 1e-6;
+  if (d <= margin) return false;
+  const auto& pts = line_->sample_points();
+  const double limit2 = (d - margin) * (d - margin);
+  const double reach = d + line_->span_length();  // a segment may reach out of its midpoint's cell
+  const int ix0 = std::max(0, static_cast<int>(std::floor((p.x() - reach - x0_) / cell_)));
+  const int ix1 = std::min(nx_ - 1, static_cast<int>(std::floor((p.x() + reach - x0_) / cell_)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor((p.y() - reach - y0_) / cell_)));
+  const int iy1 = std::min(ny_ - 1, static_cast<int>(std::floor((p.y() + reach - y0_) / cell_)));
+  for (int iy = iy0; iy <= iy1; ++iy) {
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const int c = iy * nx_ + ix;
+      for (int e = cell_start_[static_cast<size_t>(c)]; e < cell_start_[static_cast<size_t>(c) + 1]; ++e) {
+        const int k = cell_items_[static_cast<size_t>(e)];
+        const Eigen::Vector2d& a = pts[static_cast<size_t>(k)];
+        const Eigen::Vector2d ab = pts[static_cast<size_t>(k) + 1] - a;
+        const double w = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        if ((p - a - w * ab).squaredNorm() < limit2) return true;
+      }
+    }
+  }
+  return false;
 }
 
 MatchResult PathMatcher::MatchNear(const Eigen::Vector2d& p, double s_estimate, double max_move) const {

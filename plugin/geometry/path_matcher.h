@@ -4,9 +4,10 @@
 //
 // Warm start: Newton from the previous s. The result is accepted when it converged to a local minimum of
 // the distance (1 - kappa l > 0), moved at most Options::max_jump along the line, and the line's heading
-// there is within Options::heading_gate of the vehicle's. Otherwise a global search over a uniform grid of
-// the line's samples picks the nearest heading-compatible candidate, refined by Newton. So on a hairpin
-// the match stays on the leg being driven, and a lost hint recovers.
+// there is within Options::heading_gate of the vehicle's; without a heading, also only when no part of
+// the line is nearer (a local minimum on a far leg is not the foot point). Otherwise a global search over
+// a uniform grid of the line's samples picks the nearest heading-compatible candidate, refined by Newton.
+// So on a hairpin the match stays on the leg being driven, and a lost hint recovers.
 
 #include <Eigen/Core>
 
@@ -52,12 +53,16 @@ class PathMatcher {
  private:
   MatchResult Finish(const Eigen::Vector2d& p, double s, bool warm) const;
   bool HeadingOk(double theta_ref, double heading) const;
+  /// True when some part of the line is clearly nearer to `p` than `d` (a grid lookup within d only, so
+  /// it is cheap for the small offsets of a tracked vehicle).
+  bool CloserExists(const Eigen::Vector2d& p, double d) const;
 
   const ReferenceLine* line_;
   Options options_;
   double cos_gate_;
   // Grid over the sample points: cells_ in row-major CSR form; each entry is a segment (sample k -> k+1).
   double x0_ = 0.0, y0_ = 0.0, cell_ = 8.0;
+  double chord_sagitta_ = 0.0;  ///< m, bound on how far a chord lies inside the curve
   int nx_ = 1, ny_ = 1;
   std::vector<int> cell_start_, cell_items_;
 };

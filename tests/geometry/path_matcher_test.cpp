@@ -120,5 +120,36 @@ TEST(PathMatcher, FarPointsStillMatch) {
   for (const auto& q : line.sample_points()) ASSERT_GE((q - p).norm(), d - 1e-6);
 }
 
+TEST(PathMatcher, WithoutHeadingTheWarmMatchIsTheNearestPoint) {
+  // A road that loops over itself (an overpass in the plane), points every 12 m without heading. A row
+  // matched on the other branch at the crossing used to warm-start the next one into a local minimum
+  // tens of metres away, which was kept.
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = -2.0 + 4.0 * kPi * i / 600.0;  // a trochoid: two loops, each crossing itself
+    pts.emplace_back(40.0 * t - 90.0 * std::sin(t), -90.0 * std::cos(t));
+  }
+  const ReferenceLine line = ReferenceLine::FromPolyline(pts);
+  const PathMatcher matcher(line);
+  std::vector<Eigen::Vector2d> dense;  // brute-force nearest distance
+  for (double s = 0.0; s <= line.length(); s += 0.02) dense.push_back(Offset(line, s, 0.0));
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> L(-3.0, 3.0), Start(0.0, 12.0);
+  int warm = 0, rows = 0;
+  for (int pass = 0; pass < 20; ++pass) {
+    double hint = NAN;
+    for (double s = Start(rng); s < line.length(); s += 12.0, ++rows) {
+      const Eigen::Vector2d p = Offset(line, s, L(rng));
+      const MatchResult m = matcher.Match(p, NAN, hint);
+      double nearest = 1e300;
+      for (const auto& q : dense) nearest = std::min(nearest, (q - p).norm());
+      ASSERT_LE(std::abs(m.l), nearest + 1e-3) << "s=" << s << " matched s=" << m.ref.s << " hint " << hint;
+      warm += m.warm;
+      hint = m.ref.s;
+    }
+  }
+  EXPECT_GT(warm, rows * 9 / 10);  // the check must not turn the warm starts into global searches
+}
+
 }  // namespace
 }  // namespace ft
