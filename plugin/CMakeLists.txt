@@ -35,7 +35,7 @@ target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::li
 ft_target_defaults(ft_sumo)
 
 # Scenarios and episodes: files in, SUMO through ft_sumo.
-add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/scenario.cpp
+add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/net_draw.cpp scenario/scenario.cpp
                                scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
                                scenario/sumo_env.cpp)
 target_include_directories(ft_scenario PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,6 +22,7 @@ ft_add_test(cli_test unit SOURCES app/cli_test.cpp LIBS ft_app)
 add_dependencies(cli_test frenettrack)
 target_compile_definitions(cli_test PRIVATE FT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 ft_add_test(scenario_test unit SOURCES scenario/scenario_test.cpp LIBS ft_scenario)
+ft_add_test(net_draw_test unit SOURCES scenario/net_draw_test.cpp LIBS ft_scenario pugixml::pugixml)
 ft_add_test(plain_run_test sumo SOURCES scenario/plain_run_test.cpp LIBS ft_scenario)
 ft_add_test(gps_track_test unit SOURCES scenario/gps_track_test.cpp LIBS ft_scenario)
 

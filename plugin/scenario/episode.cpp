@@ -41,10 +41,14 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
     throw InputError(scenario.file.string() + ": ego.from/ego.to: routing by SUMO happens at Reset; "
                      "give ego.route for a controlled ego");
   }
-  reference_ = BuildRouteReference(net_, scenario.ego.route, scenario.ego.lane, scenario.ego.depart_pos,
-                                   scenario.file.string() + ": ego.route");
-  builder_ = std::make_unique<StateBuilder>(reference_.line, scenario.ego.vehicle);
+  BuildReference();
   vehicle_ = std::make_unique<VehicleModel>(options.model, scenario.ego.vehicle, actuator_);
+}
+
+void Episode::BuildReference() {
+  reference_ = BuildRouteReference(net_, scenario_.ego.route, scenario_.ego.lane, scenario_.ego.depart_pos,
+                                   scenario_.file.string() + ": ego.route");
+  builder_ = std::make_unique<StateBuilder>(reference_.line, scenario_.ego.vehicle);
   other_matcher_ = std::make_unique<PathMatcher>(reference_.line);
 }
 
@@ -57,7 +61,12 @@ void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
 EpisodeStep Episode::Reset(std::uint64_t seed) {
   wall0_ = Now();
   seed_ = seed;
-  std::vector<std::string> args = BuildSumoArgs(scenario_, seed);
+  if (scenario_.ego.random_route && scenario_.route_seed != seed) {
+    scenario_.ResolveRoute(net_, seed);  // a fresh route per seed
+    BuildReference();
+  }
+  traffic_.Write(scenario_, net_, seed, TrafficHorizon(scenario_, reference_.line.length(), speed_));
+  std::vector<std::string> args = BuildSumoArgs(scenario_, seed, traffic_.path());
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
   session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
@@ -121,6 +130,8 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   steps_ = 0;
   collisions_ = 0;
   insertion_collisions_ = 0;
+  junction_stops_ = 0;
+  waiting_at_junction_ = false;
   ego_jumps_ = 0;
   sumo_s_err_ = 0.0;
   min_ttc_ = 1e300;
@@ -203,6 +214,58 @@ void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
   }
 }
 
+double Episode::JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby) {
+  constexpr double kComfortDecel = 3.0;  // m/s^2: a yellow light is obeyed when it can be stopped for at this
+  constexpr double kLookAhead = 15.0;    // m beyond the comfortable stopping distance
+  constexpr double kLineMargin = 1.0;    // m: the gap the controllers keep to a leader stops them short of the line
+  const auto& spans = reference_.spans;
+  size_t k = 0;
+  while (k + 1 < spans.size() && spans[k].s1 <= s_front) ++k;
+  const LaneSpan& here = spans[k];
+  if (here.internal || k + 1 >= spans.size()) return INFINITY;
+  const double d = here.s1 - s_front;
+  if (d > v * v / (2.0 * kComfortDecel) + kLookAhead) return INFINITY;
+  const LaneSpan& next = spans[k + 1];
+  if (next.edge_id == here.edge_id) return INFINITY;  // a lane change within the edge, not a junction
+  const double max_decel = scenario_.ego.vehicle.max_decel;
+  if (d < v * v / (2.0 * max_decel)) return INFINITY;  // too late to stop: going on is the safer choice
+  // A car standing (or still driving) on a junction lane that crosses the ego's path: wait until it is clear,
+  // as SUMO's own drivers do; the link's state does not show it.
+  // SUMO lists a lane's foes from the side that must yield, so the relation is checked both ways.
+  const auto foes_of = [&](const std::string& lane) -> const std::vector<std::string>& {
+    auto it = internal_foes_.find(lane);
+    if (it == internal_foes_.end()) it = internal_foes_.emplace(lane, session_.InternalFoes(lane)).first;
+    return it->second;
+  };
+  const auto contains = [](const std::vector<std::string>& list, const std::string& x) {
+    return std::find(list.begin(), list.end(), x) != list.end();
+  };
+  for (size_t j = k + 1; j < spans.size() && spans[j].internal; ++j) {
+    for (const NearbyVehicle& o : nearby) {
+      if (o.lane.empty() || o.lane[0] != ':' || o.lane == spans[j].lane_id) continue;
+      if (contains(foes_of(spans[j].lane_id), o.lane) || contains(foes_of(o.lane), spans[j].lane_id)) return d + kLineMargin;
+    }
+  }
+  for (const LaneLink& link : session_.LaneLinks(here.lane_id)) {
+    if (link.via_lane != next.lane_id && link.to_lane != next.lane_id) continue;
+    bool stop = false;
+    switch (link.state) {
+      case 'r':
+      case 'u':
+        stop = true;
+        break;
+      case 'y':
+      case 'Y':
+        stop = d >= v * v / (2.0 * kComfortDecel);
+        break;
+      default:
+        stop = !link.has_prio && (link.has_foe || !link.is_open);
+    }
+    return stop ? d + kLineMargin : INFINITY;
+  }
+  return INFINITY;
+}
+
 TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby) {
   TrafficContext t;
   const VehicleParams& vp = scenario_.ego.vehicle;
@@ -269,6 +332,16 @@ EpisodeStep Episode::Observe(bool first) {
   const double front = vp.wheelbase + vp.front_overhang();
   if (!first) CheckEgoInSumo(self, s.s + front);
   out.traffic = Traffic(s, nearby);
+  if (!first) {
+    // A closed junction ahead is a stopped leader at the stop line: every controller brakes for it as for a car.
+    const double stop = JunctionStopGap(s.s + front, s.v, nearby);
+    if (stop < out.traffic.leader_gap) {
+      out.traffic.leader_gap = stop;
+      out.traffic.leader_speed = 0.0;
+    }
+    if (std::isfinite(stop) && !waiting_at_junction_) ++junction_stops_;
+    waiting_at_junction_ = std::isfinite(stop);
+  }
   if (!first) min_ttc_ = std::min(min_ttc_, out.traffic.ttc);
   s.leader_gap = out.traffic.leader_gap;
   s.leader_speed = out.traffic.leader_speed;

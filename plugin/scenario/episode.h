@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "plugin/scenario/net_file.h"
+#include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
@@ -88,6 +89,11 @@ class Episode {
   std::vector<std::string> RouteWindow(int k) const;
   /// Compares SUMO's idea of the ego with our s and moves the route window along.
   void CheckEgoInSumo(const NearbyVehicle& self, double s_front);
+  /// Right of way: the gap (m, front bumper) to the stop line when SUMO's link into the next junction says
+  /// the ego must wait there (red, yellow it can stop for, a foe on a link it must yield to); inf to go on.
+  double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby);
+  /// Builds the reference and what depends on it for the scenario's current route.
+  void BuildReference();
 
   Session& session_;
   Scenario scenario_;
@@ -96,15 +102,18 @@ class Episode {
   ActuatorParams actuator_;
   NetFile net_;
   RouteReference reference_;
+  GeneratedTraffic traffic_;
   std::unique_ptr<StateBuilder> builder_;
   std::unique_ptr<VehicleModel> vehicle_;
   std::unique_ptr<PathMatcher> other_matcher_;
-  std::unordered_map<std::string, double> other_hints_;  // background vehicle -> last matched s
+  std::unordered_map<std::string, double> other_hints_;
+  std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes  // background vehicle -> last matched s
   MetricsAccumulator acc_;
   ControlAction prev_action_;
   std::uint64_t seed_ = 0;
   int window_start_ = 0;
-  long ego_jumps_ = 0, insertion_collisions_ = 0;
+  long ego_jumps_ = 0, insertion_collisions_ = 0, junction_stops_ = 0;
+  bool waiting_at_junction_ = false;
   double sumo_s_err_ = 0.0, insertion_wait_ = 0.0;
   long steps_ = 0, collisions_ = 0;
   double min_ttc_ = 1e300;

@@ -1,18 +1,21 @@
 #include "plugin/scenario/plain_run.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
 namespace ft {
 
-std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed) {
+std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed,
+                                       const std::filesystem::path& generated_routes) {
   std::vector<std::string> args{"--net-file", scenario.net.string()};
-  if (!scenario.routes.empty()) {
-    std::string files;
-    for (const auto& r : scenario.routes) files += (files.empty() ? "" : ",") + r.string();
-    args.insert(args.end(), {"--route-files", files});
-  }
+  std::string files;
+  for (const auto& r : scenario.routes) files += (files.empty() ? "" : ",") + r.string();
+  if (!generated_routes.empty()) files += (files.empty() ? "" : ",") + generated_routes.string();
+  if (!files.empty()) args.insert(args.end(), {"--route-files", files});
   args.insert(args.end(), {"--step-length", std::to_string(scenario.step_length), "--seed", std::to_string(seed),
                            "--begin", "0", "--no-step-log", "true", "--duration-log.disable", "true",
                            // A remote-controlled ego is only reported with warn/remove (SUMO #6327).
@@ -25,10 +28,41 @@ std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t s
   return args;
 }
 
-PlainRunSummary RunPlain(Session& session, const Scenario& scenario, std::uint64_t seed) {
+GeneratedTraffic::~GeneratedTraffic() {
+  std::error_code ec;
+  if (!path_.empty()) std::filesystem::remove(path_, ec);
+}
+
+void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::uint64_t seed, double horizon) {
+  if (!scenario.traffic) return;
+  if (path_.empty()) {
+    static std::atomic<long> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            ("frenettrack-traffic-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".rou.xml");
+  }
+  vehicles_ = WriteTraffic(net, *scenario.traffic, seed, horizon, path_);
+}
+
+double TrafficHorizon(const Scenario& scenario, double route_length, double speed) {
+  if (scenario.duration) return *scenario.duration;
+  return std::min(Scenario::kMaxDuration, 3.0 * route_length / std::max(speed, 1.0) + 120.0);
+}
+
+PlainRunSummary RunPlain(Session& session, const Scenario& scenario_in, std::uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
+  Scenario scenario = scenario_in;
+  GeneratedTraffic traffic;
+  if (scenario.ego.random_route || scenario.traffic) {
+    const NetFile net = NetFile::Load(scenario.net);
+    scenario.ResolveRoute(net, seed);
+    double length = 0.0;
+    for (const auto& id : scenario.ego.route) length += net.FindEdge(id)->lanes.front().length;
+    traffic.Write(scenario, net, seed,
+                  scenario.ego.route.empty() ? scenario.EffectiveDuration()
+                                             : TrafficHorizon(scenario, length, scenario.ego.speed));
+  }
   session.SetWarningLimit(scenario.max_sumo_warnings);
-  session.Load(BuildSumoArgs(scenario, seed));
+  session.Load(BuildSumoArgs(scenario, seed, traffic.path()));
   PlainRunSummary summary;
   summary.sumo_version = session.SumoVersion();
 

@@ -3,6 +3,7 @@
 // co-simulation is compared with, and what `frenettrack run` does until the controlled ego lands.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,33 @@
 
 namespace ft {
 
-/// SUMO options for `scenario` with `seed`: net, routes, step length, seed, collision settings, then the
-/// scenario's own sumo_args.
-std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed);
+/// SUMO options for `scenario` with `seed`: net, routes (and `generated_routes` when not empty), step
+/// length, seed, collision settings, then the scenario's own sumo_args.
+std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed,
+                                       const std::filesystem::path& generated_routes = {});
+
+/// A scenario's generated background traffic (`traffic:`): a temporary route file, rewritten for each
+/// seed and removed with this object (SUMO reads route files lazily, so it must outlive the run).
+class GeneratedTraffic {
+ public:
+  GeneratedTraffic() = default;
+  GeneratedTraffic(const GeneratedTraffic&) = delete;
+  GeneratedTraffic& operator=(const GeneratedTraffic&) = delete;
+  ~GeneratedTraffic();
+  /// Writes the traffic for `seed` up to `horizon` s; does nothing for a scenario without `traffic:`.
+  void Write(const Scenario& scenario, const NetFile& net, std::uint64_t seed, double horizon);
+  /// The file; empty when the scenario generates none.
+  const std::filesystem::path& path() const { return path_; }
+  long vehicles() const { return vehicles_; }
+
+ private:
+  std::filesystem::path path_;
+  long vehicles_ = 0;
+};
+
+/// How long generated traffic must last: the scenario's duration, or (none given) three times the time
+/// to drive `route_length` m at `speed`, plus two minutes.
+double TrafficHorizon(const Scenario& scenario, double route_length, double speed);
 
 struct PlainRunSummary {
   long steps = 0;

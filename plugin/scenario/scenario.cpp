@@ -8,6 +8,7 @@
 
 #include "plugin/scenario/gps_track.h"
 #include "plugin/scenario/net_file.h"
+#include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
@@ -40,11 +41,24 @@ void ReadVehicle(YamlMap& m, VehicleParams* v) {
 }
 
 void ReadEgo(YamlMap& m, const std::filesystem::path& scenario_file, EgoSpec* ego) {
-  if (auto route = m.StringList("route")) ego->route = *route;
+  if (m.IsMap("route")) {
+    auto route = m.Map("route");
+    auto random = route->Map("random");
+    if (!random) throw InputError(route->Where("random") + ": expected a list of edge ids or {random: {min_length: M}}");
+    RandomRouteSpec spec;
+    spec.min_length = random->Number("min_length", 1.0, 1e6).value_or(spec.min_length);
+    spec.prefer_curved = random->Bool("prefer_curved").value_or(false);
+    random->Finish();
+    route->Finish();
+    ego->random_route = spec;
+  } else if (auto route = m.StringList("route")) {
+    ego->route = *route;
+  }
   if (auto track = m.String("track")) ego->track = Resolve(scenario_file, *track);
   ego->from = m.String("from").value_or("");
   ego->to = m.String("to").value_or("");
   ego->lane = static_cast<int>(m.Integer("lane", 0, 64).value_or(-1));  // -1: the rightmost the ego may use
+  ego->lane_auto = ego->lane < 0;
   ego->depart_pos = m.Number("depart_pos", 0.0, kInf).value_or(0.0);
   ego->speed = m.Number("speed", 0.0, 70.0).value_or(ego->speed);
   if (auto vehicle = m.Map("vehicle")) ReadVehicle(*vehicle, &ego->vehicle);
@@ -62,7 +76,7 @@ void ReadEgo(YamlMap& m, const std::filesystem::path& scenario_file, EgoSpec* eg
     throw InputError(m.Where("route") +
                      ": expected one of ego.route (a list of edge ids), ego.from + ego.to, or ego.track (a GPS track)");
   }
-  if (has_route && ego->route.empty()) throw InputError(m.Where("route") + ": expected at least one edge id");
+  if (has_route && ego->route.empty() && !ego->random_route) throw InputError(m.Where("route") + ": expected at least one edge id");
   if (has_from_to && (ego->from.empty() || ego->to.empty())) {
     throw InputError(m.Where(ego->from.empty() ? "from" : "to") + ": expected both ego.from and ego.to");
   }
@@ -154,6 +168,12 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
   const auto net = top.String("net");
   if (!net) throw InputError(file + ": net: required key missing (a .net.xml path)");
   s.net = Resolve(s.file, *net);
+  if (auto traffic = top.Map("traffic")) {
+    TrafficSpec t;
+    t.density = traffic->Number("density", 0.0, 200.0).value_or(t.density);
+    traffic->Finish();
+    s.traffic = t;
+  }
   if (auto routes = top.StringList("routes")) {
     for (size_t i = 0; i < routes->size(); ++i) {
       s.routes.push_back(Resolve(s.file, (*routes)[i]));
@@ -207,21 +227,35 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     s.ego.lane = m.lane;
     if (!ego_depart_pos_given) s.ego.depart_pos = m.depart_pos;
   }
-  if (s.ego.lane < 0) {
+  if (s.ego.random_route) {
+    s.ResolveRoute(net_file, s.seed);
+  } else if (s.ego.lane_auto) {
     // Lane 0 of a real net is often a sidewalk or a bus lane: take the rightmost a passenger car may use.
-    s.ego.lane = 0;
     const std::string& first = s.ego.route.empty() ? s.ego.from : s.ego.route.front();
-    if (const NetEdge* e = net_file.FindEdge(first)) {
-      for (const NetLane& l : e->lanes) {
-        if (l.Allows("passenger")) {
-          s.ego.lane = l.index;
-          break;
-        }
-      }
-    }
+    const NetEdge* e = net_file.FindEdge(first);
+    s.ego.lane = e != nullptr ? RightmostAllowedLane(*e) : 0;
   }
   CheckRouteAgainstNet(s, net_file);
   return s;
+}
+
+void Scenario::ResolveRoute(const NetFile& net_file, std::uint64_t route_for) {
+  if (!ego.random_route || (route_seed == route_for && !ego.route.empty())) return;
+  const auto drivable = [&](const std::vector<std::string>& route) {
+    const NetEdge* first = net_file.FindEdge(route.front());
+    const int lane = ego.lane_auto ? RightmostAllowedLane(*first) : ego.lane;
+    if (lane >= static_cast<int>(first->lanes.size())) return false;
+    if (ego.depart_pos > first->lanes[static_cast<size_t>(lane)].length) return false;
+    try {
+      BuildRouteReference(net_file, route, lane, ego.depart_pos, "");
+    } catch (const InputError&) {
+      return false;  // a corner that cannot be eased, a gap: draw again
+    }
+    return true;
+  };
+  ego.route = DrawRoute(net_file, *ego.random_route, route_for, file.string() + ": ego.route.random", drivable);
+  if (ego.lane_auto) ego.lane = RightmostAllowedLane(*net_file.FindEdge(ego.route.front()));
+  route_seed = route_for;
 }
 
 }  // namespace ft

@@ -10,12 +10,17 @@
 #include <vector>
 
 #include "plugin/scenario/criteria.h"
+#include "plugin/scenario/net_draw.h"
 #include "policy/tracking_state.h"
 
 namespace ft {
 
 struct EgoSpec {
   std::vector<std::string> route;  ///< edge ids; empty when from/to are given
+  /// `ego.route: {random: ...}`: `route` holds the route drawn for the scenario's seed; another seed
+  /// draws another (ResolveRoute).
+  std::optional<RandomRouteSpec> random_route;
+  bool lane_auto = false;          ///< no ego.lane given: the rightmost lane a passenger car may use
   std::string from, to;            ///< routed by SUMO when route is empty
   std::filesystem::path track;     ///< a GPS track (CSV lon,lat or GeoJSON) matched to route, lane and position
   int lane = 0;
@@ -29,6 +34,7 @@ struct Scenario {
   std::filesystem::path file;  ///< the scenario file itself
   std::filesystem::path net;
   std::vector<std::filesystem::path> routes;
+  std::optional<TrafficSpec> traffic;  ///< generated background traffic (besides `routes`)
   EgoSpec ego;
   double step_length = 0.1;         ///< s
   std::optional<double> duration;   ///< s; none = until the ego ends its route (capped at kMaxDuration)
@@ -46,6 +52,12 @@ struct Scenario {
   /// Reads and validates `path`, including the net (edges exist, route connected, lane and position fit).
   /// @throws InputError "<file>: <key>: <what was expected>" on the first problem found.
   static Scenario Load(const std::filesystem::path& path);
+
+  /// For a random route: draws the ego's route (and its automatic lane) for seed `route_for`; otherwise
+  /// nothing.
+  /// @throws InputError when the net has no drivable route of the asked length.
+  void ResolveRoute(const NetFile& net_file, std::uint64_t route_for);
+  std::uint64_t route_seed = 0;  ///< the seed `ego.route` was drawn for (random routes)
 };
 
 /// SUMO options a scenario's `sumo_args` may not set, because FrenetTrack sets them itself.

@@ -84,6 +84,12 @@ bool YamlMap::Has(const std::string& key) const {
   return const_node[key].IsDefined();
 }
 
+bool YamlMap::IsMap(const std::string& key) const {
+  const YAML::Node& const_node = node_;
+  const YAML::Node value = const_node[key];
+  return value.IsDefined() && value.IsMap();
+}
+
 std::vector<std::string> YamlMap::Keys() const {
   std::vector<std::string> keys;
   for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());

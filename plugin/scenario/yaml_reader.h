@@ -22,6 +22,8 @@ class YamlMap {
   static YamlMap LoadFile(const std::filesystem::path& path);
 
   bool Has(const std::string& key) const;
+  /// True when `key` is present and holds a mapping (for keys that take a list or a mapping).
+  bool IsMap(const std::string& key) const;
   /// The mapping's keys in file order (they still count as unread until read).
   std::vector<std::string> Keys() const;
   std::optional<double> Number(const std::string& key, double min, double max);

@@ -38,6 +38,16 @@ struct NearbyVehicle {
   double lane_pos = 0.0;  ///< m along the lane, front bumper, in SUMO's lane length
 };
 
+/// A link from a lane's end into a junction, with its state now (SUMO's link state letter: G/g/y/r/u/M/m/s/...).
+struct LaneLink {
+  std::string to_lane;   ///< the lane after the junction
+  std::string via_lane;  ///< the first internal lane ("" when none)
+  char state = 'O';
+  bool has_prio = false;  ///< a major link
+  bool is_open = false;   ///< SUMO's own verdict: a vehicle could enter now
+  bool has_foe = false;   ///< a foe is approaching on a conflicting link
+};
+
 struct VehicleTypeSpec {
   std::string id;
   double length = 4.5, width = 1.8, min_gap = 2.5;
@@ -92,6 +102,10 @@ class Session {
   /// The subscribed vehicles after the last step, the ego excluded; the ego's own entry goes to `self`.
   virtual std::vector<NearbyVehicle> Nearby(const std::string& ego, NearbyVehicle* self) = 0;
   std::vector<NearbyVehicle> Nearby(const std::string& ego) { return Nearby(ego, nullptr); }
+  /// The links leaving `lane` (a normal lane), for right of way and traffic lights.
+  virtual std::vector<LaneLink> LaneLinks(const std::string& lane) = 0;
+  /// The junction lanes that cross or merge with junction lane `lane`.
+  virtual std::vector<std::string> InternalFoes(const std::string& lane) = 0;
   /// Replaces the vehicle's route; the first edge must be the one it is on.
   virtual void SetRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
   /// Socket round trips since the session started (0 for libsumo).

@@ -181,6 +181,25 @@ class SessionImpl final : public Session {
                                       libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION});
     });
   }
+  std::vector<LaneLink> LaneLinks(const std::string& lane) override {
+    return Guard("Lane::getLinks", "lane " + lane, [&] {
+      std::vector<LaneLink> out;
+      for (const libsumo::TraCIConnection& c : api::Lane::getLinks(lane)) {
+        LaneLink l;
+        l.to_lane = c.approachedLane;
+        l.via_lane = c.approachedInternal;
+        l.state = c.state.empty() ? 'O' : c.state[0];
+        l.has_prio = c.hasPrio;
+        l.is_open = c.isOpen;
+        l.has_foe = c.hasFoe;
+        out.push_back(std::move(l));
+      }
+      return out;
+    });
+  }
+  std::vector<std::string> InternalFoes(const std::string& lane) override {
+    return Guard("Lane::getInternalFoes", "lane " + lane, [&] { return api::Lane::getInternalFoes(lane); });
+  }
   void SetRoute(const std::string& id, const std::vector<std::string>& edges) override {
     Guard("Vehicle::setRoute", "vehicle " + id + " from edge " + (edges.empty() ? std::string() : edges.front()),
           [&] { api::Vehicle::setRoute(id, edges); });
