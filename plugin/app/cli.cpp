@@ -14,6 +14,7 @@
 
 #include "plugin/app/bench.h"
 #include "plugin/app/frenet_csv.h"
+#include "plugin/app/make_scenario.h"
 #include "plugin/app/recording.h"
 #include "plugin/app/replay.h"
 #include "plugin/app/train.h"
@@ -258,6 +259,24 @@ int RunCli(int argc, char** argv) {
   cmd_test->add_option("--junit", test_options.junit, "Write JUnit XML to this file");
   cmd_test->add_option("--jobs", test_options.jobs, "Scenarios run in parallel")->check(CLI::Range(1, 256));
   cmd_test->callback([&] { action = [&] { return RunScenarioTests(test_options); }; });
+
+  MakeScenarioOptions make;
+  CLI::App* cmd_scenario = app.add_subcommand("scenario", "Write a ready scenario for a bare net (random route, generated traffic)");
+  cmd_scenario->add_option("net", make.net, "The net (.net.xml)")->required()->check(CLI::ExistingFile);
+  cmd_scenario->add_option("--out", make.out, "Scenario file to write (.yaml)")->required();
+  cmd_scenario->add_option("--seed", make.seed, "Seed for the route (and the scenario's seed)")->check(CLI::NonNegativeNumber);
+  cmd_scenario->add_option("--min-length", make.min_length, "Shortest ego route, m (default 1000)")
+      ->check(CLI::Range(1.0, 1e6));
+  cmd_scenario->add_flag("--prefer-curved", make.prefer_curved, "Prefer roads that turn");
+  cmd_scenario->add_option("--density", make.density, "Background vehicles per lane-km (default 3)")
+      ->check(CLI::Range(0.0, 200.0));
+  cmd_scenario->add_option("--speed", make.speed, "Ego target speed, m/s (default 10)")->check(CLI::Range(0.0, 70.0));
+  cmd_scenario->callback([&] {
+    action = [&] {
+      std::printf("%s\n", MakeScenario(make).c_str());
+      return kExitOk;
+    };
+  });
 
   std::string frenet_scenario, frenet_in, frenet_out;
   bool frenet_inverse = false;

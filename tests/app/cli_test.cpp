@@ -13,7 +13,7 @@
 namespace ft::test {
 namespace {
 
-const char* const kSubcommands[] = {"run", "eval", "train", "replay", "test", "frenet", "bench"};
+const char* const kSubcommands[] = {"run", "eval", "train", "replay", "test", "frenet", "bench", "scenario"};
 
 TEST(Cli, VersionNamesProjectSumoAndBuildType) {
   const CommandResult r = RunFrenettrack("--version");

@@ -119,5 +119,38 @@ TEST(RealNetwork, EgoWaitsForRoomInsteadOfSpawningIntoTraffic) {
   }
 }
 
+// A bare net is enough: `frenettrack scenario` writes a scenario (random route, generated traffic) that
+// `run` drives with no other file; the same seed writes the same file, and a bad net writes none.
+TEST(RealNetwork, ScenarioCommandMakesARunnableScenarioForABareNet) {
+  TempDir dir;
+  const std::string net = (kRealWorld / "pasubio/pasubio_buslanes.net.xml").string();
+  const auto make = [&](const std::string& name, int seed) {
+    return RunFrenettrack("scenario " + net + " --out " + (dir.path() / name).string() + " --seed " +
+                          std::to_string(seed) + " --min-length 300");
+  };
+  const CommandResult a = make("a.yaml", 5);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.out.find("scenario: wrote"), std::string::npos) << a.out;
+  ASSERT_EQ(make("b.yaml", 5).exit_code, 0);
+  ASSERT_EQ(make("c.yaml", 6).exit_code, 0);
+  const auto body = [&](const std::string& name) {  // past the comment, which names the output file
+    const std::string text = ReadFile(dir.path() / name);
+    return text.substr(text.find("\nnet:"));
+  };
+  EXPECT_EQ(body("a.yaml"), body("b.yaml"));
+  EXPECT_NE(body("a.yaml"), body("c.yaml"));
+  const CommandResult run = RunFrenettrack("run " + (dir.path() / "a.yaml").string() +
+                                           " --controller pure_pursuit --json " + (dir.path() / "m.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("route completed"), std::string::npos) << run.out;
+
+  const auto bad = dir.Write("bad.net.xml", "<net><edge id=\"e\"/></net>\n");
+  const CommandResult refused = RunFrenettrack("scenario " + bad.string() + " --out " + (dir.path() / "x.yaml").string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("bad.net.xml"), std::string::npos) << refused.err;
+  EXPECT_EQ(LineCount(refused.err), 1) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.yaml"));
+}
+
 }  // namespace
 }  // namespace ft::test

@@ -1,0 +1,83 @@
+#include "plugin/app/make_scenario.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "plugin/scenario/net_file.h"
+#include "plugin/scenario/scenario.h"
+#include "policy/common/atomic_file.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+// Edge ids of OSM imports hold '#', '[', '-' and the like: always a double-quoted YAML scalar.
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string Number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+std::string MakeScenario(const MakeScenarioOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::absolute(o.out).lexically_normal();
+  const fs::path net = fs::absolute(o.net).lexically_normal();
+  NetFile::Load(net);  // a clear error for a bad net before anything else
+  std::error_code ec;
+  if (!fs::is_directory(out.parent_path(), ec)) {
+    throw InputError(o.out + ": --out: expected a file in an existing folder");
+  }
+  fs::path rel = net.lexically_relative(out.parent_path());
+  if (rel.empty() || *rel.begin() == "..") rel = net;  // outside the scenario's folder: absolute is clearer
+  const std::string head = "net: " + Quote(rel.string()) + "\n";
+  const std::string tail = "traffic: {density: " + Number(o.density) + "}\nseed: " + std::to_string(o.seed) + "\n";
+  const std::string ego_rest = "  speed: " + Number(o.speed) + "\n";
+
+  // Drawn by the scenario loader itself, so the route is exactly what `ego.route: {random: ...}` would give.
+  const fs::path probe = out.parent_path() / ("." + out.filename().string() + ".draft");
+  WriteFileAtomic(probe, head + "ego:\n  route: {random: {min_length: " + Number(o.min_length) +
+                             ", prefer_curved: " + (o.prefer_curved ? "true" : "false") + "}}\n" + ego_rest + tail);
+  Scenario drawn;
+  try {
+    drawn = Scenario::Load(probe);
+  } catch (...) {
+    fs::remove(probe, ec);
+    throw;
+  }
+  fs::remove(probe, ec);
+
+  std::string route;
+  for (const std::string& id : drawn.ego.route) route += (route.empty() ? "" : ", ") + Quote(id);
+  std::ostringstream text;
+  text << "# Written by `frenettrack scenario " << o.net << " --out " << o.out << " --seed " << o.seed
+       << "`: a random\n# drivable route of at least " << Number(o.min_length)
+       << " m for the ego among generated traffic. Edit freely.\n"
+       << head << "ego:\n  route: [" << route << "]\n" << ego_rest << tail;
+  WriteFileAtomic(out, text.str());
+  try {
+    Scenario::Load(out);
+  } catch (...) {
+    fs::remove(out, ec);
+    throw;
+  }
+  const NetFile n = NetFile::Load(net);
+  double length = 0.0;
+  for (const std::string& id : drawn.ego.route) length += n.FindEdge(id)->lanes[static_cast<size_t>(drawn.ego.lane)].length;
+  return "scenario: wrote " + o.out + ": ego route of " + std::to_string(drawn.ego.route.size()) + " edges (" +
+         std::to_string(static_cast<long>(length)) + " m) from '" + drawn.ego.route.front() + "' to '" +
+         drawn.ego.route.back() + "', traffic " + Number(o.density) + " vehicles per lane-km, seed " +
+         std::to_string(o.seed);
+}
+
+}  // namespace ft
