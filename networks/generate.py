@@ -338,7 +338,111 @@ def overpass():
                description="One-way road looping over itself (an overpass without a junction), R 40 m loop.")
 
 
-NETWORKS = {"s_curve": s_curve, "overpass": overpass, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
+def osm_town():
+    # A small map extract written as OpenStreetMap XML and imported with netconvert's OSM import, as a user
+    # would import a real one: a curved dual-carriageway motorway that bridges a local road (no shared node:
+    # an overpass), an off-ramp and two on-ramps, a roundabout with three more arms, a signalised junction. Near Bologna (the sumo-tools RealWorld nets), projected to UTM by netconvert.
+    origin = (11.3300, 44.4800)
+    nodes, ways = [], []
+
+    def node(x, y, tags=None):
+        nodes.append((len(nodes) + 1, local_to_lonlat((x, y), origin), tags or {}))
+        return len(nodes)
+
+    def way(refs, tags):
+        ways.append((1000 + len(ways), refs, tags))
+
+    def bezier(p, n):
+        pts = []
+        for i in range(n + 1):
+            t = i / n
+            c = [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3]
+            pts.append((sum(c[k] * p[k][0] for k in range(4)), sum(c[k] * p[k][1] for k in range(4))))
+        return pts
+
+    def curve_y(x):
+        return 40.0 * math.sin(math.pi * x / 800.0)
+
+    motorway = {"highway": "motorway", "oneway": "yes", "lanes": "2", "maxspeed": "90"}
+    bridge = dict(motorway, bridge="yes", layer="1")
+    # Carriageways 16 m apart, split where the bridge starts and ends and where the ramps leave and join.
+    for side, offset, forward in (("east", -8.0, True), ("west", 8.0, False)):
+        xs = list(range(-700, 901, 20))
+        ids = {x: node(x, curve_y(x) + offset) for x in xs}
+        order = xs if forward else list(reversed(xs))
+        cuts = [0, 260, 340] if forward else [340, 260, 0]
+        pieces, current = [], [ids[order[0]]]
+        for x in order[1:]:
+            current.append(ids[x])
+            if x in cuts:
+                pieces.append((current, x))
+                current = [ids[x]]
+        pieces.append((current, None))
+        for k, (refs, end) in enumerate(pieces):
+            on_bridge = (forward and end == 340) or (not forward and end == 260)
+            way(refs, bridge if on_bridge else motorway)
+        if forward:
+            ramp_start_east, ramp_end_east = ids[0], ids[-400]
+        else:
+            ramp_end_west = ids[0]
+
+    secondary = {"highway": "secondary", "lanes": "1", "maxspeed": "50"}
+    # The local road, north-south at x = 300, under the bridge; J1 and J2 are where the ramps meet it.
+    ys = list(range(-370 + 20, 351, 20))
+    road = {y: node(300.0, float(y), {"highway": "traffic_signals"} if y == 150 else None) for y in ys}
+    # Roundabout R = 30 m at (300, -400), counter-clockwise, nodes every 15 deg; its top node joins the road.
+    ring = [node(300.0 + 30.0 * math.cos(math.radians(a)), -400.0 + 30.0 * math.sin(math.radians(a)))
+            for a in range(0, 360, 15)]
+    top, west, bottom, east = ring[6], ring[12], ring[18], ring[0]
+    way(ring + [ring[0]], {"highway": "secondary", "junction": "roundabout", "lanes": "1", "maxspeed": "30"})
+    way([top] + [road[y] for y in ys if y <= -150], secondary)
+    way([road[y] for y in ys if -150 <= y <= 150], secondary)
+    way([road[y] for y in ys if y >= 150], secondary)
+    # Off-ramp: from the eastbound carriageway at x = 0, curving down onto the road at J1 (300, -150).
+    off = bezier([(0.0, curve_y(0) - 8.0), (160.0, curve_y(160) - 8.0), (300.0, -20.0), (300.0, -150.0)], 14)
+    way([ramp_start_east] + [node(x, y) for x, y in off[1:-1]] + [road[-150]],
+        {"highway": "motorway_link", "oneway": "yes", "lanes": "1", "maxspeed": "60"})
+    # On-ramp: from the road at J2 (300, 150), west and down onto the westbound carriageway at x = 0.
+    on = bezier([(300.0, 150.0), (220.0, 150.0), (140.0, curve_y(140) + 8.0), (0.0, curve_y(0) + 8.0)], 14)
+    way([road[150]] + [node(x, y) for x, y in on[1:-1]] + [ramp_end_west],
+        {"highway": "motorway_link", "oneway": "yes", "lanes": "1", "maxspeed": "60"})
+    # Roundabout arms: west and east curving away, south straight.
+    arm = {"highway": "tertiary", "lanes": "1", "maxspeed": "50"}
+    west_arm = [west] + [node(270.0 - 20.0 * i, -400.0 - 60.0 * math.sin(math.pi * i / 15.0)) for i in range(1, 31)]
+    way(west_arm, arm)
+    # A second on-ramp from the west arm's end up onto the eastbound carriageway at x = -400: a loop
+    # (roundabout, west arm, motorway, off-ramp, local road) so routes can go on instead of ending.
+    up = bezier([(-330.0, -400.0), (-520.0, -400.0), (-560.0, curve_y(-560) - 8.0), (-400.0, curve_y(-400) - 8.0)], 16)
+    way([west_arm[-1]] + [node(x, y) for x, y in up[1:-1]] + [ramp_end_east],
+        {"highway": "motorway_link", "oneway": "yes", "lanes": "1", "maxspeed": "60"})
+    way([east] + [node(330.0 + 20.0 * i, -400.0 - 2.0 * i * i / 3.0) for i in range(1, 26)], arm)
+    way([bottom] + [node(300.0 + 40.0 * math.sin(i / 4.0), -430.0 - 20.0 * i) for i in range(1, 16)], arm)
+
+    folder = os.path.join(HERE, "osm_town")
+    os.makedirs(folder, exist_ok=True)
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             "<!-- A hand-written map extract. Generated by networks/generate.py; edit that, not this file. -->",
+             '<osm version="0.6" generator="FrenetTrack networks/generate.py">']
+    for i, (lon, lat), tags in nodes:
+        inner = "".join(f'<tag k="{k}" v="{v}"/>' for k, v in tags.items())
+        attrs = f'id="{i}" lat="{lat:.8f}" lon="{lon:.8f}" version="1" visible="true"'
+        lines.append(f"  <node {attrs}>{inner}</node>" if inner else f"  <node {attrs}/>")
+    for i, refs, tags in ways:
+        lines.append(f'  <way id="{i}" version="1" visible="true">')
+        lines += [f'    <nd ref="{r}"/>' for r in refs]
+        lines += [f'    <tag k="{k}" v="{v}"/>' for k, v in tags.items()]
+        lines.append("  </way>")
+    lines.append("</osm>")
+    with open(os.path.join(folder, "osm_town.osm"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    subprocess.run(["netconvert", "--osm-files", "osm_town.osm", "--output-file", "osm_town.net.xml",
+                    "--geometry.remove", "true", "--roundabouts.guess", "true", "--ramps.guess", "true",
+                    "--junctions.join", "true", "--tls.guess-signals", "true", "--no-turnarounds", "true",
+                    "--output.original-names", "false", "--no-warnings", "true"], cwd=folder, check=True)
+    print(f"osm_town: {len(nodes)} OSM nodes, {len(ways)} ways")
+
+
+NETWORKS = {"osm_town": osm_town, "s_curve": s_curve, "overpass": overpass, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
 
 if __name__ == "__main__":
     names = sys.argv[1:] or list(NETWORKS)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "plugin/scenario/plain_run.h"
 #include "policy/common/errors.h"
@@ -25,6 +26,7 @@ double SumoAngle(double theta) {
   return a < 0 ? a + 360.0 : a;
 }
 double HeadingFromSumo(double angle_deg) { return (90.0 - angle_deg) * kPi / 180.0; }
+
 
 }  // namespace
 
@@ -98,7 +100,10 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
 
   // SUMO inserts the ego itself, where and when there is room at the departure position for its speed (it
   // checks the leader and the follower); placing it by moveToXY first would force it in on top of a car.
-  session_.AddVehicle(options_.ego_id, "ft_ego_route", type.id, ego.lane, ego.depart_pos, vs.v);
+  // Where the rear axle had to move up to the line's start (depart_pos shorter than the car), SUMO inserts
+  // the front bumper where the ego really is, not a few metres behind it.
+  const double depart = ego.depart_pos + std::max(0.0, front - reference_.start_s);
+  session_.AddVehicle(options_.ego_id, "ft_ego_route", type.id, ego.lane, depart, vs.v);
   session_.SetSpeedMode(options_.ego_id, 0);
   session_.SetLaneChangeMode(options_.ego_id, 0);
   const double t_add = session_.Time();
@@ -142,7 +147,21 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   prev_s_ = s0;
   prev_lat_ = 0.0;
   prev_steer_ = vs.steer;
-  return Observe(true);
+  EpisodeStep first = Observe(true);
+  // SUMO judged the room at insertion by its own driver, who would brake at once; start no faster than
+  // lets the ego keep a 1 s gap to a close leader, so a tight insertion is not a crash a step later.
+  const TrafficContext& t = first.traffic;
+  if (std::isfinite(t.leader_gap)) {
+    const double v_safe = std::max(0.0, std::max(0.0, t.leader_speed) + (t.leader_gap - 2.0) / 1.0);
+    if (v_safe < vs.v) {
+      vs.v = v_safe;
+      vehicle_->Reset(vs);
+      session_.SetPreviousSpeed(options_.ego_id, vs.v, 0.0);
+      builder_->Reset();
+      first = Observe(true);
+    }
+  }
+  return first;
 }
 
 void Episode::PlaceEgo() {
@@ -202,7 +221,10 @@ std::vector<std::string> Episode::RouteWindow(int k) const {
 void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
   if (self.road.empty()) return;
   const double s_sumo = reference_.SFromLanePosition(self.road, self.lane_pos, s_front);
-  const double err = std::isnan(s_sumo) ? INFINITY : std::abs(s_sumo - s_front);
+  const VehicleState& vs = vehicle_->state();
+  const double front = scenario_.ego.vehicle.wheelbase + scenario_.ego.vehicle.front_overhang();
+  const Eigen::Vector2d p(vs.x + front * std::cos(vs.theta), vs.y + front * std::sin(vs.theta));
+  const double err = PlacementError(reference_, net_, self.road, self.lane, self.lane_pos, s_front, p);
   if (err > 1.0) ++ego_jumps_;
   sumo_s_err_ = std::max(sumo_s_err_, std::isfinite(err) ? err : 1e9);
   if (self.road[0] == ':' || std::isnan(s_sumo)) return;
@@ -214,8 +236,9 @@ void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
   }
 }
 
-double Episode::JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby) {
-  constexpr double kComfortDecel = 3.0;  // m/s^2: a yellow light is obeyed when it can be stopped for at this
+double Episode::JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+                                const TrafficContext& traffic) {
+  constexpr double kComfortDecel = 3.0;  // m/s^2: closer than this needs to stop, the ego is committed
   constexpr double kLookAhead = 15.0;    // m beyond the comfortable stopping distance
   constexpr double kLineMargin = 1.0;    // m: the gap the controllers keep to a leader stops them short of the line
   const auto& spans = reference_.spans;
@@ -227,8 +250,14 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
   if (d > v * v / (2.0 * kComfortDecel) + kLookAhead) return INFINITY;
   const LaneSpan& next = spans[k + 1];
   if (next.edge_id == here.edge_id) return INFINITY;  // a lane change within the edge, not a junction
-  const double max_decel = scenario_.ego.vehicle.max_decel;
-  if (d < v * v / (2.0 * max_decel)) return INFINITY;  // too late to stop: going on is the safer choice
+  // Too late to stop comfortably and not already stopping: go on (a yellow is meant for this; a foe
+  // that appears now yields to a car that is already committed, as SUMO's drivers do).
+  if (!waiting_at_junction_ && d < v * v / (2.0 * kComfortDecel)) return INFINITY;
+  // No room beyond the junction (a queue on the exit): wait at the line rather than block the junction.
+  size_t exit = k + 1;
+  while (exit < spans.size() && spans[exit].internal) ++exit;
+  const double clear = (exit < spans.size() ? spans[exit].s0 : reference_.line.length()) - s_front;
+  if (traffic.leader_gap < clear + scenario_.ego.vehicle.length + 2.0 && traffic.leader_speed < 3.0) return d + kLineMargin;
   // A car standing (or still driving) on a junction lane that crosses the ego's path: wait until it is clear,
   // as SUMO's own drivers do; the link's state does not show it.
   // SUMO lists a lane's foes from the side that must yield, so the relation is checked both ways.
@@ -252,11 +281,9 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
     switch (link.state) {
       case 'r':
       case 'u':
-        stop = true;
-        break;
       case 'y':
       case 'Y':
-        stop = d >= v * v / (2.0 * kComfortDecel);
+        stop = true;
         break;
       default:
         stop = !link.has_prio && (link.has_foe || !link.is_open);
@@ -334,7 +361,7 @@ EpisodeStep Episode::Observe(bool first) {
   out.traffic = Traffic(s, nearby);
   if (!first) {
     // A closed junction ahead is a stopped leader at the stop line: every controller brakes for it as for a car.
-    const double stop = JunctionStopGap(s.s + front, s.v, nearby);
+    const double stop = JunctionStopGap(s.s + front, s.v, nearby, out.traffic);
     if (stop < out.traffic.leader_gap) {
       out.traffic.leader_gap = stop;
       out.traffic.leader_speed = 0.0;

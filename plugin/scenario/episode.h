@@ -89,9 +89,11 @@ class Episode {
   std::vector<std::string> RouteWindow(int k) const;
   /// Compares SUMO's idea of the ego with our s and moves the route window along.
   void CheckEgoInSumo(const NearbyVehicle& self, double s_front);
-  /// Right of way: the gap (m, front bumper) to the stop line when SUMO's link into the next junction says
-  /// the ego must wait there (red, yellow it can stop for, a foe on a link it must yield to); inf to go on.
-  double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby);
+  /// Right of way: the gap (m, front bumper) to the stop line when the ego must wait there (SUMO's link says
+  /// red or yellow, or a foe on a link it must yield to; a car in its path in the junction; no room past
+  /// it); inf to go on, and always once it is too close to stop comfortably.
+  double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+                         const TrafficContext& traffic);
   /// Builds the reference and what depends on it for the scenario's current route.
   void BuildReference();
 

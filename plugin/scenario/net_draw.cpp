@@ -107,7 +107,8 @@ class Graph {
     return total >= length || stop_at_dead_end ? route : std::vector<int>{};
   }
 
-  // A start edge, uniform over lane length (weighted towards curved edges when asked).
+  // A start edge, each alike (by length, a net's few long edges would make most routes), weighted
+  // towards curved edges when asked.
   int PickStart(std::mt19937_64& rng, bool curved) const {
     double sum = 0.0;
     for (const Node& n : nodes_) sum += StartWeight(n, curved);
@@ -126,7 +127,7 @@ class Graph {
  private:
   static double StartWeight(const Node& n, bool curved) {
     if (n.length < kMinStartLength || n.next.empty()) return 0.0;
-    return n.length * n.lanes * (curved ? 1.0 + 200.0 * n.turn_per_m : 1.0);
+    return curved ? 1.0 + 200.0 * n.turn_per_m : 1.0;
   }
 
   std::vector<Node> nodes_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <cstdio>
 #include <map>
@@ -132,6 +133,43 @@ double RouteReference::SFromLanePosition(const std::string& road, double lane_po
   return best;
 }
 
+namespace {
+
+// Where `p` projects onto lane `lane_id` of edge `road`, in SUMO's lane length (the shape's length scaled
+// to the lane's stated length): what SUMO's lane position of a vehicle at p should be.
+std::optional<double> LanePosition(const NetFile& net, const std::string& road, const std::string& lane_id,
+                                   const Eigen::Vector2d& p) {
+  const NetEdge* e = net.FindEdge(road);
+  if (e == nullptr) return std::nullopt;
+  for (const NetLane& l : e->lanes) {
+    if (l.id != lane_id || l.shape.size() < 2) continue;
+    double total = 0.0, best_d2 = INFINITY, best_at = 0.0;
+    for (size_t i = 1; i < l.shape.size(); ++i) {
+      const Eigen::Vector2d a(l.shape[i - 1].first, l.shape[i - 1].second), b(l.shape[i].first, l.shape[i].second);
+      const double seg = (b - a).norm();
+      const double w = seg > 0 ? std::clamp((p - a).dot(b - a) / (seg * seg), 0.0, 1.0) : 0.0;
+      const double d2 = (p - a - w * (b - a)).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best_at = total + w * seg;
+      }
+      total += seg;
+    }
+    return total > 0 && l.length > 0 ? best_at * l.length / total : best_at;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+double PlacementError(const RouteReference& ref, const NetFile& net, const std::string& road, const std::string& lane,
+                      double lane_pos, double s_front, const Eigen::Vector2d& front) {
+  const double s = ref.SFromLanePosition(road, lane_pos, s_front);
+  if (std::isnan(s) || std::abs(s - s_front) > 15.0) return INFINITY;
+  const auto pos = LanePosition(net, road, lane, front);
+  return pos ? std::abs(*pos - lane_pos) : INFINITY;
+}
+
 RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
                                    double depart_pos, const std::string& where, double max_curvature) {
   const size_t n = route.size();
@@ -142,6 +180,7 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
     edges.push_back(e);
   }
 
+  constexpr double kMinLaneChangeLength = 20.0;  // m of edge per lane changed
   // Lane choice: exit lane per edge by dynamic programming. Changing lanes within an edge costs 10 per lane;
   // straying from the start lane's index 0.1 per lane. Entry lanes follow the connections.
   const double inf = std::numeric_limits<double>::infinity();
@@ -159,6 +198,9 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
     for (size_t j = 0; j < lanes; ++j) {
       for (size_t i = 0; i < lanes; ++i) {
         if (entry_cost[i] == inf) continue;
+        // A lane change squeezed into a few metres (OSM imports cut edges 2 m long) is not drivable.
+        const double change = std::abs(static_cast<double>(i) - static_cast<double>(j));
+        if (change > 0 && edges[k]->lanes[j].length < kMinLaneChangeLength * change) continue;
         const double c = entry_cost[i] + 10.0 * std::abs(static_cast<double>(i) - static_cast<double>(j)) +
                          0.1 * std::abs(static_cast<double>(j) - start_lane);
         if (c < cost[k][j]) {
@@ -166,6 +208,11 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
           entry_of[k][j] = static_cast<int>(i);
         }
       }
+    }
+    if (std::all_of(cost[k].begin(), cost[k].end(), [&](double v) { return v == inf; })) {
+      throw InputError(where + ": edge '" + route[k] + "' (" + std::to_string(edges[k]->lanes.front().length) +
+                       " m) is too short for the lane change the route needs there; expected at least " +
+                       std::to_string(static_cast<int>(kMinLaneChangeLength)) + " m per lane changed");
     }
     if (k + 1 == n) break;
     std::vector<double> next_cost(edges[k + 1]->lanes.size(), inf);

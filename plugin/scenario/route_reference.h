@@ -54,6 +54,14 @@ struct RouteReference {
   double SFromLanePosition(const std::string& road, double lane_pos, double near_s) const;
 };
 
+/// How far SUMO's idea of a vehicle is from where it is (m): SUMO reports it on `road`/`lane` at `lane_pos`;
+/// its front bumper is truly at `front`, `s_front` along the route. Infinite when that road is not the
+/// route near s_front (another lap, the other level of an overpass: a jump); otherwise the difference
+/// between lane_pos and front's own position on that lane (lane positions, not s, so the eased
+/// reference's shorter corners do not count).
+double PlacementError(const RouteReference& ref, const NetFile& net, const std::string& road, const std::string& lane,
+                      double lane_pos, double s_front, const Eigen::Vector2d& front);
+
 /// The lanes' centre lines are cleaned (near-duplicate and back-tracking points dropped, so overlaps at lane
 /// joints and micro-edges go) and corners sharper than `max_curvature` (1/m) are eased, within
 /// ReferenceLine::Options::ease_tolerance of the lanes; every repair is listed in `repairs`.

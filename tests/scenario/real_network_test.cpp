@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <cmath>
 
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/route_reference.h"
@@ -150,6 +152,32 @@ TEST(RealNetwork, ScenarioCommandMakesARunnableScenarioForABareNet) {
   EXPECT_NE(refused.err.find("bad.net.xml"), std::string::npos) << refused.err;
   EXPECT_EQ(LineCount(refused.err), 1) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.yaml"));
+}
+
+// The jump check itself, with SUMO's answers made up: at the overpass's crossing the other branch is under
+// the very same point, and only the route position tells the two apart.
+TEST(RealNetwork, PlacementErrorSeesTheOtherLevelAndAWrongLanePosition) {
+  const NetFile net = NetFile::Load(SourceDir() / "networks/overpass/overpass.net.xml");
+  const RouteReference ref = BuildRouteReference(net, {"e1", "e2", "e3", "e4", "e5"}, 0, 0.0, "test");
+  double best = 1e9, s_low = 0.0, s_high = 0.0;  // where the line passes over itself
+  for (double a = 0.0; a < 250.0; a += 0.5) {
+    for (double b = 400.0; b < ref.line.length(); b += 0.5) {
+      const ReferencePoint pa = ref.line.At(a), pb = ref.line.At(b);
+      const double d = std::hypot(pa.x - pb.x, pa.y - pb.y);
+      if (d < best) std::tie(best, s_low, s_high) = std::make_tuple(d, a, b);
+    }
+  }
+  ASSERT_LT(best, 0.5);
+  const ReferencePoint at = ref.line.At(s_low);
+  const Eigen::Vector2d front(at.x, at.y);
+  const LaneSpan& low = ref.SpanAt(s_low);
+  const LaneSpan& high = ref.SpanAt(s_high);
+  ASSERT_NE(low.edge_id, high.edge_id);
+  const auto lane_pos = [&](const LaneSpan& sp, double s) { return (s - sp.s0) * sp.lane_length / (sp.s1 - sp.s0); };
+  EXPECT_LT(PlacementError(ref, net, low.edge_id, low.lane_id, lane_pos(low, s_low), s_low, front), 0.3);
+  EXPECT_NEAR(PlacementError(ref, net, low.edge_id, low.lane_id, lane_pos(low, s_low) + 2.0, s_low, front), 2.0, 0.3);
+  EXPECT_TRUE(std::isinf(PlacementError(ref, net, high.edge_id, high.lane_id, lane_pos(high, s_high), s_low, front)));
+  EXPECT_TRUE(std::isinf(PlacementError(ref, net, "not_an_edge", "not_an_edge_0", 3.0, s_low, front)));
 }
 
 }  // namespace
