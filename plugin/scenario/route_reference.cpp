@@ -316,6 +316,9 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
   ReferenceLine::Options options;
   options.closure = ReferenceLine::Closure::kOpen;  // a route that ends where it began is still driven once
   options.max_curvature = max_curvature;
+  // Imported lane shapes kink by centimetres at every point; followed to 1 cm, the curvature through a
+  // big junction swung by 0.1 1/m every few metres and the steering-rate speed cap crawled there.
+  options.fit_target = 0.05;
   // A junction is wider than its lanes: a car swings wide through a tight turn there.
   for (const int piece : clean.piece) {
     options.ease_tolerances.push_back(pieces[static_cast<size_t>(piece)].span.internal ? kJunctionEaseTolerance : kEdgeEaseTolerance);
