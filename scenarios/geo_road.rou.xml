@@ -4,6 +4,6 @@
     <vType id="car" vClass="passenger" speedFactor="normc(0.9,0.1,0.6,1.1)" sigma="0.5"/>
     <route id="east" edges="e1 e2"/>
     <route id="west" edges="-e2 -e1"/>
-    <flow id="oncoming" type="car" route="west" begin="0" end="3600" vehsPerHour="400" departSpeed="max"/>
-    <flow id="ahead" type="car" route="east" begin="0" end="3600" vehsPerHour="120" departSpeed="max"/>
+    <flow id="oncoming" type="car" route="west" begin="0" end="3600" probability="0.1111" departSpeed="max"/>
+    <flow id="ahead" type="car" route="east" begin="0" end="3600" probability="0.0333" departSpeed="max"/>
 </routes>

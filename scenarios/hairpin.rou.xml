@@ -6,7 +6,7 @@
     <vType id="bus" vClass="bus" length="11.0" maxSpeed="9.0" accel="0.8" decel="4.0" sigma="0.2"/>
     <route id="up" edges="e1 e2 e3 e4 e5"/>
     <route id="down" edges="-e5 -e4 -e3 -e2 -e1"/>
-    <flow id="down_car" type="car" route="down" begin="0" end="3600" vehsPerHour="360" departSpeed="max"/>
+    <flow id="down_car" type="car" route="down" begin="0" end="3600" probability="0.1" departSpeed="max"/>
     <vehicle id="bus_ahead" type="bus" route="up" depart="0" departPos="200" departSpeed="max"/>
-    <flow id="up_car" type="car" route="up" begin="20" end="3600" vehsPerHour="120" departSpeed="max"/>
+    <flow id="up_car" type="car" route="up" begin="20" end="3600" probability="0.0333" departSpeed="max"/>
 </routes>

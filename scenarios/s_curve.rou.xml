@@ -6,7 +6,7 @@
     <vType id="truck" vClass="truck" length="12.0" maxSpeed="16.0" accel="1.0" decel="4.0" sigma="0.3"/>
     <route id="forward" edges="e1 e2 e3 e4"/>
     <route id="backward" edges="-e4 -e3 -e2 -e1"/>
-    <flow id="fwd_car" type="car" route="forward" begin="0" end="3600" vehsPerHour="600" departLane="random" departSpeed="max"/>
-    <flow id="bwd_car" type="car" route="backward" begin="0" end="3600" vehsPerHour="500" departLane="random" departSpeed="max"/>
-    <flow id="fwd_truck" type="truck" route="forward" begin="5" end="3600" vehsPerHour="60" departLane="0" departSpeed="max"/>
+    <flow id="fwd_car" type="car" route="forward" begin="0" end="3600" probability="0.1667" departLane="random" departSpeed="max"/>
+    <flow id="bwd_car" type="car" route="backward" begin="0" end="3600" probability="0.1389" departLane="random" departSpeed="max"/>
+    <flow id="fwd_truck" type="truck" route="forward" begin="5" end="3600" probability="0.0167" departLane="0" departSpeed="max"/>
 </routes>

@@ -8,9 +8,9 @@
     <route id="sn_mid" edges="j10_j11 j11_j12"/>
     <route id="ew_top" edges="j22_j12 j12_j02"/>
     <route id="cross" edges="j00_j10 j10_j11 j11_j01 j01_j02"/>
-    <flow id="f_we" type="car" route="we_mid" begin="0" end="3600" vehsPerHour="300" departSpeed="max"/>
-    <flow id="f_sn" type="car" route="sn_mid" begin="0" end="3600" vehsPerHour="300" departSpeed="max"/>
-    <flow id="f_top" type="car" route="ew_top" begin="0" end="3600" vehsPerHour="200" departSpeed="max"/>
-    <flow id="f_west" type="car" route="ns_west" begin="0" end="3600" vehsPerHour="150" departSpeed="max"/>
-    <flow id="f_cross" type="car" route="cross" begin="0" end="3600" vehsPerHour="150" departSpeed="max"/>
+    <flow id="f_we" type="car" route="we_mid" begin="0" end="3600" probability="0.0833" departSpeed="max"/>
+    <flow id="f_sn" type="car" route="sn_mid" begin="0" end="3600" probability="0.0833" departSpeed="max"/>
+    <flow id="f_top" type="car" route="ew_top" begin="0" end="3600" probability="0.0556" departSpeed="max"/>
+    <flow id="f_west" type="car" route="ns_west" begin="0" end="3600" probability="0.0417" departSpeed="max"/>
+    <flow id="f_cross" type="car" route="cross" begin="0" end="3600" probability="0.0417" departSpeed="max"/>
 </routes>

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/sumo_env.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
 
@@ -69,6 +70,29 @@ INSTANTIATE_TEST_SUITE_P(RealWorld, Corpus,
                                            CorpusCase{"osm_town_mpc", "osm_town", "mpc"},
                                            CorpusCase{"osm_town_pure_pursuit", "osm_town", "pure_pursuit"}),
                          [](const ::testing::TestParamInfo<CorpusCase>& p) { return p.param.name; });
+
+// Training over a list of nets: each episode picks a net and, with a random route, drives a fresh route.
+TEST(Corpus, TrainingEpisodesDrawFreshRoutesOnEveryNet) {
+  TempDir dir;
+  std::vector<Scenario> scenarios;
+  for (const std::string net : {"acosta", "osm_town"}) {
+    scenarios.push_back(Scenario::Load(dir.Write(net + ".yaml", "net: " + NetPath(net).string() +
+                                                                    "\nego: {route: {random: {min_length: 300}}, speed: 8}\n")));
+  }
+  auto session = CreateSession(Backend::kLibsumo);
+  SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, Randomisation{}, RewardWeights{});
+  std::set<std::string> nets;
+  std::set<std::vector<std::string>> routes;
+  for (std::uint64_t episode = 1; episode <= 12; ++episode) {
+    env.Reset(episode);
+    for (int k = 0; k < 5; ++k) env.Step(Eigen::VectorXf::Zero(1));
+    nets.insert(env.current().scenario().net.string());
+    routes.insert(env.current().scenario().ego.route);
+  }
+  session->Close();
+  EXPECT_EQ(nets.size(), 2u);
+  EXPECT_GE(routes.size(), 8u);
+}
 
 }  // namespace
 }  // namespace ft::test
