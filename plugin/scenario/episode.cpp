@@ -92,11 +92,11 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   vs.y = r.y;
   vs.theta = r.theta;
   vs.steer = std::atan(vp.wheelbase * r.kappa);
-  builder_->Reset();
+  builder_->Reset(s0);
   const TrackingState probe = builder_->Build(vs, speed_, scenario_.step_length, ControlAction{});
   vs.v = probe.v_ref;
   vehicle_->Reset(vs);
-  builder_->Reset();
+  builder_->Reset(s0);
 
   // SUMO inserts the ego itself, where and when there is room at the departure position for its speed (it
   // checks the leader and the follower); placing it by moveToXY first would force it in on top of a car.
@@ -157,7 +157,7 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
       vs.v = v_safe;
       vehicle_->Reset(vs);
       session_.SetPreviousSpeed(options_.ego_id, vs.v, 0.0);
-      builder_->Reset();
+      builder_->Reset(s0);
       first = Observe(true);
     }
   }

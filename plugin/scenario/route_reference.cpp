@@ -227,6 +227,12 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
       }
     }
     if (std::all_of(next_cost.begin(), next_cost.end(), [&](double v) { return v == inf; })) {
+      if (net.Connected(route[k], route[k + 1])) {
+        throw InputError(where + ": edge '" + route[k] + "' (" + std::to_string(edges[k]->lanes.front().length) +
+                         " m) is too short for the lane change the route needs to reach edge '" + route[k + 1] +
+                         "'; expected at least " + std::to_string(static_cast<int>(kMinLaneChangeLength)) +
+                         " m per lane changed");
+      }
       throw InputError(where + ": no lane of edge '" + route[k] + "' connects to edge '" + route[k + 1] +
                        "' in the net " + net.path().string());
     }

@@ -10,8 +10,8 @@ StateBuilder::StateBuilder(const ReferenceLine& line, const VehicleParams& vehic
                // Half the steering rate's worth of curvature change per second (dkappa/dt ~ rate / L).
                0.5 * vehicle.max_steer_rate / vehicle.wheelbase) {}
 
-void StateBuilder::Reset() {
-  hint_rear_ = NAN;
+void StateBuilder::Reset(double s_hint) {
+  hint_rear_ = s_hint;
   hint_front_ = NAN;
 }
 

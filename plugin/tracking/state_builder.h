@@ -16,7 +16,9 @@ class StateBuilder {
   /// Keeps references to `line`; it must outlive the builder.
   StateBuilder(const ReferenceLine& line, const VehicleParams& vehicle, double comfort_decel = 2.0);
 
-  void Reset();
+  /// Forgets the last match; `s_hint` (m) is where the vehicle starts, when known, so the first match on a
+  /// route that passes a spot twice (a second lap, an overpass) takes the right occurrence.
+  void Reset(double s_hint = NAN);
   /// `prev` is the last action sent; leader_gap is +inf without a leader.
   TrackingState Build(const VehicleState& vs, double v_target, double dt, const ControlAction& prev,
                       double leader_gap = std::numeric_limits<double>::infinity(), double leader_speed = 0.0);

@@ -84,6 +84,37 @@ TEST(RealNetwork, UTurnRouteIsRefusedNamingTheEdges) {
 
 // The road passes over itself; SUMO's moveToXY, mapping onto the route's edges, must never put the ego on
 // the other level. Every step SUMO's lane position of the ego must agree with our s within 1 m.
+// duarouter's route from 43[0] into 118 needs the ego to cross lanes on a few metres of 43[0]: refused,
+// naming the edge, rather than driven diagonally across lanes (SUMO then had the ego on another lane).
+TEST(RealNetwork, SqueezedLaneChangeIsRefusedNamingTheEdge) {
+  TempDir dir;
+  const auto file = dir.Write("s.yaml", "net: " + (kRealWorld / "acosta/acosta_buslanes.net.xml").string() +
+                                            "\nego: {route: [\"43[0]\", \"118\", \"65\"]}\n");
+  const Scenario s = Scenario::Load(file);
+  try {
+    BuildRouteReference(NetFile::Load(s.net), s.ego.route, s.ego.lane, s.ego.depart_pos, file.string() + ": ego.route");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ego.route: edge '43[0]'"), std::string::npos) << what;
+    EXPECT_NE(what.find("too short for the lane change the route needs to reach edge '118'"), std::string::npos) << what;
+  }
+}
+
+// The ring route runs 1.25 laps, so its start lies on the line twice; the ego must start on the first lap
+// and drive the whole route (a first match without a hint once took the second lap and "completed" in 8 s).
+TEST(RealNetwork, RingStartsOnTheFirstLapAndDrivesItAll) {
+  const Scenario s = Scenario::Load(SourceDir() / "scenarios" / "ring.yaml");
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  auto c = MakeController("mpc", ControllerConfig{s.ego.vehicle, s.ego.actuator});
+  const RunOutcome r = RunEpisode(episode, *c, 1);
+  session->Close();
+  ASSERT_TRUE(r.metrics.completed) << r.reason;
+  const double driven = r.metrics.mean_speed_mps * r.metrics.sim_time_s;
+  EXPECT_GT(driven, 0.95 * (episode.reference().line.length() - episode.reference().start_s)) << driven;
+}
+
 TEST(RealNetwork, OverpassKeepsTheEgoOnItsLevel) {
   for (const char* controller : {"mpc", "pure_pursuit"}) {
     const Scenario s = Scenario::Load(SourceDir() / "scenarios" / "overpass.yaml");
