@@ -88,12 +88,19 @@ MatchResult PathMatcher::Match(const Eigen::Vector2d& p, double heading, double 
   return MatchGlobal(p, heading);
 }
 
+double PathMatcher::SegmentDistance2(int k, const Eigen::Vector2d& p, double* w) const {
+  const auto& pts = line_->sample_points();
+  const Eigen::Vector2d& a = pts[static_cast<size_t>(k)];
+  const Eigen::Vector2d ab = pts[static_cast<size_t>(k) + 1] - a;
+  *w = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - a - *w * ab).squaredNorm();
+}
+
 bool PathMatcher::CloserExists(const Eigen::Vector2d& p, double d) const {
   // The grid holds chords, which lie inside the curve by at most the sagitta: nearer by more than that
   // means a genuinely nearer leg, not the same curve sampled at other points (a second lap).
   const double margin = chord_sagitta_ + 1e-6;
   if (d <= margin) return false;
-  const auto& pts = line_->sample_points();
   const double limit2 = (d - margin) * (d - margin);
   const double reach = d + line_->span_length();  // a segment may reach out of its midpoint's cell
   const int ix0 = std::max(0, static_cast<int>(std::floor((p.x() - reach - x0_) / cell_)));
@@ -104,11 +111,8 @@ bool PathMatcher::CloserExists(const Eigen::Vector2d& p, double d) const {
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int c = iy * nx_ + ix;
       for (int e = cell_start_[static_cast<size_t>(c)]; e < cell_start_[static_cast<size_t>(c) + 1]; ++e) {
-        const int k = cell_items_[static_cast<size_t>(e)];
-        const Eigen::Vector2d& a = pts[static_cast<size_t>(k)];
-        const Eigen::Vector2d ab = pts[static_cast<size_t>(k) + 1] - a;
-        const double w = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-        if ((p - a - w * ab).squaredNorm() < limit2) return true;
+        double w = 0.0;
+        if (SegmentDistance2(cell_items_[static_cast<size_t>(e)], p, &w) < limit2) return true;
       }
     }
   }
@@ -122,7 +126,6 @@ MatchResult PathMatcher::MatchNear(const Eigen::Vector2d& p, double s_estimate, 
 }
 
 MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) const {
-  const auto& pts = line_->sample_points();
   const auto& tans = line_->sample_tangents();
   const double inf = std::numeric_limits<double>::infinity();
   double best_gated = inf, best_any = inf;
@@ -146,10 +149,8 @@ MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) c
         const int c = iy * nx_ + ix;
         for (int e = cell_start_[static_cast<size_t>(c)]; e < cell_start_[static_cast<size_t>(c) + 1]; ++e) {
           const int k = cell_items_[static_cast<size_t>(e)];
-          const Eigen::Vector2d& a = pts[static_cast<size_t>(k)];
-          const Eigen::Vector2d ab = pts[static_cast<size_t>(k) + 1] - a;
-          const double w = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-          const double d2 = (p - a - w * ab).squaredNorm();
+          double w = 0.0;
+          const double d2 = SegmentDistance2(k, p, &w);
           const double s = (k + w) * h;
           if (d2 < best_any) {
             best_any = d2;

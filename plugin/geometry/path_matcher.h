@@ -56,6 +56,8 @@ class PathMatcher {
   /// True when some part of the line is clearly nearer to `p` than `d` (a grid lookup within d only, so
   /// it is cheap for the small offsets of a tracked vehicle).
   bool CloserExists(const Eigen::Vector2d& p, double d) const;
+  /// Squared distance from `p` to the chord between samples k and k+1; `w` in [0, 1] along it.
+  double SegmentDistance2(int k, const Eigen::Vector2d& p, double* w) const;
 
   const ReferenceLine* line_;
   Options options_;

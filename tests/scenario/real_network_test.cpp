@@ -67,38 +67,31 @@ TEST(RealNetwork, BolognaRoutesBuildRepairedReferencesAndDriveClean) {
   }
 }
 
-TEST(RealNetwork, UTurnRouteIsRefusedNamingTheEdges) {
+// The error the reference builder gives for `route` on acosta ("" when it accepts it).
+std::string AcostaRefusal(const std::string& route) {
   TempDir dir;
-  const auto file = dir.Write(
-      "s.yaml", "net: " + (kRealWorld / "acosta/acosta_buslanes.net.xml").string() +
-                    "\nego: {route: [\"43[1]\", \"134\", \"134b\", \"133\", \"31\"]}\n");
+  const auto file = dir.Write("s.yaml", "net: " + (kRealWorld / "acosta/acosta_buslanes.net.xml").string() +
+                                            "\nego: {route: [" + route + "]}\n");
   const Scenario s = Scenario::Load(file);
   try {
     BuildRouteReference(NetFile::Load(s.net), s.ego.route, s.ego.lane, s.ego.depart_pos, file.string() + ": ego.route");
-    FAIL() << "accepted";
   } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("ego.route: edge '134b' -> '133' is a U-turn"), std::string::npos) << what;
+    return e.what();
   }
+  return "";
 }
 
-// The road passes over itself; SUMO's moveToXY, mapping onto the route's edges, must never put the ego on
-// the other level. Every step SUMO's lane position of the ego must agree with our s within 1 m.
+TEST(RealNetwork, UTurnRouteIsRefusedNamingTheEdges) {
+  const std::string what = AcostaRefusal("\"43[1]\", \"134\", \"134b\", \"133\", \"31\"");
+  EXPECT_NE(what.find("ego.route: edge '134b' -> '133' is a U-turn"), std::string::npos) << what;
+}
+
 // duarouter's route from 43[0] into 118 needs the ego to cross lanes on a few metres of 43[0]: refused,
 // naming the edge, rather than driven diagonally across lanes (SUMO then had the ego on another lane).
 TEST(RealNetwork, SqueezedLaneChangeIsRefusedNamingTheEdge) {
-  TempDir dir;
-  const auto file = dir.Write("s.yaml", "net: " + (kRealWorld / "acosta/acosta_buslanes.net.xml").string() +
-                                            "\nego: {route: [\"43[0]\", \"118\", \"65\"]}\n");
-  const Scenario s = Scenario::Load(file);
-  try {
-    BuildRouteReference(NetFile::Load(s.net), s.ego.route, s.ego.lane, s.ego.depart_pos, file.string() + ": ego.route");
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("ego.route: edge '43[0]'"), std::string::npos) << what;
-    EXPECT_NE(what.find("too short for the lane change the route needs to reach edge '118'"), std::string::npos) << what;
-  }
+  const std::string what = AcostaRefusal("\"43[0]\", \"118\", \"65\"");
+  EXPECT_NE(what.find("ego.route: edge '43[0]'"), std::string::npos) << what;
+  EXPECT_NE(what.find("too short for the lane change the route needs to reach edge '118'"), std::string::npos) << what;
 }
 
 // The ring route runs 1.25 laps, so its start lies on the line twice; the ego must start on the first lap
@@ -115,6 +108,8 @@ TEST(RealNetwork, RingStartsOnTheFirstLapAndDrivesItAll) {
   EXPECT_GT(driven, 0.95 * (episode.reference().line.length() - episode.reference().start_s)) << driven;
 }
 
+// The road passes over itself; SUMO's moveToXY, mapping onto the route's edges, must never put the ego on
+// the other level: no ego jumps, and SUMO's lane position within 1 m of the ego's true one at every step.
 TEST(RealNetwork, OverpassKeepsTheEgoOnItsLevel) {
   for (const char* controller : {"mpc", "pure_pursuit"}) {
     const Scenario s = Scenario::Load(SourceDir() / "scenarios" / "overpass.yaml");
