@@ -100,13 +100,15 @@ bool PathMatcher::CloserExists(const Eigen::Vector2d& p, double d) const {
   // The grid holds chords, which lie inside the curve by at most the sagitta: nearer by more than that
   // means a genuinely nearer leg, not the same curve sampled at other points (a second lap).
   const double margin = chord_sagitta_ + 1e-6;
-  if (d <= margin) return false;
+  if (!(d > margin) || !p.allFinite()) return false;
   const double limit2 = (d - margin) * (d - margin);
   const double reach = d + line_->span_length();  // a segment may reach out of its midpoint's cell
-  const int ix0 = std::max(0, static_cast<int>(std::floor((p.x() - reach - x0_) / cell_)));
-  const int ix1 = std::min(nx_ - 1, static_cast<int>(std::floor((p.x() + reach - x0_) / cell_)));
-  const int iy0 = std::max(0, static_cast<int>(std::floor((p.y() - reach - y0_) / cell_)));
-  const int iy1 = std::min(ny_ - 1, static_cast<int>(std::floor((p.y() + reach - y0_) / cell_)));
+  // Clamped as doubles: a point far off the grid must not overflow the cell index.
+  const auto cell = [&](double v, double origin, int n) {
+    return static_cast<int>(std::clamp(std::floor((v - origin) / cell_), 0.0, static_cast<double>(n - 1)));
+  };
+  const int ix0 = cell(p.x() - reach, x0_, nx_), ix1 = cell(p.x() + reach, x0_, nx_);
+  const int iy0 = cell(p.y() - reach, y0_, ny_), iy1 = cell(p.y() + reach, y0_, ny_);
   for (int iy = iy0; iy <= iy1; ++iy) {
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int c = iy * nx_ + ix;
