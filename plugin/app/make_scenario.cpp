@@ -51,6 +51,13 @@ std::string MakeScenario(const MakeScenarioOptions& o) {
   Scenario drawn;
   try {
     drawn = Scenario::Load(probe);
+  } catch (const InputError& e) {
+    fs::remove(probe, ec);
+    // Name what the user gave (the net and the option), not the draft file.
+    std::string msg = e.what();
+    const std::string draft = probe.string() + ": ego.route.random";
+    if (msg.rfind(draft, 0) == 0) msg = o.net + ": --min-length" + msg.substr(draft.size());
+    throw InputError(msg);
   } catch (...) {
     fs::remove(probe, ec);
     throw;

@@ -178,6 +178,14 @@ TEST(RealNetwork, ScenarioCommandMakesARunnableScenarioForABareNet) {
   EXPECT_NE(refused.err.find("bad.net.xml"), std::string::npos) << refused.err;
   EXPECT_EQ(LineCount(refused.err), 1) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.yaml"));
+
+  const CommandResult too_long = RunFrenettrack("scenario " + net + " --out " + (dir.path() / "y.yaml").string() +
+                                                " --min-length 100000");
+  EXPECT_EQ(too_long.exit_code, 2);
+  EXPECT_NE(too_long.err.find(net + ": --min-length: expected a net with a drivable route of at least 100000 m"),
+            std::string::npos) << too_long.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "y.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / ".y.yaml.draft"));
 }
 
 // The jump check itself, with SUMO's answers made up: at the overpass's crossing the other branch is under
