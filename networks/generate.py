@@ -41,7 +41,7 @@ def integrate(start, segments):
     return out
 
 
-def sample(points, s_from, s_to):
+def sample(points, s_from, s_to, spacing=None):
     """Shape points between arc lengths s_from and s_to, ends included, spaced by the local curvature:
     chord c with sagitta c^2 |kappa| / 8 <= SAGITTA_M (2 m at R = 25 m, 4.4 m at R = 120 m), at most
     MAX_SPACING_M on straights."""
@@ -51,6 +51,9 @@ def sample(points, s_from, s_to):
 
     targets = [s_from]
     while targets[-1] < s_to - 1e-9:
+        if spacing is not None:  # a fixed spacing, as surveyed or GPS-derived roads come
+            targets.append(min(s_to, targets[-1] + spacing))
+            continue
         step = MAX_SPACING_M
         for _ in range(3):  # the step depends on the curvature it covers
             k = kappa_max(targets[-1], targets[-1] + step)
@@ -124,7 +127,7 @@ def write_net(name, nodes, edges, connections=(), description="", extra=(), geo=
 
 
 def write_road(name, start, segments, splits, lanes=2, speed=27.78, width=3.5, bidirectional=True,
-               description="", closed=False, geo_origin=None):
+               description="", closed=False, geo_origin=None, spacing=None):
     """A road along one centre line. splits: arc lengths where nodes (junctions) go, besides both ends.
     closed: the line ends where it starts (a ring); the last node is the first."""
     points = integrate(start, segments)
@@ -137,7 +140,7 @@ def write_road(name, start, segments, splits, lanes=2, speed=27.78, width=3.5, b
         x, y = to_geo(sample(points, cuts[i], cuts[i])[0])
         nodes.append((f"n{i}", x, y, "priority"))
     for i in range(len(cuts) - 1):
-        shape = [to_geo(p) for p in sample(points, cuts[i], cuts[i + 1])]
+        shape = [to_geo(p) for p in sample(points, cuts[i], cuts[i + 1], spacing)]
         to = f"n{(i + 1) % node_count}"
         edges.append(dict(id=f"e{i + 1}", to=to, lanes=lanes, speed=speed, width=width, shape=shape,
                           **{"from": f"n{i}"}))
@@ -326,6 +329,29 @@ def geo_road():
                geo_origin=(11.58, 48.14))
 
 
+def mountain():
+    # A mountain road as surveyed roads come: a shape point every metre (hundreds per lane, where our other
+    # nets have tens), about 900 m in four long edges, radii down to 26 m, one lane each way. SUMO's
+    # per-step work on the remote-controlled ego grows with the points of its lane: the speed benchmark's net.
+    segments = [(60.0, 0.0, 0.0)]
+    segments += arc(60.0, 80.0, transition=25.0, left=True)
+    segments += [(40.0, 0.0, 0.0)]
+    segments += arc(26.0, 150.0, transition=20.0, left=False)
+    segments += [(50.0, 0.0, 0.0)]
+    segments += arc(35.0, 120.0, transition=20.0, left=True)
+    segments += [(40.0, 0.0, 0.0)]
+    segments += arc(45.0, 100.0, transition=25.0, left=False)
+    segments += [(60.0, 0.0, 0.0)]
+    segments += arc(30.0, 140.0, transition=20.0, left=True)
+    segments += [(80.0, 0.0, 0.0)]
+    segments += arc(80.0, 60.0, transition=30.0, left=False)
+    segments += [(40.0, 0.0, 0.0)]
+    total = sum(seg[0] for seg in segments)
+    splits = [round(total * i / 4, 3) for i in (1, 2, 3)]
+    write_road("mountain", (0.0, 0.0, 0.0), segments, splits, lanes=1, speed=22.22, width=3.25, spacing=1.0,
+               description="Mountain road, 4 edges, R down to 26 m, a shape point every metre.")
+
+
 def overpass():
     # A one-way road that loops back over itself: 250 m east, a 270 deg left loop (R = 40 m, clothoids),
     # then south across its own start. The crossing has no junction: in the plane it is an overpass, as
@@ -442,7 +468,7 @@ def osm_town():
     print(f"osm_town: {len(nodes)} OSM nodes, {len(ways)} ways")
 
 
-NETWORKS = {"osm_town": osm_town, "s_curve": s_curve, "overpass": overpass, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
+NETWORKS = {"osm_town": osm_town, "s_curve": s_curve, "overpass": overpass, "mountain": mountain, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
 
 if __name__ == "__main__":
     names = sys.argv[1:] or list(NETWORKS)

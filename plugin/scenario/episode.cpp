@@ -68,7 +68,8 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
     BuildReference();
   }
   traffic_.Write(scenario_, net_, seed, TrafficHorizon(scenario_, reference_.line.length(), speed_));
-  std::vector<std::string> args = BuildSumoArgs(scenario_, seed, traffic_.path());
+  std::vector<std::string> args =
+      BuildSumoArgs(scenario_, seed, traffic_.path(), sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance));
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
   session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
@@ -79,6 +80,7 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   type.id = "ft_ego_type";
   type.length = ego.vehicle.length;
   type.width = ego.vehicle.width;
+  type.speed_factor = EgoSpeedFactor(reference_, net_, speed_);
   session_.AddVehicleType(type);
 
   // Rear axle on the reference, the front bumper at depart_pos, aligned, at the desired speed (capped).
@@ -242,8 +244,7 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
   constexpr double kLookAhead = 15.0;    // m beyond the comfortable stopping distance
   constexpr double kLineMargin = 1.0;    // m: the gap the controllers keep to a leader stops them short of the line
   const auto& spans = reference_.spans;
-  size_t k = 0;
-  while (k + 1 < spans.size() && spans[k].s1 <= s_front) ++k;
+  const size_t k = static_cast<size_t>(&reference_.SpanAt(s_front) - spans.data());
   const LaneSpan& here = spans[k];
   if (here.internal || k + 1 >= spans.size()) return INFINITY;
   const double d = here.s1 - s_front;

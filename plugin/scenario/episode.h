@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "plugin/scenario/net_file.h"
+#include "plugin/scenario/sumo_net.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
@@ -105,6 +106,7 @@ class Episode {
   NetFile net_;
   RouteReference reference_;
   GeneratedTraffic traffic_;
+  SumoNet sumo_net_;
   std::unique_ptr<StateBuilder> builder_;
   std::unique_ptr<VehicleModel> vehicle_;
   std::unique_ptr<PathMatcher> other_matcher_;

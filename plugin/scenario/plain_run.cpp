@@ -6,12 +6,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace ft {
 
 std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed,
-                                       const std::filesystem::path& generated_routes) {
-  std::vector<std::string> args{"--net-file", scenario.net.string()};
+                                       const std::filesystem::path& generated_routes,
+                                       const std::filesystem::path& sumo_net) {
+  std::vector<std::string> args{"--net-file", sumo_net.empty() ? scenario.net.string() : sumo_net.string()};
   std::string files;
   for (const auto& r : scenario.routes) files += (files.empty() ? "" : ",") + r.string();
   if (!generated_routes.empty()) files += (files.empty() ? "" : ",") + generated_routes.string();
@@ -46,6 +48,19 @@ void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::
 double TrafficHorizon(const Scenario& scenario, double route_length, double speed) {
   if (scenario.duration) return *scenario.duration;
   return std::min(Scenario::kMaxDuration, 3.0 * route_length / std::max(speed, 1.0) + 120.0);
+}
+
+double EgoSpeedFactor(const RouteReference& reference, const NetFile& net, double max_speed) {
+  double slowest = std::numeric_limits<double>::infinity();
+  for (const LaneSpan& span : reference.spans) {
+    if (span.internal) continue;  // junction lanes are short and the ego slows for their curves anyway
+    const NetEdge* edge = net.FindEdge(span.edge_id);
+    if (edge == nullptr || span.lane_index >= static_cast<int>(edge->lanes.size())) continue;
+    const double limit = edge->lanes[static_cast<size_t>(span.lane_index)].speed;
+    if (limit > 0) slowest = std::min(slowest, limit);
+  }
+  if (!std::isfinite(slowest)) return 1.2;
+  return std::max(1.2, 1.2 * max_speed / slowest);
 }
 
 PlainRunSummary RunPlain(Session& session, const Scenario& scenario_in, std::uint64_t seed) {

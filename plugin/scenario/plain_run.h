@@ -7,15 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "plugin/scenario/net_file.h"
+#include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
 
 namespace ft {
 
 /// SUMO options for `scenario` with `seed`: net, routes (and `generated_routes` when not empty), step
-/// length, seed, collision settings, then the scenario's own sumo_args.
+/// length, seed, collision settings, then the scenario's own sumo_args. `sumo_net` (when not empty) is the
+/// net file SUMO loads instead of the scenario's (its thinned copy, SumoNet).
 std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t seed,
-                                       const std::filesystem::path& generated_routes = {});
+                                       const std::filesystem::path& generated_routes = {},
+                                       const std::filesystem::path& sumo_net = {});
 
 /// A scenario's generated background traffic (`traffic:`): a temporary route file, rewritten for each
 /// seed and removed with this object (SUMO reads route files lazily, so it must outlive the run).
@@ -39,6 +43,13 @@ class GeneratedTraffic {
 /// How long generated traffic must last: the scenario's duration, or (none given) three times the time
 /// to drive `route_length` m at `speed`, plus two minutes.
 double TrafficHorizon(const Scenario& scenario, double route_length, double speed);
+
+/// The speed factor for the remote-controlled ego's vType: SUMO clamps the speed it implies for the ego to
+/// the lane limit times this, so it must cover `max_speed` on the slowest normal lane of the route (20%
+/// margin, at least 1.2). No larger: SUMO sizes every lane-change follower search by the fastest
+/// vehicle's factor (MSLane::getMaximumBrakeDist), and a factor of 10 made that search 1 km long on
+/// every lane, 10x the bare step on real nets.
+double EgoSpeedFactor(const RouteReference& reference, const NetFile& net, double max_speed);
 
 struct PlainRunSummary {
   long steps = 0;

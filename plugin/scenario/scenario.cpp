@@ -187,6 +187,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
   s.duration = top.Number("duration", 0.001, 86400.0);
   s.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
   s.lateral_resolution = top.Number("lateral_resolution", 0.0, 10.0).value_or(s.lateral_resolution);
+  s.sumo_shape_tolerance = top.Number("sumo_shape_tolerance", 0.0, 1.0).value_or(s.sumo_shape_tolerance);
   s.max_sumo_warnings = top.Integer("max_sumo_warnings", 0, 1000000000).value_or(s.max_sumo_warnings);
   if (auto args = top.StringList("sumo_args")) {
     for (const std::string& arg : *args) {

@@ -41,6 +41,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   long max_sumo_warnings = 1000;  ///< a run stops (exit 3) when SUMO prints more; 0 = no limit
   double lateral_resolution = 0.8;  ///< m, SUMO's sublane model (neighbours see a straddling ego); 0 = off
+  double sumo_shape_tolerance = 0.02;  ///< m: SUMO loads the net with lane shapes thinned to this (SumoNet); 0 = as is
   std::vector<std::string> sumo_args;
   std::vector<Criterion> criteria;  ///< for `frenettrack test`
   std::string controller;           ///< the controller under test ("" = the command's default)

@@ -52,7 +52,7 @@ struct VehicleTypeSpec {
   std::string id;
   double length = 4.5, width = 1.8, min_gap = 2.5;
   double max_speed = 70.0;     ///< m/s; high so SUMO never clamps the remote-controlled ego
-  double speed_factor = 10.0;  ///< likewise
+  double speed_factor = 1.0;  ///< times the lane limit; a remote-controlled ego needs more (EgoSpeedFactor)
   std::string color = "255,40,40";
 };
 

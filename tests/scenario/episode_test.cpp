@@ -213,6 +213,30 @@ TEST(Episode, ResetReproducesTheEpisode) {
   EXPECT_EQ(a.metrics.mean_speed_mps, b.metrics.mean_speed_mps);
 }
 
+// SUMO loads the mountain road with its lane shapes thinned (a point every metre -> a few per curve); it
+// must still see the ego where it is, and the run must be the one on the net as written.
+TEST(Episode, ThinnedNetKeepsTheEgoWhereItIs) {
+  Scenario thin = Bundled("mountain.yaml");
+  Scenario as_is = thin;
+  as_is.sumo_shape_tolerance = 0.0;
+  ASSERT_GT(thin.sumo_shape_tolerance, 0.0);
+  auto session = CreateSession(Backend::kLibsumo);
+  auto controller = Classic("pure_pursuit", thin);
+  Episode a(*session, thin, EpisodeOptions{});
+  const RunOutcome ra = RunEpisode(a, *controller, 3);
+  Episode b(*session, as_is, EpisodeOptions{});
+  const RunOutcome rb = RunEpisode(b, *controller, 3);
+  for (const RunOutcome* r : {&ra, &rb}) {
+    EXPECT_TRUE(r->metrics.completed);
+    EXPECT_EQ(r->metrics.collisions, 0);
+    EXPECT_EQ(r->metrics.ego_jumps, 0);
+  }
+  // SUMO's lane position of the ego against the truth: the thinned lanes are within 2 cm of the real ones.
+  EXPECT_LT(ra.metrics.sumo_s_max_error_m, rb.metrics.sumo_s_max_error_m + 0.05);
+  EXPECT_NEAR(ra.metrics.lateral_rmse_m, rb.metrics.lateral_rmse_m, 0.005);
+  EXPECT_EQ(ra.metrics.steps, rb.metrics.steps);
+}
+
 // Children of this process named `name`, zombies included.
 int ChildrenNamed(const std::string& name) {
   int n = 0;
