@@ -46,6 +46,7 @@ struct BenchCosimOptions {
   std::string controller = "pure_pursuit";
   int repeats = 5;
   std::string python;  ///< a python3 with SUMO's libsumo bindings: also time scripts/bench/peer_loop.py
+  std::vector<long> traffic;  ///< background vehicles per row (the scenario's own traffic replaced); empty = one row
 };
 
 /// The co-simulation loop against a bare SUMO run of the same scenario, libsumo and libtraci.

@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "plugin/app/bench.h"
 #include "plugin/app/cli.h"
@@ -21,9 +22,11 @@ struct CosimTiming {
   double step_us = 0.0, control_us = 0.0;
   long steps = 0;
   double round_trips_per_step = 0.0;
+  double mean_running = 0.0;  ///< vehicles in the net, mean over the steps
 };
 
-CosimTiming TimeCosim(Backend backend, const Scenario& s, const std::string& controller_name, int repeats) {
+CosimTiming TimeCosim(Backend backend, const Scenario& s, const std::string& controller_name, int repeats,
+                      long max_steps = std::numeric_limits<long>::max()) {
   auto session = CreateSession(backend);
   Episode episode(*session, s, EpisodeOptions{});
   auto controller = MakeController(controller_name, ControllerConfig{s.ego.vehicle, s.ego.actuator});
@@ -35,8 +38,9 @@ CosimTiming TimeCosim(Backend backend, const Scenario& s, const std::string& con
     const long trips0 = session->RoundTrips();
     const auto t0 = std::chrono::steady_clock::now();
     long n = 0;
-    while (!step.terminated && !step.truncated) {
+    while (!step.terminated && !step.truncated && n < max_steps) {
       step = episode.Step(controller->Act(step.state));
+      t.mean_running += session->RunningVehicles();  // the bare loop reads it too
       ++n;
     }
     total += Seconds(t0);
@@ -47,26 +51,89 @@ CosimTiming TimeCosim(Backend backend, const Scenario& s, const std::string& con
   session->Close();
   t.step_us = 1e6 * total / static_cast<double>(t.steps);
   t.control_us /= repeats;
+  t.mean_running /= static_cast<double>(t.steps);
   return t;
+}
+
+// Mean bare SUMO step (us) of `s` with the ego as a plain SUMO car, `steps` steps per run.
+double TimeBare(const Scenario& s, long steps, int repeats, double* mean_running) {
+  Scenario bare_s = s;
+  bare_s.duration = static_cast<double>(steps) * s.step_length;
+  auto session = CreateSession(Backend::kLibsumo);
+  double total = 0.0, running = 0.0;
+  long n = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const PlainRunSummary p = RunPlain(*session, bare_s, s.seed);
+    total += p.loop_time_s;
+    n += p.steps;
+    running += p.mean_running * static_cast<double>(p.steps);
+  }
+  session->Close();
+  if (mean_running != nullptr) *mean_running = running / static_cast<double>(n);
+  return 1e6 * total / static_cast<double>(n);
+}
+
+double PassengerLaneKm(const NetFile& net) {
+  double m = 0.0;
+  for (const NetEdge* e : net.NormalEdges()) {
+    for (const NetLane& lane : e->lanes) {
+      if (lane.Allows("passenger")) m += lane.length;
+    }
+  }
+  return m / 1000.0;
+}
+
+// One row per traffic level: the scenario's background traffic replaced by `n` generated vehicles.
+nlohmann::json BenchCosimTraffic(const BenchCosimOptions& o, const Scenario& base) {
+  // SUMO's own step grows to tens of ms with thousands of vehicles (the sublane model): fewer steps there.
+  const auto max_steps = [](long vehicles) -> long { return vehicles >= 5000 ? 150 : vehicles >= 1000 ? 300 : 1000; };
+  const NetFile net = NetFile::Load(base.net);
+  const double lane_km = PassengerLaneKm(net);
+  if (lane_km <= 0) throw InputError(base.file.string() + ": net: no lane a passenger car may use, so no traffic to add");
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("bench cosim --traffic: %s (%.1f passenger lane-km), controller %s (loading excluded)\n",
+              base.file.c_str(), lane_km, o.controller.c_str());
+  std::printf("  %8s %9s %13s %15s %9s %7s %5s\n", "traffic", "vehicles", "bare_step_us", "cosim_step_us", "overhead",
+              "steps", "runs");
+  for (const long n : o.traffic) {
+    Scenario s = base;
+    s.routes.clear();
+    s.traffic.reset();
+    if (n > 0) s.traffic = TrafficSpec{static_cast<double>(n) / lane_km};
+    const int repeats = n >= 1000 ? 1 : 3;
+    const CosimTiming cosim = TimeCosim(Backend::kLibsumo, s, o.controller, repeats, max_steps(n));
+    double bare_running = 0.0;
+    const double bare_us = TimeBare(s, cosim.steps / repeats, repeats, &bare_running);
+    nlohmann::json row;
+    row["traffic"] = n;
+    row["vehicles"] = cosim.mean_running;
+    row["bare_vehicles"] = bare_running;
+    row["steps"] = cosim.steps / repeats;
+    row["bare_step_us"] = bare_us;
+    row["cosim_step_us"] = cosim.step_us;
+    row["cosim_control_step_us"] = cosim.control_us;
+    row["overhead_ratio"] = cosim.step_us / bare_us;
+    rows.push_back(row);
+    std::printf("  %8ld %9.0f %13.1f %15.1f %9.2f %7ld %5d\n", n, cosim.mean_running, bare_us, cosim.step_us,
+                cosim.step_us / bare_us, cosim.steps / repeats, repeats);
+    std::fflush(stdout);
+  }
+  nlohmann::json out;
+  out["scenario"] = base.file.string();
+  out["controller"] = o.controller;
+  out["passenger_lane_km"] = lane_km;
+  out["rows"] = rows;
+  return out;
 }
 
 }  // namespace
 
 nlohmann::json BenchCosim(const BenchCosimOptions& o) {
   const Scenario s = Scenario::Load(o.scenario);
+  if (!o.traffic.empty()) return BenchCosimTraffic(o, s);
   // Bare: the same scenario and ego route, the ego driven by SUMO itself; as many steps as the co-simulation.
   const CosimTiming cosim = TimeCosim(Backend::kLibsumo, s, o.controller, o.repeats);
-  Scenario bare_s = s;
-  bare_s.duration = static_cast<double>(cosim.steps / o.repeats) * s.step_length;
-  auto session = CreateSession(Backend::kLibsumo);
-  double bare_total = 0.0;
-  long bare_steps = 0;
-  for (int r = 0; r < o.repeats; ++r) {
-    const PlainRunSummary p = RunPlain(*session, bare_s, s.seed);
-    bare_total += p.loop_time_s;
-    bare_steps += p.steps;
-  }
-  session->Close();
+  const double bare_us = TimeBare(s, cosim.steps / o.repeats, o.repeats, nullptr);
   const CosimTiming traci = TimeCosim(Backend::kTraci, s, o.controller, 1);
   double python_us = 0.0;
   if (!o.python.empty()) {
@@ -75,7 +142,6 @@ nlohmann::json BenchCosim(const BenchCosimOptions& o) {
     const std::string cmd = o.python + " " + script + " " + s.file.string() + " " + std::to_string(o.repeats);
     python_us = RunJsonCommand(cmd, "bench cosim --python")["python_step_us"].get<double>();
   }
-  const double bare_us = 1e6 * bare_total / static_cast<double>(bare_steps);
 
   nlohmann::json out;
   out["scenario"] = s.file.string();

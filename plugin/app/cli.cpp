@@ -338,6 +338,10 @@ int RunCli(int argc, char** argv) {
   cmd_bench->add_option("--torch", bench_ddpg.torch, "ddpg: also time the PyTorch script with this python3");
   cmd_bench->add_option("--python", bench_python,
                         "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
+  std::vector<long> bench_traffic;
+  cmd_bench->add_option("--traffic", bench_traffic,
+                        "cosim: background vehicles per row, comma-separated (e.g. 0,100,1000,5000), replacing the scenario's")
+      ->delimiter(',')->check(CLI::Range(0L, 100000L));
   BenchSoakOptions bench_soak;
   cmd_bench->add_option("--episodes", bench_soak.episodes, "soak: episode resets (default 1000)")
       ->check(CLI::Range(200, 1000000));
@@ -358,6 +362,8 @@ int RunCli(int argc, char** argv) {
         co.scenario = bench_args.empty() ? BundledFile("scenarios/default.yaml").string() : bench_args[0];
         if (bench_track.controllers.size() == 1) co.controller = bench_track.controllers[0];
         co.python = bench_python;
+        co.traffic = bench_traffic;
+        if (!co.traffic.empty() && !co.python.empty()) throw InputError("bench cosim: --traffic and --python do not go together");
         result = BenchCosim(co);
       } else if (bench_kind == "ddpg") {
         if (!bench_args.empty()) throw InputError("bench ddpg: takes no positional arguments");

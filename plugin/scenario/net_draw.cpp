@@ -192,7 +192,7 @@ long WriteTraffic(const NetFile& net, const TrafficSpec& spec, std::uint64_t see
   const auto trip = [&]() {
     for (int attempt = 0; attempt < 50; ++attempt) {
       std::vector<int> r = g.Walk(rng, 200.0 + 1300.0 * Uniform(rng), false, true);
-      if (!r.empty()) return r;
+      if (!r.empty() && g.nodes()[static_cast<size_t>(r.front())].edge->id != spec.keep_clear) return r;
     }
     return std::vector<int>{};
   };

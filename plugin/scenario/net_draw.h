@@ -19,7 +19,10 @@ struct RandomRouteSpec {
 };
 
 struct TrafficSpec {
+  TrafficSpec() = default;
+  explicit TrafficSpec(double vehicles_per_lane_km) : density(vehicles_per_lane_km) {}
   double density = 20.0;  ///< vehicles per km of passenger lane, kept up by arrivals through the run
+  std::string keep_clear;  ///< an edge no generated vehicle departs on (the ego's first: it is inserted there)
 };
 
 /// The rightmost lane of `edge` that `vclass` may use; 0 when none says so.

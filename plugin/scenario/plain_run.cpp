@@ -42,7 +42,10 @@ void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::
     path_ = std::filesystem::temp_directory_path() /
             ("frenettrack-traffic-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".rou.xml");
   }
-  vehicles_ = WriteTraffic(net, *scenario.traffic, seed, horizon, path_);
+  TrafficSpec spec = *scenario.traffic;
+  // Dense traffic would otherwise fill the ego's departure edge before it is inserted (it waits for room).
+  if (!scenario.ego.route.empty()) spec.keep_clear = scenario.ego.route.front();
+  vehicles_ = WriteTraffic(net, spec, seed, horizon, path_);
 }
 
 double TrafficHorizon(const Scenario& scenario, double route_length, double speed) {
@@ -100,7 +103,9 @@ PlainRunSummary RunPlain(Session& session, const Scenario& scenario_in, std::uin
     session.Step();
     ++summary.steps;
     summary.vehicles_departed += session.DepartedThisStep();
-    summary.max_running = std::max(summary.max_running, session.RunningVehicles());
+    const int running = session.RunningVehicles();
+    summary.max_running = std::max(summary.max_running, running);
+    summary.mean_running += running;
     const auto arrived = session.ArrivedThisStep();
     if (std::find(arrived.begin(), arrived.end(), "ego") != arrived.end()) {
       summary.ego_arrived = true;
@@ -109,6 +114,7 @@ PlainRunSummary RunPlain(Session& session, const Scenario& scenario_in, std::uin
     }
   }
   summary.loop_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  if (summary.steps > 0) summary.mean_running /= static_cast<double>(summary.steps);
   summary.sim_time_s = session.Time() - t0;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

@@ -58,6 +58,7 @@ struct PlainRunSummary {
   double loop_time_s = 0.0;  ///< the stepping loop alone
   long vehicles_departed = 0;  ///< including the ego
   int max_running = 0;
+  double mean_running = 0.0;  ///< vehicles in the net, mean over the steps
   bool ego_arrived = false;
   double ego_arrival_s = 0.0;
   std::string sumo_version;

@@ -3,6 +3,9 @@
 #include "plugin/scenario/net_draw.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
 #include <pugixml.hpp>
 
 #include <filesystem>
@@ -130,6 +133,34 @@ TEST(NetDraw, TrafficFileIsValidDenseAsAskedAndFollowsTheSeed) {
   EXPECT_NEAR(static_cast<double>(at_start), 4.0 * lane_km, 0.05 * 4.0 * lane_km + 2);
   EXPECT_GT(total, at_start);      // arrivals keep coming
   EXPECT_LT(last_depart, 300.0);   // up to the horizon only
+}
+
+// The ego's first edge gets no generated departures, so dense traffic cannot keep it from being inserted.
+TEST(NetDraw, TrafficKeepsTheEgosFirstEdgeClear) {
+  const NetFile net = NetFile::Load(kAcosta);
+  TempDir dir;
+  const auto first_edges = [&](const std::string& keep_clear) {
+    TrafficSpec spec{30.0};
+    spec.keep_clear = keep_clear;
+    WriteTraffic(net, spec, 5, 100.0, dir.path() / "t.rou.xml");
+    pugi::xml_document doc;
+    EXPECT_TRUE(doc.load_file((dir.path() / "t.rou.xml").c_str()));
+    std::map<std::string, int> count;
+    for (const pugi::xml_node v : doc.child("routes").children("vehicle")) {
+      const std::string list = v.child("route").attribute("edges").value();
+      ++count[list.substr(0, list.find(' '))];
+    }
+    return count;
+  };
+  const auto without = first_edges("");
+  ASSERT_FALSE(without.empty());
+  // The busiest start edge of a free draw, kept clear.
+  const auto busiest = std::max_element(without.begin(), without.end(),
+                                        [](const auto& a, const auto& b) { return a.second < b.second; });
+  ASSERT_GT(busiest->second, 3);
+  const auto with = first_edges(busiest->first);
+  EXPECT_EQ(with.count(busiest->first), 0u);
+  EXPECT_GT(with.size(), without.size() / 2);
 }
 
 TEST(NetDraw, BadRandomRouteAndTrafficKeysAreClearErrors) {

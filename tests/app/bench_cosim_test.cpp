@@ -1,0 +1,65 @@
+// `frenettrack bench cosim`: the co-simulation step against SUMO's own, in real SUMO (headless).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/common/test_util.h"
+
+namespace ft::test {
+namespace {
+
+nlohmann::json ReadJson(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(BenchCosim, TrafficRowsReplaceTheScenariosTrafficWithAsManyVehicles) {
+  TempDir dir;
+  const auto json = dir.path() / "traffic.json";
+  const std::string scenario = (SourceDir() / "scenarios/mountain.yaml").string();
+  const CommandResult r =
+      RunFrenettrack("bench cosim " + scenario + " --traffic 0,30 --controllers pure_pursuit --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = ReadJson(json);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  const nlohmann::json& empty = j["rows"][0];
+  const nlohmann::json& busy = j["rows"][1];
+  EXPECT_EQ(empty["traffic"].get<long>(), 0);
+  EXPECT_EQ(busy["traffic"].get<long>(), 30);
+  // Empty: the ego alone (the scenario's own flows are gone). Busy: about the 30 asked for, plus the ego.
+  EXPECT_NEAR(empty["vehicles"].get<double>(), 1.0, 0.05);
+  EXPECT_GT(busy["vehicles"].get<double>(), 15.0);
+  EXPECT_LT(busy["vehicles"].get<double>(), 45.0);
+  for (const nlohmann::json& row : j["rows"]) {
+    EXPECT_GT(row["bare_step_us"].get<double>(), 0.0);
+    EXPECT_GT(row["cosim_step_us"].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(row["overhead_ratio"].get<double>(),
+                     row["cosim_step_us"].get<double>() / row["bare_step_us"].get<double>());
+    EXPECT_GT(row["steps"].get<long>(), 100);
+  }
+  EXPECT_NE(r.out.find("bare_step_us"), std::string::npos) << r.out;
+}
+
+TEST(BenchCosim, OneRowWritesTheInterfaceFields) {
+  TempDir dir;
+  const auto json = dir.path() / "cosim.json";
+  const CommandResult r = RunFrenettrack("bench cosim " + (SourceDir() / "scenarios/mountain.yaml").string() +
+                                         " --controllers pure_pursuit --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = ReadJson(json);
+  for (const char* key : {"bare_step_us", "cosim_step_us", "traci_cosim_step_us", "overhead_ratio"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  }
+}
+
+TEST(BenchCosim, TrafficWithThePythonLoopIsAUsageError) {
+  const CommandResult r = RunFrenettrack("bench cosim --traffic 0 --python /usr/bin/python3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--traffic and --python"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ft::test
