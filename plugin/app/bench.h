@@ -46,6 +46,7 @@ struct BenchCosimOptions {
   std::string controller = "pure_pursuit";
   int repeats = 5;
   std::string python;  ///< a python3 with SUMO's libsumo bindings: also time scripts/bench/peer_loop.py
+  std::vector<int> egos;  ///< egos sharing one SUMO, per row (ego steps per second); empty = one ego
   std::vector<long> traffic;  ///< background vehicles per row (the scenario's own traffic replaced); empty = one row
 };
 

@@ -6,6 +6,7 @@
 #include "plugin/app/cli.h"
 #include "policy/common/errors.h"
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/fleet.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/scenario.h"
 #include "policy/controller_factory.h"
@@ -126,11 +127,62 @@ nlohmann::json BenchCosimTraffic(const BenchCosimOptions& o, const Scenario& bas
   return out;
 }
 
+// One row per fleet size: ego steps per second with that many egos sharing one SUMO.
+nlohmann::json BenchCosimEgos(const BenchCosimOptions& o, const Scenario& s) {
+  constexpr long kSteps = 600;  // SUMO steps per row (60 s simulated at 0.1 s)
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("bench cosim --egos: %s, controller %s, %ld SUMO steps per row (loading excluded)\n", s.file.c_str(),
+              o.controller.c_str(), kSteps);
+  std::printf("  %5s %10s %14s %16s %8s %9s %10s\n", "egos", "ego_steps", "sumo_step_us", "ego_steps_per_s",
+              "speedup", "episodes", "collisions");
+  double one = 0.0;
+  for (const int n : o.egos) {
+    auto session = CreateSession(Backend::kLibsumo);
+    Fleet fleet(*session, s, n, EpisodeOptions{});
+    std::vector<std::unique_ptr<Controller>> controllers;
+    for (int i = 0; i < n; ++i) controllers.push_back(MakeController(o.controller, ControllerConfig{s.ego.vehicle, s.ego.actuator}));
+    std::vector<FleetObservation> obs = fleet.Reset(s.seed);
+    std::vector<ControlAction> actions(static_cast<size_t>(n));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < kSteps; ++k) {
+      for (size_t i = 0; i < obs.size(); ++i) {
+        if (obs[i].ended) controllers[i]->Reset();
+        if (obs[i].driving) actions[i] = controllers[i]->Act(obs[i].step.state);
+      }
+      obs = fleet.Step(actions);
+    }
+    const double wall = Seconds(t0);
+    long collisions = 0;
+    for (const Metrics& m : fleet.finished()) collisions += m.collisions + m.insertion_collisions;
+    session->Close();
+    const double rate = static_cast<double>(fleet.ego_steps()) / wall;
+    if (one == 0.0) one = rate / n;  // the first row's rate per ego
+    nlohmann::json row;
+    row["egos"] = n;
+    row["sumo_steps"] = kSteps;
+    row["ego_steps"] = fleet.ego_steps();
+    row["sumo_step_us"] = 1e6 * wall / static_cast<double>(kSteps);
+    row["ego_steps_per_s"] = rate;
+    row["episodes_ended"] = static_cast<long>(fleet.finished().size());
+    row["collisions"] = collisions;
+    rows.push_back(row);
+    std::printf("  %5d %10ld %14.1f %16.0f %8.2f %9zu %10ld\n", n, fleet.ego_steps(), 1e6 * wall / kSteps, rate,
+                rate / (one * static_cast<double>(o.egos.front())), fleet.finished().size(), collisions);
+    std::fflush(stdout);
+  }
+  nlohmann::json out;
+  out["scenario"] = s.file.string();
+  out["controller"] = o.controller;
+  out["rows"] = rows;
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json BenchCosim(const BenchCosimOptions& o) {
   const Scenario s = Scenario::Load(o.scenario);
   if (!o.traffic.empty()) return BenchCosimTraffic(o, s);
+  if (!o.egos.empty()) return BenchCosimEgos(o, s);
   // Bare: the same scenario and ego route, the ego driven by SUMO itself; as many steps as the co-simulation.
   const CosimTiming cosim = TimeCosim(Backend::kLibsumo, s, o.controller, o.repeats);
   const double bare_us = TimeBare(s, cosim.steps / o.repeats, o.repeats, nullptr);

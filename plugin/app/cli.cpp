@@ -342,6 +342,9 @@ int RunCli(int argc, char** argv) {
   cmd_bench->add_option("--traffic", bench_traffic,
                         "cosim: background vehicles per row, comma-separated (e.g. 0,100,1000,5000), replacing the scenario's")
       ->delimiter(',')->check(CLI::Range(0L, 100000L));
+  std::vector<int> bench_egos;
+  cmd_bench->add_option("--egos", bench_egos, "cosim: egos sharing one SUMO per row, comma-separated (e.g. 1,16)")
+      ->delimiter(',')->check(CLI::Range(1, 256));
   BenchSoakOptions bench_soak;
   cmd_bench->add_option("--episodes", bench_soak.episodes, "soak: episode resets (default 1000)")
       ->check(CLI::Range(200, 1000000));
@@ -363,6 +366,8 @@ int RunCli(int argc, char** argv) {
         if (bench_track.controllers.size() == 1) co.controller = bench_track.controllers[0];
         co.python = bench_python;
         co.traffic = bench_traffic;
+        co.egos = bench_egos;
+        if (!co.traffic.empty() && !co.egos.empty()) throw InputError("bench cosim: --traffic and --egos do not go together");
         if (!co.traffic.empty() && !co.python.empty()) throw InputError("bench cosim: --traffic and --python do not go together");
         result = BenchCosim(co);
       } else if (bench_kind == "ddpg") {

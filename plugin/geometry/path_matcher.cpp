@@ -101,7 +101,16 @@ bool PathMatcher::CloserExists(const Eigen::Vector2d& p, double d) const {
   // means a genuinely nearer leg, not the same curve sampled at other points (a second lap).
   const double margin = chord_sagitta_ + 1e-6;
   if (!(d > margin) || !p.allFinite()) return false;
-  const double limit2 = (d - margin) * (d - margin);
+  return ChordWithin(p, d - margin);
+}
+
+bool PathMatcher::Within(const Eigen::Vector2d& p, double d) const {
+  if (!p.allFinite()) return false;
+  return ChordWithin(p, d + chord_sagitta_ + 1e-6);  // the curve may bulge past its chords by the sagitta
+}
+
+bool PathMatcher::ChordWithin(const Eigen::Vector2d& p, double d) const {
+  const double limit2 = d * d;
   const double reach = d + line_->span_length();  // a segment may reach out of its midpoint's cell
   // Clamped as doubles: a point far off the grid must not overflow the cell index.
   const auto cell = [&](double v, double origin, int n) {

@@ -48,6 +48,10 @@ class PathMatcher {
   /// Newton projection from `s0`; returns false when it did not converge.
   bool Project(const Eigen::Vector2d& p, double s0, double* s) const;
 
+  /// True when some part of the line passes within `d` m of `p` (a grid lookup within d: cheap when no
+  /// part does, so a vehicle far from the route needs no matching at all).
+  bool Within(const Eigen::Vector2d& p, double d) const;
+
   const ReferenceLine& line() const { return *line_; }
 
  private:
@@ -56,6 +60,8 @@ class PathMatcher {
   /// True when some part of the line is clearly nearer to `p` than `d` (a grid lookup within d only, so
   /// it is cheap for the small offsets of a tracked vehicle).
   bool CloserExists(const Eigen::Vector2d& p, double d) const;
+  /// True when a chord of the sampled line lies strictly within `d` of `p`.
+  bool ChordWithin(const Eigen::Vector2d& p, double d) const;
   /// Squared distance from `p` to the chord between samples k and k+1; `w` in [0, 1] along it.
   double SegmentDistance2(int k, const Eigen::Vector2d& p, double* w) const;
 

@@ -60,28 +60,59 @@ void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
   vehicle_ = std::make_unique<VehicleModel>(options_.model, scenario_.ego.vehicle, actuator_);
 }
 
-EpisodeStep Episode::Reset(std::uint64_t seed) {
-  wall0_ = Now();
-  seed_ = seed;
+void Episode::DrawRoute(std::uint64_t seed) {
   if (scenario_.ego.random_route && scenario_.route_seed != seed) {
     scenario_.ResolveRoute(net_, seed);  // a fresh route per seed
     BuildReference();
   }
+}
+
+EpisodeStep Episode::Reset(std::uint64_t seed) {
+  if (options_.shared) throw RuntimeFailure("Episode::Reset on a shared simulation: use Insert");
+  wall0_ = Now();
+  seed_ = seed;
+  DrawRoute(seed);
   traffic_.Write(scenario_, net_, seed, TrafficHorizon(scenario_, reference_.line.length(), speed_));
   std::vector<std::string> args =
       BuildSumoArgs(scenario_, seed, traffic_.path(), sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance));
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
   session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
-  const EgoSpec& ego = scenario_.ego;
-  window_start_ = 0;
-  session_.AddRoute("ft_ego_route", RouteWindow(0));
-  VehicleTypeSpec type;
-  type.id = "ft_ego_type";
-  type.length = ego.vehicle.length;
-  type.width = ego.vehicle.width;
+  vid_ = options_.ego_id;
+  VehicleTypeSpec type = EgoType("ft_ego_type");
   type.speed_factor = EgoSpeedFactor(reference_, net_, speed_);
   session_.AddVehicleType(type);
+  AddEgo("ft_ego_route", type.id);
+  const EgoSpec& ego = scenario_.ego;
+  const double t_add = session_.Time();
+  const double t_sumo = Now();
+  for (;;) {
+    session_.Step();
+    if (session_.HasVehicle(vid_)) break;
+    if (session_.Time() - t_add >= scenario_.EffectiveDuration() - 1e-9) {
+      throw RuntimeFailure(scenario_.file.string() + ": the ego could not be inserted on edge '" + ego.route.front() +
+                           "' lane " + std::to_string(ego.lane) + " at " + std::to_string(ego.depart_pos) +
+                           " m within the scenario's " + std::to_string(scenario_.EffectiveDuration()) +
+                           " s: traffic never left room there");
+    }
+  }
+  sumo_s_ = Now() - t_sumo;
+  insertion_wait_ = session_.Time() - t_add - scenario_.step_length;
+  return Start();
+}
+
+VehicleTypeSpec Episode::EgoType(const std::string& id) const {
+  VehicleTypeSpec type;
+  type.id = id;
+  type.length = scenario_.ego.vehicle.length;
+  type.width = scenario_.ego.vehicle.width;
+  return type;
+}
+
+void Episode::AddEgo(const std::string& route_id, const std::string& type_id) {
+  const EgoSpec& ego = scenario_.ego;
+  window_start_ = 0;
+  session_.AddRoute(route_id, RouteWindow(0));
 
   // Rear axle on the reference, the front bumper at depart_pos, aligned, at the desired speed (capped).
   const VehicleParams& vp = ego.vehicle;
@@ -99,37 +130,30 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   vs.v = probe.v_ref;
   vehicle_->Reset(vs);
   builder_->Reset(s0);
+  start_s_ = s0;
+  start_state_ = vs;
 
   // SUMO inserts the ego itself, where and when there is room at the departure position for its speed (it
   // checks the leader and the follower); placing it by moveToXY first would force it in on top of a car.
   // Where the rear axle had to move up to the line's start (depart_pos shorter than the car), SUMO inserts
   // the front bumper where the ego really is, not a few metres behind it.
   const double depart = ego.depart_pos + std::max(0.0, front - reference_.start_s);
-  session_.AddVehicle(options_.ego_id, "ft_ego_route", type.id, ego.lane, depart, vs.v);
-  session_.SetSpeedMode(options_.ego_id, 0);
-  session_.SetLaneChangeMode(options_.ego_id, 0);
-  const double t_add = session_.Time();
-  const double t_sumo = Now();
-  for (;;) {
-    session_.Step();
-    if (session_.HasVehicle(options_.ego_id)) break;
-    if (session_.Time() - t_add >= scenario_.EffectiveDuration() - 1e-9) {
-      throw RuntimeFailure(scenario_.file.string() + ": the ego could not be inserted on edge '" + ego.route.front() +
-                           "' lane " + std::to_string(ego.lane) + " at " + std::to_string(ego.depart_pos) +
-                           " m within the scenario's " + std::to_string(scenario_.EffectiveDuration()) +
-                           " s: traffic never left room there");
-    }
-  }
-  sumo_s_ = Now() - t_sumo;
-  insertion_wait_ = session_.Time() - t_add - scenario_.step_length;
-  session_.SubscribeNearby(options_.ego_id, options_.neighbour_range);
+  session_.AddVehicle(vid_, route_id, type_id, ego.lane, depart, vs.v);
+  session_.SetSpeedMode(vid_, 0);
+  session_.SetLaneChangeMode(vid_, 0);
+}
+
+EpisodeStep Episode::Start() {
+  VehicleState vs = start_state_;
+  const double s0 = start_s_;
+  session_.SubscribeNearby(vid_, options_.neighbour_range);
   other_hints_.clear();
   if (options_.gui) {
     std::vector<std::pair<double, double>> shape;
     const ReferenceLine& line = reference_.line;
     for (double d = 0.0; d <= line.length(); d += 2.0) shape.emplace_back(line.At(d).x, line.At(d).y);
     session_.AddPolygon("ft_reference", shape, "0,120,255", 0.4);
-    session_.GuiTrack(options_.ego_id);
+    session_.GuiTrack(vid_);
     session_.GuiZoom(600.0);
   }
   t0_ = session_.Time();
@@ -158,12 +182,41 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
     if (v_safe < vs.v) {
       vs.v = v_safe;
       vehicle_->Reset(vs);
-      session_.SetPreviousSpeed(options_.ego_id, vs.v, 0.0);
+      session_.SetPreviousSpeed(vid_, vs.v, 0.0);
       builder_->Reset(s0);
       first = Observe(true);
     }
   }
   return first;
+}
+
+void Episode::Insert(std::uint64_t seed, const VehicleTypeSpec& type) {
+  if (!options_.shared) throw RuntimeFailure("Episode::Insert needs EpisodeOptions::shared (a Fleet's simulation)");
+  wall0_ = Now();
+  seed_ = seed;
+  DrawRoute(seed);
+  ++lives_;
+  vid_ = options_.ego_id + "." + std::to_string(lives_);
+  const std::string route_id = "ft_route_" + vid_;
+  AddEgo(route_id, type.id);
+  pending_ = true;
+  done_ = true;
+  insert_time_ = session_.Time();
+  sumo_s_ = 0.0;
+}
+
+bool Episode::Inserted(EpisodeStep* first) {
+  if (!pending_ || !session_.HasVehicle(vid_)) return false;
+  pending_ = false;
+  insertion_wait_ = session_.Time() - insert_time_ - scenario_.step_length;
+  *first = Start();
+  return true;
+}
+
+void Episode::Remove() {
+  if (!vid_.empty() && session_.HasVehicle(vid_)) session_.RemoveVehicle(vid_);
+  pending_ = false;
+  done_ = true;
 }
 
 void Episode::PlaceEgo() {
@@ -174,23 +227,32 @@ void Episode::PlaceEgo() {
   const LaneSpan& span = reference_.SpanAt(builder_->rear_frenet().s + front);
   // keepRoute 2 (exact position, lateral offset kept, off-road allowed) | 1 (map onto the route's edges
   // only): the ego follows its route, and SUMO's lane search over the route alone costs a third less.
-  session_.MoveToXY(options_.ego_id, span.internal ? "" : span.edge_id, span.lane_index, fx, fy, SumoAngle(s.theta),
+  session_.MoveToXY(vid_, span.internal ? "" : span.edge_id, span.lane_index, fx, fy, SumoAngle(s.theta),
                     kKeepRoute, kMoveMatchThreshold);
-  session_.SetPreviousSpeed(options_.ego_id, s.v, s.a);
+  session_.SetPreviousSpeed(vid_, s.v, s.a);
 }
 
 EpisodeStep Episode::Step(const ControlAction& action) {
+  Act(action);
+  const double c1 = Now();
+  session_.Step();
+  sumo_s_ += Now() - c1;
+  return Sense();
+}
+
+void Episode::Act(const ControlAction& action) {
   if (done_) throw RuntimeFailure("Episode::Step called after the episode ended; call Reset first");
   const double c0 = Now();
   vehicle_->Step(action, scenario_.step_length);
   prev_action_ = action;
   PlaceEgo();
-  const double c1 = Now();
-  session_.Step();
-  const double c2 = Now();
-  sumo_s_ += c2 - c1;
+  control_s_ += Now() - c0;
+}
+
+EpisodeStep Episode::Sense() {
+  const double c0 = Now();
   EpisodeStep out = Observe(false);
-  control_s_ += (c1 - c0) + (Now() - c2);
+  control_s_ += Now() - c0;
   return out;
 }
 
@@ -234,7 +296,7 @@ void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
   const LaneSpan& span = reference_.SpanAt(s_sumo);
   if (span.edge_id == self.road && span.route_index != window_start_) {
     window_start_ = span.route_index;
-    session_.SetRoute(options_.ego_id, RouteWindow(window_start_));
+    session_.SetRoute(vid_, RouteWindow(window_start_));
   }
 }
 
@@ -314,7 +376,9 @@ TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<Nearby
       mf = other_matcher_->MatchNear(front, s_lane, 5.0);
       on_route = true;
     } else {
-      // Elsewhere (crossing roads, oncoming lanes): matched by geometry, heading-gated, for the side gaps only.
+      // Elsewhere (crossing roads, oncoming lanes): matched by geometry, heading-gated, for the side gaps only;
+      // one farther from the whole line than the side lanes reach cannot be in them.
+      if (!other_matcher_->Within(front, half + span.width)) continue;
       const auto hint = other_hints_.find(v.id);
       mf = other_matcher_->Match(front, heading, hint == other_hints_.end() ? NAN : hint->second);
       other_hints_[v.id] = mf.ref.s;
@@ -349,13 +413,13 @@ EpisodeStep Episode::Observe(bool first) {
   const std::vector<std::string> arrived = first ? std::vector<std::string>() : session_.ArrivedThisStep();
   if (!first) {
     for (const std::string& id : session_.CollidingThisStep()) {
-      if (id == options_.ego_id) collision = true;
+      if (id == vid_) collision = true;
     }
   }
   // Traffic first (for the leader), then the state with it.
   TrackingState s = builder_->Build(vehicle_->state(), speed_, scenario_.step_length, prev_action_);
   NearbyVehicle self;
-  const std::vector<NearbyVehicle> nearby = session_.Nearby(options_.ego_id, &self);
+  const std::vector<NearbyVehicle> nearby = session_.Nearby(vid_, &self);
   const VehicleParams& vp = scenario_.ego.vehicle;
   const double front = vp.wheelbase + vp.front_overhang();
   if (!first) CheckEgoInSumo(self, s.s + front);
@@ -418,7 +482,7 @@ EpisodeStep Episode::Observe(bool first) {
     out.terminated = true;
     out.reason = "route end";
     completed_ = true;
-  } else if (!first && std::count(arrived.begin(), arrived.end(), options_.ego_id) > 0) {
+  } else if (!first && std::count(arrived.begin(), arrived.end(), vid_) > 0) {
     out.terminated = true;
     out.reason = "ego removed";
   } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {
@@ -429,7 +493,7 @@ EpisodeStep Episode::Observe(bool first) {
   if (options_.gui && !first) {
     // Green on the line, red at half a metre or more.
     const double e = std::min(1.0, std::abs(s.l) / 0.5);
-    session_.SetColor(options_.ego_id, static_cast<int>(255 * e), static_cast<int>(255 * (1 - e)), 0);
+    session_.SetColor(vid_, static_cast<int>(255 * e), static_cast<int>(255 * (1 - e)), 0);
   }
   return out;
 }

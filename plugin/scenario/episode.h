@@ -36,6 +36,8 @@ struct EpisodeOptions {
   std::string ego_id = "ego";
   std::vector<std::string> extra_sumo_args;  ///< e.g. --fcd-output for recordings
   bool gui = false;  ///< the session is sumo-gui's: draw the reference, follow the ego, colour it by its error
+  /// SUMO runs for a Fleet of egos: Insert() and Act()/Sense() around its steps, never Reset() (no load).
+  bool shared = false;
 };
 
 /// Background traffic seen from the ego, in its reference's Frenet frame.
@@ -70,6 +72,21 @@ class Episode {
   /// A replay step: the ego is put at `next` (a recorded state) instead of being driven by the model.
   EpisodeStep StepTo(const VehicleState& next);
 
+  // In a shared simulation (EpisodeOptions::shared), around the Fleet's SUMO steps: Act before, Sense after.
+  /// Adds the ego (SUMO id `ego_id`.N for its N-th life) on the route for `seed`, of vType `type` (already
+  /// in SUMO); SUMO inserts it when there is room, which Inserted() tells after a step.
+  void Insert(std::uint64_t seed, const VehicleTypeSpec& type);
+  /// After a SUMO step: true once SUMO has inserted the ego, with its first state in `first`.
+  bool Inserted(EpisodeStep* first);
+  bool pending() const { return pending_; }
+  /// Takes the ego out of SUMO (after its episode ended, before the next Insert).
+  void Remove();
+  void Act(const ControlAction& action);
+  EpisodeStep Sense();
+  const std::string& sumo_id() const { return vid_; }
+  /// The vType the ego uses (SUMO's copy of its default car with the ego's size).
+  VehicleTypeSpec EgoType(const std::string& id) const;
+
   const RouteReference& reference() const { return reference_; }
   const VehicleState& vehicle() const { return vehicle_->state(); }
   const FrenetState& frenet() const { return builder_->rear_frenet(); }
@@ -97,6 +114,12 @@ class Episode {
                          const TrafficContext& traffic);
   /// Builds the reference and what depends on it for the scenario's current route.
   void BuildReference();
+  /// A fresh random route (and reference) for `seed`, when the scenario draws its route.
+  void DrawRoute(std::uint64_t seed);
+  /// Adds the route window and the ego vehicle to SUMO; sets the model at the start of the route.
+  void AddEgo(const std::string& route_id, const std::string& type_id);
+  /// Once SUMO has the ego: subscriptions, counters, the first observation.
+  EpisodeStep Start();
 
   Session& session_;
   Scenario scenario_;
@@ -121,7 +144,11 @@ class Episode {
   double sumo_s_err_ = 0.0, insertion_wait_ = 0.0;
   long steps_ = 0, collisions_ = 0;
   double min_ttc_ = 1e300;
-  bool completed_ = false, done_ = false;
+  bool completed_ = false, done_ = false, pending_ = false;
+  std::string vid_;  ///< the ego's SUMO id for this life
+  long lives_ = 0;
+  double insert_time_ = 0.0, start_s_ = 0.0;
+  VehicleState start_state_;
   double t0_ = 0.0, prev_s_ = 0.0, prev_lat_ = 0.0, prev_steer_ = 0.0;
   double sumo_s_ = 0.0, control_s_ = 0.0, wall0_ = 0.0;
 };

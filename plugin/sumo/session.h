@@ -86,6 +86,8 @@ class Session {
   virtual void AddVehicle(const std::string& id, const std::string& route, const std::string& type, int lane,
                           double pos, double speed) = 0;
   virtual bool HasVehicle(const std::string& id) = 0;
+  /// Takes a vehicle out of the simulation at once (vaporised: no arrival statistics).
+  virtual void RemoveVehicle(const std::string& id) = 0;
   virtual void SetMaxSpeed(const std::string& id, double speed) = 0;
   virtual void SetSpeedMode(const std::string& id, int mode) = 0;
   virtual void SetLaneChangeMode(const std::string& id, int mode) = 0;

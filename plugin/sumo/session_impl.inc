@@ -2,6 +2,7 @@
 // `kBackend` (and FT_SESSION_TRACI for libtraci): the two libraries share one API under different namespaces, so one implementation serves both.
 
 #include <exception>
+#include <map>
 #include <sstream>
 
 #include "plugin/sumo/session.h"
@@ -29,6 +30,7 @@ class SessionImpl final : public Session {
     if (options_.server.empty()) args.insert(args.end(), {"--error-log", log_.path().string()});
     log_.Restart();
     steps_since_poll_ = 0;
+    nearby_range_.clear();
     load_args_ = args;
     if (loaded_) {
       Guard("Simulation::load", "", [&] { api::Simulation::load(args); });
@@ -136,6 +138,17 @@ class SessionImpl final : public Session {
     }
     return false;
   }
+  void RemoveVehicle(const std::string& id) override {
+    // SUMO keeps a context subscription of a removed vehicle and fails the next step on it: drop it first.
+    const auto sub = nearby_range_.find(id);
+    if (sub != nearby_range_.end()) {
+      Guard("Vehicle::unsubscribeContext", "vehicle " + id, [&] {
+        api::Vehicle::unsubscribeContext(id, libsumo::CMD_GET_VEHICLE_VARIABLE, sub->second);
+      });
+      nearby_range_.erase(sub);
+    }
+    Guard("Vehicle::remove", "vehicle " + id, [&] { api::Vehicle::remove(id, libsumo::REMOVE_VAPORIZED); });
+  }
   void SetMaxSpeed(const std::string& id, double speed) override {
     Guard("Vehicle::setMaxSpeed", "vehicle " + id, [&] { api::Vehicle::setMaxSpeed(id, speed); });
   }
@@ -174,6 +187,7 @@ class SessionImpl final : public Session {
     });
   }
   void SubscribeNearby(const std::string& ego, double range) override {
+    nearby_range_[ego] = range;
     Guard("Vehicle::subscribeContext", "vehicle " + ego, [&] {
       api::Vehicle::subscribeContext(ego, libsumo::CMD_GET_VEHICLE_VARIABLE, range,
                                      {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
@@ -391,6 +405,7 @@ class SessionImpl final : public Session {
   SumoLog log_;
   int steps_since_poll_ = 0;
   long max_warnings_ = 1000;
+  std::map<std::string, double> nearby_range_;  ///< context subscriptions by vehicle, their range
   std::vector<std::string> load_args_;
   SumoProcess process_;
   bool loaded_ = false;

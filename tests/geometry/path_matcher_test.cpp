@@ -46,6 +46,35 @@ TEST(PathMatcher, LeftOfTheLineIsPositive) {
   EXPECT_NEAR(matcher.MatchGlobal({30, 2}, NAN).ref.s, 30.0, 1e-9);
 }
 
+// Within(p, d) against the truth (the distance to the line sampled every 5 cm, ends included) for random
+// points around the hairpin, up to 40 m off: never no when the line is nearer than d (a vehicle that
+// counts is never skipped), and no once it is farther by more than the chords' sagitta.
+TEST(PathMatcher, WithinAgreesWithTheDistanceToTheLine) {
+  const ReferenceLine line = Line("hairpin", 0.5);
+  const PathMatcher matcher(line);
+  std::vector<Eigen::Vector2d> dense;
+  for (double s = 0.0; s <= line.length(); s += 0.05) dense.emplace_back(line.At(s).x, line.At(s).y);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> along(0.0, line.length()), off(-40.0, 40.0);
+  int near = 0, far = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d p = Offset(line, along(rng), off(rng));
+    double dist = INFINITY;
+    for (const Eigen::Vector2d& q : dense) dist = std::min(dist, (p - q).norm());
+    for (double d : {2.0, 6.0, 12.0}) {
+      if (dist < d) {
+        EXPECT_TRUE(matcher.Within(p, d)) << "distance " << dist << " d " << d;
+        ++near;
+      } else if (dist > d + 0.05) {
+        EXPECT_FALSE(matcher.Within(p, d)) << "distance " << dist << " d " << d;
+        ++far;
+      }
+    }
+  }
+  EXPECT_GT(near, 300);
+  EXPECT_GT(far, 300);
+}
+
 TEST(PathMatcher, HairpinNeverJumpsToTheOtherLeg) {
   // Legs 12 m apart joined by R = 6 m; drive it with the offset sweeping +-5 m, as a vehicle would.
   const ReferenceLine line = Line("hairpin", 0.5);

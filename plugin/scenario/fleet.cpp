@@ -1,0 +1,95 @@
+#include "plugin/scenario/fleet.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "policy/common/errors.h"
+
+namespace ft {
+
+Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options)
+    : session_(session), scenario_(scenario), options_(options), net_(NetFile::Load(scenario.net)) {
+  if (egos < 1) throw InputError(scenario.file.string() + ": egos: expected at least 1");
+  options_.shared = true;
+  options_.gui = false;
+  for (int i = 0; i < egos; ++i) {
+    EpisodeOptions o = options_;
+    o.ego_id = "ego" + std::to_string(i);
+    egos_.push_back(std::make_unique<Episode>(session_, scenario_, o));
+  }
+  // One vType for every ego and life: its speed factor must cover the ego on the slowest lane of any route.
+  double slowest = std::numeric_limits<double>::infinity();
+  for (const NetEdge* e : net_.NormalEdges()) {
+    for (const NetLane& lane : e->lanes) {
+      if (lane.Allows("passenger") && lane.speed > 0) slowest = std::min(slowest, lane.speed);
+    }
+  }
+  const double speed = options.speed.value_or(scenario.ego.speed);
+  speed_factor_ = std::isfinite(slowest) ? std::max(1.2, 1.2 * speed / slowest) : 1.2;
+}
+
+std::uint64_t Fleet::SeedFor(int ego, long life) const {
+  // Distinct routes per ego and life, the same ones for the same fleet seed.
+  return seed_ * 1000003ull + static_cast<std::uint64_t>(ego) * 7919ull + static_cast<std::uint64_t>(life) * 104729ull;
+}
+
+std::vector<FleetObservation> Fleet::Reset(std::uint64_t seed) {
+  seed_ = seed;
+  ego_steps_ = 0;
+  finished_.clear();
+  lives_.assign(egos_.size(), 0);
+  last_.assign(egos_.size(), FleetObservation{});
+  traffic_.Write(scenario_, net_, seed, scenario_.EffectiveDuration());
+  std::vector<std::string> args =
+      BuildSumoArgs(scenario_, seed, traffic_.path(), sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance));
+  args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
+  session_.SetWarningLimit(scenario_.max_sumo_warnings);
+  session_.Load(args);
+  VehicleTypeSpec type = egos_.front()->EgoType("ft_fleet_type");
+  type.speed_factor = speed_factor_;
+  session_.AddVehicleType(type);
+  for (size_t i = 0; i < egos_.size(); ++i) egos_[i]->Insert(SeedFor(static_cast<int>(i), 0), type);
+  return Step(std::vector<ControlAction>(egos_.size()));
+}
+
+void Fleet::Reinsert(int i) {
+  Episode& e = *egos_[static_cast<size_t>(i)];
+  e.Remove();
+  VehicleTypeSpec type = e.EgoType("ft_fleet_type");
+  e.Insert(SeedFor(i, ++lives_[static_cast<size_t>(i)]), type);
+}
+
+std::vector<FleetObservation> Fleet::Step(const std::vector<ControlAction>& actions) {
+  if (actions.size() != egos_.size()) {
+    throw RuntimeFailure("Fleet::Step: " + std::to_string(actions.size()) + " actions for " +
+                         std::to_string(egos_.size()) + " egos");
+  }
+  for (size_t i = 0; i < egos_.size(); ++i) {
+    if (last_[i].driving) egos_[i]->Act(actions[i]);
+  }
+  session_.Step();
+  for (size_t i = 0; i < egos_.size(); ++i) {
+    Episode& e = *egos_[i];
+    FleetObservation& o = last_[i];
+    o.ended = false;
+    if (o.driving) {
+      o.step = e.Sense();
+      ++ego_steps_;
+      if (o.step.terminated || o.step.truncated) {
+        o.driving = false;
+        o.ended = true;
+        finished_.push_back(e.CurrentMetrics());
+        Reinsert(static_cast<int>(i));
+      }
+    } else if (e.pending()) {
+      EpisodeStep first;
+      if (e.Inserted(&first)) {
+        o.driving = true;
+        o.step = first;
+      }
+    }
+  }
+  return last_;
+}
+
+}  // namespace ft

@@ -1,0 +1,63 @@
+#pragma once
+// Several controlled egos in one SUMO simulation: each with its own route reference, vehicle model,
+// actuator and metrics (an Episode in shared mode), all placed before one SUMO step. An ego whose episode
+// ends (route end, collision, off road, time limit) is taken out and re-inserted on a new route while the
+// simulation goes on: no Simulation::load per episode, so SUMO's step is shared by every ego.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "plugin/scenario/episode.h"
+
+namespace ft {
+
+/// What one ego saw in the last step.
+struct FleetObservation {
+  bool driving = false;  ///< in SUMO and driving: `step.state` is its state, an action for it is applied next
+  bool ended = false;    ///< this step ended its episode (`step` is the last one); it is being re-inserted
+  EpisodeStep step;
+};
+
+class Fleet {
+ public:
+  /// `egos` egos of the scenario's `ego:` (each life on the route drawn for its own seed when the route is
+  /// random; otherwise they queue at the route's start). SUMO starts at Reset().
+  Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options);
+
+  /// Loads the scenario in SUMO with `seed` (generated traffic for the whole duration), adds every ego and
+  /// steps SUMO once.
+  std::vector<FleetObservation> Reset(std::uint64_t seed);
+  /// Applies `actions[i]` to every driving ego i (others' are ignored), steps SUMO once, and re-inserts the
+  /// egos whose episode ended.
+  std::vector<FleetObservation> Step(const std::vector<ControlAction>& actions);
+
+  int size() const { return static_cast<int>(egos_.size()); }
+  Episode& ego(int i) { return *egos_[static_cast<size_t>(i)]; }
+  /// Metrics of every episode that ended, in the order they ended.
+  const std::vector<Metrics>& finished() const { return finished_; }
+  /// Ego steps driven (sum over egos) since Reset.
+  long ego_steps() const { return ego_steps_; }
+  /// Simulation time, s.
+  double time() { return session_.Time(); }
+
+ private:
+  std::uint64_t SeedFor(int ego, long life) const;
+  void Reinsert(int i);
+
+  Session& session_;
+  Scenario scenario_;
+  EpisodeOptions options_;
+  NetFile net_;
+  SumoNet sumo_net_;
+  GeneratedTraffic traffic_;
+  std::vector<std::unique_ptr<Episode>> egos_;
+  std::vector<FleetObservation> last_;
+  std::vector<long> lives_;
+  std::vector<Metrics> finished_;
+  std::uint64_t seed_ = 0;
+  long ego_steps_ = 0;
+  double speed_factor_ = 1.2;
+};
+
+}  // namespace ft
