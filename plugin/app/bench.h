@@ -84,6 +84,7 @@ struct BenchSoakOptions {
   int episodes = 1000;
   int steps = 20;              ///< steps driven per episode before the next reset
   double max_growth_mb = -1;   ///< >= 0: fail (exit 1) when RSS grows more than this after warm-up
+  int egos = 0;                ///< > 0: that many egos in one SUMO, each re-inserted `episodes` times (no reload)
 };
 
 /// Episode resets in one process: resident memory (ours, and the sumo server's with traci) after the

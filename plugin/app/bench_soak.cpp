@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 
 #include "plugin/app/bench.h"
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/fleet.h"
 #include "plugin/scenario/scenario.h"
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
@@ -40,11 +42,75 @@ pid_t SumoChild() {
   return -1;
 }
 
+// A fleet in one simulation: every ego drives `steps` steps per life and is re-inserted, `episodes` times.
+nlohmann::json SoakFleet(const BenchSoakOptions& o, const Scenario& s, bool* within_budget) {
+  auto session = CreateSession(ParseBackend(o.backend));
+  Fleet fleet(*session, s, o.egos, EpisodeOptions{});
+  std::vector<std::unique_ptr<Controller>> controllers;
+  for (int i = 0; i < o.egos; ++i) controllers.push_back(MakeController("mpc", ControllerConfig{s.ego.vehicle, s.ego.actuator}));
+  std::vector<FleetObservation> obs = fleet.Reset(s.seed);
+  std::vector<ControlAction> actions(static_cast<size_t>(o.egos));
+  std::vector<int> driven(static_cast<size_t>(o.egos), 0), lives(static_cast<size_t>(o.egos), 0);
+  nlohmann::json samples = nlohmann::json::array();
+  double ours_100 = 0.0;
+  int next_sample = 100;
+  long sumo_steps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (*std::min_element(lives.begin(), lives.end()) < o.episodes) {
+    for (size_t i = 0; i < obs.size(); ++i) {
+      if (obs[i].ended) {  // ended by itself (route end, ...): a life as well
+        ++lives[i];
+        driven[i] = 0;
+        controllers[i]->Reset();
+      }
+      if (!obs[i].driving) continue;
+      if (driven[i]++ >= o.steps && lives[i] < o.episodes) {
+        fleet.End(static_cast<int>(i));
+        ++lives[i];
+        driven[i] = 0;
+        controllers[i]->Reset();
+        continue;
+      }
+      actions[i] = controllers[i]->Act(obs[i].step.state);
+    }
+    obs = fleet.Step(actions);
+    ++sumo_steps;
+    const int done = *std::min_element(lives.begin(), lives.end());
+    if (done >= next_sample) {
+      const double ours = RssMiB(getpid());
+      if (next_sample == 100) ours_100 = ours;
+      samples.push_back({{"episode", next_sample}, {"rss_mib", ours}, {"sumo_rss_mib", 0.0}});
+      std::fprintf(stderr, "\rsoak %d/%d lives per ego, RSS %.1f MiB", next_sample, o.episodes, ours);
+      next_sample += 100;
+    }
+  }
+  std::fprintf(stderr, "\n");
+  session->Close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double end = samples.back()["rss_mib"].get<double>();
+  const double growth = end - ours_100;
+  *within_budget = o.max_growth_mb < 0 || growth <= o.max_growth_mb;
+  std::printf("soak       %s, %s: %d egos in one SUMO, %d lives each of up to %d steps, %ld SUMO steps in %.1f s\n",
+              o.scenario.c_str(), o.backend.c_str(), o.egos, o.episodes, o.steps, sumo_steps, wall);
+  std::printf("rss        after 100 lives: %.1f MiB, after %d: %.1f MiB (growth %+.1f MiB)\n", ours_100, o.episodes, end,
+              growth);
+  if (o.max_growth_mb >= 0) {
+    std::printf("budget     %s (at most %+.1f MiB after warm-up)\n", *within_budget ? "met" : "EXCEEDED", o.max_growth_mb);
+  }
+  return {{"scenario", o.scenario}, {"backend", o.backend}, {"egos", o.egos}, {"episodes", o.episodes},
+          {"steps_per_episode", o.steps}, {"rss_mib_at_100", ours_100}, {"rss_mib_at_end", end},
+          {"rss_growth_mib", growth}, {"sumo_steps", sumo_steps}, {"samples", samples}, {"wall_s", wall}};
+}
+
 }  // namespace
 
 nlohmann::json BenchSoak(const BenchSoakOptions& o, bool* within_budget) {
   if (o.episodes < 200) throw InputError("bench soak: --episodes: expected at least 200 (100 are the warm-up)");
   const Scenario s = Scenario::Load(o.scenario);
+  if (o.egos > 0) {
+    if (o.backend != "libsumo") throw InputError("bench soak: --egos: runs on libsumo only");
+    return SoakFleet(o, s, within_budget);
+  }
   auto session = CreateSession(ParseBackend(o.backend));
   Episode episode(*session, s, EpisodeOptions{});
   auto controller = MakeController("mpc", ControllerConfig{s.ego.vehicle, s.ego.actuator});

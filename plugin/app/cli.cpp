@@ -343,7 +343,7 @@ int RunCli(int argc, char** argv) {
                         "cosim: background vehicles per row, comma-separated (e.g. 0,100,1000,5000), replacing the scenario's")
       ->delimiter(',')->check(CLI::Range(0L, 100000L));
   std::vector<int> bench_egos;
-  cmd_bench->add_option("--egos", bench_egos, "cosim: egos sharing one SUMO per row, comma-separated (e.g. 1,16)")
+  cmd_bench->add_option("--egos", bench_egos, "cosim: egos sharing one SUMO per row, comma-separated (e.g. 1,16); soak: egos in one SUMO, each re-inserted --episodes times")
       ->delimiter(',')->check(CLI::Range(1, 256));
   BenchSoakOptions bench_soak;
   cmd_bench->add_option("--episodes", bench_soak.episodes, "soak: episode resets (default 1000)")
@@ -376,6 +376,8 @@ int RunCli(int argc, char** argv) {
       } else if (bench_kind == "soak") {
         if (bench_args.size() > 1) throw InputError("bench soak: expected one scenario file");
         bench_soak.scenario = bench_args.empty() ? BundledFile("scenarios/default.yaml").string() : bench_args[0];
+        if (bench_egos.size() > 1) throw InputError("bench soak: --egos: expected one number of egos");
+        bench_soak.egos = bench_egos.empty() ? 0 : bench_egos.front();
         bool within = true;
         result = BenchSoak(bench_soak, &within);
         if (!bench_json.empty()) WriteFileAtomic(bench_json, result.dump(2) + "\n");

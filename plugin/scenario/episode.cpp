@@ -109,10 +109,10 @@ VehicleTypeSpec Episode::EgoType(const std::string& id) const {
   return type;
 }
 
-void Episode::AddEgo(const std::string& route_id, const std::string& type_id) {
+void Episode::AddEgo(const std::string& route_id, const std::string& type_id, bool add_route) {
   const EgoSpec& ego = scenario_.ego;
   window_start_ = 0;
-  session_.AddRoute(route_id, RouteWindow(0));
+  if (add_route) session_.AddRoute(route_id, RouteWindow(0));
 
   // Rear axle on the reference, the front bumper at depart_pos, aligned, at the desired speed (capped).
   const VehicleParams& vp = ego.vehicle;
@@ -190,15 +190,19 @@ EpisodeStep Episode::Start() {
   return first;
 }
 
-void Episode::Insert(std::uint64_t seed, const VehicleTypeSpec& type) {
+void Episode::Insert(std::uint64_t seed, const VehicleTypeSpec& type,
+                     std::map<std::vector<std::string>, std::string>* routes) {
   if (!options_.shared) throw RuntimeFailure("Episode::Insert needs EpisodeOptions::shared (a Fleet's simulation)");
   wall0_ = Now();
   seed_ = seed;
   DrawRoute(seed);
   ++lives_;
   vid_ = options_.ego_id + "." + std::to_string(lives_);
-  const std::string route_id = "ft_route_" + vid_;
-  AddEgo(route_id, type.id);
+  const std::vector<std::string> window = RouteWindow(0);
+  auto known = routes->find(window);
+  const bool add = known == routes->end();
+  if (add) known = routes->emplace(window, "ft_route_" + std::to_string(routes->size())).first;
+  AddEgo(known->second, type.id, add);
   pending_ = true;
   done_ = true;
   insert_time_ = session_.Time();

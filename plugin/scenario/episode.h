@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -75,7 +76,10 @@ class Episode {
   // In a shared simulation (EpisodeOptions::shared), around the Fleet's SUMO steps: Act before, Sense after.
   /// Adds the ego (SUMO id `ego_id`.N for its N-th life) on the route for `seed`, of vType `type` (already
   /// in SUMO); SUMO inserts it when there is room, which Inserted() tells after a step.
-  void Insert(std::uint64_t seed, const VehicleTypeSpec& type);
+  /// `routes` (kept by the caller for the simulation's life) maps route windows to the SUMO routes already
+  /// added for them: SUMO never frees a route added by TraCI, so lives reuse them.
+  void Insert(std::uint64_t seed, const VehicleTypeSpec& type,
+              std::map<std::vector<std::string>, std::string>* routes);
   /// After a SUMO step: true once SUMO has inserted the ego, with its first state in `first`.
   bool Inserted(EpisodeStep* first);
   bool pending() const { return pending_; }
@@ -117,7 +121,7 @@ class Episode {
   /// A fresh random route (and reference) for `seed`, when the scenario draws its route.
   void DrawRoute(std::uint64_t seed);
   /// Adds the route window and the ego vehicle to SUMO; sets the model at the start of the route.
-  void AddEgo(const std::string& route_id, const std::string& type_id);
+  void AddEgo(const std::string& route_id, const std::string& type_id, bool add_route = true);
   /// Once SUMO has the ego: subscriptions, counters, the first observation.
   EpisodeStep Start();
 

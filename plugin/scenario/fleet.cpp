@@ -39,6 +39,7 @@ std::vector<FleetObservation> Fleet::Reset(std::uint64_t seed) {
   finished_.clear();
   lives_.assign(egos_.size(), 0);
   last_.assign(egos_.size(), FleetObservation{});
+  routes_.clear();
   traffic_.Write(scenario_, net_, seed, scenario_.EffectiveDuration());
   std::vector<std::string> args =
       BuildSumoArgs(scenario_, seed, traffic_.path(), sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance));
@@ -48,7 +49,7 @@ std::vector<FleetObservation> Fleet::Reset(std::uint64_t seed) {
   VehicleTypeSpec type = egos_.front()->EgoType("ft_fleet_type");
   type.speed_factor = speed_factor_;
   session_.AddVehicleType(type);
-  for (size_t i = 0; i < egos_.size(); ++i) egos_[i]->Insert(SeedFor(static_cast<int>(i), 0), type);
+  for (size_t i = 0; i < egos_.size(); ++i) egos_[i]->Insert(SeedFor(static_cast<int>(i), 0), type, &routes_);
   return Step(std::vector<ControlAction>(egos_.size()));
 }
 
@@ -56,7 +57,18 @@ void Fleet::Reinsert(int i) {
   Episode& e = *egos_[static_cast<size_t>(i)];
   e.Remove();
   VehicleTypeSpec type = e.EgoType("ft_fleet_type");
-  e.Insert(SeedFor(i, ++lives_[static_cast<size_t>(i)]), type);
+  e.Insert(SeedFor(i, ++lives_[static_cast<size_t>(i)]), type, &routes_);
+}
+
+void Fleet::End(int i) {
+  FleetObservation& o = last_.at(static_cast<size_t>(i));
+  if (!o.driving) return;
+  o.driving = false;
+  o.ended = true;
+  o.step.truncated = true;
+  o.step.reason = "ended by the caller";
+  finished_.push_back(egos_[static_cast<size_t>(i)]->CurrentMetrics());
+  Reinsert(i);
 }
 
 std::vector<FleetObservation> Fleet::Step(const std::vector<ControlAction>& actions) {

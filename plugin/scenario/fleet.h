@@ -5,6 +5,8 @@
 // simulation goes on: no Simulation::load per episode, so SUMO's step is shared by every ego.
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -32,6 +34,10 @@ class Fleet {
   /// egos whose episode ended.
   std::vector<FleetObservation> Step(const std::vector<ControlAction>& actions);
 
+  /// Ends ego i's episode now (as a time limit would; its metrics go to finished()) and re-inserts it. The
+  /// caller resets its own controller for that ego.
+  void End(int i);
+
   int size() const { return static_cast<int>(egos_.size()); }
   Episode& ego(int i) { return *egos_[static_cast<size_t>(i)]; }
   /// Metrics of every episode that ended, in the order they ended.
@@ -55,6 +61,7 @@ class Fleet {
   std::vector<FleetObservation> last_;
   std::vector<long> lives_;
   std::vector<Metrics> finished_;
+  std::map<std::vector<std::string>, std::string> routes_;  ///< route windows added to SUMO, by edges
   std::uint64_t seed_ = 0;
   long ego_steps_ = 0;
   double speed_factor_ = 1.2;

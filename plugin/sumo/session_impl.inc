@@ -191,7 +191,7 @@ class SessionImpl final : public Session {
     Guard("Vehicle::subscribeContext", "vehicle " + ego, [&] {
       api::Vehicle::subscribeContext(ego, libsumo::CMD_GET_VEHICLE_VARIABLE, range,
                                      {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
-                                      libsumo::VAR_LENGTH, libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID,
+                                      libsumo::VAR_LENGTH, libsumo::VAR_LANE_ID,
                                       libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION});
     });
   }

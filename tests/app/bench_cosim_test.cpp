@@ -55,6 +55,37 @@ TEST(BenchCosim, OneRowWritesTheInterfaceFields) {
   }
 }
 
+TEST(BenchCosim, EgosRowsShareOneSumo) {
+  TempDir dir;
+  const auto json = dir.path() / "egos.json";
+  const CommandResult r = RunFrenettrack("bench cosim " + (SourceDir() / "scenarios/corpus/osm_town.yaml").string() +
+                                         " --egos 1,4 --controllers pure_pursuit --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = ReadJson(json);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][0]["egos"].get<int>(), 1);
+  EXPECT_EQ(j["rows"][1]["egos"].get<int>(), 4);
+  const long steps = j["rows"][0]["sumo_steps"].get<long>();
+  // Each ego drives nearly every SUMO step (an insertion or a re-insertion costs it one or two).
+  EXPECT_GT(j["rows"][0]["ego_steps"].get<long>(), steps * 9 / 10);
+  EXPECT_GT(j["rows"][1]["ego_steps"].get<long>(), 4 * steps * 9 / 10);
+  for (const nlohmann::json& row : j["rows"]) EXPECT_EQ(row["collisions"].get<long>(), 0);
+}
+
+// 4 egos re-inserted 200 times each in one simulation: memory flat after the first 100 lives.
+TEST(BenchCosim, SoakWithEgosStaysFlat) {
+  TempDir dir;
+  const auto json = dir.path() / "soak.json";
+  const CommandResult r = RunFrenettrack("bench soak " + (SourceDir() / "scenarios/corpus/osm_town.yaml").string() +
+                                         " --egos 4 --episodes 200 --max-growth-mb 10 --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json j = ReadJson(json);
+  EXPECT_EQ(j["egos"].get<int>(), 4);
+  EXPECT_EQ(j["samples"].size(), 2u);
+  EXPECT_LE(j["rss_growth_mib"].get<double>(), 10.0);
+  EXPECT_GT(j["sumo_steps"].get<long>(), 200 * 20);  // 200 lives of 20 steps, one SUMO for all four
+}
+
 TEST(BenchCosim, TrafficWithThePythonLoopIsAUsageError) {
   const CommandResult r = RunFrenettrack("bench cosim --traffic 0 --python /usr/bin/python3");
   EXPECT_EQ(r.exit_code, 2);
