@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <chrono>
 #include <functional>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,7 @@
 #include "plugin/app/version.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/fleet.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
 #include "policy/common/atomic_file.h"
@@ -56,6 +58,56 @@ struct RunOptions {
   bool gui = false;
 };
 
+// A scenario with several egos: one SUMO, each ego drives its route once with its own controller.
+int RunEgos(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& eo, const SessionOptions& so,
+            const std::string& controller_name,
+            const std::function<std::unique_ptr<Controller>(const EgoSpec&)>& make_controller, const std::string& json) {
+  std::vector<std::unique_ptr<Controller>> controllers;
+  for (const EgoSpec& ego : scenario.egos) controllers.push_back(make_controller(ego));
+  auto session = CreateSession(so);
+  Fleet fleet(*session, scenario, 0, eo);
+  fleet.set_reinsert(false);
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::vector<FleetObservation> obs = fleet.Reset(seed);
+  std::vector<ControlAction> actions(obs.size());
+  std::vector<int> ego_of_result;  // finished() order -> ego index
+  const double limit = scenario.EffectiveDuration();
+  while (fleet.any_active() && fleet.time() < limit + scenario.step_length) {
+    for (size_t i = 0; i < obs.size(); ++i) {
+      if (obs[i].driving) actions[i] = controllers[i]->Act(obs[i].step.state);
+    }
+    obs = fleet.Step(actions);
+    for (size_t i = 0; i < obs.size(); ++i) {
+      if (obs[i].ended) ego_of_result.push_back(static_cast<int>(i));
+    }
+  }
+  session->Close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::printf("scenario   %s (seed %llu, %s), %zu egos in one simulation\n", scenario.file.c_str(),
+              static_cast<unsigned long long>(seed), BackendName(so.backend), scenario.egos.size());
+  nlohmann::json out = nlohmann::json::array();
+  long completed = 0, collisions = 0;
+  for (size_t k = 0; k < fleet.finished().size(); ++k) {
+    Metrics m = fleet.finished()[k];
+    m.controller = controller_name;
+    const int i = ego_of_result[k];
+    std::printf("ego%-3d     %s, %ld steps, lateral rmse %.3f m, max %.3f m, %ld collisions, mean speed %.2f m/s\n", i,
+                m.completed ? "route completed" : "route not completed", m.steps, m.lateral_rmse_m, m.lateral_max_m,
+                m.collisions + m.insertion_collisions, m.mean_speed_mps);
+    completed += m.completed;
+    collisions += m.collisions + m.insertion_collisions;
+    nlohmann::json j = MetricsToJson(m);
+    j["ego"] = i;
+    out.push_back(j);
+  }
+  const long never = static_cast<long>(scenario.egos.size() - fleet.finished().size());
+  std::printf("egos       %ld of %zu completed, %ld collisions%s; %.3f s wall\n", completed, scenario.egos.size(),
+              collisions, never > 0 ? (", " + std::to_string(never) + " still driving or never inserted at the time limit").c_str() : "",
+              wall);
+  if (!json.empty()) WriteFileAtomic(json, out.dump(2) + "\n");
+  return kExitOk;
+}
+
 int CmdRun(const RunOptions& o) {
 
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
@@ -75,12 +127,12 @@ int CmdRun(const RunOptions& o) {
   so.server = o.traci_server;
   if (!o.record.empty()) so.log_file = (std::filesystem::path(o.record) / "sumo.log").string();
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
-  std::unique_ptr<Controller> controller;
-  const auto& classic = ClassicControllerNames();
-  if (std::find(classic.begin(), classic.end(), controller_name) != classic.end()) {
-    if (!o.policy.empty()) throw InputError("--policy: " + controller_name + " is a classic controller; it takes no policy");
-    controller = MakeController(controller_name, ControllerConfig{scenario.ego.vehicle, scenario.ego.actuator});
-  } else {
+  const auto make_controller = [&](const EgoSpec& ego) -> std::unique_ptr<Controller> {
+    const auto& classic = ClassicControllerNames();
+    if (std::find(classic.begin(), classic.end(), controller_name) != classic.end()) {
+      if (!o.policy.empty()) throw InputError("--policy: " + controller_name + " is a classic controller; it takes no policy");
+      return MakeController(controller_name, ControllerConfig{ego.vehicle, ego.actuator});
+    }
     std::string policy = !o.policy.empty() ? o.policy : scenario.policy.string();
     if (policy.empty()) policy = BundledPolicy(controller_name);
     const auto& all = ControllerNames();
@@ -90,8 +142,16 @@ int CmdRun(const RunOptions& o) {
     if (policy.empty()) {
       throw InputError("--controller " + controller_name + ": a learned controller needs --policy FILE (from train)");
     }
-    controller = std::make_unique<LearnedController>(controller_name, policy, scenario.ego.vehicle);
+    return std::make_unique<LearnedController>(controller_name, policy, ego.vehicle);
+  };
+  if (scenario.egos.size() > 1) {
+    if (!o.record.empty() || o.gui) {
+      throw InputError(scenario.file.string() + ": egos: a run with several egos is headless and not recorded yet "
+                       "(no --record, no --gui)");
+    }
+    return RunEgos(scenario, seed, eo, so, controller_name, make_controller, o.json);
   }
+  std::unique_ptr<Controller> controller = make_controller(scenario.ego);
   eo.gui = o.gui;
   std::unique_ptr<RecordingWriter> recorder;
   if (!o.record.empty()) {

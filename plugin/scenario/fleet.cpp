@@ -1,6 +1,7 @@
 #include "plugin/scenario/fleet.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "policy/common/errors.h"
@@ -9,23 +10,31 @@ namespace ft {
 
 Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options)
     : session_(session), scenario_(scenario), options_(options), net_(NetFile::Load(scenario.net)) {
-  if (egos < 1) throw InputError(scenario.file.string() + ": egos: expected at least 1");
+  if (egos < 0) throw InputError(scenario.file.string() + ": egos: expected at least 1, got " + std::to_string(egos));
+  std::vector<EgoSpec> specs = scenario.egos;
+  if (egos > 0) specs.assign(static_cast<size_t>(egos), scenario.ego);
+  if (specs.empty()) specs.push_back(scenario.ego);
   options_.shared = true;
   options_.gui = false;
-  for (int i = 0; i < egos; ++i) {
-    EpisodeOptions o = options_;
-    o.ego_id = "ego" + std::to_string(i);
-    egos_.push_back(std::make_unique<Episode>(session_, scenario_, o));
-  }
-  // One vType for every ego and life: its speed factor must cover the ego on the slowest lane of any route.
   double slowest = std::numeric_limits<double>::infinity();
   for (const NetEdge* e : net_.NormalEdges()) {
     for (const NetLane& lane : e->lanes) {
       if (lane.Allows("passenger") && lane.speed > 0) slowest = std::min(slowest, lane.speed);
     }
   }
-  const double speed = options.speed.value_or(scenario.ego.speed);
-  speed_factor_ = std::isfinite(slowest) ? std::max(1.2, 1.2 * speed / slowest) : 1.2;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    EpisodeOptions o = options_;
+    o.ego_id = "ego" + std::to_string(i);
+    Scenario one = scenario_;
+    one.ego = specs[i];
+    one.egos.clear();
+    egos_.push_back(std::make_unique<Episode>(session_, one, o));
+    // One vType per ego for all its lives: its speed factor must cover the ego on the slowest lane of any route.
+    VehicleTypeSpec type = egos_.back()->EgoType("ft_fleet_type" + std::to_string(i));
+    const double speed = options.speed.value_or(specs[i].speed);
+    type.speed_factor = std::isfinite(slowest) ? std::max(1.2, 1.2 * speed / slowest) : 1.2;
+    types_.push_back(type);
+  }
 }
 
 std::uint64_t Fleet::SeedFor(int ego, long life) const {
@@ -46,18 +55,23 @@ std::vector<FleetObservation> Fleet::Reset(std::uint64_t seed) {
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
   session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
-  VehicleTypeSpec type = egos_.front()->EgoType("ft_fleet_type");
-  type.speed_factor = speed_factor_;
-  session_.AddVehicleType(type);
-  for (size_t i = 0; i < egos_.size(); ++i) egos_[i]->Insert(SeedFor(static_cast<int>(i), 0), type, &routes_);
+  for (const VehicleTypeSpec& type : types_) session_.AddVehicleType(type);
+  for (size_t i = 0; i < egos_.size(); ++i) egos_[i]->Insert(SeedFor(static_cast<int>(i), 0), types_[i], &routes_);
   return Step(std::vector<ControlAction>(egos_.size()));
 }
 
 void Fleet::Reinsert(int i) {
   Episode& e = *egos_[static_cast<size_t>(i)];
   e.Remove();
-  VehicleTypeSpec type = e.EgoType("ft_fleet_type");
-  e.Insert(SeedFor(i, ++lives_[static_cast<size_t>(i)]), type, &routes_);
+  if (!reinsert_) return;
+  e.Insert(SeedFor(i, ++lives_[static_cast<size_t>(i)]), types_[static_cast<size_t>(i)], &routes_);
+}
+
+bool Fleet::any_active() const {
+  for (size_t i = 0; i < egos_.size(); ++i) {
+    if (last_[i].driving || egos_[i]->pending()) return true;
+  }
+  return false;
 }
 
 void Fleet::End(int i) {

@@ -23,9 +23,14 @@ struct FleetObservation {
 
 class Fleet {
  public:
-  /// `egos` egos of the scenario's `ego:` (each life on the route drawn for its own seed when the route is
-  /// random; otherwise they queue at the route's start). SUMO starts at Reset().
+  /// `egos` egos of the scenario's `ego:`, or (egos = 0) the scenario's `egos:` (one ego when it has none).
+  /// Each life drives the route drawn for its own seed when the route is random; egos on one fixed route
+  /// queue at its start. SUMO starts at Reset().
   Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options);
+  /// false: an ego whose episode ended stays out (a `run` drives each ego once).
+  void set_reinsert(bool reinsert) { reinsert_ = reinsert; }
+  /// True while some ego is driving or waiting to be inserted.
+  bool any_active() const;
 
   /// Loads the scenario in SUMO with `seed` (generated traffic for the whole duration), adds every ego and
   /// steps SUMO once.
@@ -64,7 +69,8 @@ class Fleet {
   std::map<std::vector<std::string>, std::string> routes_;  ///< route windows added to SUMO, by edges
   std::uint64_t seed_ = 0;
   long ego_steps_ = 0;
-  double speed_factor_ = 1.2;
+  std::vector<VehicleTypeSpec> types_;  ///< one per ego
+  bool reinsert_ = true;
 };
 
 }  // namespace ft

@@ -143,6 +143,26 @@ void CheckRouteFile(const std::string& scenario_file, const std::string& key, co
   }
 }
 
+// The ego's route and lane from its track, random draw or automatic lane, checked against the net.
+void ResolveEgo(Scenario* s, const NetFile& net_file, bool depart_pos_given, const std::string& key) {
+  const std::string file = s->file.string();
+  if (!s->ego.track.empty()) {
+    const TrackMatch m = MatchGpsTrack(net_file, s->ego.track, file + ": " + key + ".track");
+    s->ego.route = m.route;
+    s->ego.lane = m.lane;
+    if (!depart_pos_given) s->ego.depart_pos = m.depart_pos;
+  }
+  if (s->ego.random_route) {
+    s->ResolveRoute(net_file, s->seed);
+  } else if (s->ego.lane_auto) {
+    // Lane 0 of a real net is often a sidewalk or a bus lane: take the rightmost a passenger car may use.
+    const std::string& first = s->ego.route.empty() ? s->ego.from : s->ego.route.front();
+    const NetEdge* e = net_file.FindEdge(first);
+    s->ego.lane = e != nullptr ? RightmostAllowedLane(*e) : 0;
+  }
+  CheckRouteAgainstNet(*s, net_file);
+}
+
 }  // namespace
 
 bool IsReservedSumoOption(const std::string& arg) {
@@ -180,7 +200,15 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
       CheckRouteFile(file, "routes[" + std::to_string(i) + "]", s.routes.back());
     }
   }
+  std::optional<std::vector<YamlMap>> ego_list;
+  long long ego_count = 0;
+  if (top.IsList("egos")) {
+    ego_list = top.MapList("egos");
+  } else if (top.Has("egos")) {
+    ego_count = *top.Integer("egos", 1, 256);
+  }
   auto ego = top.Map("ego");
+  if (!ego && ego_list) ego = ego_list->front();
   const bool ego_depart_pos_given = ego && ego->Has("depart_pos");
   if (!ego) throw InputError(file + ": ego: required key missing (with ego.route or ego.from + ego.to)");
   s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
@@ -215,6 +243,18 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     }
   }
   ReadEgo(*ego, s.file, &s.ego);
+  std::vector<bool> depart_given;
+  if (ego_list) {
+    for (YamlMap& entry : *ego_list) {
+      depart_given.push_back(entry.Has("depart_pos"));
+      EgoSpec spec;
+      ReadEgo(entry, s.file, &spec);
+      s.egos.push_back(spec);
+    }
+  } else if (ego_count > 0) {
+    s.egos.assign(static_cast<size_t>(ego_count), s.ego);
+    depart_given.assign(static_cast<size_t>(ego_count), ego_depart_pos_given);
+  }
   top.Finish();
 
   std::error_code ec;
@@ -222,23 +262,16 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     throw InputError(file + ": net: file not found: " + s.net.string());
   }
   const NetFile net_file = NetFile::Load(s.net);
-  if (!s.ego.track.empty()) {
-    const TrackMatch m = MatchGpsTrack(net_file, s.ego.track, file + ": ego.track");
-    s.ego.route = m.route;
-    s.ego.lane = m.lane;
-    if (!ego_depart_pos_given) s.ego.depart_pos = m.depart_pos;
+  ResolveEgo(&s, net_file, ego_depart_pos_given, "ego");
+  for (size_t i = 0; i < s.egos.size(); ++i) {
+    Scenario one = s;  // each entry checked as the scenario's ego
+    one.ego = s.egos[i];
+    ResolveEgo(&one, net_file, depart_given[i], "egos[" + std::to_string(i) + "]");
+    s.egos[i] = one.ego;
   }
-  if (s.ego.random_route) {
-    s.ResolveRoute(net_file, s.seed);
-  } else if (s.ego.lane_auto) {
-    // Lane 0 of a real net is often a sidewalk or a bus lane: take the rightmost a passenger car may use.
-    const std::string& first = s.ego.route.empty() ? s.ego.from : s.ego.route.front();
-    const NetEdge* e = net_file.FindEdge(first);
-    s.ego.lane = e != nullptr ? RightmostAllowedLane(*e) : 0;
-  }
-  CheckRouteAgainstNet(s, net_file);
   return s;
 }
+
 
 void Scenario::ResolveRoute(const NetFile& net_file, std::uint64_t route_for) {
   if (!ego.random_route || (route_seed == route_for && !ego.route.empty())) return;

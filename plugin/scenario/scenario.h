@@ -36,6 +36,9 @@ struct Scenario {
   std::vector<std::filesystem::path> routes;
   std::optional<TrafficSpec> traffic;  ///< generated background traffic (besides `routes`)
   EgoSpec ego;
+  /// Several controlled egos in one simulation (`egos:` a count of copies of `ego:`, or a list of entries
+  /// like it); empty = the one `ego`. With a list, `ego` is its first entry.
+  std::vector<EgoSpec> egos;
   double step_length = 0.1;         ///< s
   std::optional<double> duration;   ///< s; none = until the ego ends its route (capped at kMaxDuration)
   std::uint64_t seed = 1;

@@ -173,6 +173,25 @@ std::optional<YamlMap> YamlMap::Map(const std::string& key) {
   return YamlMap(value, file_, prefix_.empty() ? key : prefix_ + "." + key);
 }
 
+std::optional<std::vector<YamlMap>> YamlMap::MapList(const std::string& key) {
+  const YAML::Node value = Get(key);
+  if (!value.IsDefined()) return std::nullopt;
+  if (!value.IsSequence() || value.size() == 0) Fail(key, "a non-empty list of mappings", value);
+  std::vector<YamlMap> out;
+  const std::string path = prefix_.empty() ? key : prefix_ + "." + key;
+  for (size_t i = 0; i < value.size(); ++i) {
+    if (!value[i].IsMap()) Fail(key + "[" + std::to_string(i) + "]", "a mapping", value[i]);
+    out.emplace_back(value[i], file_, path + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+bool YamlMap::IsList(const std::string& key) const {
+  const YAML::Node& const_node = node_;
+  const YAML::Node value = const_node[key];
+  return value.IsDefined() && value.IsSequence();
+}
+
 void YamlMap::Finish() const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();

@@ -33,6 +33,10 @@ class YamlMap {
   std::optional<std::vector<std::string>> StringList(const std::string& key);
   /// A nested mapping; its keys are checked when its own Finish() runs.
   std::optional<YamlMap> Map(const std::string& key);
+  /// A list of mappings ("key[i]" in messages). @throws InputError when it is not a non-empty list of them.
+  std::optional<std::vector<YamlMap>> MapList(const std::string& key);
+  /// True when `key` is present and holds a list.
+  bool IsList(const std::string& key) const;
 
   /// @throws InputError naming the first key that was never read.
   void Finish() const;

@@ -6,6 +6,8 @@
 
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
@@ -91,7 +93,59 @@ TEST(Fleet, StepWantsOneActionPerEgo) {
   Fleet fleet(*session, s, 2, EpisodeOptions{});
   fleet.Reset(1);
   EXPECT_THROW(fleet.Step(std::vector<ControlAction>(3)), RuntimeFailure);
-  EXPECT_THROW(Fleet(*session, s, 0, EpisodeOptions{}), InputError);
+  EXPECT_THROW(Fleet(*session, s, -1, EpisodeOptions{}), InputError);
+}
+
+TEST(Fleet, EgosKeyTakesACountOrAList) {
+  TempDir dir;
+  const std::string net = "net: " + (SourceDir() / "networks/mountain/mountain.net.xml").string() + "\n";
+  const Scenario count = Scenario::Load(dir.Write("c.yaml", net + "ego: {route: [e1, e2], speed: 12}\negos: 3\n"));
+  ASSERT_EQ(count.egos.size(), 3u);
+  for (const EgoSpec& e : count.egos) EXPECT_EQ(e.route, (std::vector<std::string>{"e1", "e2"}));
+  const Scenario list = Scenario::Load(dir.Write(
+      "l.yaml", net + "egos:\n  - {route: [e1, e2], speed: 12}\n  - {route: [-e2, -e1], depart_pos: 5}\n"));
+  ASSERT_EQ(list.egos.size(), 2u);
+  EXPECT_EQ(list.egos[1].route.front(), "-e2");
+  EXPECT_EQ(list.egos[1].depart_pos, 5.0);
+  EXPECT_EQ(list.ego.route, list.egos[0].route);  // `ego` is the list's first entry
+  const auto error = [&](const std::string& body) {
+    try {
+      Scenario::Load(dir.Write("bad.yaml", net + body));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("ego: {route: [e1]}\negos: 0\n").find("egos: expected a whole number in [1, 256]"), std::string::npos)
+      << error("ego: {route: [e1]}\negos: 0\n");
+  EXPECT_NE(error("egos: [3]\n").find("egos[0]: expected a mapping"), std::string::npos) << error("egos: [3]\n");
+  EXPECT_NE(error("egos:\n  - {route: [e1], sped: 3}\n").find("sped"), std::string::npos);
+  EXPECT_NE(error("egos:\n  - {route: [e1]}\n  - {route: [nope]}\n").find("nope"), std::string::npos);
+}
+
+// `run` on a scenario with two egos: one SUMO, both drive their routes (one each way), a metrics list.
+TEST(Fleet, RunDrivesEveryEgoOfTheScenario) {
+  TempDir dir;
+  const auto file = dir.Write("two.yaml", "net: " + (SourceDir() / "networks/mountain/mountain.net.xml").string() +
+                                              "\negos:\n  - {route: [e1, e2, e3, e4], depart_pos: 10, speed: 15}\n"
+                                              "  - {route: [-e4, -e3, -e2, -e1], depart_pos: 10, speed: 12}\n");
+  const auto json = dir.path() / "m.json";
+  const CommandResult r = RunFrenettrack("run " + file.string() + " --controller mpc --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 egos in one simulation"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 of 2 completed, 0 collisions"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(json));
+  ASSERT_EQ(j.size(), 2u);
+  std::set<int> egos;
+  for (const nlohmann::json& m : j) {
+    egos.insert(m["ego"].get<int>());
+    EXPECT_TRUE(m["completed"].get<bool>());
+    EXPECT_LT(m["lateral_rmse_m"].get<double>(), 0.05);
+  }
+  EXPECT_EQ(egos, (std::set<int>{0, 1}));
+  const CommandResult rec = RunFrenettrack("run " + file.string() + " --record " + (dir.path() / "rec").string());
+  EXPECT_EQ(rec.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "rec"));
 }
 
 }  // namespace
