@@ -74,6 +74,7 @@ nlohmann::json SoakFleet(const BenchSoakOptions& o, const Scenario& s, bool* wit
       actions[i] = controllers[i]->Act(obs[i].step.state);
     }
     obs = fleet.Step(actions);
+    fleet.TakeFinished();  // a trainer would consume them; kept, they are growth of our own making
     ++sumo_steps;
     const int done = *std::min_element(lives.begin(), lives.end());
     if (done >= next_sample) {

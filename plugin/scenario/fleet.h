@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -45,8 +46,10 @@ class Fleet {
 
   int size() const { return static_cast<int>(egos_.size()); }
   Episode& ego(int i) { return *egos_[static_cast<size_t>(i)]; }
-  /// Metrics of every episode that ended, in the order they ended.
+  /// Metrics of every episode that ended since Reset or the last TakeFinished, in the order they ended.
   const std::vector<Metrics>& finished() const { return finished_; }
+  /// Hands them over and forgets them (a long run that kept them all would grow without bound).
+  std::vector<Metrics> TakeFinished() { return std::exchange(finished_, {}); }
   /// Ego steps driven (sum over egos) since Reset.
   long ego_steps() const { return ego_steps_; }
   /// Simulation time, s.
