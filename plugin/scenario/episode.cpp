@@ -47,9 +47,10 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
   vehicle_ = std::make_unique<VehicleModel>(options.model, scenario.ego.vehicle, actuator_);
 }
 
-void Episode::BuildReference() {
-  reference_ = BuildRouteReference(net_, scenario_.ego.route, scenario_.ego.lane, scenario_.ego.depart_pos,
-                                   scenario_.file.string() + ": ego.route");
+void Episode::BuildReference(std::optional<RouteReference> built) {
+  reference_ = built ? std::move(*built)
+                     : BuildRouteReference(net_, scenario_.ego.route, scenario_.ego.lane, scenario_.ego.depart_pos,
+                                           scenario_.file.string() + ": ego.route");
   builder_ = std::make_unique<StateBuilder>(reference_.line, scenario_.ego.vehicle);
   other_matcher_ = std::make_unique<PathMatcher>(reference_.line);
 }
@@ -62,8 +63,9 @@ void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
 
 void Episode::DrawRoute(std::uint64_t seed) {
   if (scenario_.ego.random_route && scenario_.route_seed != seed) {
-    scenario_.ResolveRoute(net_, seed);  // a fresh route per seed
-    BuildReference();
+    RouteReference drawn;
+    scenario_.ResolveRoute(net_, seed, &drawn);  // a fresh route per seed, its reference built by the check
+    BuildReference(drawn.spans.empty() ? std::nullopt : std::optional<RouteReference>(std::move(drawn)));
   }
 }
 

@@ -117,7 +117,7 @@ class Episode {
   double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
                          const TrafficContext& traffic);
   /// Builds the reference and what depends on it for the scenario's current route.
-  void BuildReference();
+  void BuildReference(std::optional<RouteReference> built = std::nullopt);
   /// A fresh random route (and reference) for `seed`, when the scenario draws its route.
   void DrawRoute(std::uint64_t seed);
   /// Adds the route window and the ego vehicle to SUMO; sets the model at the start of the route.

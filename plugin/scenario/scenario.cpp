@@ -273,7 +273,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
 }
 
 
-void Scenario::ResolveRoute(const NetFile& net_file, std::uint64_t route_for) {
+void Scenario::ResolveRoute(const NetFile& net_file, std::uint64_t route_for, RouteReference* reference) {
   if (!ego.random_route || (route_seed == route_for && !ego.route.empty())) return;
   const auto drivable = [&](const std::vector<std::string>& route) {
     const NetEdge* first = net_file.FindEdge(route.front());
@@ -281,7 +281,8 @@ void Scenario::ResolveRoute(const NetFile& net_file, std::uint64_t route_for) {
     if (lane >= static_cast<int>(first->lanes.size())) return false;
     if (ego.depart_pos > first->lanes[static_cast<size_t>(lane)].length) return false;
     try {
-      BuildRouteReference(net_file, route, lane, ego.depart_pos, "");
+      RouteReference built = BuildRouteReference(net_file, route, lane, ego.depart_pos, "");
+      if (reference != nullptr) *reference = std::move(built);
     } catch (const InputError&) {
       return false;  // a corner that cannot be eased, a gap: draw again
     }

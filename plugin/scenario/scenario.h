@@ -11,6 +11,7 @@
 
 #include "plugin/scenario/criteria.h"
 #include "plugin/scenario/net_draw.h"
+#include "plugin/scenario/route_reference.h"
 #include "policy/tracking_state.h"
 
 namespace ft {
@@ -60,7 +61,8 @@ struct Scenario {
   /// For a random route: draws the ego's route (and its automatic lane) for seed `route_for`; otherwise
   /// nothing.
   /// @throws InputError when the net has no drivable route of the asked length.
-  void ResolveRoute(const NetFile& net_file, std::uint64_t route_for);
+  /// `reference` (if given) receives the drawn route's reference, which the draw builds to check it.
+  void ResolveRoute(const NetFile& net_file, std::uint64_t route_for, RouteReference* reference = nullptr);
   std::uint64_t route_seed = 0;  ///< the seed `ego.route` was drawn for (random routes)
 };
 
