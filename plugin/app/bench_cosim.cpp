@@ -27,7 +27,7 @@ struct CosimTiming {
 };
 
 CosimTiming TimeCosim(Backend backend, const Scenario& s, const std::string& controller_name, int repeats,
-                      long max_steps = std::numeric_limits<long>::max()) {
+                      long max_steps = std::numeric_limits<long>::max(), bool count_vehicles = false) {
   auto session = CreateSession(backend);
   Episode episode(*session, s, EpisodeOptions{});
   auto controller = MakeController(controller_name, ControllerConfig{s.ego.vehicle, s.ego.actuator});
@@ -41,7 +41,7 @@ CosimTiming TimeCosim(Backend backend, const Scenario& s, const std::string& con
     long n = 0;
     while (!step.terminated && !step.truncated && n < max_steps) {
       step = episode.Step(controller->Act(step.state));
-      t.mean_running += session->RunningVehicles();  // the bare loop reads it too
+      if (count_vehicles) t.mean_running += session->RunningVehicles();  // the bare loop reads it too
       ++n;
     }
     total += Seconds(t0);
@@ -102,7 +102,7 @@ nlohmann::json BenchCosimTraffic(const BenchCosimOptions& o, const Scenario& bas
     s.traffic.reset();
     if (n > 0) s.traffic = TrafficSpec{static_cast<double>(n) / lane_km};
     const int repeats = n >= 1000 ? 1 : 3;
-    const CosimTiming cosim = TimeCosim(Backend::kLibsumo, s, o.controller, repeats, max_steps(n));
+    const CosimTiming cosim = TimeCosim(Backend::kLibsumo, s, o.controller, repeats, max_steps(n), true);
     double bare_running = 0.0;
     const double bare_us = TimeBare(s, cosim.steps / repeats, repeats, &bare_running);
     nlohmann::json row;
