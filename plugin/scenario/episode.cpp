@@ -37,6 +37,10 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
       speed_(options.speed.value_or(scenario.ego.speed)),
       actuator_(scenario.ego.actuator),
       net_(NetFile::Load(scenario.net)) {
+  if (!options.shared && scenario.egos.size() > 1) {
+    throw InputError(scenario.file.string() + ": egos: " + std::to_string(scenario.egos.size()) +
+                     " egos run with `run` and `bench cosim --egos` only so far; this command drives one ego");
+  }
   if (options.lag) actuator_.lag = *options.lag;
   if (options.delay) actuator_.delay = *options.delay;
   if (scenario.ego.route.empty()) {

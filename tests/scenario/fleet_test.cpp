@@ -146,6 +146,10 @@ TEST(Fleet, RunDrivesEveryEgoOfTheScenario) {
   const CommandResult rec = RunFrenettrack("run " + file.string() + " --record " + (dir.path() / "rec").string());
   EXPECT_EQ(rec.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "rec"));
+  // Commands that drive one ego say so instead of silently taking the first.
+  const CommandResult ev = RunFrenettrack("eval --scenarios " + file.string() + " --controllers mpc --seeds 1");
+  EXPECT_EQ(ev.exit_code, 2);
+  EXPECT_NE(ev.err.find("egos: 2 egos run with `run`"), std::string::npos) << ev.err;
 }
 
 }  // namespace
