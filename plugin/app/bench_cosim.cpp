@@ -74,16 +74,6 @@ double TimeBare(const Scenario& s, long steps, int repeats, double* mean_running
   return 1e6 * total / static_cast<double>(n);
 }
 
-double PassengerLaneKm(const NetFile& net) {
-  double m = 0.0;
-  for (const NetEdge* e : net.NormalEdges()) {
-    for (const NetLane& lane : e->lanes) {
-      if (lane.Allows("passenger")) m += lane.length;
-    }
-  }
-  return m / 1000.0;
-}
-
 // One row per traffic level: the scenario's background traffic replaced by `n` generated vehicles.
 nlohmann::json BenchCosimTraffic(const BenchCosimOptions& o, const Scenario& base) {
   // SUMO's own step grows to tens of ms with thousands of vehicles (the sublane model): fewer steps there.
@@ -141,16 +131,9 @@ nlohmann::json BenchCosimEgos(const BenchCosimOptions& o, const Scenario& s) {
     Fleet fleet(*session, s, n, EpisodeOptions{});
     std::vector<std::unique_ptr<Controller>> controllers;
     for (int i = 0; i < n; ++i) controllers.push_back(MakeController(o.controller, ControllerConfig{s.ego.vehicle, s.ego.actuator}));
-    std::vector<FleetObservation> obs = fleet.Reset(s.seed);
-    std::vector<ControlAction> actions(static_cast<size_t>(n));
+    fleet.Reset(s.seed);
     const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < kSteps; ++k) {
-      for (size_t i = 0; i < obs.size(); ++i) {
-        if (obs[i].ended) controllers[i]->Reset();
-        if (obs[i].driving) actions[i] = controllers[i]->Act(obs[i].step.state);
-      }
-      obs = fleet.Step(actions);
-    }
+    for (long k = 0; k < kSteps; ++k) fleet.StepWith(controllers);
     const double wall = Seconds(t0);
     long collisions = 0;
     for (const Metrics& m : fleet.finished()) collisions += m.collisions + m.insertion_collisions;

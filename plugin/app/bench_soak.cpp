@@ -49,7 +49,6 @@ nlohmann::json SoakFleet(const BenchSoakOptions& o, const Scenario& s, bool* wit
   std::vector<std::unique_ptr<Controller>> controllers;
   for (int i = 0; i < o.egos; ++i) controllers.push_back(MakeController("mpc", ControllerConfig{s.ego.vehicle, s.ego.actuator}));
   std::vector<FleetObservation> obs = fleet.Reset(s.seed);
-  std::vector<ControlAction> actions(static_cast<size_t>(o.egos));
   std::vector<int> driven(static_cast<size_t>(o.egos), 0), lives(static_cast<size_t>(o.egos), 0);
   nlohmann::json samples = nlohmann::json::array();
   double ours_100 = 0.0;
@@ -58,22 +57,15 @@ nlohmann::json SoakFleet(const BenchSoakOptions& o, const Scenario& s, bool* wit
   const auto t0 = std::chrono::steady_clock::now();
   while (*std::min_element(lives.begin(), lives.end()) < o.episodes) {
     for (size_t i = 0; i < obs.size(); ++i) {
-      if (obs[i].ended) {  // ended by itself (route end, ...): a life as well
+      // A life ends by itself (route end, ...) or after `steps` steps; StepWith resets its controller.
+      const bool due = obs[i].driving && driven[i]++ >= o.steps && lives[i] < o.episodes;
+      if (due) fleet.End(static_cast<int>(i));
+      if (obs[i].ended || due) {
         ++lives[i];
         driven[i] = 0;
-        controllers[i]->Reset();
       }
-      if (!obs[i].driving) continue;
-      if (driven[i]++ >= o.steps && lives[i] < o.episodes) {
-        fleet.End(static_cast<int>(i));
-        ++lives[i];
-        driven[i] = 0;
-        controllers[i]->Reset();
-        continue;
-      }
-      actions[i] = controllers[i]->Act(obs[i].step.state);
     }
-    obs = fleet.Step(actions);
+    obs = fleet.StepWith(controllers);
     fleet.TakeFinished();  // a trainer would consume them; kept, they are growth of our own making
     ++sumo_steps;
     const int done = *std::min_element(lives.begin(), lives.end());

@@ -68,15 +68,11 @@ int RunEgos(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& 
   Fleet fleet(*session, scenario, 0, eo);
   fleet.set_reinsert(false);
   const auto wall0 = std::chrono::steady_clock::now();
-  std::vector<FleetObservation> obs = fleet.Reset(seed);
-  std::vector<ControlAction> actions(obs.size());
+  fleet.Reset(seed);
   std::vector<int> ego_of_result;  // finished() order -> ego index
   const double limit = scenario.EffectiveDuration();
   while (fleet.any_active() && fleet.time() < limit + scenario.step_length) {
-    for (size_t i = 0; i < obs.size(); ++i) {
-      if (obs[i].driving) actions[i] = controllers[i]->Act(obs[i].step.state);
-    }
-    obs = fleet.Step(actions);
+    const std::vector<FleetObservation> obs = fleet.StepWith(controllers);
     for (size_t i = 0; i < obs.size(); ++i) {
       if (obs[i].ended) ego_of_result.push_back(static_cast<int>(i));
     }

@@ -1,8 +1,5 @@
 #include "plugin/scenario/fleet.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 
 #include "policy/common/errors.h"
 
@@ -16,12 +13,6 @@ Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const Episode
   if (specs.empty()) specs.push_back(scenario.ego);
   options_.shared = true;
   options_.gui = false;
-  double slowest = std::numeric_limits<double>::infinity();
-  for (const NetEdge* e : net_.NormalEdges()) {
-    for (const NetLane& lane : e->lanes) {
-      if (lane.Allows("passenger") && lane.speed > 0) slowest = std::min(slowest, lane.speed);
-    }
-  }
   for (size_t i = 0; i < specs.size(); ++i) {
     EpisodeOptions o = options_;
     o.ego_id = "ego" + std::to_string(i);
@@ -29,10 +20,9 @@ Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const Episode
     one.ego = specs[i];
     one.egos.clear();
     egos_.push_back(std::make_unique<Episode>(session_, one, o));
-    // One vType per ego for all its lives: its speed factor must cover the ego on the slowest lane of any route.
+    // One vType per ego for all its lives: its speed factor must cover the ego on any route.
     VehicleTypeSpec type = egos_.back()->EgoType("ft_fleet_type" + std::to_string(i));
-    const double speed = options.speed.value_or(specs[i].speed);
-    type.speed_factor = std::isfinite(slowest) ? std::max(1.2, 1.2 * speed / slowest) : 1.2;
+    type.speed_factor = EgoSpeedFactor(net_, options.speed.value_or(specs[i].speed));
     types_.push_back(type);
   }
 }
@@ -83,6 +73,19 @@ void Fleet::End(int i) {
   o.step.reason = "ended by the caller";
   finished_.push_back(egos_[static_cast<size_t>(i)]->CurrentMetrics());
   Reinsert(i);
+}
+
+std::vector<FleetObservation> Fleet::StepWith(std::vector<std::unique_ptr<Controller>>& controllers) {
+  if (controllers.size() != egos_.size()) {
+    throw RuntimeFailure("Fleet::StepWith: " + std::to_string(controllers.size()) + " controllers for " +
+                         std::to_string(egos_.size()) + " egos");
+  }
+  actions_.resize(egos_.size());
+  for (size_t i = 0; i < egos_.size(); ++i) {
+    if (last_[i].ended) controllers[i]->Reset();
+    if (last_[i].driving) actions_[i] = controllers[i]->Act(last_[i].step.state);
+  }
+  return Step(actions_);
 }
 
 std::vector<FleetObservation> Fleet::Step(const std::vector<ControlAction>& actions) {

@@ -40,6 +40,9 @@ class Fleet {
   /// egos whose episode ended.
   std::vector<FleetObservation> Step(const std::vector<ControlAction>& actions);
 
+  /// Step() with a controller per ego: each driving ego's acts on its last state, and the controller of an
+  /// ego whose episode just ended (by itself or by End) is reset for its next life.
+  std::vector<FleetObservation> StepWith(std::vector<std::unique_ptr<Controller>>& controllers);
   /// Ends ego i's episode now (as a time limit would; its metrics go to finished()) and re-inserts it. The
   /// caller resets its own controller for that ego.
   void End(int i);
@@ -67,6 +70,7 @@ class Fleet {
   GeneratedTraffic traffic_;
   std::vector<std::unique_ptr<Episode>> egos_;
   std::vector<FleetObservation> last_;
+  std::vector<ControlAction> actions_;  ///< StepWith's, kept across steps
   std::vector<long> lives_;
   std::vector<Metrics> finished_;
   std::map<std::vector<std::string>, std::string> routes_;  ///< route windows added to SUMO, by edges

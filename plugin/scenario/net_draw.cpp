@@ -69,6 +69,12 @@ class Graph {
     std::vector<int> next;
   };
   const std::vector<Node>& nodes() const { return nodes_; }
+  /// km of lane a passenger car may use (traffic densities are per this).
+  double LaneKm() const {
+    double km = 0.0;
+    for (const Node& n : nodes_) km += n.length * n.lanes / 1000.0;
+    return km;
+  }
 
   // A random walk from a random start until `length` m (or, for `stop_at_dead_end`, the first dead end or
   // an edge it would have to revisit). Empty when it failed.
@@ -176,13 +182,13 @@ std::vector<std::string> DrawRoute(const NetFile& net, const RandomRouteSpec& sp
                    " candidate routes (lower min_length, or give ego.route)");
 }
 
+double PassengerLaneKm(const NetFile& net) { return Graph(net).LaneKm(); }
+
 long WriteTraffic(const NetFile& net, const TrafficSpec& spec, std::uint64_t seed, double horizon,
                   const std::filesystem::path& out) {
   const Graph g(net);
   std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull + 0x7AFF1C);
-  double lane_km = 0.0;
-  for (const auto& n : g.nodes()) lane_km += n.length * n.lanes / 1000.0;
-  const long initial = std::lround(spec.density * lane_km);
+  const long initial = std::lround(spec.density * g.LaneKm());
 
   struct Trip {
     double depart;

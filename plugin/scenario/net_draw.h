@@ -36,6 +36,9 @@ std::vector<std::string> DrawRoute(const NetFile& net, const RandomRouteSpec& sp
                                    const std::string& where,
                                    const std::function<bool(const std::vector<std::string>&)>& drivable);
 
+/// km of lane a passenger car may use: what `TrafficSpec::density` is per.
+double PassengerLaneKm(const NetFile& net);
+
 /// Writes a SUMO route file of background traffic: `density` vehicles per lane-km spread over the net at
 /// t = 0, then Poisson arrivals (rate from the mean trip time) up to `horizon` s, each on a random walk.
 /// Written atomically. Returns how many vehicles it holds.

@@ -53,6 +53,15 @@ double TrafficHorizon(const Scenario& scenario, double route_length, double spee
   return std::min(Scenario::kMaxDuration, 3.0 * route_length / std::max(speed, 1.0) + 120.0);
 }
 
+namespace {
+
+double SpeedFactorFor(double max_speed, double slowest_limit) {
+  if (!std::isfinite(slowest_limit)) return 1.2;
+  return std::max(1.2, 1.2 * max_speed / slowest_limit);
+}
+
+}  // namespace
+
 double EgoSpeedFactor(const RouteReference& reference, const NetFile& net, double max_speed) {
   double slowest = std::numeric_limits<double>::infinity();
   for (const LaneSpan& span : reference.spans) {
@@ -62,8 +71,17 @@ double EgoSpeedFactor(const RouteReference& reference, const NetFile& net, doubl
     const double limit = edge->lanes[static_cast<size_t>(span.lane_index)].speed;
     if (limit > 0) slowest = std::min(slowest, limit);
   }
-  if (!std::isfinite(slowest)) return 1.2;
-  return std::max(1.2, 1.2 * max_speed / slowest);
+  return SpeedFactorFor(max_speed, slowest);
+}
+
+double EgoSpeedFactor(const NetFile& net, double max_speed) {
+  double slowest = std::numeric_limits<double>::infinity();
+  for (const NetEdge* e : net.NormalEdges()) {
+    for (const NetLane& lane : e->lanes) {
+      if (lane.Allows("passenger") && lane.speed > 0) slowest = std::min(slowest, lane.speed);
+    }
+  }
+  return SpeedFactorFor(max_speed, slowest);
 }
 
 PlainRunSummary RunPlain(Session& session, const Scenario& scenario_in, std::uint64_t seed) {

@@ -50,6 +50,8 @@ double TrafficHorizon(const Scenario& scenario, double route_length, double spee
 /// vehicle's factor (MSLane::getMaximumBrakeDist), and a factor of 10 made that search 1 km long on
 /// every lane, 10x the bare step on real nets.
 double EgoSpeedFactor(const RouteReference& reference, const NetFile& net, double max_speed);
+/// The same for an ego that may drive any route of the net (its slowest passenger lane).
+double EgoSpeedFactor(const NetFile& net, double max_speed);
 
 struct PlainRunSummary {
   long steps = 0;

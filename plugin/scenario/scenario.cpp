@@ -208,9 +208,8 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     ego_count = *top.Integer("egos", 1, 256);
   }
   auto ego = top.Map("ego");
-  if (!ego && ego_list) ego = ego_list->front();
   const bool ego_depart_pos_given = ego && ego->Has("depart_pos");
-  if (!ego) throw InputError(file + ": ego: required key missing (with ego.route or ego.from + ego.to)");
+  if (!ego && !ego_list) throw InputError(file + ": ego: required key missing (with ego.route or ego.from + ego.to)");
   s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
   s.duration = top.Number("duration", 0.001, 86400.0);
   s.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
@@ -242,7 +241,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
       throw InputError(file + ": policy: file not found: " + s.policy.string());
     }
   }
-  ReadEgo(*ego, s.file, &s.ego);
+  if (ego) ReadEgo(*ego, s.file, &s.ego);
   std::vector<bool> depart_given;
   if (ego_list) {
     for (YamlMap& entry : *ego_list) {
@@ -251,9 +250,6 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
       ReadEgo(entry, s.file, &spec);
       s.egos.push_back(spec);
     }
-  } else if (ego_count > 0) {
-    s.egos.assign(static_cast<size_t>(ego_count), s.ego);
-    depart_given.assign(static_cast<size_t>(ego_count), ego_depart_pos_given);
   }
   top.Finish();
 
@@ -262,13 +258,19 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
     throw InputError(file + ": net: file not found: " + s.net.string());
   }
   const NetFile net_file = NetFile::Load(s.net);
-  ResolveEgo(&s, net_file, ego_depart_pos_given, "ego");
+  if (ego) ResolveEgo(&s, net_file, ego_depart_pos_given, "ego");
   for (size_t i = 0; i < s.egos.size(); ++i) {
     Scenario one = s;  // each entry checked as the scenario's ego
     one.ego = s.egos[i];
     ResolveEgo(&one, net_file, depart_given[i], "egos[" + std::to_string(i) + "]");
     s.egos[i] = one.ego;
+    if (i == 0 && !ego) {  // `ego` is the list's first entry
+      s.ego = one.ego;
+      s.route_seed = one.route_seed;
+    }
   }
+  // A count: copies of `ego` as resolved (each copy would draw the same route again).
+  if (ego_count > 0) s.egos.assign(static_cast<size_t>(ego_count), s.ego);
   return s;
 }
 

@@ -37,14 +37,9 @@ FleetRun Drive(const Scenario& s, int egos, long steps, std::uint64_t seed) {
   std::vector<std::unique_ptr<Controller>> controllers;
   for (int i = 0; i < egos; ++i) controllers.push_back(MakeController("mpc", ControllerConfig{s.ego.vehicle, s.ego.actuator}));
   std::vector<FleetObservation> obs = fleet.Reset(seed);
-  std::vector<ControlAction> actions(static_cast<size_t>(egos));
   FleetRun run;
   for (long k = 0; k < steps; ++k) {
-    for (size_t i = 0; i < obs.size(); ++i) {
-      if (obs[i].ended) controllers[i]->Reset();
-      if (obs[i].driving) actions[i] = controllers[i]->Act(obs[i].step.state);
-    }
-    obs = fleet.Step(actions);
+    obs = fleet.StepWith(controllers);
     for (int i = 0; i < egos; ++i) run.ids.insert(fleet.ego(i).sumo_id());
   }
   for (const FleetObservation& o : obs) run.last_s.push_back(o.driving ? o.step.state.s : -1.0);

@@ -130,6 +130,7 @@ TEST(NetDraw, TrafficFileIsValidDenseAsAskedAndFollowsTheSeed) {
     for (size_t i = 1; i < edges.size(); ++i) ASSERT_TRUE(net.Connected(edges[i - 1], edges[i])) << list;
   }
   EXPECT_EQ(total, n1);
+  EXPECT_NEAR(PassengerLaneKm(net), lane_km, 1e-9);  // what bench cosim --traffic divides by
   EXPECT_NEAR(static_cast<double>(at_start), 4.0 * lane_km, 0.05 * 4.0 * lane_km + 2);
   EXPECT_GT(total, at_start);      // arrivals keep coming
   EXPECT_LT(last_depart, 300.0);   // up to the horizon only

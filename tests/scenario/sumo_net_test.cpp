@@ -131,6 +131,7 @@ TEST(SumoNet, EgoSpeedFactorCoversTheEgoOnTheSlowestLaneAndNoMore) {
   const RouteReference ref = BuildRouteReference(net, {"e1", "e2"}, 0, 10.0, "test");
   EXPECT_DOUBLE_EQ(EgoSpeedFactor(ref, net, 10.0), 1.2);            // below the limit: SUMO's own margin
   EXPECT_NEAR(EgoSpeedFactor(ref, net, 40.0), 1.2 * 40.0 / 22.22, 1e-9);  // faster than the limit
+  EXPECT_NEAR(EgoSpeedFactor(net, 40.0), 1.2 * 40.0 / 22.22, 1e-9);       // any route of the net (a fleet's)
 }
 
 }  // namespace
