@@ -38,6 +38,16 @@ if(FRENETTRACK_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The Python module (python/) is a shared object that links the static libraries: they need PIC.
+# Not in sanitized or fuzzing builds (an instrumented extension needs an instrumented interpreter).
+option(FRENETTRACK_PYTHON "Build the Python module (pybind11)" ON)
+if(FRENETTRACK_SANITIZE OR FRENETTRACK_FUZZ)
+  set(FRENETTRACK_PYTHON OFF)
+endif()
+if(FRENETTRACK_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUMO REQUIRED)
 find_package(PROJ CONFIG REQUIRED)
@@ -80,6 +90,9 @@ endfunction()
 
 add_subdirectory(policy)
 add_subdirectory(plugin)
+if(FRENETTRACK_PYTHON)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 add_subdirectory(fuzz)

@@ -20,6 +20,8 @@ packages=(
   libopenmpi-dev openmpi-bin      # parallel training rollouts (mpirun -np N frenettrack train ...)
   clang libclang-rt-14-dev        # fuzzers (libFuzzer) and the sanitized test build
   iproute2                        # ss, for the network-exposure test
+  python3-dev pybind11-dev        # the Python module (frenettrack._core)
+  python3-numpy python3-pytest    # its arrays; its tests
 )
 
 missing=()

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "plugin/app/bench.h"
+#include "plugin/app/controller_choice.h"
 #include "plugin/app/frenet_csv.h"
 #include "plugin/app/make_scenario.h"
 #include "plugin/app/recording.h"
@@ -123,22 +124,8 @@ int CmdRun(const RunOptions& o) {
   so.server = o.traci_server;
   if (!o.record.empty()) so.log_file = (std::filesystem::path(o.record) / "sumo.log").string();
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
-  const auto make_controller = [&](const EgoSpec& ego) -> std::unique_ptr<Controller> {
-    const auto& classic = ClassicControllerNames();
-    if (std::find(classic.begin(), classic.end(), controller_name) != classic.end()) {
-      if (!o.policy.empty()) throw InputError("--policy: " + controller_name + " is a classic controller; it takes no policy");
-      return MakeController(controller_name, ControllerConfig{ego.vehicle, ego.actuator});
-    }
-    std::string policy = !o.policy.empty() ? o.policy : scenario.policy.string();
-    if (policy.empty()) policy = BundledPolicy(controller_name);
-    const auto& all = ControllerNames();
-    if (std::find(all.begin(), all.end(), controller_name) == all.end()) {
-      MakeController(controller_name, ControllerConfig{});  // throws: unknown, with the list of names
-    }
-    if (policy.empty()) {
-      throw InputError("--controller " + controller_name + ": a learned controller needs --policy FILE (from train)");
-    }
-    return std::make_unique<LearnedController>(controller_name, policy, ego.vehicle);
+  const auto make_controller = [&](const EgoSpec& ego) {
+    return MakeNamedController(controller_name, o.policy, scenario.policy.string(), ego.vehicle, ego.actuator);
   };
   if (scenario.egos.size() > 1) {
     if (!o.record.empty() || o.gui) {

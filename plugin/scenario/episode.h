@@ -101,6 +101,7 @@ class Episode {
   const Scenario& scenario() const { return scenario_; }
   double step_length() const { return scenario_.step_length; }
   long steps() const { return steps_; }
+  long collisions() const { return collisions_; }  ///< so far in this episode
 
  private:
   EpisodeStep Observe(bool first);

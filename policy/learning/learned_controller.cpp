@@ -37,8 +37,15 @@ LearnedController::LearnedController(const std::string& name, const std::string&
 
 ControlAction LearnedController::Act(const TrackingState& state) {
   BuildObservation(obs_kind_, state, &obs_);
-  const Eigen::VectorXf a = ppo_ ? ppo_->Act(obs_) : ddpg_->Act(obs_, false);
-  return MapLearnedAction(a(0), state, vehicle_);
+  return MapLearnedAction(ActOnObservation(obs_), state, vehicle_);
+}
+
+float LearnedController::ActOnObservation(const Eigen::VectorXd& obs) {
+  if (obs.size() != ObservationSize(obs_kind_)) {
+    throw InputError(name_ + ": expected an observation of " + std::to_string(ObservationSize(obs_kind_)) +
+                     " values, got " + std::to_string(obs.size()));
+  }
+  return (ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false))(0);
 }
 
 }  // namespace ft

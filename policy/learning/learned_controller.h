@@ -29,6 +29,9 @@ class LearnedController final : public Controller {
   LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle);
   std::string name() const override { return name_; }
   ControlAction Act(const TrackingState& state) override;
+  /// The policy's raw action a in [-1, 1] for an observation of its kind (before MapLearnedAction).
+  float ActOnObservation(const Eigen::VectorXd& obs);
+  ObservationKind observation() const { return obs_kind_; }
 
  private:
   std::string name_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ft {
 namespace {
@@ -54,6 +55,23 @@ void BuildObservation(ObservationKind kind, const TrackingState& s, Eigen::Vecto
   o[7] = std::sin(ref_heading);
   for (int i = 0; i < 5; ++i) global(s.preview[static_cast<size_t>(kPreviewPick[i])], o + 8 + 2 * i);
   Common(s, o + 18);
+}
+
+void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::VectorXd* high) {
+  constexpr double kPi = 3.141592653589793;
+  // steer, previous steer and accel commands, leader gap, closing speed, v_ref - v.
+  const double common[6] = {kPi / 2, kPi / 2, 20.0, 100.0, 100.0, 100.0};
+  std::vector<double> h;
+  if (kind == ObservationKind::kFrenet) {
+    h = {20.0, 60.0, kPi, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 100.0, 100.0};  // l, l_dot, dtheta, kappas, v, s_dot
+  } else {
+    h = {1.0, 1.0, 100.0, 100.0, 500.0, 500.0, 1.0, 1.0};  // heading, velocity, matched point, its heading
+    for (int i = 0; i < 10; ++i) h.push_back(500.0);         // preview offsets
+  }
+  h.insert(h.end(), common, common + 6);
+  *high = Eigen::Map<const Eigen::VectorXd>(h.data(), static_cast<Eigen::Index>(h.size()));
+  *low = -*high;
+  (*low)(static_cast<Eigen::Index>(h.size()) - 3) = 0.0;  // the leader gap
 }
 
 }  // namespace ft

@@ -25,5 +25,8 @@ constexpr int kCartesianObservationSize = 24;
 int ObservationSize(ObservationKind kind);
 /// Writes the observation into `out` (resized when needed).
 void BuildObservation(ObservationKind kind, const TrackingState& s, Eigen::VectorXd* out);
+/// Finite bounds per value (SI units), wide enough that a running episode stays inside them (it ends
+/// off road long before): for bounded observation spaces (the Python module's Box).
+void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::VectorXd* high);
 
 }  // namespace ft

@@ -1,0 +1,26 @@
+# The Python module `frenettrack` for the system /usr/bin/python3: the C++ extension frenettrack._core
+# and the package around it, both put into build/python/frenettrack (PYTHONPATH=build/python).
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+
+set(FT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
+pybind11_add_module(ft_python MODULE module.cpp types.cpp reference.cpp controllers.cpp env.cpp)
+set_target_properties(ft_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${FT_PYTHON_DIR}/frenettrack)
+target_include_directories(ft_python PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(ft_python PRIVATE ft_app ft_scenario)
+ft_target_defaults(ft_python)
+
+# The pure-Python part, copied beside the extension (re-copied when a file changes).
+file(GLOB _py_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/frenettrack/*.py)
+foreach(_src IN LISTS _py_sources)
+  get_filename_component(_name ${_src} NAME)
+  configure_file(${_src} ${FT_PYTHON_DIR}/frenettrack/${_name} COPYONLY)
+endforeach()
+
+# `cmake --install` puts the package where Debian's Python looks under the prefix (/usr for the .deb);
+# under another prefix P, add P/lib/python3/dist-packages to PYTHONPATH.
+set(FT_PYTHON_SITE "lib/python3/dist-packages" CACHE STRING "Install folder of the Python package, under the prefix")
+install(TARGETS ft_python LIBRARY DESTINATION ${FT_PYTHON_SITE}/frenettrack)
+install(FILES ${_py_sources} DESTINATION ${FT_PYTHON_SITE}/frenettrack)

@@ -1,0 +1,271 @@
+// CoreEnv: one Episode over one SUMO session, stepped from Python. The Python Env (frenettrack/env.py)
+// wraps it in Gymnasium's API; this side does the work with the GIL released while SUMO steps.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "plugin/app/metrics_json.h"
+#include "plugin/scenario/episode.h"
+#include "plugin/scenario/scenario.h"
+#include "plugin/sumo/session.h"
+#include "python/bindings.h"
+#include "policy/common/errors.h"
+#include "policy/learning/learned_controller.h"
+#include "policy/learning/observation.h"
+
+namespace py = pybind11;
+
+namespace ft::py_bind {
+namespace {
+
+// libsumo holds one simulation per process: a second Env on it would silently share (and break) the first.
+int g_libsumo_envs = 0;
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+py::dict MetricsDict(const Metrics& m) {
+  return py::module_::import("json").attr("loads")(MetricsToJson(m).dump()).cast<py::dict>();
+}
+
+class CoreEnv {
+ public:
+  CoreEnv(const std::string& scenario, const std::string& backend, std::optional<long long> seed,
+          const std::string& observation, const std::optional<std::string>& plant, std::optional<double> speed,
+          std::optional<double> lag, std::optional<double> delay, bool gui) {
+    if (observation == "frenet") {
+      kind_ = ObservationKind::kFrenet;
+    } else if (observation == "cartesian") {
+      kind_ = ObservationKind::kCartesian;
+    } else {
+      throw InputError("observation: expected 'frenet' or 'cartesian', got '" + observation + "'");
+    }
+    EpisodeOptions eo;
+    if (plant) {
+      if (*plant == "kinematic") {
+        eo.model = VehicleModel::Kind::kKinematic;
+      } else if (*plant == "dynamic") {
+        eo.model = VehicleModel::Kind::kDynamic;
+      } else {
+        throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
+      }
+    }
+    if (speed && !(std::isfinite(*speed) && *speed > 0)) {
+      throw InputError("speed: expected a positive number of m/s, got " + Num(*speed));
+    }
+    if (lag && !(std::isfinite(*lag) && *lag >= 0)) throw InputError("lag: expected s >= 0, got " + Num(*lag));
+    if (delay && !(std::isfinite(*delay) && *delay >= 0)) {
+      throw InputError("delay: expected s >= 0, got " + Num(*delay));
+    }
+    if (seed && *seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(*seed));
+    eo.speed = speed;
+    eo.lag = lag;
+    eo.delay = delay;
+    eo.gui = gui;
+    SessionOptions so;
+    so.backend = ParseBackend(backend);
+    so.gui = gui;
+    if (gui && so.backend != Backend::kTraci) throw InputError("backend: sumo-gui runs over TraCI: use backend='traci'");
+    scenario_ = Scenario::Load(scenario);
+    if (scenario_.egos.size() > 1) {
+      throw InputError(scenario_.file.string() + ": egos: an Env drives one ego; this scenario has " +
+                       std::to_string(scenario_.egos.size()));
+    }
+    if (so.backend == Backend::kLibsumo && g_libsumo_envs > 0) {
+      throw RuntimeFailure("backend 'libsumo': libsumo runs one simulation per process and another Env holds it; "
+                           "close() that one, or use backend='traci' or VectorEnv");
+    }
+    session_ = CreateSession(so);
+    episode_ = std::make_unique<Episode>(*session_, scenario_, eo);
+    if (so.backend == Backend::kLibsumo) {
+      holds_libsumo_ = true;
+      ++g_libsumo_envs;
+    }
+    next_seed_ = seed ? static_cast<std::uint64_t>(*seed) : scenario_.seed;
+    ObservationBounds(kind_, &low_, &high_);
+  }
+
+  ~CoreEnv() {
+    try {
+      Close();
+    } catch (...) {  // a destructor must not throw; close() reports failures when called directly
+    }
+  }
+
+  void Close() {
+    if (closed_) return;
+    closed_ = true;
+    if (holds_libsumo_) --g_libsumo_envs;
+    std::unique_ptr<Session> session = std::move(session_);
+    episode_.reset();
+    if (session) session->Close();
+  }
+
+  py::tuple Reset(std::optional<long long> seed) {
+    Open();
+    if (seed) {
+      if (*seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(*seed));
+      next_seed_ = static_cast<std::uint64_t>(*seed);
+    }
+    seed_ = next_seed_++;
+    EpisodeStep st;
+    {
+      py::gil_scoped_release release;
+      st = episode_->Reset(seed_);
+    }
+    return Took(st, true);
+  }
+
+  py::tuple Step(const py::handle& action) {
+    Open();
+    if (!running_) throw RuntimeFailure("step(): the episode has ended (or never began): call reset() first");
+    ControlAction command;
+    if (py::isinstance<ControlAction>(action)) {
+      command = action.cast<ControlAction>();
+      if (!std::isfinite(command.steer) || !std::isfinite(command.accel)) {
+        throw InputError("action: expected a Command with finite steer and accel");
+      }
+    } else {
+      command = MapLearnedAction(ActionValue(action), state_, scenario_.ego.vehicle);
+    }
+    EpisodeStep st;
+    {
+      py::gil_scoped_release release;
+      st = episode_->Step(command);
+    }
+    return Took(st, false);
+  }
+
+  /// The whole episode in C++ with `controller` (as `frenettrack run`): for comparing per-step costs.
+  py::dict RunEpisodeInCpp(const py::handle& controller, long long seed) {
+    Open();
+    Controller& c = ControllerOf(controller);
+    RunOutcome r;
+    {
+      py::gil_scoped_release release;
+      r = RunEpisode(*episode_, c, static_cast<std::uint64_t>(seed));
+    }
+    running_ = false;
+    py::dict d = MetricsDict(r.metrics);
+    d["reason"] = r.reason;
+    return d;
+  }
+
+  py::array_t<float> Observation() const {
+    py::array_t<float> a(obs_.size());
+    float* p = a.mutable_data();
+    for (Eigen::Index i = 0; i < obs_.size(); ++i) p[i] = static_cast<float>(std::clamp(obs_(i), low_(i), high_(i)));
+    return a;
+  }
+
+  const TrackingState& state() const { return state_; }
+  py::dict EpisodeMetrics() const {
+    Open();
+    Metrics m = episode_->CurrentMetrics();
+    m.controller = "python";
+    return MetricsDict(m);
+  }
+  py::array_t<float> Bound(bool high) const {
+    const Eigen::VectorXd& b = high ? high_ : low_;
+    py::array_t<float> a(b.size());
+    for (Eigen::Index i = 0; i < b.size(); ++i) a.mutable_data()[i] = static_cast<float>(b(i));
+    return a;
+  }
+  std::uint64_t seed() const { return seed_; }
+  double target_speed() const { return Open(), episode_->target_speed(); }
+  double step_length() const { return scenario_.step_length; }
+  std::string scenario_file() const { return scenario_.file.string(); }
+  std::vector<std::pair<double, double>> ReferencePolyline() const {
+    Open();
+    std::vector<std::pair<double, double>> out;
+    for (const auto& p : episode_->reference().line.sample_points()) out.emplace_back(p.x(), p.y());
+    return out;
+  }
+
+ private:
+  void Open() const {
+    if (closed_) throw RuntimeFailure("the Env is closed");
+  }
+
+  static float ActionValue(const py::handle& action) {
+    double a = NAN;
+    if (py::isinstance<py::float_>(action) || py::isinstance<py::int_>(action)) {
+      a = action.cast<double>();
+    } else {
+      const auto arr = py::array_t<double, py::array::forcecast>::ensure(action);
+      if (!arr || arr.size() != 1) throw InputError("action: expected an array of shape (1,) in [-1, 1] or a Command");
+      a = *arr.data();
+    }
+    if (!std::isfinite(a)) throw InputError("action: expected a finite value in [-1, 1], got " + Num(a));
+    return static_cast<float>(a);  // outside [-1, 1] is clipped, as the action space's bounds say
+  }
+
+  py::tuple Took(const EpisodeStep& st, bool first) {
+    state_ = st.state;
+    BuildObservation(kind_, state_, &obs_);
+    const bool end = st.terminated || st.truncated;
+    running_ = !end;
+    py::dict info;
+    info["t"] = st.state.t;
+    info["s"] = st.state.s;
+    info["l"] = st.state.l;
+    info["heading_error"] = st.state.dtheta;
+    info["v"] = st.state.v;
+    info["collisions"] = episode_->collisions();
+    info["leader_gap"] = st.state.leader_gap;
+    info["off_lane"] = st.off_lane;
+    if (end) {
+      info["reason"] = st.reason;
+      info["episode"] = EpisodeMetrics();
+    }
+    if (first) return py::make_tuple(Observation(), info);
+    return py::make_tuple(Observation(), st.reward, st.terminated, st.truncated, info);
+  }
+
+  Scenario scenario_;
+  ObservationKind kind_ = ObservationKind::kFrenet;
+  std::unique_ptr<Session> session_;
+  std::unique_ptr<Episode> episode_;
+  bool holds_libsumo_ = false, closed_ = false, running_ = false;
+  std::uint64_t next_seed_ = 1, seed_ = 0;
+  TrackingState state_;
+  Eigen::VectorXd obs_, low_, high_;
+};
+
+}  // namespace
+
+void BindEnv(py::module_& m) {
+  py::class_<CoreEnv>(m, "CoreEnv", "One ego's episode over SUMO (wrapped by frenettrack.Env)")
+      .def(py::init<const std::string&, const std::string&, std::optional<long long>, const std::string&,
+                    const std::optional<std::string>&, std::optional<double>, std::optional<double>,
+                    std::optional<double>, bool>(),
+           py::arg("scenario"), py::arg("backend") = "libsumo", py::arg("seed") = py::none(),
+           py::arg("observation") = "frenet", py::arg("plant") = py::none(), py::arg("speed") = py::none(),
+           py::arg("lag") = py::none(), py::arg("delay") = py::none(), py::arg("gui") = false)
+      .def("reset", &CoreEnv::Reset, py::arg("seed") = py::none())
+      .def("step", &CoreEnv::Step, py::arg("action"))
+      .def("run_episode", &CoreEnv::RunEpisodeInCpp, py::arg("controller"), py::arg("seed"))
+      .def("close", &CoreEnv::Close)
+      .def("metrics", &CoreEnv::EpisodeMetrics)
+      .def("low", [](const CoreEnv& e) { return e.Bound(false); })
+      .def("high", [](const CoreEnv& e) { return e.Bound(true); })
+      .def("reference_polyline", &CoreEnv::ReferencePolyline)
+      .def_property_readonly("state", [](const CoreEnv& e) { return e.state(); })  // a copy
+      .def_property_readonly("seed", &CoreEnv::seed)
+      .def_property_readonly("target_speed", &CoreEnv::target_speed)
+      .def_property_readonly("step_length", &CoreEnv::step_length)
+      .def_property_readonly("scenario_file", &CoreEnv::scenario_file);
+}
+
+}  // namespace ft::py_bind

@@ -1,0 +1,21 @@
+"""FrenetTrack from Python: a Gymnasium-style environment over SUMO co-simulation (Env, VectorEnv),
+Frenet references (ReferenceLine) and FrenetTrack's controllers (controllers.make).
+
+Bad input raises ValueError and SUMO failures RuntimeError, with the command line's one-line message.
+"""
+import os
+
+os.environ.setdefault("SUMO_HOME", "/usr/share/sumo")
+
+from . import _core  # noqa: E402
+from ._core import Command, ReferenceLine, TrackingState, __version__, sumo_version  # noqa: E402
+from . import controllers  # noqa: E402
+from .env import Env  # noqa: E402
+from .vector import VectorEnv  # noqa: E402
+from .spaces import gymnasium as _gymnasium  # noqa: E402
+
+if _gymnasium is not None and "FrenetTrack-v0" not in _gymnasium.registry:
+    _gymnasium.register(id="FrenetTrack-v0", entry_point="frenettrack.env:Env")
+
+__all__ = ["Env", "VectorEnv", "ReferenceLine", "TrackingState", "Command", "controllers", "__version__",
+           "sumo_version"]

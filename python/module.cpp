@@ -1,0 +1,29 @@
+// frenettrack._core: FrenetTrack's C++ core for Python. Errors keep the CLI's one-line messages:
+// bad input raises ValueError, a SUMO or I/O failure RuntimeError.
+
+#include <pybind11/pybind11.h>
+
+#include "plugin/app/version.h"
+#include "python/bindings.h"
+#include "policy/common/errors.h"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "FrenetTrack's C++ core (co-simulation with SUMO, Frenet references, controllers)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ft::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const ft::RuntimeFailure& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+  m.attr("__version__") = ft::kVersion;
+  m.attr("sumo_version") = ft::kSumoVersion;
+  ft::py_bind::BindTypes(m);
+  ft::py_bind::BindReference(m);
+  ft::py_bind::BindControllers(m);
+  ft::py_bind::BindEnv(m);
+}
