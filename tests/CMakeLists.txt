@@ -76,3 +76,15 @@ endforeach()
 # `cmake --build B --target unit_tests` builds just what `ctest -L unit` runs (the sanitized CI job).
 get_property(_unit_tests GLOBAL PROPERTY FT_TESTS_unit)
 add_custom_target(unit_tests DEPENDS ${_unit_tests} frenettrack)
+
+# The Python module's tests (pytest, real SUMO), one ctest entry per file.
+if(FRENETTRACK_PYTHON)
+  file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_t IN LISTS _py_tests)
+    get_filename_component(_n ${_t} NAME_WE)
+    add_test(NAME Python.${_n} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${_n} PROPERTIES LABELS "python;sumo" ENVIRONMENT
+                         "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FT_BINARY=$<TARGET_FILE:frenettrack>")
+  endforeach()
+endif()
