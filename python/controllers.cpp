@@ -38,7 +38,15 @@ class PyController {
   }
 
   py::object Act(const py::handle& x) {
-    if (py::isinstance<TrackingState>(x)) return py::cast(controller_->Act(x.cast<const TrackingState&>()));
+    if (py::isinstance<TrackingState>(x)) {
+      const TrackingState& state = x.cast<const TrackingState&>();
+      ControlAction c;
+      {
+        const WorkTimer timer;
+        c = controller_->Act(state);
+      }
+      return py::cast(c);
+    }
     if (!learned_) {
       throw InputError(controller_->name() +
                        ": act() takes the tracking state (env.state), not an observation vector: a classic "
@@ -50,6 +58,7 @@ class PyController {
     }
     const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(obs.data(), obs.shape(0));
     py::array_t<float> a(1);
+    const WorkTimer timer;
     a.mutable_data()[0] = learned_->ActOnObservation(v);
     return std::move(a);
   }

@@ -122,6 +122,7 @@ class CoreEnv {
     EpisodeStep st;
     {
       py::gil_scoped_release release;
+      const WorkTimer timer;
       st = episode_->Reset(seed_);
     }
     return Took(st, true);
@@ -137,28 +138,39 @@ class CoreEnv {
         throw InputError("action: expected a Command with finite steer and accel");
       }
     } else {
-      command = MapLearnedAction(ActionValue(action), state_, scenario_.ego.vehicle);
+      const float a = ActionValue(action);
+      const WorkTimer timer;
+      command = MapLearnedAction(a, state_, scenario_.ego.vehicle);
     }
     EpisodeStep st;
     {
       py::gil_scoped_release release;
+      const WorkTimer timer;
       st = episode_->Step(command);
     }
     return Took(st, false);
   }
 
-  /// The whole episode in C++ with `controller` (as `frenettrack run`): for comparing per-step costs.
+  /// The whole episode in C++ with `controller` (as `frenettrack run`), for comparing per-step costs: its
+  /// metrics, plus loop_step_us, the mean wall time of a step after the first (loading excluded).
   py::dict RunEpisodeInCpp(const py::handle& controller, long long seed) {
     Open();
+    if (seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(seed));
     Controller& c = ControllerOf(controller);
     RunOutcome r;
+    std::chrono::steady_clock::time_point first, last;
+    long n = 0;
     {
       py::gil_scoped_release release;
-      r = RunEpisode(*episode_, c, static_cast<std::uint64_t>(seed));
+      r = RunEpisode(*episode_, c, static_cast<std::uint64_t>(seed), [&](const EpisodeStep&, const ControlAction&) {
+        last = std::chrono::steady_clock::now();
+        if (n++ == 0) first = last;
+      });
     }
     running_ = false;
     py::dict d = MetricsDict(r.metrics);
     d["reason"] = r.reason;
+    d["loop_step_us"] = n > 1 ? std::chrono::duration<double, std::micro>(last - first).count() / static_cast<double>(n - 1) : 0.0;
     return d;
   }
 
@@ -216,15 +228,21 @@ class CoreEnv {
     BuildObservation(kind_, state_, &obs_);
     const bool end = st.terminated || st.truncated;
     running_ = !end;
+    // The keys are made once (and never freed: no Python objects may be destroyed after the interpreter).
+    struct Keys {
+      py::str t{"t"}, s{"s"}, l{"l"}, heading_error{"heading_error"}, v{"v"}, collisions{"collisions"},
+          leader_gap{"leader_gap"}, off_lane{"off_lane"};
+    };
+    static const Keys* const k = new Keys();
     py::dict info;
-    info["t"] = st.state.t;
-    info["s"] = st.state.s;
-    info["l"] = st.state.l;
-    info["heading_error"] = st.state.dtheta;
-    info["v"] = st.state.v;
-    info["collisions"] = episode_->collisions();
-    info["leader_gap"] = st.state.leader_gap;
-    info["off_lane"] = st.off_lane;
+    info[k->t] = st.state.t;
+    info[k->s] = st.state.s;
+    info[k->l] = st.state.l;
+    info[k->heading_error] = st.state.dtheta;
+    info[k->v] = st.state.v;
+    info[k->collisions] = episode_->collisions();
+    info[k->leader_gap] = st.state.leader_gap;
+    info[k->off_lane] = st.off_lane;
     if (end) {
       info["reason"] = st.reason;
       info["episode"] = EpisodeMetrics();

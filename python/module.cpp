@@ -9,6 +9,8 @@
 
 namespace py = pybind11;
 
+long long ft::py_bind::g_cpp_work_ns = 0;
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "FrenetTrack's C++ core (co-simulation with SUMO, Frenet references, controllers)";
   py::register_exception_translator([](std::exception_ptr p) {
@@ -22,6 +24,8 @@ PYBIND11_MODULE(_core, m) {
   });
   m.attr("__version__") = ft::kVersion;
   m.attr("sumo_version") = ft::kSumoVersion;
+  m.def("cpp_work_ns", [] { return ft::py_bind::g_cpp_work_ns; },
+        "ns spent in C++ work so far (steps, resets, act), for measuring the Python overhead");
   ft::py_bind::BindTypes(m);
   ft::py_bind::BindReference(m);
   ft::py_bind::BindControllers(m);

@@ -177,6 +177,15 @@ nlohmann::json BenchCosim(const BenchCosimOptions& o) {
     const std::string cmd = o.python + " " + script + " " + s.file.string() + " " + std::to_string(o.repeats);
     python_us = RunJsonCommand(cmd, "bench cosim --python")["python_step_us"].get<double>();
   }
+  // Our own Python module (build/python beside the binary) stepping the same scenario, when it is built.
+  nlohmann::json env_loop;
+  const std::filesystem::path module_dir = ExecutableDir() / "python";
+  if (!o.python.empty() && std::filesystem::exists(module_dir / "frenettrack" / "__init__.py")) {
+    const std::string script = BundledFile("scripts/bench/env_loop.py").string();
+    env_loop = RunJsonCommand(o.python + " " + script + " " + module_dir.string() + " " + s.file.string() + " " +
+                                  std::to_string(o.repeats),
+                              "bench cosim --python (frenettrack.Env)");
+  }
 
   nlohmann::json out;
   out["scenario"] = s.file.string();
@@ -193,6 +202,12 @@ nlohmann::json BenchCosim(const BenchCosimOptions& o) {
     out["python_libsumo_step_us"] = python_us;
     out["speedup_vs_python"] = python_us / cosim.step_us;
   }
+  if (!env_loop.is_null()) {
+    for (const char* key : {"env_step_us", "python_overhead_us", "agent_step_us", "agent_python_overhead_us", "cpp_step_us"}) {
+      out[std::string("python_") + key] = env_loop[key];
+    }
+    if (python_us > 0) out["python_env_speedup_vs_python"] = python_us / env_loop["env_step_us"].get<double>();
+  }
   std::printf("bench cosim: %s, %ld steps, controller %s, mean of %d runs each (loading excluded)\n", s.file.c_str(),
               cosim.steps / o.repeats, o.controller.c_str(), o.repeats);
   std::printf("  bare SUMO step (ego as a SUMO car): %8.1f us\n", bare_us);
@@ -203,6 +218,15 @@ nlohmann::json BenchCosim(const BenchCosimOptions& o) {
   if (python_us > 0) {
     std::printf("  Python loop on libsumo (peers):     %8.1f us  (ours is %.2fx faster)\n", python_us,
                 python_us / cosim.step_us);
+  }
+  if (!env_loop.is_null()) {
+    const double env_us = env_loop["env_step_us"].get<double>();
+    std::printf("  frenettrack.Env from Python:        %8.1f us  (Python overhead %.1f us; %.2fx the peers' loop)\n",
+                env_us, env_loop["python_overhead_us"].get<double>(), python_us > 0 ? python_us / env_us : 0.0);
+    std::printf("    the same episodes looped in C++:  %8.1f us  (in that process, interleaved)\n",
+                env_loop["cpp_step_us"].get<double>());
+    std::printf("  frenettrack.Env, RL agent's loop:   %8.1f us  (Python overhead %.1f us; bundled DDPG on obs)\n",
+                env_loop["agent_step_us"].get<double>(), env_loop["agent_python_overhead_us"].get<double>());
   }
   return out;
 }

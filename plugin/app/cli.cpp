@@ -203,13 +203,13 @@ int CmdRun(const RunOptions& o) {
   return kExitOk;
 }
 
+}  // namespace
+
 std::filesystem::path ExecutableDir() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::path() : exe.parent_path();
 }
-
-}  // namespace
 
 std::filesystem::path BundledFile(const std::string& relative) {
   std::error_code ec;

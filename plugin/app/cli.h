@@ -9,6 +9,9 @@ namespace ft {
 
 int RunCli(int argc, char** argv);
 
+/// The folder of the running program (the build folder for build/frenettrack).
+std::filesystem::path ExecutableDir();
+
 /// A file shipped in the repository (e.g. "scenarios/default.yaml"), found next to the binary's build folder
 /// first, then in the source tree the binary was built from.
 std::filesystem::path BundledFile(const std::string& relative);

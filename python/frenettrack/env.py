@@ -28,6 +28,7 @@ class Env(EnvBase):
         self.render_mode = render_mode
         self.observation_space = Box(self._core.low(), self._core.high(), dtype=np.float32)
         self.action_space = Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
+        self.step = self._core.step  # one Python call less per step; same signature and result as Env.step
 
     def reset(self, *, seed=None, options=None):
         """Loads the scenario with `seed` (else the constructor's seed, else the scenario's, then one more at

@@ -45,30 +45,34 @@ def _worker(pipe, scenario, kwargs):
 
 def _merge_infos(infos):
     """Per-environment dicts -> one dict of arrays, with a boolean mask "_key" saying who has the key."""
-    out = {}
     n = len(infos)
-    keys = []
-    for info in infos:
+    keys = list(infos[0])
+    for info in infos[1:]:
         keys.extend(k for k in info if k not in keys)
+    out = {}
     for k in keys:
-        has = np.array([k in info for info in infos])
-        values = [info.get(k) for info in infos]
-        if all(isinstance(v, dict) for v, h in zip(values, has) if h):
+        values = [info.get(k, _MISSING) for info in infos]
+        has = [v is not _MISSING for v in values]
+        present = [v for v in values if v is not _MISSING]
+        if all(isinstance(v, dict) for v in present):
             out[k] = _merge_infos([v if h else {} for v, h in zip(values, has)])
         else:
-            sample = next(v for v, h in zip(values, has) if h)
-            if isinstance(sample, (bool, np.bool_)):
-                arr = np.zeros(n, dtype=bool)
-            elif isinstance(sample, (int, float, np.number)):
-                arr = np.zeros(n, dtype=np.float64 if isinstance(sample, float) else np.int64)
+            sample = present[0]
+            if all(has) and isinstance(sample, (bool, int, float)) and not isinstance(sample, np.ndarray):
+                out[k] = np.array(values)  # the common case: a number from every environment
             else:
-                arr = np.empty(n, dtype=object)
-            for i, (v, h) in enumerate(zip(values, has)):
-                if h:
-                    arr[i] = v
-            out[k] = arr
-        out["_" + k] = has
+                kind = bool if isinstance(sample, (bool, np.bool_)) else \
+                    np.float64 if isinstance(sample, float) else np.int64 if isinstance(sample, int) else object
+                arr = np.zeros(n, dtype=kind) if kind is not object else np.empty(n, dtype=object)
+                for i, (v, h) in enumerate(zip(values, has)):
+                    if h:
+                        arr[i] = v
+                out[k] = arr
+        out["_" + k] = np.array(has)
     return out
+
+
+_MISSING = object()
 
 
 class VectorEnv:
@@ -143,7 +147,7 @@ class VectorEnv:
             arr = np.asarray(actions, dtype=np.float32)
             if arr.shape not in ((self.num_envs, 1), (self.num_envs,)):
                 raise ValueError(f"actions: expected shape ({self.num_envs}, 1), got {arr.shape}")
-            per_env = list(arr.reshape(self.num_envs, 1))
+            per_env = arr.reshape(self.num_envs, 1)[:, 0].tolist()  # floats: cheaper to send than arrays
         resetting = self._autoreset.copy()
         for p, a, r in zip(self._pipes, per_env, resetting):
             p.send(("reset", None) if r else ("step", a))
