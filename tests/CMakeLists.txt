@@ -88,3 +88,16 @@ if(FRENETTRACK_PYTHON)
                          "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FT_BINARY=$<TARGET_FILE:frenettrack>")
   endforeach()
 endif()
+if(FRENETTRACK_PYTHON)
+  # The README's Python example runs as written.
+  add_test(NAME Python.QuickstartExample COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/quickstart.py)
+  set_tests_properties(Python.QuickstartExample PROPERTIES LABELS "python;sumo"
+                       ENVIRONMENT "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1"
+                       PASS_REGULAR_EXPRESSION "mpc: [0-9]+ steps, ended by route end, lateral rmse 0\\.0[0-9]+ m, 0 collisions")
+  # `cmake --install` puts an importable package under the prefix (and the build's copy is not the one used).
+  set(_prefix ${PROJECT_BINARY_DIR}/install_test)
+  add_test(NAME Python.InstalledModuleImports
+           COMMAND bash -c "rm -rf '${_prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_prefix}' >/dev/null && cd / && PYTHONPATH='${_prefix}/${FT_PYTHON_SITE}' '${Python_EXECUTABLE}' -c 'import frenettrack, sys; assert frenettrack.__file__.startswith(sys.argv[1]), frenettrack.__file__; env = frenettrack.Env(sys.argv[2]); obs, _ = env.reset(); env.close(); print(\"installed ok\", obs.shape)' '${_prefix}' '${PROJECT_SOURCE_DIR}/scenarios/default.yaml'")
+  set_tests_properties(Python.InstalledModuleImports PROPERTIES LABELS "python;sumo" ENVIRONMENT "${FT_TEST_ENV}"
+                       PASS_REGULAR_EXPRESSION "installed ok \\(17,\\)")
+endif()

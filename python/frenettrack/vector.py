@@ -1,13 +1,19 @@
-"""frenettrack.VectorEnv: n environments stepped together, one SUMO each in its own worker process
-(libsumo holds one simulation per process), so n cores are used.
+"""frenettrack.VectorEnv: n environments stepped together, one SUMO each (libsumo holds one simulation
+per process): the last in this process, the others in worker processes, all stepping at once, so n cores
+are used. in_process=False puts every environment in a worker.
 
 Gymnasium's vector API: reset(seed=...) -> (obs (n, k), infos), step(actions (n, 1)) -> (obs, rewards,
 terminations, truncations, infos), infos as dicts of arrays with "_key" masks. Autoreset is Gymnasium
 1.x's default ("next_step"): the step after an episode ended resets that environment, ignores its action
 and returns its first observation with reward 0 and neither flag set.
 """
+import mmap
 import multiprocessing
 import os
+import pickle
+import platform
+import tempfile
+import time
 
 import numpy as np
 
@@ -16,13 +22,115 @@ from .spaces import Box
 _ERRORS = {"ValueError": ValueError, "RuntimeError": RuntimeError, "TypeError": TypeError}
 
 
-def _worker(pipe, scenario, kwargs):
+def _serve(env, cmd, arg):
+    """One request to an environment -> ("ok", result) or ("error", (exception type, message))."""
+    try:
+        if cmd == "step":
+            return "ok", env.step(arg)
+        if cmd == "reset":
+            return "ok", env.reset(seed=arg)
+        env.close()  # "close"
+        return "ok", None
+    except Exception as e:
+        return "error", (type(e).__name__, str(e))
+
+
+_SIZE = 1 << 22  # bytes of a channel: a 64 KiB request area, the rest for replies (episode metrics ~2 KiB)
+_REQUEST_AT, _REPLY_AT = 64, 64 + (1 << 16)
+
+
+class _Channel:
+    """A worker's requests and replies through shared memory instead of its pipe: each side writes its
+    message, then bumps a sequence number the other side spins on (no system call and no sleep per step,
+    which on a VM cost more than a light step). After `spin` s of spinning a side waits on the pipe in short
+    polls, which also tells it when the other side has died. Relies on x86-64's in-order stores."""
+
+    def __init__(self, path, pipe, spin, create):
+        fd = os.open(path, os.O_RDWR | (os.O_CREAT | os.O_EXCL if create else 0), 0o600)
+        try:
+            if create:
+                os.ftruncate(fd, _SIZE)
+            self._mm = mmap.mmap(fd, _SIZE)
+        finally:
+            os.close(fd)
+        # request seq, reply seq, request length, reply length
+        self._head = np.frombuffer(self._mm, dtype=np.int64, count=4)
+        self._pipe, self._spin, self.path = pipe, spin, path
+        self._sent = self._taken = 0
+
+    def _put(self, at, data, seq_index):
+        size = len(data)
+        if at + size > (_REPLY_AT if at == _REQUEST_AT else _SIZE):
+            raise RuntimeError(f"VectorEnv: a message of {size} bytes does not fit the shared channel")
+        self._mm[at:at + size] = data
+        self._head[seq_index + 2] = size
+        self._head[seq_index] += 1
+
+    def _wait(self, seq_index, seq):
+        head = self._head
+        if head[seq_index] >= seq:
+            return
+        deadline = time.perf_counter() + self._spin
+        while head[seq_index] < seq:
+            if time.perf_counter() > deadline and self._pipe.poll(0.0002) and head[seq_index] < seq:
+                # Nothing is sent on the pipe once the channel is in use: what arrives is its end (the other
+                # side died) or a close sent before the channel took over; either ends this side.
+                raise EOFError
+
+    def _get(self, at, seq_index):
+        return pickle.loads(self._mm[at:at + int(self._head[seq_index + 2])])
+
+    # The parent's side, a Connection's send/recv/poll.
+    def send(self, message):
+        self._put(_REQUEST_AT, pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL), 0)
+        self._sent += 1
+
+    def recv(self):
+        try:
+            self._wait(1, self._sent)
+        except EOFError:
+            raise RuntimeError("VectorEnv: a worker process ended unexpectedly") from None
+        return self._get(_REPLY_AT, 1)
+
+    def poll(self, timeout=0):
+        deadline = time.perf_counter() + timeout
+        while self._head[1] < self._sent:
+            if self._pipe.poll(0.0005):
+                return True  # the worker is gone: recv() says so
+            if time.perf_counter() > deadline:
+                return False
+        return True
+
+    # The worker's side.
+    def serve(self, env):
+        while True:
+            self._taken += 1
+            self._wait(0, self._taken)
+            cmd, arg = self._get(_REQUEST_AT, 0)
+            self._put(_REPLY_AT, pickle.dumps(_serve(env, cmd, arg), protocol=pickle.HIGHEST_PROTOCOL), 1)
+            if cmd == "close":
+                return
+
+    def close(self):
+        del self._head
+        self._mm.close()
+        self._pipe.close()
+
+
+def _worker(pipe, scenario, kwargs, channel=None, spin=0.0):
     try:
         from frenettrack.env import Env
         env = Env(scenario, **kwargs)
+        shared = _Channel(channel, pipe, spin, create=False) if channel else None
         pipe.send(("ok", (env.observation_space.low, env.observation_space.high, os.getpid())))
     except Exception as e:  # reported to the parent, which raises it
         pipe.send(("error", (type(e).__name__, str(e))))
+        return
+    if shared:
+        try:
+            shared.serve(env)
+        except EOFError:  # the parent is gone
+            env.close()
         return
     while True:
         try:
@@ -30,23 +138,51 @@ def _worker(pipe, scenario, kwargs):
         except EOFError:  # the parent is gone
             env.close()
             return
-        try:
-            if cmd == "step":
-                pipe.send(("ok", env.step(arg)))
-            elif cmd == "reset":
-                pipe.send(("ok", env.reset(seed=arg)))
-            elif cmd == "close":
-                env.close()
-                pipe.send(("ok", None))
-                return
-        except Exception as e:
-            pipe.send(("error", (type(e).__name__, str(e))))
+        pipe.send(_serve(env, cmd, arg))
+        if cmd == "close":
+            return
+
+
+class _InProcess:
+    """The last environment, stepped in this process while the workers step theirs (the parent would only
+    wait): a pipe's send/recv with the work done at send."""
+
+    def __init__(self, scenario, kwargs):
+        from .env import Env
+        self.env = Env(scenario, **kwargs)
+        self._reply = ("ok", (self.env.observation_space.low, self.env.observation_space.high, os.getpid()))
+
+    def send(self, message):
+        self._reply = _serve(self.env, *message)
+
+    def recv(self):
+        return self._reply
+
+    def poll(self, timeout=0):
+        return True
+
+    def close(self):
+        self.env.close()
 
 
 def _merge_infos(infos):
     """Per-environment dicts -> one dict of arrays, with a boolean mask "_key" saying who has the key."""
     n = len(infos)
-    keys = list(infos[0])
+    first = infos[0]
+    keys = tuple(first)
+    kinds = _SCALAR_KINDS.get(keys)
+    if kinds is None and all(type(v) in (float, int, bool) for v in first.values()):
+        kinds = _SCALAR_KINDS[keys] = tuple(type(v) for v in first.values())
+    if kinds is not None and all(tuple(info) == keys for info in infos[1:]):
+        # The usual step: the same numbers from every environment, stacked with one array call.
+        table = np.array([list(info.values()) for info in infos], dtype=np.float64)
+        masks = np.ones((len(keys), n), dtype=bool)
+        out = {}
+        for j, (k, kind) in enumerate(zip(keys, kinds)):
+            out[k] = table[:, j] if kind is float else table[:, j].astype(np.int64 if kind is int else bool)
+            out["_" + k] = masks[j]
+        return out
+    keys = list(first)
     for info in infos[1:]:
         keys.extend(k for k in info if k not in keys)
     out = {}
@@ -73,14 +209,21 @@ def _merge_infos(infos):
 
 
 _MISSING = object()
+_SCALAR_KINDS = {}  # info keys -> their value types, for infos of numbers only (every step's)
 
 
 class VectorEnv:
     metadata = {"autoreset_mode": "next_step"}
 
-    def __init__(self, scenarios, n=None, **env_kwargs):
+    def __init__(self, scenarios, n=None, *, in_process=True, transport="auto", **env_kwargs):
         """`scenarios`: one scenario file or a list; environment i runs scenarios[i % len(scenarios)]. `n`
-        defaults to the number of scenarios. Other keywords go to each frenettrack.Env."""
+        defaults to the number of scenarios. With `in_process` the last environment runs in this process
+        (which would otherwise only wait for the workers) when its libsumo is free; the others each get a
+        worker process. `transport`: "shared" (shared memory, spun on), "pipe" (the workers' pipes), or
+        "auto": shared when every process can have a core of its own on x86-64. Other keywords go to each
+        frenettrack.Env."""
+        if transport not in ("auto", "shared", "pipe"):
+            raise ValueError(f"transport: expected 'auto', 'shared' or 'pipe', got {transport!r}")
         if isinstance(scenarios, (str, os.PathLike)):
             scenarios = [scenarios]
         scenarios = [str(s) for s in scenarios]
@@ -95,18 +238,44 @@ class VectorEnv:
         self.closed = False
         ctx = multiprocessing.get_context("spawn")  # a fresh interpreter: no SUMO state inherited
         self._pipes, self._procs = [], []
-        for i in range(n):
-            parent, child = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(child, scenarios[i % len(scenarios)], env_kwargs), daemon=True)
-            proc.start()
-            child.close()
-            self._pipes.append(parent)
-            self._procs.append(proc)
+        local = None
+        if in_process:
+            try:
+                local = _InProcess(scenarios[(n - 1) % len(scenarios)], env_kwargs)
+            except RuntimeError as e:
+                if "one simulation per process" not in str(e):
+                    raise
+        workers = n - (local is not None)
+        if transport == "auto":
+            shared = platform.machine() in ("x86_64", "AMD64") and workers + 1 <= (os.cpu_count() or 1)
+        else:
+            shared = transport == "shared"
+        self.transport = "shared" if shared else "pipe"
+        channels = []
         try:
+            for i in range(workers):
+                parent, child = ctx.Pipe()
+                path = None
+                if shared:
+                    path = os.path.join("/dev/shm" if os.path.isdir("/dev/shm") else tempfile.gettempdir(),
+                                        f"frenettrack-{os.getpid()}-{id(self)}-{i}")
+                    channels.append(_Channel(path, parent, 0.002, create=True))
+                proc = ctx.Process(target=_worker, args=(child, scenarios[i % len(scenarios)], env_kwargs, path, 0.002),
+                                   daemon=True)
+                proc.start()
+                child.close()
+                self._pipes.append(parent)
+                self._procs.append(proc)
+            if local is not None:
+                self._pipes.append(local)  # last: the workers get their requests before it works on its own
             ready = self._gather()
         except BaseException:
             self.close()
             raise
+        finally:
+            for c in channels:  # opened by every worker that got going: the name can go
+                os.unlink(c.path)
+        self._pipes[:len(channels)] = channels
         low, high, _ = ready[0]
         self.worker_pids = [r[2] for r in ready]
         self.single_observation_space = Box(low, high, dtype=np.float32)
@@ -178,9 +347,12 @@ class VectorEnv:
             try:
                 if p.poll(10):
                     p.recv()
-            except (EOFError, OSError):
+            except (EOFError, OSError, RuntimeError):
                 pass
-            p.close()
+            try:
+                p.close()
+            except (OSError, RuntimeError):
+                pass
         for proc in self._procs:
             proc.join(5)
             if proc.is_alive():

@@ -8,10 +8,11 @@ import frenettrack
 from conftest import DEFAULT, write_scenario
 
 
-def test_batches_in_separate_processes_with_next_step_autoreset(tmp_path):
+@pytest.mark.parametrize("transport", ["shared", "pipe"])
+def test_batches_in_separate_processes_with_next_step_autoreset(tmp_path, transport):
     short = write_scenario(tmp_path, duration=3)  # 30 steps
-    with frenettrack.VectorEnv([DEFAULT, short]) as venv:
-        assert venv.num_envs == 2
+    with frenettrack.VectorEnv([DEFAULT, short], in_process=False, transport=transport) as venv:
+        assert venv.num_envs == 2 and venv.transport == transport
         assert len(set(venv.worker_pids)) == 2 and os.getpid() not in venv.worker_pids
         assert venv.observation_space.shape == (2, 17) and venv.action_space.shape == (2, 1)
         obs, infos = venv.reset(seed=5)
@@ -32,6 +33,42 @@ def test_batches_in_separate_processes_with_next_step_autoreset(tmp_path):
         assert abs(infos["t"][1] - 0.1) < 1e-9
         procs = venv._procs
     assert all(not p.is_alive() for p in procs)
+    assert not [f for f in os.listdir("/dev/shm") if f.startswith(f"frenettrack-{os.getpid()}-")]
+
+
+@pytest.mark.parametrize("transport", ["shared", "pipe"])
+def test_a_dead_worker_is_reported_not_waited_for(transport):
+    venv = frenettrack.VectorEnv(DEFAULT, 2, in_process=False, transport=transport)
+    try:
+        venv.reset(seed=1)
+        venv._procs[0].kill()
+        venv._procs[0].join(10)
+        with pytest.raises((RuntimeError, EOFError, BrokenPipeError)):
+            for _ in range(5):
+                venv.step(np.zeros((2, 1), dtype=np.float32))
+    finally:
+        venv.close()
+    assert all(not p.is_alive() for p in venv._procs)
+
+
+def test_the_last_env_in_this_process_unless_libsumo_is_taken(tmp_path):
+    short = write_scenario(tmp_path, duration=2)
+    with frenettrack.VectorEnv([DEFAULT, short]) as venv:
+        assert venv.worker_pids[1] == os.getpid() and venv.worker_pids[0] != os.getpid()
+        venv.reset(seed=1)
+        for _ in range(21):  # through the short one's end and autoreset
+            obs, rewards, terms, truncs, infos = venv.step(np.zeros((2, 1), dtype=np.float32))
+        assert rewards[1] == 0.0 and infos["t"][1] == 0.0 and infos["t"][0] > 2.0
+        with pytest.raises(RuntimeError, match="one simulation per process"):
+            frenettrack.Env(DEFAULT)
+    frenettrack.Env(DEFAULT).close()  # freed by close()
+    env = frenettrack.Env(DEFAULT)
+    try:
+        with frenettrack.VectorEnv(DEFAULT, 2) as venv:  # this process's libsumo is taken: all in workers
+            assert os.getpid() not in venv.worker_pids
+            venv.reset()
+    finally:
+        env.close()
 
 
 def test_same_seed_as_a_single_env():
@@ -51,6 +88,8 @@ def test_bad_input(tmp_path):
         frenettrack.VectorEnv([write_scenario(tmp_path, step_length=0)], 2)
     with pytest.raises(ValueError, match="n: expected a positive"):
         frenettrack.VectorEnv(DEFAULT, 0)
+    with pytest.raises(ValueError, match="transport: expected"):
+        frenettrack.VectorEnv(DEFAULT, 1, transport="carrier-pigeon")
     with frenettrack.VectorEnv(DEFAULT, 2) as venv:
         venv.reset()
         with pytest.raises(ValueError, match=r"actions: expected shape \(2, 1\)"):
