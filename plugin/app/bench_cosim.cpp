@@ -203,9 +203,13 @@ nlohmann::json BenchCosim(const BenchCosimOptions& o) {
     out["speedup_vs_python"] = python_us / cosim.step_us;
   }
   if (!env_loop.is_null()) {
-    for (const char* key : {"env_step_us", "python_overhead_us", "agent_step_us", "agent_python_overhead_us", "cpp_step_us"}) {
-      out[std::string("python_") + key] = env_loop[key];
-    }
+    // JSON names: what env_loop.py measured, prefixed with where it ran.
+    const std::pair<const char*, const char*> keys[] = {{"env_step_us", "python_env_step_us"},
+                                                        {"python_overhead_us", "python_env_overhead_us"},
+                                                        {"agent_step_us", "python_agent_step_us"},
+                                                        {"agent_python_overhead_us", "python_agent_overhead_us"},
+                                                        {"cpp_step_us", "python_env_cpp_step_us"}};
+    for (const auto& [from, to] : keys) out[to] = env_loop[from];
     if (python_us > 0) out["python_env_speedup_vs_python"] = python_us / env_loop["env_step_us"].get<double>();
   }
   std::printf("bench cosim: %s, %ld steps, controller %s, mean of %d runs each (loading excluded)\n", s.file.c_str(),
