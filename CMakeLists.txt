@@ -83,6 +83,20 @@ function(ft_pure_target target)
   target_include_directories(${target} BEFORE PRIVATE "${FT_GUARD_DIR}")
 endfunction()
 
+include(GNUInstallDirs)
+# The installed layout: headers under include/frenettrack (included as "policy/...", "plugin/..."), the
+# bundled data under share/frenettrack, the CMake package under lib/cmake/FrenetTrack.
+set(FT_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/frenettrack)
+set(FT_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/frenettrack)
+# A library of the package: its headers from the source tree when building, from the install when used,
+# exported as FrenetTrack::<name>.
+function(ft_library target name)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${FT_INSTALL_INCLUDEDIR}>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY FT_EXPORTED_TARGETS ${target})
+endfunction()
+
 # Warnings for our own targets only; dependencies come in as system headers.
 function(ft_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -93,6 +107,64 @@ add_subdirectory(plugin)
 if(FRENETTRACK_PYTHON)
   add_subdirectory(python)
 endif()
+
+# Install: the binary, the libraries and their headers, the bundled data and a CMake package
+# (find_package(FrenetTrack CONFIG) -> FrenetTrack::policy, ::geometry, ::vehicle, ::tracking, ::sumo,
+# ::cosim, ::parallel, ::app).
+get_property(_ft_exported GLOBAL PROPERTY FT_EXPORTED_TARGETS)
+install(TARGETS frenettrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${_ft_exported} EXPORT FrenetTrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY policy plugin DESTINATION ${FT_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h DESTINATION ${FT_INSTALL_INCLUDEDIR}/plugin/app)
+install(DIRECTORY policy/models DESTINATION ${FT_INSTALL_DATADIR}/policy)
+install(DIRECTORY networks scenarios DESTINATION ${FT_INSTALL_DATADIR} PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY scripts/bench DESTINATION ${FT_INSTALL_DATADIR}/scripts PATTERN "__pycache__" EXCLUDE)
+set(FT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/FrenetTrack)
+install(EXPORT FrenetTrackTargets NAMESPACE FrenetTrack:: DESTINATION ${FT_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+file(WRITE ${PROJECT_BINARY_DIR}/FrenetTrackConfig.cmake.in [=[
+@PACKAGE_INIT@
+# The bundled scenarios, networks and policies (before the dependencies' configs reset PACKAGE_PREFIX_DIR).
+set_and_check(FrenetTrack_DATA_DIR "@PACKAGE_FT_INSTALL_DATADIR@")
+# FrenetTrack's libraries link these (statically built, so their users link them too).
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(SUMO)
+find_dependency(PROJ CONFIG)
+find_dependency(yaml-cpp)
+find_dependency(pugixml)
+find_dependency(CLI11 CONFIG)
+find_dependency(nlohmann_json 3)
+find_dependency(MPI COMPONENTS CXX)
+include("${CMAKE_CURRENT_LIST_DIR}/FrenetTrackTargets.cmake")
+check_required_components(FrenetTrack)
+]=])
+configure_package_config_file(${PROJECT_BINARY_DIR}/FrenetTrackConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/FrenetTrackConfig.cmake INSTALL_DESTINATION ${FT_CMAKE_DIR}
+                              PATH_VARS FT_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/FrenetTrackConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/FrenetTrackConfig.cmake ${PROJECT_BINARY_DIR}/FrenetTrackConfigVersion.cmake
+        DESTINATION ${FT_CMAKE_DIR})
+
+# A Debian package (`cpack -G DEB` in a build folder; scripts/package.sh makes and checks it). It must be
+# portable: a build with -march=native is refused.
+set(CPACK_PACKAGE_NAME frenettrack)
+set(CPACK_PACKAGE_VENDOR "FrenetTrack")
+set(CPACK_PACKAGE_CONTACT "FrenetTrack developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SUMO co-simulation with Frenet references and learned path-tracking control")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the libraries the binary and the Python module link, by dpkg-shlibdeps
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "sumo (>= 1.15), python3 (>= 3.11), python3-numpy")
+# Building against the headers and the CMake package needs what the libraries link.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libproj-dev, libyaml-cpp-dev, libpugixml-dev, libcli11-dev, nlohmann-json3-dev, libopenmpi-dev")
+if(FRENETTRACK_NATIVE)
+  file(WRITE ${PROJECT_BINARY_DIR}/refuse_native_package.cmake
+       "message(FATAL_ERROR \"this build uses -march=native, so its package would not run on other CPUs: configure a package build with -DFRENETTRACK_NATIVE=OFF (scripts/package.sh does)\")\n")
+  set(CPACK_PRE_BUILD_SCRIPTS ${PROJECT_BINARY_DIR}/refuse_native_package.cmake)
+endif()
+include(CPack)
 
 enable_testing()
 add_subdirectory(fuzz)

@@ -3,13 +3,13 @@
 # Pure math: Eigen only (the guard makes a SUMO or PROJ include a compile error).
 add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/path_matcher.cpp
                                geometry/frenet.cpp geometry/curves.cpp geometry/polyline_clean.cpp)
-target_include_directories(ft_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+ft_library(ft_geometry geometry)
 target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_policy)
 ft_pure_target(ft_geometry)
 ft_target_defaults(ft_geometry)
 
 add_library(ft_vehicle STATIC vehicle/vehicle_model.cpp)
-target_include_directories(ft_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
+ft_library(ft_vehicle vehicle)
 target_link_libraries(ft_vehicle PUBLIC Eigen3::Eigen ft_policy)
 ft_pure_target(ft_vehicle)
 ft_target_defaults(ft_vehicle)
@@ -17,7 +17,7 @@ ft_target_defaults(ft_vehicle)
 # Tracking: the state builder, metrics and the offline harness (pure as well).
 add_library(ft_tracking STATIC tracking/speed_profile.cpp tracking/state_builder.cpp tracking/metrics.cpp tracking/reward.cpp
                                tracking/offline_run.cpp)
-target_include_directories(ft_tracking PUBLIC ${PROJECT_SOURCE_DIR})
+ft_library(ft_tracking tracking)
 target_link_libraries(ft_tracking PUBLIC ft_geometry ft_vehicle ft_policy)
 ft_pure_target(ft_tracking)
 ft_target_defaults(ft_tracking)
@@ -30,7 +30,7 @@ ft_pure_target(ft_guard_probe)
 # The SUMO session: the only code that talks to SUMO.
 add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/session_traci.cpp sumo/sumo_process.cpp
                            sumo/sumo_log.cpp sumo/geo.cpp)
-target_include_directories(ft_sumo PUBLIC ${PROJECT_SOURCE_DIR})
+ft_library(ft_sumo sumo)
 target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp PROJ::proj)
 ft_target_defaults(ft_sumo)
 
@@ -38,21 +38,22 @@ ft_target_defaults(ft_sumo)
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/net_draw.cpp scenario/scenario.cpp
                                scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
                                scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp)
-target_include_directories(ft_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+ft_library(ft_scenario cosim)
 target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml
                       nlohmann_json::nlohmann_json)
 ft_target_defaults(ft_scenario)
 
 # Open MPI for parallel training rollouts (used only when the process is started by mpirun).
 add_library(ft_parallel STATIC parallel/mpi_world.cpp)
-target_include_directories(ft_parallel PUBLIC ${PROJECT_SOURCE_DIR})
+ft_library(ft_parallel parallel)
 target_link_libraries(ft_parallel PUBLIC ft_policy PRIVATE MPI::MPI_CXX)
 ft_target_defaults(ft_parallel)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
 add_library(ft_app STATIC app/cli.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp)
-target_include_directories(ft_app PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+ft_library(ft_app app)
+target_include_directories(ft_app PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)
 ft_target_defaults(ft_app)
 

@@ -5,8 +5,8 @@ add_library(ft_policy STATIC
   classic/pure_pursuit.cpp classic/stanley.cpp classic/lqr.cpp classic/mpc.cpp
   learning/observation.cpp learning/mlp.cpp learning/optim.cpp learning/components.cpp learning/environment.cpp learning/checkpoint_io.cpp learning/ddpg.cpp learning/train_loop.cpp learning/ppo.cpp
   learning/learned_controller.cpp
-  controller_factory.cpp)
-target_include_directories(ft_policy PUBLIC ${PROJECT_SOURCE_DIR})
+  controller_factory.cpp controller_registry.cpp)
+ft_library(ft_policy policy)
 target_link_libraries(ft_policy PUBLIC Eigen3::Eigen)
 ft_pure_target(ft_policy)
 ft_target_defaults(ft_policy)

@@ -1,6 +1,6 @@
 #pragma once
-// Controllers by name (the names of the interface): pure_pursuit, stanley, lqr, mpc; the learned ones
-// (ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian) take a policy file.
+// Controllers by name, from the ControllerRegistry (controller_registry.h): the built-in pure_pursuit,
+// stanley, lqr, mpc; the learned ones (ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian) take a policy file.
 
 #include <map>
 #include <memory>
@@ -11,11 +11,14 @@
 
 namespace ft {
 
-const std::vector<std::string>& ControllerNames();
-const std::vector<std::string>& ClassicControllerNames();
+std::vector<std::string> ControllerNames();
+std::vector<std::string> ClassicControllerNames();
 
-/// @throws InputError for an unknown name, or a learned controller (not built yet).
+/// @throws InputError for an unknown name, or a learned controller (those need a policy file).
 std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config);
+
+/// The built-in classic controllers, whose gains MakeClassicController can set (`bench track`).
+const std::vector<std::string>& TunableControllerNames();
 
 /// A classic controller with some gains overridden ("k_lookahead" -> 0.5, ...).
 /// @throws InputError for an unknown controller or gain.

@@ -6,7 +6,8 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
 
 set(FT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
-pybind11_add_module(ft_python MODULE module.cpp types.cpp reference.cpp controllers.cpp env.cpp)
+# NO_EXTRAS: no link-time optimisation (GCC runs it serially; the time goes into the C++ libraries anyway).
+pybind11_add_module(ft_python MODULE NO_EXTRAS module.cpp types.cpp reference.cpp controllers.cpp env.cpp)
 set_target_properties(ft_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${FT_PYTHON_DIR}/frenettrack)
 target_include_directories(ft_python PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(ft_python PRIVATE ft_app ft_scenario)

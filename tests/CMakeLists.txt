@@ -101,3 +101,14 @@ if(FRENETTRACK_PYTHON)
   set_tests_properties(Python.InstalledModuleImports PROPERTIES LABELS "python;sumo" ENVIRONMENT "${FT_TEST_ENV}"
                        PASS_REGULAR_EXPRESSION "installed ok \\(17,\\)")
 endif()
+
+# A project of its own builds against the installed CMake package and uses its controller by name.
+add_test(NAME Package.DownstreamProjectUsesItsControllerByName
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/downstream_test)
+set_tests_properties(Package.DownstreamProjectUsesItsControllerByName PROPERTIES LABELS "sumo;slow"
+                     ENVIRONMENT "${FT_TEST_ENV}" PASS_REGULAR_EXPRESSION "downstream ok" TIMEOUT 900)
+
+# The Debian package, from its own portable build (a few minutes: it compiles the libraries again).
+add_test(NAME Package.DebianPackageHoldsAndRuns COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/package.sh)
+set_tests_properties(Package.DebianPackageHoldsAndRuns PROPERTIES LABELS "sumo;slow" ENVIRONMENT "${FT_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "package ok: " TIMEOUT 1800)

@@ -133,7 +133,7 @@ nlohmann::json Tune(const ReferenceLine& line, const std::vector<std::string>& c
 }  // namespace
 
 nlohmann::json BenchTrack(const BenchTrackOptions& o) {
-  const std::vector<std::string> controllers = o.controllers.empty() ? ClassicControllerNames() : o.controllers;
+  const std::vector<std::string> controllers = o.controllers.empty() ? TunableControllerNames() : o.controllers;
   const std::vector<double> speeds = o.speeds.empty() ? std::vector<double>{10.0, 20.0} : o.speeds;
   std::vector<ActuatorCase> cases;
   if (o.lags.empty() && o.delays.empty()) {

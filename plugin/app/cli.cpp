@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -31,6 +32,7 @@
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
+#include "policy/controller_registry.h"
 #include "policy/learning/learned_controller.h"
 
 namespace ft {
@@ -211,27 +213,38 @@ std::filesystem::path ExecutableDir() {
   return ec ? std::filesystem::path() : exe.parent_path();
 }
 
-std::filesystem::path BundledFile(const std::string& relative) {
+namespace {
+
+// Where bundled data is looked for: an installed binary's share/frenettrack, then the source tree the
+// binary sits in (build/ inside the repository), then the one it was built from.
+std::optional<std::filesystem::path> FindBundled(const std::string& relative) {
   std::error_code ec;
-  for (const std::filesystem::path& root : {ExecutableDir() / "..", std::filesystem::path(kSourceDir)}) {
+  const std::filesystem::path exe = ExecutableDir();
+  for (const std::filesystem::path& root : {exe / ".." / "share" / "frenettrack", exe / "..", std::filesystem::path(kSourceDir)}) {
     const auto candidate = (root / relative).lexically_normal();
-    if (std::filesystem::exists(candidate, ec)) {
-      // Shown relative to the working directory when it is below it, as a user would type it.
-      const auto rel = std::filesystem::relative(candidate, ec);
-      return (!ec && !rel.empty() && rel.native().rfind("..", 0) != 0) ? rel : candidate;
-    }
+    if (std::filesystem::exists(candidate, ec)) return candidate;
   }
-  throw RuntimeFailure("bundled file " + relative + " not found next to the binary or in " + kSourceDir);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::filesystem::path BundledFile(const std::string& relative) {
+  const auto found = FindBundled(relative);
+  if (!found) {
+    throw RuntimeFailure("bundled file " + relative + " not found in share/frenettrack or next to the binary, or in " +
+                         kSourceDir);
+  }
+  // Shown relative to the working directory when it is below it, as a user would type it.
+  std::error_code ec;
+  const auto rel = std::filesystem::relative(*found, ec);
+  return (!ec && !rel.empty() && rel.native().rfind("..", 0) != 0) ? rel : *found;
 }
 
 std::string BundledPolicy(const std::string& controller) {
-  const std::string stem = controller.find("_cartesian") != std::string::npos ? controller : controller + "_frenet";
-  const std::string relative = "policy/models/" + stem + ".policy";
-  std::error_code ec;
-  for (const std::filesystem::path& root : {ExecutableDir() / "..", std::filesystem::path(kSourceDir)}) {
-    if (std::filesystem::exists(root / relative, ec)) return BundledFile(relative).string();
-  }
-  return "";
+  const ControllerInfo* info = ControllerRegistry::Global().Find(controller);
+  if (!info || info->bundled_policy.empty() || !FindBundled(info->bundled_policy)) return "";
+  return BundledFile(info->bundled_policy).string();
 }
 
 int RunCli(int argc, char** argv) {

@@ -11,12 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "plugin/app/cli.h"
+#include "plugin/app/controller_choice.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/plots.h"
 #include "plugin/scenario/episode.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
-#include "policy/controller_factory.h"
+#include "policy/controller_registry.h"
 #include "policy/learning/learned_controller.h"
 
 namespace ft {
@@ -50,11 +51,9 @@ int RunEval(const EvalOptions& o) {
   if (o.seeds < 1) throw InputError("--seeds: expected at least 1, got " + std::to_string(o.seeds));
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(Scenario::Load(f));
-  const auto& classic = ClassicControllerNames();
-  const auto& all = ControllerNames();
+  const ControllerRegistry& registry = ControllerRegistry::Global();
   for (const std::string& c : o.controllers) {
-    if (std::find(all.begin(), all.end(), c) == all.end()) MakeController(c, ControllerConfig{});
-    if (std::find(classic.begin(), classic.end(), c) == classic.end()) PolicyFor(c, o.policies);  // checks early
+    if (registry.Get(c).learned()) PolicyFor(c, o.policies);  // checks early (Get: the name itself)
   }
   auto session = CreateSession(Backend::kLibsumo);
   nlohmann::json results = nlohmann::json::array();
@@ -85,12 +84,10 @@ int RunEval(const EvalOptions& o) {
           eo.delay = delay;
           Episode episode(*session, s, eo);
           for (const std::string& name : o.controllers) {
-            std::unique_ptr<Controller> c;
-            if (std::find(classic.begin(), classic.end(), name) != classic.end()) {
-              c = MakeController(name, ControllerConfig{s.ego.vehicle, s.ego.actuator});
-            } else {
-              const std::filesystem::path policy = PolicyFor(name, o.policies);
-              c = std::make_unique<LearnedController>(name, policy.string(), s.ego.vehicle);
+            const std::filesystem::path policy = registry.Get(name).learned() ? PolicyFor(name, o.policies) : "";
+            std::unique_ptr<Controller> c =
+                MakeNamedController(name, policy.string(), "", s.ego.vehicle, s.ego.actuator);
+            if (!policy.empty()) {
               // Its training curve: log.csv beside it (a train --out folder) or <stem>_training_log.csv.
               for (const auto& candidate : {policy.parent_path() / "log.csv",
                                             policy.parent_path() / (policy.stem().string() + "_training_log.csv")}) {

@@ -15,6 +15,8 @@
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/controller_factory.h"
+#include "policy/controller_registry.h"
 #include "policy/common/parse.h"
 #include "policy/learning/learned_controller.h"
 #include "policy/learning/train_loop.h"
@@ -55,10 +57,14 @@ TrainConfig LoadConfig(const std::string& path) {
   YamlMap top = YamlMap::LoadFile(path);
   const auto base = std::filesystem::path(path).parent_path();
   c.algorithm = top.String("algorithm").value_or("ddpg");
-  const std::vector<std::string> algos{"ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian"};
-  if (std::find(algos.begin(), algos.end(), c.algorithm) == algos.end()) {
-    throw InputError(top.Where("algorithm") + ": expected ddpg, td3, ppo, ddpg_cartesian or ppo_cartesian, got '" +
-                     c.algorithm + "'");
+  // The learned controllers of the registry are what train can make.
+  std::string learned;
+  for (const std::string& name : ControllerNames()) {
+    if (ControllerRegistry::Global().Get(name).learned()) learned += (learned.empty() ? "" : ", ") + name;
+  }
+  const ControllerInfo* info = ControllerRegistry::Global().Find(c.algorithm);
+  if (!info || !info->learned()) {
+    throw InputError(top.Where("algorithm") + ": expected one of " + learned + ", got '" + c.algorithm + "'");
   }
   const auto scenarios = [&](const char* key) {
     std::vector<Scenario> out;
@@ -81,7 +87,7 @@ TrainConfig LoadConfig(const std::string& path) {
     c.randomisation.delay = Range(*r, "delay", 0.0, 5.0);
     r->Finish();
   }
-  if (c.algorithm == "td3") c.ddpg = DdpgConfig::Td3();
+  if (info->algorithm == "td3") c.ddpg = DdpgConfig::Td3();
   if (auto d = top.Map("ddpg")) {
     if (auto h = d->StringList("hidden")) {
       c.ddpg.hidden.clear();

@@ -4,14 +4,13 @@
 #include <cmath>
 
 #include "policy/common/errors.h"
+#include "policy/controller_registry.h"
 
 namespace ft {
 
-ObservationKind ObservationFor(const std::string& name) {
-  return name.find("_cartesian") != std::string::npos ? ObservationKind::kCartesian : ObservationKind::kFrenet;
-}
+ObservationKind ObservationFor(const std::string& name) { return ControllerRegistry::Global().Get(name).observation; }
 
-bool IsPpo(const std::string& name) { return name.rfind("ppo", 0) == 0; }
+bool IsPpo(const std::string& name) { return ControllerRegistry::Global().Get(name).algorithm == "ppo"; }
 
 ControlAction MapLearnedAction(float a, const TrackingState& s, const VehicleParams& vehicle) {
   // Feed-forward from the curvature one wheelbase ahead of the rear axle (where the front wheels are).

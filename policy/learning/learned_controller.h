@@ -24,7 +24,7 @@ ControlAction MapLearnedAction(float a, const TrackingState& s, const VehiclePar
 
 class LearnedController final : public Controller {
  public:
-  /// `name` is one of ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian; `policy` a checkpoint written by
+  /// `name` a learned controller of the registry (ddpg, td3, ppo, ddpg_cartesian, ...); `policy` a checkpoint written by
   /// `frenettrack train`. @throws InputError when the file does not hold that kind of policy.
   LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle);
   std::string name() const override { return name_; }
@@ -42,7 +42,7 @@ class LearnedController final : public Controller {
   Eigen::VectorXd obs_;
 };
 
-/// ddpg, td3, ppo -> Frenet; *_cartesian -> Cartesian.
+/// The observation and algorithm of a learned controller, as registered (controller_registry.h).
 ObservationKind ObservationFor(const std::string& name);
 bool IsPpo(const std::string& name);
 

@@ -222,7 +222,7 @@ TEST(Train, BadConfigsAreClearErrors) {
     std::string yaml, expected;
   } cases[] = {
       {Config(100, "learning_rate: 3\n"), "learning_rate: unknown key"},
-      {"algorithm: sarsa\nscenarios: [x.yaml]\n", "algorithm: expected ddpg, td3, ppo"},
+      {"algorithm: sarsa\nscenarios: [x.yaml]\n", "algorithm: expected one of ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian, got 'sarsa'"},
       {"algorithm: ddpg\n", "scenarios: expected at least one training scenario"},
       {"algorithm: ddpg\nscenarios: [nowhere.yaml]\n", "nowhere.yaml: file not found"},
       {Config(100, "").replace(Config(100, "").find("speed: [8, 16]"), 14, "speed: [16, 8]"), "randomize.speed: expected lo <= hi"},

@@ -1,0 +1,92 @@
+#include "policy/controller_registry.h"
+
+#include <utility>
+
+#include "policy/classic/lqr.h"
+#include "policy/classic/mpc.h"
+#include "policy/classic/pure_pursuit.h"
+#include "policy/classic/stanley.h"
+#include "policy/common/errors.h"
+#include "policy/learning/learned_controller.h"
+
+namespace ft {
+namespace {
+
+template <typename T>
+ControllerInfo Classic(const std::string& name, const std::string& description) {
+  return {name, description, ControllerInfo::Kind::kClassic,
+          [](const ControllerContext& c) -> std::unique_ptr<Controller> {
+            return std::make_unique<T>(ControllerConfig{c.vehicle, c.actuator});
+          }};
+}
+
+ControllerInfo Learned(const std::string& name, const std::string& algorithm, ObservationKind observation,
+                       const std::string& description) {
+  ControllerInfo info{name, description, ControllerInfo::Kind::kLearned,
+                      [name](const ControllerContext& c) -> std::unique_ptr<Controller> {
+                        return std::make_unique<LearnedController>(name, c.policy, c.vehicle);
+                      }};
+  info.algorithm = algorithm;
+  info.observation = observation;
+  info.bundled_policy = "policy/models/" + name + (observation == ObservationKind::kFrenet ? "_frenet" : "") + ".policy";
+  return info;
+}
+
+}  // namespace
+
+ControllerRegistry& ControllerRegistry::Global() {
+  // Built on first use, so that no static-initialisation order matters and no registration is dropped
+  // by the linker.
+  static ControllerRegistry* registry = [] {
+    auto* r = new ControllerRegistry();
+    const auto frenet = ObservationKind::kFrenet, cartesian = ObservationKind::kCartesian;
+    r->Add(Learned("ddpg", "ddpg", frenet, "DDPG on the Frenet observation (steering residual)"));
+    r->Add(Learned("td3", "td3", frenet, "TD3 on the Frenet observation"));
+    r->Add(Learned("ppo", "ppo", frenet, "PPO on the Frenet observation"));
+    r->Add(Learned("ddpg_cartesian", "ddpg", cartesian, "DDPG on the Cartesian observation"));
+    r->Add(Learned("ppo_cartesian", "ppo", cartesian, "PPO on the Cartesian observation"));
+    r->Add(Classic<PurePursuit>("pure_pursuit", "pure pursuit, speed-scheduled lookahead"));
+    r->Add(Classic<Stanley>("stanley", "Stanley, front-axle law"));
+    r->Add(Classic<Lqr>("lqr", "LQR on the error dynamics with the actuator, curvature feed-forward"));
+    r->Add(Classic<Mpc>("mpc", "linear MPC over a preview horizon with the actuator model"));
+    return r;
+  }();
+  return *registry;
+}
+
+void ControllerRegistry::Add(ControllerInfo info) {
+  if (info.name.empty()) throw InputError("controller registry: a controller needs a name");
+  if (!info.make) throw InputError("controller registry: '" + info.name + "' has no factory");
+  if (Find(info.name)) throw InputError("controller registry: '" + info.name + "' is registered already");
+  entries_.push_back(std::move(info));
+}
+
+const ControllerInfo* ControllerRegistry::Find(const std::string& name) const {
+  for (const ControllerInfo& e : entries_) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+const ControllerInfo& ControllerRegistry::Get(const std::string& name) const {
+  if (const ControllerInfo* e = Find(name)) return *e;
+  std::string known;
+  for (const ControllerInfo& e : entries_) known += (known.empty() ? "" : ", ") + e.name;
+  throw InputError("unknown controller '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> ControllerRegistry::Names() const {
+  std::vector<std::string> names;
+  for (const ControllerInfo& e : entries_) names.push_back(e.name);
+  return names;
+}
+
+std::unique_ptr<Controller> ControllerRegistry::Make(const std::string& name, const ControllerContext& context) const {
+  const ControllerInfo& info = Get(name);
+  if (info.learned() && context.policy.empty()) {
+    throw InputError("controller '" + name + "': a learned controller is built from its policy file");
+  }
+  return info.make(context);
+}
+
+}  // namespace ft
