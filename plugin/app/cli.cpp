@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <unistd.h>
@@ -54,7 +55,7 @@ std::string OneLine(std::string text) {
 struct RunOptions {
   std::string scenario;
   std::string controller, policy, record, json;
-  std::string backend = "libsumo";
+  std::string backend;  ///< "" = libsumo, or traci with --gui (sumo-gui is reached over TraCI)
   std::string traci_server;
   long long seed = -1;
   double speed = -1, lag = -1, delay = -1;
@@ -121,7 +122,8 @@ int CmdRun(const RunOptions& o) {
                                       : !scenario.controller.empty() ? scenario.controller
                                                                      : kDefaultController;
   SessionOptions so;
-  so.backend = ParseBackend(o.backend);
+  const std::string backend = !o.backend.empty() ? o.backend : (o.gui || !o.traci_server.empty()) ? "traci" : "libsumo";
+  so.backend = ParseBackend(backend);
   so.gui = o.gui;
   so.server = o.traci_server;
   if (!o.record.empty()) so.log_file = (std::filesystem::path(o.record) / "sumo.log").string();
@@ -187,7 +189,7 @@ int CmdRun(const RunOptions& o) {
 
   const Metrics& m = r.metrics;
   std::printf("scenario   %s (seed %llu, %s)\n", scenario.file.c_str(), static_cast<unsigned long long>(seed),
-              o.backend.c_str());
+              backend.c_str());
   std::printf("controller %s; ego target %.1f m/s, actuator lag %.2f s, delay %.2f s\n", m.controller.c_str(),
               episode.target_speed(), episode.plant_actuator().lag, episode.plant_actuator().delay);
   std::printf("ended      %s after %ld steps (%.1f s simulated), %s\n", r.reason.c_str(), m.steps, m.sim_time_s,
@@ -264,9 +266,9 @@ int RunCli(int argc, char** argv) {
   CLI::App* cmd_run = app.add_subcommand("run", "Run one episode of a scenario (default: the bundled scenario)");
   cmd_run->add_option("scenario", run.scenario, "Scenario file (.yaml)")->check(CLI::ExistingFile);
   cmd_run->add_option("--controller", run.controller,
-                      "ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian, pure_pursuit, stanley, lqr, mpc");
+                      "ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian, pure_pursuit, stanley, lqr, mpc, or one a program registered");
   cmd_run->add_option("--policy", run.policy, "Trained policy file for a learned controller");
-  cmd_run->add_option("--backend", run.backend, "libsumo (in-process, default) or traci")
+  cmd_run->add_option("--backend", run.backend, "libsumo (in-process, the default) or traci (the default with --gui)")
       ->check(CLI::IsMember({"libsumo", "traci"}));
   cmd_run->add_option("--seed", run.seed, "SUMO seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
   cmd_run->add_option("--speed", run.speed, "Ego target speed, m/s")->check(CLI::NonNegativeNumber);
@@ -410,6 +412,27 @@ int RunCli(int argc, char** argv) {
                         "soak: exit 1 when RSS grows more than this after the first 100 episodes")
       ->check(CLI::NonNegativeNumber);
   cmd_bench->callback([&] {
+    // Each benchmark takes only its own options (one option set is shared by all of them).
+    static const std::map<std::string, std::vector<std::string>> own{
+        {"frenet", {"--length", "--queries"}},
+        {"track", {"--controllers", "--speed", "--lag", "--delay", "--model-lag", "--model-delay", "--path",
+                   "--vehicle-model", "--dt", "--gains", "--tune"}},
+        {"cosim", {"--controllers", "--python", "--traffic", "--egos"}},
+        {"ddpg", {"--hidden", "--batch", "--obs", "--act", "--torch"}},
+        {"soak", {"--episodes", "--backend", "--egos", "--max-growth-mb"}}};
+    const auto& mine = own.at(bench_kind);
+    for (const CLI::Option* opt : cmd_bench->get_options()) {
+      const std::string name = opt->get_name();
+      if (opt->count() == 0 || name.rfind("--", 0) != 0 || name == "--json" || name == "--help") continue;
+      if (std::find(mine.begin(), mine.end(), name) == mine.end()) {
+        std::string owners;
+        for (const auto& [kind, names] : own) {
+          if (std::find(names.begin(), names.end(), name) != names.end()) owners += (owners.empty() ? "" : ", ") + kind;
+        }
+        throw InputError("bench " + bench_kind + ": " + name + " is not an option of bench " + bench_kind +
+                         " (it is one of bench " + owners + ")");
+      }
+    }
     action = [&] {
       nlohmann::json result;
       if (bench_kind == "frenet") {

@@ -72,13 +72,17 @@ TEST(Cli, EvalAndBenchArgumentErrors) {
   ExpectUsageError("eval --scenarios " + scenario + " --controllers bang_bang", "unknown controller 'bang_bang'");
   ExpectUsageError("eval --scenarios " + scenario + " --controllers td3 --policy /no/such.policy", "/no/such.policy: checkpoint not found");
   ExpectUsageError("bench frenet --length 5", "--length");
+  // One option set serves every benchmark: each takes only its own.
+  ExpectUsageError("bench frenet --tune", "bench frenet: --tune is not an option of bench frenet (it is one of bench track)");
+  ExpectUsageError("bench ddpg --traffic 10", "bench ddpg: --traffic is not an option of bench ddpg (it is one of bench cosim)");
+  ExpectUsageError("bench cosim --egos 2 --episodes 300", "--episodes is not an option of bench cosim (it is one of bench soak)");
 }
 
 TEST(Cli, RunRefusesFlagsItCannotHonourYet) {
   ExpectUsageError("run --controller td3 --policy /no/such.policy", "/no/such.policy: checkpoint not found");
   ExpectUsageError("run --controller mpc --policy x.policy", "mpc is a classic controller");
   ExpectUsageError("run --controller bang_bang", "unknown controller 'bang_bang'");
-  ExpectUsageError("run --gui", "--gui needs --backend traci");
+  ExpectUsageError("run --gui --backend libsumo", "--gui needs --backend traci");
 }
 
 TEST(Cli, BadScenarioIsOneLineNamingFileAndKey) {

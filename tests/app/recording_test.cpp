@@ -93,6 +93,16 @@ TEST(Recording, GuiReplayUnderXvfbWritesScreenshots) {
   EXPECT_GE(n, 3);
 }
 
+TEST(Recording, RunGuiChoosesTraciItself) {
+  TempDir dir;
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(FT_BINARY) +
+                          " run --gui --controller mpc > " + (dir.path() / "out").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Read(dir.path() / "out");
+  const std::string out = Read(dir.path() / "out");
+  EXPECT_NE(out.find("(seed 42, traci)"), std::string::npos) << out;
+  EXPECT_NE(out.find("route completed"), std::string::npos) << out;
+}
+
 TEST(Recording, GeoJsonIsLonLatAndRoundTripsThroughProj) {
   TempDir dir;
   const auto rec = Record(dir, "geo_road.yaml");
