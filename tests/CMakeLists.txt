@@ -110,5 +110,6 @@ set_tests_properties(Package.DownstreamProjectUsesItsControllerByName PROPERTIES
 
 # The Debian package, from its own portable build (a few minutes: it compiles the libraries again).
 add_test(NAME Package.DebianPackageHoldsAndRuns COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/package.sh)
+# COST: started first, so that its compile overlaps the other tests instead of running alone at the end.
 set_tests_properties(Package.DebianPackageHoldsAndRuns PROPERTIES LABELS "sumo;slow" ENVIRONMENT "${FT_TEST_ENV}"
-                     PASS_REGULAR_EXPRESSION "package ok: " TIMEOUT 1800)
+                     PASS_REGULAR_EXPRESSION "package ok: " TIMEOUT 1800 COST 10000)
