@@ -5,7 +5,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -26,8 +25,22 @@ namespace py = pybind11;
 namespace ft::py_bind {
 namespace {
 
+
 // libsumo holds one simulation per process: a second Env on it would silently share (and break) the first.
 int g_libsumo_envs = 0;
+
+// A float32 numpy array of `v`'s values.
+py::array_t<float> Float32(const Eigen::VectorXd& v) {
+  py::array_t<float> a(v.size());
+  float* p = a.mutable_data();
+  for (Eigen::Index i = 0; i < v.size(); ++i) p[i] = static_cast<float>(v(i));
+  return a;
+}
+
+std::uint64_t Seed(long long seed) {
+  if (seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(seed));
+  return static_cast<std::uint64_t>(seed);
+}
 
 std::string Num(double v) {
   char buf[32];
@@ -68,7 +81,7 @@ class CoreEnv {
     if (delay && !(std::isfinite(*delay) && *delay >= 0)) {
       throw InputError("delay: expected s >= 0, got " + Num(*delay));
     }
-    if (seed && *seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(*seed));
+    if (seed) next_seed_ = Seed(*seed);  // checked before the scenario is loaded, as the other arguments
     eo.speed = speed;
     eo.lag = lag;
     eo.delay = delay;
@@ -92,7 +105,7 @@ class CoreEnv {
       holds_libsumo_ = true;
       ++g_libsumo_envs;
     }
-    next_seed_ = seed ? static_cast<std::uint64_t>(*seed) : scenario_.seed;
+    if (!seed) next_seed_ = scenario_.seed;  // else the constructor's, set above
     ObservationBounds(kind_, &low_, &high_);
   }
 
@@ -114,10 +127,7 @@ class CoreEnv {
 
   py::tuple Reset(std::optional<long long> seed) {
     Open();
-    if (seed) {
-      if (*seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(*seed));
-      next_seed_ = static_cast<std::uint64_t>(*seed);
-    }
+    if (seed) next_seed_ = Seed(*seed);
     seed_ = next_seed_++;
     EpisodeStep st;
     {
@@ -155,14 +165,14 @@ class CoreEnv {
   /// metrics, plus loop_step_us, the mean wall time of a step after the first (loading excluded).
   py::dict RunEpisodeInCpp(const py::handle& controller, long long seed) {
     Open();
-    if (seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(seed));
+    const std::uint64_t s = Seed(seed);
     Controller& c = ControllerOf(controller);
     RunOutcome r;
     std::chrono::steady_clock::time_point first, last;
     long n = 0;
     {
       py::gil_scoped_release release;
-      r = RunEpisode(*episode_, c, static_cast<std::uint64_t>(seed), [&](const EpisodeStep&, const ControlAction&) {
+      r = RunEpisode(*episode_, c, s, [&](const EpisodeStep&, const ControlAction&) {
         last = std::chrono::steady_clock::now();
         if (n++ == 0) first = last;
       });
@@ -174,12 +184,7 @@ class CoreEnv {
     return d;
   }
 
-  py::array_t<float> Observation() const {
-    py::array_t<float> a(obs_.size());
-    float* p = a.mutable_data();
-    for (Eigen::Index i = 0; i < obs_.size(); ++i) p[i] = static_cast<float>(std::clamp(obs_(i), low_(i), high_(i)));
-    return a;
-  }
+  py::array_t<float> Observation() const { return Float32(obs_.cwiseMax(low_).cwiseMin(high_)); }
 
   const TrackingState& state() const { return state_; }
   py::dict EpisodeMetrics() const {
@@ -188,16 +193,9 @@ class CoreEnv {
     m.controller = "python";
     return MetricsDict(m);
   }
-  py::array_t<float> Bound(bool high) const {
-    const Eigen::VectorXd& b = high ? high_ : low_;
-    py::array_t<float> a(b.size());
-    for (Eigen::Index i = 0; i < b.size(); ++i) a.mutable_data()[i] = static_cast<float>(b(i));
-    return a;
-  }
+  py::array_t<float> Bound(bool high) const { return Float32(high ? high_ : low_); }
   std::uint64_t seed() const { return seed_; }
   double target_speed() const { return Open(), episode_->target_speed(); }
-  double step_length() const { return scenario_.step_length; }
-  std::string scenario_file() const { return scenario_.file.string(); }
   std::vector<std::pair<double, double>> ReferencePolyline() const {
     Open();
     std::vector<std::pair<double, double>> out;
@@ -264,6 +262,7 @@ class CoreEnv {
 }  // namespace
 
 void BindEnv(py::module_& m) {
+  m.def("libsumo_in_use", [] { return g_libsumo_envs > 0; }, "Whether an Env of this process holds libsumo");
   py::class_<CoreEnv>(m, "CoreEnv", "One ego's episode over SUMO (wrapped by frenettrack.Env)")
       .def(py::init<const std::string&, const std::string&, std::optional<long long>, const std::string&,
                     const std::optional<std::string>&, std::optional<double>, std::optional<double>,
@@ -281,9 +280,7 @@ void BindEnv(py::module_& m) {
       .def("reference_polyline", &CoreEnv::ReferencePolyline)
       .def_property_readonly("state", [](const CoreEnv& e) { return e.state(); })  // a copy
       .def_property_readonly("seed", &CoreEnv::seed)
-      .def_property_readonly("target_speed", &CoreEnv::target_speed)
-      .def_property_readonly("step_length", &CoreEnv::step_length)
-      .def_property_readonly("scenario_file", &CoreEnv::scenario_file);
+      .def_property_readonly("target_speed", &CoreEnv::target_speed);
 }
 
 }  // namespace ft::py_bind

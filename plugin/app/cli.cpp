@@ -229,6 +229,13 @@ std::optional<std::filesystem::path> FindBundled(const std::string& relative) {
   return std::nullopt;
 }
 
+// Shown relative to the working directory when it is below it, as a user would type it.
+std::filesystem::path Shown(const std::filesystem::path& found) {
+  std::error_code ec;
+  const auto rel = std::filesystem::relative(found, ec);
+  return (!ec && !rel.empty() && rel.native().rfind("..", 0) != 0) ? rel : found;
+}
+
 }  // namespace
 
 std::filesystem::path BundledFile(const std::string& relative) {
@@ -237,16 +244,13 @@ std::filesystem::path BundledFile(const std::string& relative) {
     throw RuntimeFailure("bundled file " + relative + " not found in share/frenettrack or next to the binary, or in " +
                          kSourceDir);
   }
-  // Shown relative to the working directory when it is below it, as a user would type it.
-  std::error_code ec;
-  const auto rel = std::filesystem::relative(*found, ec);
-  return (!ec && !rel.empty() && rel.native().rfind("..", 0) != 0) ? rel : *found;
+  return Shown(*found);
 }
 
 std::string BundledPolicy(const std::string& controller) {
   const ControllerInfo* info = ControllerRegistry::Global().Find(controller);
-  if (!info || info->bundled_policy.empty() || !FindBundled(info->bundled_policy)) return "";
-  return BundledFile(info->bundled_policy).string();
+  const auto found = info && !info->bundled_policy.empty() ? FindBundled(info->bundled_policy) : std::nullopt;
+  return found ? Shown(*found).string() : "";
 }
 
 int RunCli(int argc, char** argv) {

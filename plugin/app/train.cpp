@@ -58,12 +58,12 @@ TrainConfig LoadConfig(const std::string& path) {
   const auto base = std::filesystem::path(path).parent_path();
   c.algorithm = top.String("algorithm").value_or("ddpg");
   // The learned controllers of the registry are what train can make.
-  std::string learned;
-  for (const std::string& name : ControllerNames()) {
-    if (ControllerRegistry::Global().Get(name).learned()) learned += (learned.empty() ? "" : ", ") + name;
-  }
   const ControllerInfo* info = ControllerRegistry::Global().Find(c.algorithm);
   if (!info || !info->learned()) {
+    std::string learned;
+    for (const std::string& name : ControllerNames()) {
+      if (ControllerRegistry::Global().Get(name).learned()) learned += (learned.empty() ? "" : ", ") + name;
+    }
     throw InputError(top.Where("algorithm") + ": expected one of " + learned + ", got '" + c.algorithm + "'");
   }
   const auto scenarios = [&](const char* key) {

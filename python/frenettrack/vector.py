@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 
+from . import _core
 from .spaces import Box
 
 _ERRORS = {"ValueError": ValueError, "RuntimeError": RuntimeError, "TypeError": TypeError}
@@ -35,6 +36,7 @@ def _serve(env, cmd, arg):
         return "error", (type(e).__name__, str(e))
 
 
+_SPIN_S = 0.002  # s a side spins on the channel before it polls: longer than a step, shorter than a pause
 _SIZE = 1 << 22  # bytes of a channel: a 64 KiB request area, the rest for replies (episode metrics ~2 KiB)
 _REQUEST_AT, _REPLY_AT = 64, 64 + (1 << 16)
 
@@ -239,12 +241,9 @@ class VectorEnv:
         ctx = multiprocessing.get_context("spawn")  # a fresh interpreter: no SUMO state inherited
         self._pipes, self._procs = [], []
         local = None
-        if in_process:
-            try:
-                local = _InProcess(scenarios[(n - 1) % len(scenarios)], env_kwargs)
-            except RuntimeError as e:
-                if "one simulation per process" not in str(e):
-                    raise
+        libsumo_taken = env_kwargs.get("backend", "libsumo") == "libsumo" and _core.libsumo_in_use()
+        if in_process and not libsumo_taken:
+            local = _InProcess(scenarios[(n - 1) % len(scenarios)], env_kwargs)
         workers = n - (local is not None)
         if transport == "auto":
             shared = platform.machine() in ("x86_64", "AMD64") and workers + 1 <= (os.cpu_count() or 1)
@@ -259,8 +258,8 @@ class VectorEnv:
                 if shared:
                     path = os.path.join("/dev/shm" if os.path.isdir("/dev/shm") else tempfile.gettempdir(),
                                         f"frenettrack-{os.getpid()}-{id(self)}-{i}")
-                    channels.append(_Channel(path, parent, 0.002, create=True))
-                proc = ctx.Process(target=_worker, args=(child, scenarios[i % len(scenarios)], env_kwargs, path, 0.002),
+                    channels.append(_Channel(path, parent, _SPIN_S, create=True))
+                proc = ctx.Process(target=_worker, args=(child, scenarios[i % len(scenarios)], env_kwargs, path, _SPIN_S),
                                    daemon=True)
                 proc.start()
                 child.close()
