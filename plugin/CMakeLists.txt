@@ -31,6 +31,8 @@ ft_pure_target(ft_guard_probe)
 add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/session_traci.cpp sumo/sumo_process.cpp
                            sumo/sumo_log.cpp sumo/geo.cpp)
 ft_library(ft_sumo sumo)
+# libsumo.h and libtraci.h declare the same names: never in one unity source.
+set_source_files_properties(sumo/session_libsumo.cpp sumo/session_traci.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp PROJ::proj)
 ft_target_defaults(ft_sumo)
 
@@ -43,10 +45,15 @@ target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp 
                       nlohmann_json::nlohmann_json)
 ft_target_defaults(ft_scenario)
 
-# Open MPI for parallel training rollouts (used only when the process is started by mpirun).
-add_library(ft_parallel STATIC parallel/mpi_world.cpp)
+# Open MPI for parallel training rollouts (used only when the process is started by mpirun); optional.
+if(FRENETTRACK_WITH_MPI)
+  add_library(ft_parallel STATIC parallel/mpi_world.cpp)
+  target_link_libraries(ft_parallel PUBLIC ft_policy PRIVATE MPI::MPI_CXX)
+else()
+  add_library(ft_parallel STATIC parallel/mpi_world_none.cpp)
+  target_link_libraries(ft_parallel PUBLIC ft_policy)
+endif()
 ft_library(ft_parallel parallel)
-target_link_libraries(ft_parallel PUBLIC ft_policy PRIVATE MPI::MPI_CXX)
 ft_target_defaults(ft_parallel)
 
 # The command line on top.

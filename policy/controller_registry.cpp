@@ -14,18 +14,24 @@ namespace {
 
 template <typename T>
 ControllerInfo Classic(const std::string& name, const std::string& description) {
-  return {name, description, ControllerInfo::Kind::kClassic,
-          [](const ControllerContext& c) -> std::unique_ptr<Controller> {
-            return std::make_unique<T>(ControllerConfig{c.vehicle, c.actuator});
-          }};
+  ControllerInfo info;
+  info.name = name;
+  info.description = description;
+  info.make = [](const ControllerContext& c) -> std::unique_ptr<Controller> {
+    return std::make_unique<T>(ControllerConfig{c.vehicle, c.actuator});
+  };
+  return info;
 }
 
 ControllerInfo Learned(const std::string& name, const std::string& algorithm, ObservationKind observation,
                        const std::string& description) {
-  ControllerInfo info{name, description, ControllerInfo::Kind::kLearned,
-                      [name](const ControllerContext& c) -> std::unique_ptr<Controller> {
-                        return std::make_unique<LearnedController>(name, c.policy, c.vehicle);
-                      }};
+  ControllerInfo info;
+  info.name = name;
+  info.description = description;
+  info.kind = ControllerInfo::Kind::kLearned;
+  info.make = [name](const ControllerContext& c) -> std::unique_ptr<Controller> {
+    return std::make_unique<LearnedController>(name, c.policy, c.vehicle);
+  };
   info.algorithm = algorithm;
   info.observation = observation;
   info.bundled_policy = "policy/models/" + name + (observation == ObservationKind::kFrenet ? "_frenet" : "") + ".policy";

@@ -1,9 +1,6 @@
 # The Python module `frenettrack` for the system /usr/bin/python3: the C++ extension frenettrack._core
 # and the package around it, both put into build/python/frenettrack (PYTHONPATH=build/python).
-set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
-find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 CONFIG REQUIRED)
+# Python and pybind11 are found by the top CMakeLists.txt (the module is optional).
 
 set(FT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 # NO_EXTRAS: no link-time optimisation (GCC runs it serially; the time goes into the C++ libraries anyway).

@@ -54,8 +54,12 @@ ft_add_test(recording_test sumo SOURCES app/recording_test.cpp LIBS ft_app)
 ft_add_test(bench_cosim_test sumo SOURCES app/bench_cosim_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")
 add_dependencies(recording_test frenettrack)
+# The no-MPI world from its source, so that it is tested in builds that have MPI too.
+ft_add_test(mpi_world_none_test unit SOURCES app/mpi_world_none_test.cpp ${PROJECT_SOURCE_DIR}/plugin/parallel/mpi_world_none.cpp
+            LIBS ft_policy)
 ft_add_test(train_test sumo SOURCES app/train_test.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(train_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>" FT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+target_compile_definitions(train_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>" FT_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                                              FT_WITH_MPI=$<BOOL:${FRENETTRACK_WITH_MPI}>)
 add_dependencies(train_test frenettrack)
 ft_add_test(bad_input_test sumo SOURCES app/bad_input_test.cpp LIBS ft_test_util ft_policy)
 target_compile_definitions(bad_input_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")

@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "policy/common/errors.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 std::vector<CurvaturePiece> Turn(double radius, double angle, double transition) {

@@ -1,11 +1,11 @@
 #include "plugin/geometry/frenet.h"
 
 #include <cmath>
+#include "policy/common/math.h"
 
 namespace ft {
 
 double WrapAngle(double angle) {
-  constexpr double kPi = 3.14159265358979323846;
   double a = std::fmod(angle + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;

@@ -7,6 +7,7 @@
 
 #include "plugin/geometry/bspline_fit.h"
 #include "policy/common/errors.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
@@ -35,7 +36,7 @@ double ArcLength(const CubicBSpline2d& spline, double u0, double u1) {
   return sum * (u1 - u0);
 }
 
-constexpr double kMaxVertexTurn = 3.0 * 3.14159265358979323846 / 4.0;
+constexpr double kMaxVertexTurn = 3.0 * kPi / 4.0;
 // Easing aims at max_curvature; a corner it brings within 10% of that is accepted (the aim has a margin
 // over what the car can steer).
 constexpr double kCurvatureSlack = 1.1;

@@ -4,18 +4,11 @@
 
 #include <cstdlib>
 
+#include "plugin/parallel/launcher.h"
 #include "policy/common/errors.h"
 
 namespace ft {
 namespace {
-
-bool LaunchedByMpi() {
-  // Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE; PMIx/Hydra launchers set PMIX_RANK or PMI_SIZE.
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"}) {
-    if (std::getenv(v)) return true;
-  }
-  return false;
-}
 
 void Check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw RuntimeFailure(std::string("MPI ") + what + " failed");
@@ -32,8 +25,10 @@ void BroadcastVector(std::vector<T>* values, MPI_Datatype type) {
 
 }  // namespace
 
+bool MpiWorld::Built() { return true; }
+
 MpiWorld::MpiWorld() {
-  if (!LaunchedByMpi()) return;
+  if (LauncherWorldSize() == kNotLaunched) return;
   Check(MPI_Init(nullptr, nullptr), "init");
   initialised_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);

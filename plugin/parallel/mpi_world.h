@@ -10,6 +10,9 @@ namespace ft {
 
 class MpiWorld {
  public:
+  /// Whether this build has MPI (Open MPI is optional: without it `train` runs as one process, and a
+  /// start by mpirun with more than one rank is refused with the reason).
+  static bool Built();
   /// Initialises MPI when launched by mpirun (or another MPI launcher), else a world of one.
   MpiWorld();
   ~MpiWorld();

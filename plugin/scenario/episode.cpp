@@ -7,11 +7,11 @@
 
 #include "plugin/scenario/plain_run.h"
 #include "policy/common/errors.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // SUMO searches lanes this far from the ego for moveToXY (its default, 100 m, costs a lot per step); an ego
 // further than this from every lane is off the road anyway.
 constexpr double kMoveMatchThreshold = 15.0;

@@ -9,6 +9,7 @@
 
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/common/parse.h"
 
 namespace ft {
 namespace {
@@ -144,14 +145,6 @@ std::vector<std::string> Ids(const Graph& g, const std::vector<int>& walk) {
   std::vector<std::string> ids;
   for (const int k : walk) ids.push_back(g.nodes()[static_cast<size_t>(k)].edge->id);
   return ids;
-}
-
-std::string Fixed(double v, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/geometry/polyline_clean.h"
 #include "policy/common/errors.h"
+#include "policy/common/parse.h"
 
 namespace ft {
 namespace {
@@ -21,12 +22,6 @@ constexpr double kMaxJointGap = 3.0;
 // m: how far an eased corner may take the reference from the lane centre, on an edge and in a junction.
 constexpr double kEdgeEaseTolerance = 3.5;
 constexpr double kJunctionEaseTolerance = 5.0;
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 Points ToPoints(const std::vector<std::pair<double, double>>& shape) {
   Points out;

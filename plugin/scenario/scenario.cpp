@@ -12,12 +12,12 @@
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 
 std::filesystem::path Resolve(const std::filesystem::path& scenario_file, const std::string& relative) {
   const std::filesystem::path p(relative);

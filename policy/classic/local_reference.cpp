@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "policy/common/steering_actuator.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
 
-double Wrap(double a) { return std::remainder(a, 2.0 * 3.14159265358979323846); }
+double Wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 
 }  // namespace
 

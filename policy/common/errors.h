@@ -20,4 +20,9 @@ class RuntimeFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Throws InputError "key: expected ..., got value" unless ok: the configs' range checks.
+inline void CheckKey(bool ok, const std::string& key, const std::string& expected, double got) {
+  if (!ok) throw InputError(key + ": expected " + expected + ", got " + std::to_string(got));
+}
+
 }  // namespace ft

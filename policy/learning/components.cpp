@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "policy/common/errors.h"
+#include "policy/common/math.h"
 
 namespace ft {
 
@@ -17,9 +18,9 @@ double Rng::Normal() {
   while (u1 <= 0.0) u1 = Uniform();
   const double u2 = Uniform();
   const double r = std::sqrt(-2.0 * std::log(u1));
-  spare_ = r * std::sin(2.0 * 3.14159265358979323846 * u2);
+  spare_ = r * std::sin(2.0 * kPi * u2);
   have_spare_ = true;
-  return r * std::cos(2.0 * 3.14159265358979323846 * u2);
+  return r * std::cos(2.0 * kPi * u2);
 }
 
 std::string Rng::State() const {

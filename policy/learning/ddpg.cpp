@@ -26,10 +26,6 @@ ActionNoise::Kind NoiseKind(const std::string& n) {
   return n == "ou" ? ActionNoise::Kind::kOu : n == "none" ? ActionNoise::Kind::kNone : ActionNoise::Kind::kGaussian;
 }
 
-void Check(bool ok, const std::string& key, const std::string& expected, double got) {
-  if (!ok) throw InputError(key + ": expected " + expected + ", got " + std::to_string(got));
-}
-
 }  // namespace
 
 DdpgConfig DdpgConfig::Td3() {
@@ -43,28 +39,28 @@ DdpgConfig DdpgConfig::Td3() {
 
 void DdpgConfig::Validate() const {
   if (hidden.empty()) throw InputError("hidden: expected at least one hidden layer");
-  for (int h : hidden) Check(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
-  Check(actor_lr > 0 && actor_lr < 1, "actor_lr", "a number in (0, 1)", actor_lr);
-  Check(critic_lr > 0 && critic_lr < 1, "critic_lr", "a number in (0, 1)", critic_lr);
+  for (int h : hidden) CheckKey(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
+  CheckKey(actor_lr > 0 && actor_lr < 1, "actor_lr", "a number in (0, 1)", actor_lr);
+  CheckKey(critic_lr > 0 && critic_lr < 1, "critic_lr", "a number in (0, 1)", critic_lr);
   ParseActivation(activation);
   if (optimizer != "adam" && optimizer != "sgd") throw InputError("optimizer: expected adam or sgd, got '" + optimizer + "'");
-  Check(momentum >= 0 && momentum < 1, "momentum", "a number in [0, 1)", momentum);
-  Check(critic_l2 >= 0, "critic_l2", "a number >= 0", critic_l2);
-  Check(clip_norm >= 0, "clip_norm", "a number >= 0", clip_norm);
-  Check(gamma >= 0 && gamma < 1, "gamma", "a number in [0, 1)", gamma);
-  Check(tau > 0 && tau <= 1, "tau", "a number in (0, 1]", tau);
-  Check(batch >= 1, "batch", "at least 1", batch);
-  Check(buffer >= batch, "buffer", "at least batch", buffer);
-  Check(learning_starts >= batch, "learning_starts", "at least batch", learning_starts);
+  CheckKey(momentum >= 0 && momentum < 1, "momentum", "a number in [0, 1)", momentum);
+  CheckKey(critic_l2 >= 0, "critic_l2", "a number >= 0", critic_l2);
+  CheckKey(clip_norm >= 0, "clip_norm", "a number >= 0", clip_norm);
+  CheckKey(gamma >= 0 && gamma < 1, "gamma", "a number in [0, 1)", gamma);
+  CheckKey(tau > 0 && tau <= 1, "tau", "a number in (0, 1]", tau);
+  CheckKey(batch >= 1, "batch", "at least 1", batch);
+  CheckKey(buffer >= batch, "buffer", "at least batch", buffer);
+  CheckKey(learning_starts >= batch, "learning_starts", "at least batch", learning_starts);
   if (noise != "gaussian" && noise != "ou" && noise != "none") {
     throw InputError("noise: expected gaussian, ou or none, got '" + noise + "'");
   }
-  Check(noise_sigma >= 0, "noise_sigma", "a number >= 0", noise_sigma);
-  Check(ou_theta >= 0 && ou_theta <= 1, "ou_theta", "a number in [0, 1]", ou_theta);
-  Check(reward_scale > 0, "reward_scale", "a number > 0", reward_scale);
-  Check(policy_delay >= 1, "policy_delay", "at least 1", policy_delay);
-  Check(target_noise >= 0, "target_noise", "a number >= 0", target_noise);
-  Check(target_noise_clip >= 0, "target_noise_clip", "a number >= 0", target_noise_clip);
+  CheckKey(noise_sigma >= 0, "noise_sigma", "a number >= 0", noise_sigma);
+  CheckKey(ou_theta >= 0 && ou_theta <= 1, "ou_theta", "a number in [0, 1]", ou_theta);
+  CheckKey(reward_scale > 0, "reward_scale", "a number > 0", reward_scale);
+  CheckKey(policy_delay >= 1, "policy_delay", "at least 1", policy_delay);
+  CheckKey(target_noise >= 0, "target_noise", "a number >= 0", target_noise);
+  CheckKey(target_noise_clip >= 0, "target_noise_clip", "a number >= 0", target_noise_clip);
 }
 
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)

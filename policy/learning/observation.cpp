@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
@@ -58,7 +59,6 @@ void BuildObservation(ObservationKind kind, const TrackingState& s, Eigen::Vecto
 }
 
 void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::VectorXd* high) {
-  constexpr double kPi = 3.141592653589793;
   // steer, previous steer and accel commands, leader gap, closing speed, v_ref - v.
   const double common[6] = {kPi / 2, kPi / 2, 20.0, 100.0, 100.0, 100.0};
   std::vector<double> h;

@@ -10,28 +10,24 @@
 namespace ft {
 namespace {
 
-void Check(bool ok, const std::string& key, const std::string& expected, double got) {
-  if (!ok) throw InputError(key + ": expected " + expected + ", got " + std::to_string(got));
-}
-
 constexpr double kLog2Pi = 1.8378770664093453;
 
 }  // namespace
 
 void PpoConfig::Validate() const {
   if (hidden.empty()) throw InputError("hidden: expected at least one hidden layer");
-  for (int h : hidden) Check(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
-  Check(rollout >= 1, "rollout", "at least 1", rollout);
-  Check(epochs >= 1, "epochs", "at least 1", epochs);
-  Check(minibatch >= 1 && minibatch <= rollout, "minibatch", "in [1, rollout]", minibatch);
-  Check(gamma >= 0 && gamma < 1, "gamma", "a number in [0, 1)", gamma);
-  Check(lambda >= 0 && lambda <= 1, "lambda", "a number in [0, 1]", lambda);
-  Check(clip > 0 && clip < 1, "clip", "a number in (0, 1)", clip);
-  Check(lr > 0 && lr < 1, "lr", "a number in (0, 1)", lr);
-  Check(vf_coef > 0, "vf_coef", "a number > 0", vf_coef);
-  Check(ent_coef >= 0, "ent_coef", "a number >= 0", ent_coef);
-  Check(max_grad_norm >= 0, "max_grad_norm", "a number >= 0", max_grad_norm);
-  Check(init_log_std > -10 && init_log_std < 2, "init_log_std", "a number in (-10, 2)", init_log_std);
+  for (int h : hidden) CheckKey(h >= 1 && h <= 4096, "hidden", "layer widths in [1, 4096]", h);
+  CheckKey(rollout >= 1, "rollout", "at least 1", rollout);
+  CheckKey(epochs >= 1, "epochs", "at least 1", epochs);
+  CheckKey(minibatch >= 1 && minibatch <= rollout, "minibatch", "in [1, rollout]", minibatch);
+  CheckKey(gamma >= 0 && gamma < 1, "gamma", "a number in [0, 1)", gamma);
+  CheckKey(lambda >= 0 && lambda <= 1, "lambda", "a number in [0, 1]", lambda);
+  CheckKey(clip > 0 && clip < 1, "clip", "a number in (0, 1)", clip);
+  CheckKey(lr > 0 && lr < 1, "lr", "a number in (0, 1)", lr);
+  CheckKey(vf_coef > 0, "vf_coef", "a number > 0", vf_coef);
+  CheckKey(ent_coef >= 0, "ent_coef", "a number >= 0", ent_coef);
+  CheckKey(max_grad_norm >= 0, "max_grad_norm", "a number >= 0", max_grad_norm);
+  CheckKey(init_log_std > -10 && init_log_std < 2, "init_log_std", "a number in (-10, 2)", init_log_std);
 }
 
 template <class Scalar>

@@ -61,6 +61,14 @@ TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) {
   EXPECT_EQ(first, a.size()) << "checkpoints differ from byte " << first;
 }
 
+// The MPI tests need a build with MPI (it is optional; mpi_world_none_test covers the build without).
+class TrainMpi : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!FT_WITH_MPI) GTEST_SKIP() << "this build has no MPI (libopenmpi-dev was not found)";
+  }
+};
+
 // Two ranks under mpirun: rank 1 explores with its own libsumo, rank 0 learns from both.
 CommandResult Mpirun(int ranks, const std::string& args) {
   // Shared memory between the ranks: they open no TCP ports (see the README's network exposure).
@@ -89,9 +97,9 @@ void ExpectTwoRanksDeterministicAndResumable(const std::string& algorithm, const
   EXPECT_NE(ReadFile(a / "checkpoint.ckpt"), ReadFile(one / "checkpoint.ckpt"));
 }
 
-TEST(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) { ExpectTwoRanksDeterministicAndResumable("ddpg", ""); }
+TEST_F(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) { ExpectTwoRanksDeterministicAndResumable("ddpg", ""); }
 
-TEST(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
+TEST_F(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
   TempDir dir;
   const CommandResult r = Mpirun(2, "train " + dir.Write("bad.yaml", "algorithm: ddpg\nscenarios: [nowhere.yaml]\n").string() +
                                         " --out " + (dir.path() / "o").string());
@@ -211,7 +219,7 @@ TEST(Train, SigintAndSigtermSaveAndExitZero) {
 }
 
 // PPO under mpirun: one iteration's rollout split between the ranks, the same length as one process.
-TEST(TrainMpi, PpoTwoRanksAreDeterministicAndResumeExactly) {
+TEST_F(TrainMpi, PpoTwoRanksAreDeterministicAndResumeExactly) {
   ExpectTwoRanksDeterministicAndResumable("ppo", "ppo: {rollout: 500}\n");
 }
 

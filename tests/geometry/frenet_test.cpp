@@ -9,11 +9,11 @@
 
 #include "plugin/geometry/curves.h"
 #include "plugin/geometry/path_matcher.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct NamedLine {
   std::string name;

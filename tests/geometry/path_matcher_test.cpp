@@ -7,11 +7,11 @@
 #include <random>
 
 #include "plugin/geometry/curves.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 ReferenceLine Line(const std::string& name, double spacing = 1.0) {
   return ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile(name), spacing)));

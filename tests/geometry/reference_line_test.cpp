@@ -8,11 +8,11 @@
 
 #include "plugin/geometry/curves.h"
 #include "policy/common/errors.h"
+#include "policy/common/math.h"
 
 namespace ft {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double DistanceToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly, bool closed) {
   double best = INFINITY;

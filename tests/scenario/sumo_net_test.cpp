@@ -12,6 +12,7 @@
 #include "plugin/scenario/route_reference.h"
 #include "policy/common/errors.h"
 #include "tests/common/test_util.h"
+#include "policy/common/math.h"
 
 namespace ft::test {
 namespace {
@@ -43,7 +44,7 @@ std::string DenseArc() {
   s.precision(2);
   s << std::fixed;
   const double r = 26.0;
-  const int n = static_cast<int>(r * M_PI / 2);
+  const int n = static_cast<int>(r * kPi / 2);
   for (int i = 0; i <= n; ++i) {
     const double a = static_cast<double>(i) / r;
     s << (i ? " " : "") << r * std::sin(a) << "," << r - r * std::cos(a);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "policy/common/math.h"
 #include "policy/common/steering_actuator.h"
 
 namespace ft {
@@ -24,7 +25,7 @@ TEST(VehicleModel, KinematicCircleMatchesClosedForm) {
   EXPECT_NEAR(t, 20.0, 1e-9);
   EXPECT_NEAR(m.state().x, R * std::sin(phi), 1e-6);
   EXPECT_NEAR(m.state().y, R * (1.0 - std::cos(phi)), 1e-6);
-  EXPECT_NEAR(std::remainder(m.state().theta - phi, 2 * M_PI), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(m.state().theta - phi, 2 * kPi), 0.0, 1e-9);
   EXPECT_NEAR(m.state().yaw_rate, 8.0 / R, 1e-12);
   EXPECT_NEAR(m.state().lat_accel, 64.0 / R, 1e-9);
 }
