@@ -73,8 +73,10 @@ find_package(nlohmann_json 3 REQUIRED)
 # Optional: what `run` does not need. Each missing one is said once at configure time.
 # Open MPI: parallel `train` under mpirun; without it train runs as one process.
 find_package(MPI COMPONENTS CXX QUIET)
-set(FRENETTRACK_WITH_MPI ${MPI_CXX_FOUND})
-if(NOT FRENETTRACK_WITH_MPI)
+if(MPI_CXX_FOUND)
+  set(FRENETTRACK_WITH_MPI ON)
+else()
+  set(FRENETTRACK_WITH_MPI OFF)
   message(STATUS "Open MPI not found (libopenmpi-dev): train runs as one process; mpirun use is refused with the reason")
 endif()
 # GoogleTest: the tests only.
@@ -196,6 +198,10 @@ if(FRENETTRACK_NATIVE)
   set(CPACK_PRE_BUILD_SCRIPTS ${PROJECT_BINARY_DIR}/refuse_native_package.cmake)
 endif()
 include(CPack)
+
+# What this build has of the optional parts (scripts/test.sh checks it before running the suite).
+file(WRITE ${PROJECT_BINARY_DIR}/features.txt
+     "tests ${FRENETTRACK_TESTS}\npython ${FRENETTRACK_PYTHON}\nmpi ${FRENETTRACK_WITH_MPI}\n")
 
 if(FRENETTRACK_TESTS OR FRENETTRACK_FUZZ)
   enable_testing()

@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export SUMO_HOME=/usr/share/sumo
-cmake -S . -B build-package -DCMAKE_BUILD_TYPE=Release -DFRENETTRACK_NATIVE=OFF >/dev/null
+# No tests there: cpack's install step builds every target of the build folder.
+cmake -S . -B build-package -DCMAKE_BUILD_TYPE=Release -DFRENETTRACK_NATIVE=OFF -DFRENETTRACK_TESTS=OFF >/dev/null
 cmake --build build-package -j2 --target frenettrack ft_python >/dev/null
 rm -f build-package/frenettrack_*.deb
 (cd build-package && cpack -G DEB >/dev/null)

@@ -18,4 +18,8 @@ esac
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}"
-ctest --test-dir build-sanitize --output-on-failure -j2 "${select[@]}"
+# Ddpg/Td3.SolvesTheSyntheticTask (10,000 updates each, learning quality) take about 170 s here; the
+# update code they run is run sanitized by Checkpoint.RoundTrip (2 x 2,700 updates per algorithm), and
+# they themselves run in the main suite.
+ctest --test-dir build-sanitize --output-on-failure -j2 "${select[@]}" -E '^(Ddpg|Td3)\.SolvesTheSyntheticTask'
+

@@ -54,6 +54,8 @@ ft_add_test(recording_test sumo SOURCES app/recording_test.cpp LIBS ft_app)
 ft_add_test(bench_cosim_test sumo SOURCES app/bench_cosim_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(recording_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")
 add_dependencies(recording_test frenettrack)
+ft_add_test(run_output_test sumo SOURCES app/run_output_test.cpp LIBS ft_sumo nlohmann_json::nlohmann_json)
+add_dependencies(run_output_test frenettrack)
 # The no-MPI world from its source, so that it is tested in builds that have MPI too.
 ft_add_test(mpi_world_none_test unit SOURCES app/mpi_world_none_test.cpp ${PROJECT_SOURCE_DIR}/plugin/parallel/mpi_world_none.cpp
             LIBS ft_policy)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <chrono>
+#include <fstream>
 #include <functional>
 #include <cstdio>
 #include <cstdlib>
@@ -58,9 +59,42 @@ struct RunOptions {
   std::string backend;  ///< "" = libsumo, or traci with --gui (sumo-gui is reached over TraCI)
   std::string traci_server;
   long long seed = -1;
+  std::string sumo_log;  ///< SUMO's warnings and errors, in full, to this file
   double speed = -1, lag = -1, delay = -1;
   bool gui = false;
+  bool verbose = false;  ///< SUMO's warnings also stream to stderr
 };
+
+// "12 warnings: 9 performs emergency braking, 3 junction collision with vehicle" (the most frequent
+// kinds first, at most four).
+std::string WarningSummary(const std::map<std::string, long>& kinds, const std::string& where) {
+  long total = 0;
+  for (const auto& [kind, n] : kinds) total += n;
+  if (total == 0) return "no warnings";
+  std::vector<std::pair<long, std::string>> order;
+  for (const auto& [kind, n] : kinds) order.emplace_back(-n, kind);
+  std::sort(order.begin(), order.end());
+  std::string text = std::to_string(total) + (total == 1 ? " warning: " : " warnings: ");
+  for (size_t i = 0; i < order.size() && i < 4; ++i) {
+    text += (i ? ", " : "") + std::to_string(-order[i].first) + " " + order[i].second;
+  }
+  if (order.size() > 4) text += ", " + std::to_string(order.size() - 4) + " other kinds";
+  return text + "; " + (where.empty() ? "the full text with --sumo-log FILE or --verbose" : "the full text in " + where);
+}
+
+// Where SUMO's log goes: --sumo-log, else the recording's sumo.log, else a temporary file.
+std::string SumoLogFile(const RunOptions& o) {
+  if (!o.sumo_log.empty()) {
+    const auto dir = std::filesystem::path(o.sumo_log).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+      throw InputError("--sumo-log " + o.sumo_log + ": expected a file in an existing folder, but " + dir.string() +
+                       " is not one");
+    }
+    return o.sumo_log;
+  }
+  return o.record.empty() ? "" : (std::filesystem::path(o.record) / "sumo.log").string();
+}
 
 // A scenario with several egos: one SUMO, each ego drives its route once with its own controller.
 int RunEgos(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& eo, const SessionOptions& so,
@@ -82,6 +116,7 @@ int RunEgos(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& 
     }
   }
   session->Close();
+  const std::map<std::string, long> warnings = session->WarningCounts();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::printf("scenario   %s (seed %llu, %s), %zu egos in one simulation\n", scenario.file.c_str(),
               static_cast<unsigned long long>(seed), BackendName(so.backend), scenario.egos.size());
@@ -104,6 +139,7 @@ int RunEgos(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& 
   std::printf("egos       %ld of %zu completed, %ld collisions%s; %.3f s wall\n", completed, scenario.egos.size(),
               collisions, never > 0 ? (", " + std::to_string(never) + " still driving or never inserted at the time limit").c_str() : "",
               wall);
+  std::printf("sumo       %s\n", WarningSummary(warnings, so.log_file).c_str());
   if (!json.empty()) WriteFileAtomic(json, out.dump(2) + "\n");
   return kExitOk;
 }
@@ -126,7 +162,8 @@ int CmdRun(const RunOptions& o) {
   so.backend = ParseBackend(backend);
   so.gui = o.gui;
   so.server = o.traci_server;
-  if (!o.record.empty()) so.log_file = (std::filesystem::path(o.record) / "sumo.log").string();
+  so.log_file = SumoLogFile(o);
+  so.warnings_to_terminal = o.verbose;
   // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
   const auto make_controller = [&](const EgoSpec& ego) {
     return MakeNamedController(controller_name, o.policy, scenario.policy.string(), ego.vehicle, ego.actuator);
@@ -185,7 +222,22 @@ int CmdRun(const RunOptions& o) {
     throw RuntimeFailure(std::string(e.what()) + "; recording up to the failure in " + o.record);
   }
   session->Close();
-  if (recorder) recorder->Finish(info(""), MetricsToJson(r.metrics), episode);
+  // SUMO's warnings are complete once it is closed: counted by kind in the summary and the JSON.
+  const std::map<std::string, long> warnings = session->WarningCounts();
+  nlohmann::json metrics_json = MetricsToJson(r.metrics);
+  long warning_total = 0;
+  for (const auto& [kind, n] : warnings) warning_total += n;
+  metrics_json["sumo_warnings"] = warning_total;
+  metrics_json["sumo_warning_kinds"] = warnings;
+  if (recorder) {
+    recorder->Finish(info(""), metrics_json, episode);
+    // With --sumo-log too, SUMO wrote there: the recording gets a copy.
+    if (!o.sumo_log.empty()) {
+      std::ifstream in(o.sumo_log, std::ios::binary);
+      WriteFileAtomic(std::filesystem::path(o.record) / "sumo.log",
+                      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    }
+  }
 
   const Metrics& m = r.metrics;
   std::printf("scenario   %s (seed %llu, %s)\n", scenario.file.c_str(), static_cast<unsigned long long>(seed),
@@ -200,9 +252,10 @@ int CmdRun(const RunOptions& o) {
               m.off_lane_steps, m.min_ttc_s < 1e299 ? (std::to_string(m.min_ttc_s).substr(0, 5) + " s").c_str() : "none");
   std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3, mean speed %.2f m/s\n",
               m.steer_rate_rms, m.lat_jerk_rms, m.mean_speed_mps);
+  std::printf("sumo       %s\n", WarningSummary(warnings, so.log_file).c_str());
   std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
               m.control_step_us);
-  if (!o.json.empty()) WriteFileAtomic(o.json, MetricsToJson(m).dump(2) + "\n");
+  if (!o.json.empty()) WriteFileAtomic(o.json, metrics_json.dump(2) + "\n");
   if (recorder) std::printf("recorded   %s\n", o.record.c_str());
   return kExitOk;
 }
@@ -282,6 +335,8 @@ int RunCli(int argc, char** argv) {
   cmd_run->add_option("--traci-server", run.traci_server, "Connect to a running SUMO server at HOST:PORT (traci)");
   cmd_run->add_option("--record", run.record, "Write a recording to this folder");
   cmd_run->add_option("--json", run.json, "Write the metrics JSON to this file");
+  cmd_run->add_option("--sumo-log", run.sumo_log, "Write SUMO's warnings and errors, in full, to this file");
+  cmd_run->add_flag("--verbose", run.verbose, "Also print SUMO's warnings as they come (the summary counts them by kind)");
   cmd_run->callback([&] { action = [&] { return CmdRun(run); }; });
 
   EvalOptions ev;

@@ -4,6 +4,7 @@
 // simulation time. Backends: libsumo in-process (default) and libtraci over a socket to a `sumo` or
 // `sumo-gui` process that the session spawns on loopback (or to a server already running at host:port).
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct SessionOptions {
   /// SUMO's warnings and errors also go to this file (--error-log); empty = a temporary file of the
   /// session's. Not used with `server` (that SUMO was started by someone else).
   std::string log_file;
+  /// SUMO also prints its warnings to stderr (`run --verbose`); by default they go to the log only, and
+  /// the summary counts them by kind.
+  bool warnings_to_terminal = false;
 };
 
 /// A vehicle near the ego, as SUMO reports it (front bumper position, navigational angle).
@@ -66,6 +70,9 @@ class Session {
   /// flood means something is badly wrong, and would bury everything else on the terminal. 0 = no limit;
   /// the default is 1000 (a scenario's max_sumo_warnings).
   virtual void SetWarningLimit(long limit) = 0;
+  /// SUMO's warnings since the last Load, counted by kind (WarningKind); empty for a server's SUMO.
+  /// Complete once Close() has returned: while SUMO runs, its buffered log may hold the latest back.
+  virtual std::map<std::string, long> WarningCounts() = 0;
   virtual void Step() = 0;
   /// Ends the simulation (and the spawned process, waited for). Safe to call twice.
   virtual void Close() = 0;

@@ -27,7 +27,10 @@ class SessionImpl final : public Session {
 
   void Load(const std::vector<std::string>& given) override {
     std::vector<std::string> args = given;
-    if (options_.server.empty()) args.insert(args.end(), {"--error-log", log_.path().string()});
+    if (options_.server.empty()) {
+      args.insert(args.end(), {"--error-log", log_.path().string()});
+      if (!options_.warnings_to_terminal) args.emplace_back("--no-warnings");
+    }
     log_.Restart();
     steps_since_poll_ = 0;
     nearby_range_.clear();
@@ -59,6 +62,11 @@ class SessionImpl final : public Session {
     SubscribeSimulation();
   }
   void SetWarningLimit(long limit) override { max_warnings_ = limit; }
+  std::map<std::string, long> WarningCounts() override {
+    if (!options_.server.empty()) return {};
+    log_.Poll();
+    return log_.kinds();
+  }
   void Step() override {
     Guard("Simulation::step", "", [] { api::Simulation::step(); });
     ReadSimulation();
@@ -84,6 +92,7 @@ class SessionImpl final : public Session {
       }
     }
     process_.Stop();
+    if (options_.server.empty()) log_.Poll();  // SUMO flushes its log on close: the last warnings are in
   }
 
   // These come with each step's answer (a subscription): no extra round trip.

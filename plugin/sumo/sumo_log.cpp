@@ -14,7 +14,41 @@ std::filesystem::path OwnLogPath() {
          ("frenettrack-sumo-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + ".log");
 }
 
+bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
 }  // namespace
+
+std::string WarningKind(const std::string& warning) {
+  // Quoted ids out, then cut at the first detail SUMO appends (lane, edge, gap, time, decel, ...).
+  std::string text;
+  bool quoted = false;
+  for (char c : warning) {
+    if (c == '\'') {
+      quoted = !quoted;
+    } else if (!quoted) {
+      text += c;
+    }
+  }
+  for (const char* detail : {", lane=", ", time=", ", gap=", " on lane", " on edge", " with decel", " at the end", " because"}) {
+    const size_t at = text.find(detail);
+    if (at != std::string::npos) text.erase(at);
+  }
+  std::string kind;
+  for (char c : text) {
+    if (c >= '0' && c <= '9') continue;
+    if (c == ' ' && (kind.empty() || kind.back() == ' ')) continue;
+    kind += c;
+  }
+  while (!kind.empty() && (kind.back() == ' ' || kind.back() == '.' || kind.back() == ',' || kind.back() == ';')) kind.pop_back();
+  // "Vehicle ; junction collision with vehicle" -> "junction collision with vehicle".
+  for (const char* subject : {"Vehicle ; ", "Vehicle "}) {
+    if (StartsWith(kind, subject)) kind.erase(0, std::char_traits<char>::length(subject));
+  }
+  const size_t gap = kind.find(" ; ");
+  if (gap != std::string::npos) kind.replace(gap, 3, ": ");
+  if (kind.size() > 60) kind.resize(60);
+  return kind.empty() ? "other" : kind;
+}
 
 SumoLog::SumoLog(std::filesystem::path path) : path_(std::move(path)), owned_(path_.empty()) {
   if (owned_) path_ = OwnLogPath();
@@ -31,6 +65,7 @@ void SumoLog::Restart() {
   offset_ = 0;
   partial_.clear();
   warnings_ = 0;
+  kinds_.clear();
   last_warning_.clear();
   last_error_.clear();
 }
@@ -53,6 +88,7 @@ long SumoLog::Poll() {
     if (line.rfind("Warning: ", 0) == 0) {
       ++warnings_;
       last_warning_ = line.substr(9);
+      ++kinds_[WarningKind(last_warning_)];
     } else if (line.rfind("Error: ", 0) == 0) {
       last_error_ = line.substr(7);
     }

@@ -1,13 +1,20 @@
 #pragma once
 // SUMO's --error-log file, read as the simulation runs: how many warnings it has printed since the last
 // load, and its last error (the reason a load failed, for the one-line message). SUMO still prints to
-// stderr as well; the file is what the session counts and quotes.
+// stderr only when asked (SessionOptions::warnings_to_terminal); the file is what the session counts
+// and quotes.
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 
 namespace ft {
+
+/// A warning's kind: its text without the ids in quotes, the numbers and the where-and-when details
+/// ("Vehicle 'ego' performs emergency braking on lane 'e_0' with decel=9, ..." -> "performs emergency
+/// braking").
+std::string WarningKind(const std::string& warning);
 
 class SumoLog {
  public:
@@ -25,6 +32,8 @@ class SumoLog {
   long Poll();
   long warnings() const { return warnings_; }
   const std::string& last_warning() const { return last_warning_; }
+  /// The warnings since the last Restart by kind (WarningKind), as of the last Poll.
+  const std::map<std::string, long>& kinds() const { return kinds_; }
   /// The last "Error: ..." line (without the prefix), "" if none.
   const std::string& last_error() const { return last_error_; }
 
@@ -34,6 +43,7 @@ class SumoLog {
   std::uintmax_t offset_ = 0;
   std::string partial_;
   long warnings_ = 0;
+  std::map<std::string, long> kinds_;
   std::string last_warning_, last_error_;
 };
 

@@ -9,6 +9,8 @@ from conftest import DEFAULT, run_cli
 
 # Wall-clock fields differ run to run; the controller's name is the caller's.
 UNTIMED = {"wall_time_s", "sumo_step_us", "control_step_us", "controller"}
+# `run` counts SUMO's warnings after closing it (its log is complete only then); an Env keeps SUMO open.
+RUN_ONLY = {"sumo_warnings", "sumo_warning_kinds"}
 
 
 def python_loop(env, ctrl, seed):
@@ -31,11 +33,11 @@ def test_a_python_loop_gives_the_cli_run(make_env, tmp_path, name):
     info = python_loop(env, ctrl, 3)
     got = info["episode"]
     assert got["steps"] > 100
-    assert set(got) == set(expected)
-    for key in set(expected) - UNTIMED:
+    assert set(got) == set(expected) - RUN_ONLY
+    for key in set(expected) - UNTIMED - RUN_ONLY:
         assert got[key] == expected[key], key
     inside = env.run_episode(ctrl, 3)  # the same loop in C++
-    for key in set(expected) - UNTIMED:
+    for key in set(expected) - UNTIMED - RUN_ONLY:
         assert inside[key] == expected[key], key
 
 

@@ -1,0 +1,95 @@
+// What a normal `run` prints: SUMO's warnings counted by kind in the summary, their full text only in
+// --sumo-log (and the recording), streamed with --verbose.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "plugin/sumo/sumo_log.h"
+#include "tests/common/test_util.h"
+
+namespace ft {
+namespace {
+
+using ::ft::test::CommandResult;
+using ::ft::test::ReadFile;
+using ::ft::test::RunFrenettrack;
+using ::ft::test::SourceDir;
+using ::ft::test::TempDir;
+
+TEST(WarningKind, NamesWhatHappenedWithoutIdsNumbersOrPlace) {
+  // SUMO 1.15's own lines (from runs on the bundled and corpus nets).
+  const std::pair<const char*, const char*> cases[] = {
+      {"Vehicle 'ego' performs emergency braking on lane 'b13[1]_0' with decel=27.13, wished=4.50, severity=5.03, time=0.10.",
+       "performs emergency braking"},
+      {"Vehicle 'bg30'; junction collision with vehicle 'bg50', lane=':a13_2_0', gap=-1.00', latGap=0.00, time=4.80 stage=move.",
+       "junction collision with vehicle"},
+      {"Teleporting vehicle 'bg7'; waited too long (yield), lane='e2_0', time=100.00.",
+       "Teleporting vehicle: waited too long (yield)"},
+      {"Teleporting vehicle 'bg8'; waited too long (jam), lane='e2_0', time=101.00.",
+       "Teleporting vehicle: waited too long (jam)"},
+      {"Vehicle 'bg7' ends teleporting on edge 'e3', time=110.00.", "ends teleporting"},
+      {"Vehicle 'bg9' teleports beyond arrival edge 'e4', time=120.00.", "teleports beyond arrival edge"},
+      {"12345", "other"},
+  };
+  for (const auto& [line, kind] : cases) EXPECT_EQ(WarningKind(line), kind) << line;
+  EXPECT_EQ(WarningKind("Vehicle 'a' performs emergency braking on lane 'x' with decel=1"),
+            WarningKind("Vehicle 'b' performs emergency braking on lane 'y' with decel=2"));
+}
+
+int WarningLines(const std::string& text) {
+  int n = 0;
+  for (size_t at = text.find("Warning: "); at != std::string::npos; at = text.find("Warning: ", at + 1)) ++n;
+  return n;
+}
+
+// acosta (a real Bologna net) with pure pursuit: SUMO warns a few times (junction collisions of the
+// background traffic), the same each time for the same seed.
+const std::string kScenario = (SourceDir() / "scenarios/corpus/acosta.yaml").string();
+
+TEST(RunOutput, WarningsAreCountedByKindAndKeptInFullInTheLog) {
+  TempDir dir;
+  const auto log = dir.path() / "sumo.log", json = dir.path() / "m.json", rec = dir.path() / "rec";
+  const CommandResult r = RunFrenettrack("run " + kScenario + " --controller pure_pursuit --sumo-log " + log.string() +
+                                         " --json " + json.string() + " --record " + rec.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(WarningLines(r.err), 0) << r.err;
+  EXPECT_EQ(WarningLines(r.out), 0) << r.out;
+  const std::string full = ReadFile(log);
+  const int n = WarningLines(full);
+  ASSERT_GT(n, 0) << "the scenario no longer makes SUMO warn: pick another for this test";
+  const auto m = nlohmann::json::parse(ReadFile(json));
+  EXPECT_EQ(m["sumo_warnings"].get<int>(), n);
+  long by_kind = 0;
+  for (const auto& [kind, count] : m["sumo_warning_kinds"].items()) {
+    by_kind += count.get<long>();
+    EXPECT_NE(r.out.find(std::to_string(count.get<long>()) + " " + kind), std::string::npos) << kind << "\n" << r.out;
+  }
+  EXPECT_EQ(by_kind, n);
+  EXPECT_NE(r.out.find("sumo       " + std::to_string(n) + " warning"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the full text in " + log.string()), std::string::npos) << r.out;
+  EXPECT_EQ(ReadFile(rec / "sumo.log"), full);  // the recording keeps a copy
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(rec / "metrics.json"))["sumo_warnings"].get<int>(), n);
+}
+
+TEST(RunOutput, VerboseStreamsTheWarnings) {
+  const CommandResult quiet = RunFrenettrack("run " + kScenario + " --controller pure_pursuit");
+  const CommandResult loud = RunFrenettrack("run " + kScenario + " --controller pure_pursuit --verbose");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_EQ(WarningLines(quiet.err), 0) << quiet.err;
+  EXPECT_GT(WarningLines(loud.err), 0) << loud.err;
+  EXPECT_NE(quiet.out.find("the full text with --sumo-log FILE or --verbose"), std::string::npos) << quiet.out;
+}
+
+TEST(RunOutput, SumoLogInAMissingFolderIsAUsageError) {
+  TempDir dir;
+  const auto log = dir.path() / "no" / "such" / "sumo.log";
+  const CommandResult r = RunFrenettrack("run --controller mpc --sumo-log " + log.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(::ft::test::LineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--sumo-log " + log.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(log.parent_path()));
+}
+
+}  // namespace
+}  // namespace ft
