@@ -1,5 +1,7 @@
 #include "plugin/app/eval.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plugin/app/cli.h"
+#include "plugin/app/commands.h"
 #include "plugin/app/controller_choice.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/plots.h"
@@ -186,6 +189,23 @@ int RunEval(const EvalOptions& o) {
     std::printf("plots      %d figures in %s\n", written, o.plots.c_str());
   }
   return 0;
+}
+
+void AddEvalCommand(CLI::App& app, CommandAction& action) {
+  auto ev = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate controllers over scenarios and seeds");
+  cmd->add_option("--scenarios", ev->scenarios, "Scenario files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--controllers", ev->controllers, "Comma-separated controller names")->required()->delimiter(',');
+  cmd->add_option("--policy", ev->policies, "Policy file for the learned controllers, or name=FILE,...")
+      ->delimiter(',');
+  cmd->add_option("--seeds", ev->seeds, "Seeds 1..N per condition (default 5)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--speed", ev->speeds, "Ego target speeds, m/s (comma-separated)")->delimiter(',')
+      ->check(CLI::Range(0.5, 70.0));
+  cmd->add_option("--lag", ev->lags, "Steering lags, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
+  cmd->add_option("--delay", ev->delays, "Steering delays, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
+  cmd->add_option("--json", ev->json, "Write all metrics to this JSON file");
+  cmd->add_option("--plots", ev->plots, "Write PNG figures to this folder (gnuplot)");
+  cmd->callback([ev, &action] { action = [ev] { return RunEval(*ev); }; });
 }
 
 }  // namespace ft

@@ -1,5 +1,7 @@
 #include "plugin/app/frenet_csv.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "plugin/app/commands.h"
 #include "plugin/geometry/frenet.h"
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/scenario/net_file.h"
@@ -126,6 +129,27 @@ long ConvertFrenetCsv(const std::filesystem::path& scenario_file, const std::fil
   const std::string text = ConvertFrenetRows(reference, in, input.string(), inverse, &rows);
   WriteFileAtomic(output, text);
   return rows;
+}
+
+void AddFrenetCommand(CLI::App& app, CommandAction& action) {
+  struct Args {
+    std::string scenario, in, out;
+    bool inverse = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("frenet", "Convert CSV points between Cartesian and Frenet frames");
+  cmd->add_option("--scenario", a->scenario, "Scenario whose ego route gives the reference")->required();
+  cmd->add_option("--input", a->in, "Input CSV: x,y[,heading,v,a] (or s,l[,l_prime] with --inverse)")->required();
+  cmd->add_option("--output", a->out, "Output CSV: s,l,s_dot,l_dot,l_prime,dtheta,kappa_r (or x,y,heading)")
+      ->required();
+  cmd->add_flag("--inverse", a->inverse, "Frenet to Cartesian");
+  cmd->callback([a, &action] {
+    action = [a] {
+      const long rows = ConvertFrenetCsv(a->scenario, a->in, a->out, a->inverse);
+      std::printf("frenet: %ld rows written to %s\n", rows, a->out.c_str());
+      return kExitOk;
+    };
+  });
 }
 
 }  // namespace ft

@@ -1,8 +1,11 @@
 #include "plugin/app/make_scenario.h"
 
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
 #include <sstream>
 
+#include "plugin/app/commands.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/scenario.h"
 #include "policy/common/atomic_file.h"
@@ -85,6 +88,26 @@ std::string MakeScenario(const MakeScenarioOptions& o) {
          std::to_string(static_cast<long>(length)) + " m) from '" + drawn.ego.route.front() + "' to '" +
          drawn.ego.route.back() + "', traffic " + Number(o.density) + " vehicles per lane-km, seed " +
          std::to_string(o.seed);
+}
+
+void AddScenarioCommand(CLI::App& app, CommandAction& action) {
+  auto make = std::make_shared<MakeScenarioOptions>();
+  CLI::App* cmd = app.add_subcommand("scenario", "Write a ready scenario for a bare net (random route, generated traffic)");
+  cmd->add_option("net", make->net, "The net (.net.xml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", make->out, "Scenario file to write (.yaml)")->required();
+  cmd->add_option("--seed", make->seed, "Seed for the route (and the scenario's seed)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--min-length", make->min_length, "Shortest ego route, m (default 1000)")
+      ->check(CLI::Range(1.0, 1e6));
+  cmd->add_flag("--prefer-curved", make->prefer_curved, "Prefer roads that turn");
+  cmd->add_option("--density", make->density, "Background vehicles per lane-km (default 3)")
+      ->check(CLI::Range(0.0, 200.0));
+  cmd->add_option("--speed", make->speed, "Ego target speed, m/s (default 10)")->check(CLI::Range(0.0, 70.0));
+  cmd->callback([make, &action] {
+    action = [make] {
+      std::printf("%s\n", MakeScenario(*make).c_str());
+      return kExitOk;
+    };
+  });
 }
 
 }  // namespace ft

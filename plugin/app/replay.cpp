@@ -1,5 +1,7 @@
 #include "plugin/app/replay.h"
 
+#include <CLI/CLI.hpp>
+
 #include <pugixml.hpp>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <map>
 
+#include "plugin/app/commands.h"
 #include "plugin/app/recording.h"
 #include "plugin/scenario/episode.h"
 #include "policy/common/errors.h"
@@ -113,6 +116,17 @@ int RunReplay(const ReplayOptions& o) {
   if (shots > 0) std::printf("screenshots %d written to %s\n", shots, o.screenshots.c_str());
   std::printf("%s\n", reproduced ? "reproduced" : ("DIVERGED: " + (first_bad.empty() ? std::string("FCD sizes differ") : first_bad)).c_str());
   return reproduced ? 0 : 1;
+}
+
+void AddReplayCommand(CLI::App& app, CommandAction& action) {
+  auto replay = std::make_shared<ReplayOptions>();
+  CLI::App* cmd = app.add_subcommand("replay", "Replay a recording, optionally in sumo-gui");
+  cmd->add_option("dir", replay->dir, "Recording folder (from run --record)")->required();
+  cmd->add_flag("--gui", replay->gui, "Show in sumo-gui");
+  cmd->add_option("--screenshots", replay->screenshots, "Write screenshots to this folder (with --gui)");
+  cmd->add_option("--screenshot-every", replay->screenshot_every, "Steps between screenshots")
+      ->check(CLI::Range(1, 1000000));
+  cmd->callback([replay, &action] { action = [replay] { return RunReplay(*replay); }; });
 }
 
 }  // namespace ft

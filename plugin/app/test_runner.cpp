@@ -1,5 +1,7 @@
 #include "plugin/app/test_runner.h"
 
+#include <CLI/CLI.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plugin/app/commands.h"
 #include "plugin/scenario/scenario.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
@@ -227,6 +230,15 @@ int RunScenarioTests(const TestOptions& o) {
   std::filesystem::remove_all(tmp, ec);
   if (errors > 0) return 3;
   return failed > 0 ? 1 : 0;
+}
+
+void AddTestCommand(CLI::App& app, CommandAction& action) {
+  auto test_options = std::make_shared<TestOptions>();
+  CLI::App* cmd = app.add_subcommand("test", "Run scenario files with pass/fail criteria");
+  cmd->add_option("paths", test_options->paths, "Scenario files or folders")->required();
+  cmd->add_option("--junit", test_options->junit, "Write JUnit XML to this file");
+  cmd->add_option("--jobs", test_options->jobs, "Scenarios run in parallel")->check(CLI::Range(1, 256));
+  cmd->callback([test_options, &action] { action = [test_options] { return RunScenarioTests(*test_options); }; });
 }
 
 }  // namespace ft

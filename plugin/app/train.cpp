@@ -1,5 +1,7 @@
 #include "plugin/app/train.h"
 
+#include <CLI/CLI.hpp>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plugin/app/commands.h"
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/yaml_reader.h"
@@ -426,6 +429,15 @@ int RunTrain(const TrainOptions& o) {
     std::fprintf(stderr, "frenettrack: failure on rank %d of %d: %s\n", world.rank(), world.size(), e.what());
     world.Abort(dynamic_cast<const InputError*>(&e) ? 2 : 3);
   }
+}
+
+void AddTrainCommand(CLI::App& app, CommandAction& action) {
+  auto train = std::make_shared<TrainOptions>();
+  CLI::App* cmd = app.add_subcommand("train", "Train a learned controller over road networks");
+  cmd->add_option("config", train->config, "Training config (.yaml)")->required();
+  cmd->add_option("--out", train->out, "Output folder")->required();
+  cmd->add_flag("--resume", train->resume, "Continue from the last checkpoint in --out");
+  cmd->callback([train, &action] { action = [train] { return RunTrain(*train); }; });
 }
 
 }  // namespace ft
