@@ -43,6 +43,147 @@ std::string PolicyFor(const std::string& controller, const std::vector<std::stri
                    "=FILE)");
 }
 
+struct Cell {
+  std::vector<double> rmse;
+  int failed = 0;
+  long off_lane = 0, collisions = 0;
+};
+
+// What the runs leave for the table, the JSON and the figures.
+struct EvalResults {
+  nlohmann::json runs = nlohmann::json::array();
+  std::map<std::string, std::map<std::string, Cell>> table;  // row (scenario, condition) -> controller -> cell
+  std::vector<std::string> row_order;
+  // For the figures: seed 1 of the first condition of each scenario, per controller.
+  std::map<std::string, std::vector<PlotSeries>> paths, errors;
+  std::map<std::string, std::vector<std::pair<double, double>>> references;
+  std::map<std::string, std::string> logs;  // learned controller -> its training log
+};
+
+struct Condition {
+  double speed = 0, lag = 0, delay = 0;
+  bool first = false;  ///< the scenario's first condition (its figures)
+};
+
+// A learned controller's training curve: log.csv beside its policy (a train --out folder) or
+// <stem>_training_log.csv; "" when neither is there.
+std::string TrainingLogOf(const std::filesystem::path& policy) {
+  std::string found;
+  for (const auto& candidate : {policy.parent_path() / "log.csv",
+                                policy.parent_path() / (policy.stem().string() + "_training_log.csv")}) {
+    if (std::filesystem::exists(candidate)) found = candidate.string();
+  }
+  return found;
+}
+
+// Every controller, every seed, on one scenario under one condition.
+void EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o, EvalResults* out) {
+  char row[256];
+  std::snprintf(row, sizeof row, "%s | %.1f | %.2f/%.2f", s.file.stem().c_str(), c.speed, c.lag, c.delay);
+  out->row_order.push_back(row);
+  EpisodeOptions eo;
+  eo.speed = c.speed;
+  eo.lag = c.lag;
+  eo.delay = c.delay;
+  Episode episode(session, s, eo);
+  const std::string key = s.file.stem().string();
+  for (const std::string& name : o.controllers) {
+    const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
+    std::unique_ptr<Controller> controller = MakeNamedController(name, policy.string(), "", s.ego.vehicle, s.ego.actuator);
+    if (!policy.empty() && !TrainingLogOf(policy).empty()) out->logs[name] = TrainingLogOf(policy);
+    Cell& cell = out->table[row][name];
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      PlotSeries path{name, {}}, error{name, {}};
+      const bool keep = !o.plots.empty() && seed == 1 && c.first;
+      const RunOutcome r = RunEpisode(episode, *controller, static_cast<std::uint64_t>(seed),
+                                      [&](const EpisodeStep& st, const ControlAction&) {
+                                        if (!keep) return;
+                                        path.points.emplace_back(st.state.x, st.state.y);
+                                        error.points.emplace_back(st.state.s, st.state.l);
+                                      });
+      if (keep) {
+        out->paths[key].push_back(path);
+        out->errors[key].push_back(error);
+        if (out->references[key].empty()) {
+          const ReferenceLine& line = episode.reference().line;
+          for (double d = 0.0; d <= line.length(); d += 1.0) out->references[key].emplace_back(line.At(d).x, line.At(d).y);
+        }
+      }
+      nlohmann::json j = MetricsToJson(r.metrics);
+      j["speed"] = c.speed;
+      j["lag"] = c.lag;
+      j["delay"] = c.delay;
+      j["ended"] = r.reason;
+      out->runs.push_back(j);
+      cell.rmse.push_back(r.metrics.lateral_rmse_m);
+      cell.failed += r.metrics.completed ? 0 : 1;
+      cell.off_lane += r.metrics.off_lane_steps;
+      cell.collisions += r.metrics.collisions;
+    }
+  }
+}
+
+void PrintTable(const EvalOptions& o, const EvalResults& r) {
+  std::printf("lateral RMSE (m, rear axle), mean +- std over %d seeds; [n failed] = runs that did not complete\n",
+              o.seeds);
+  std::printf("| scenario | speed | lag/delay |");
+  for (const std::string& c : o.controllers) std::printf(" %s |", c.c_str());
+  std::printf("\n|---|---|---|");
+  for (size_t i = 0; i < o.controllers.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const std::string& row : r.row_order) {
+    std::printf("| %s |", row.c_str());
+    for (const std::string& c : o.controllers) {
+      const Cell& cell = r.table.at(row).at(c);
+      double mean = 0, var = 0;
+      for (double x : cell.rmse) mean += x / static_cast<double>(cell.rmse.size());
+      for (double x : cell.rmse) var += (x - mean) * (x - mean) / static_cast<double>(cell.rmse.size());
+      std::printf(" %.3f +- %.3f%s%s |", mean, std::sqrt(var),
+                  cell.failed ? (" [" + std::to_string(cell.failed) + " failed]").c_str() : "",
+                  cell.collisions ? (" (" + std::to_string(cell.collisions) + " collisions)").c_str() : "");
+    }
+    std::printf("\n");
+  }
+}
+
+// The held-out RMSE column of a training log (steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m).
+PlotSeries TrainingCurve(const std::string& name, const std::string& file) {
+  PlotSeries curve{name, {}};
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (cells.size() == 6 && cells[5] != "nan") curve.points.emplace_back(std::stod(cells[0]), std::stod(cells[5]));
+  }
+  return curve;
+}
+
+void WritePlots(const std::filesystem::path& dir, EvalResults& r) {
+  int written = 0;
+  for (auto& [key, series] : r.paths) {
+    std::vector<PlotSeries> with_ref{{"reference", r.references[key]}};
+    with_ref.insert(with_ref.end(), series.begin(), series.end());
+    PlotLines(dir / ("path_" + key + ".png"), "Tracked path, " + key, "x (m)", "y (m)", with_ref, true);
+    PlotLines(dir / ("lateral_error_" + key + ".png"), "Lateral error along the reference, " + key, "s (m)",
+              "l (m, rear axle)", r.errors[key]);
+    written += 2;
+  }
+  std::vector<PlotSeries> curves;
+  for (const auto& [name, file] : r.logs) {
+    PlotSeries curve = TrainingCurve(name, file);
+    if (!curve.points.empty()) curves.push_back(curve);
+  }
+  if (!curves.empty()) {
+    PlotLines(dir / "training_curves.png", "Held-out lateral RMSE during training", "environment steps",
+              "lateral RMSE (m)", curves);
+    ++written;
+  }
+  std::printf("plots      %d figures in %s\n", written, dir.c_str());
+}
+
 }  // namespace
 
 int RunEval(const EvalOptions& o) {
@@ -54,23 +195,11 @@ int RunEval(const EvalOptions& o) {
   if (o.seeds < 1) throw InputError("--seeds: expected at least 1, got " + std::to_string(o.seeds));
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(Scenario::Load(f));
-  const ControllerRegistry& registry = ControllerRegistry::Global();
   for (const std::string& c : o.controllers) {
-    if (registry.Get(c).learned()) PolicyFor(c, o.policies);  // checks early (Get: the name itself)
+    if (ControllerRegistry::Global().Get(c).learned()) PolicyFor(c, o.policies);  // checks early (Get: the name itself)
   }
   auto session = CreateSession(Backend::kLibsumo);
-  nlohmann::json results = nlohmann::json::array();
-  struct Cell {
-    std::vector<double> rmse;
-    int failed = 0;
-    long off_lane = 0, collisions = 0;
-  };
-  std::map<std::string, std::map<std::string, Cell>> table;  // row (scenario, condition) -> controller -> cell
-  std::vector<std::string> row_order;
-  // For the figures: seed 1 of the first condition of each scenario, per controller.
-  std::map<std::string, std::vector<PlotSeries>> paths, errors;
-  std::map<std::string, std::vector<std::pair<double, double>>> references;
-  std::map<std::string, std::string> logs;  // learned controller -> its training log
+  EvalResults results;
   for (const Scenario& s : scenarios) {
     const std::vector<double> speeds = o.speeds.empty() ? std::vector<double>{s.ego.speed} : o.speeds;
     const std::vector<double> lags = o.lags.empty() ? std::vector<double>{s.ego.actuator.lag} : o.lags;
@@ -78,117 +207,17 @@ int RunEval(const EvalOptions& o) {
     for (double v : speeds) {
       for (double lag : lags) {
         for (double delay : delays) {
-          char row[256];
-          std::snprintf(row, sizeof row, "%s | %.1f | %.2f/%.2f", s.file.stem().c_str(), v, lag, delay);
-          row_order.push_back(row);
-          EpisodeOptions eo;
-          eo.speed = v;
-          eo.lag = lag;
-          eo.delay = delay;
-          Episode episode(*session, s, eo);
-          for (const std::string& name : o.controllers) {
-            const std::filesystem::path policy = registry.Get(name).learned() ? PolicyFor(name, o.policies) : "";
-            std::unique_ptr<Controller> c =
-                MakeNamedController(name, policy.string(), "", s.ego.vehicle, s.ego.actuator);
-            if (!policy.empty()) {
-              // Its training curve: log.csv beside it (a train --out folder) or <stem>_training_log.csv.
-              for (const auto& candidate : {policy.parent_path() / "log.csv",
-                                            policy.parent_path() / (policy.stem().string() + "_training_log.csv")}) {
-                if (std::filesystem::exists(candidate)) logs[name] = candidate.string();
-              }
-            }
-            Cell& cell = table[row][name];
-            const bool first_condition = v == speeds.front() && lag == lags.front() && delay == delays.front();
-            for (int seed = 1; seed <= o.seeds; ++seed) {
-              PlotSeries path{name, {}}, error{name, {}};
-              const bool keep = !o.plots.empty() && seed == 1 && first_condition;
-              const RunOutcome r = RunEpisode(episode, *c, static_cast<std::uint64_t>(seed),
-                                              [&](const EpisodeStep& st, const ControlAction&) {
-                                                if (!keep) return;
-                                                path.points.emplace_back(st.state.x, st.state.y);
-                                                error.points.emplace_back(st.state.s, st.state.l);
-                                              });
-              if (keep) {
-                const std::string key = s.file.stem().string();
-                paths[key].push_back(path);
-                errors[key].push_back(error);
-                if (references[key].empty()) {
-                  const ReferenceLine& line = episode.reference().line;
-                  for (double d = 0.0; d <= line.length(); d += 1.0) references[key].emplace_back(line.At(d).x, line.At(d).y);
-                }
-              }
-              nlohmann::json j = MetricsToJson(r.metrics);
-              j["speed"] = v;
-              j["lag"] = lag;
-              j["delay"] = delay;
-              j["ended"] = r.reason;
-              results.push_back(j);
-              cell.rmse.push_back(r.metrics.lateral_rmse_m);
-              cell.failed += r.metrics.completed ? 0 : 1;
-              cell.off_lane += r.metrics.off_lane_steps;
-              cell.collisions += r.metrics.collisions;
-            }
-          }
+          const bool first = v == speeds.front() && lag == lags.front() && delay == delays.front();
+          EvalCondition(*session, s, {v, lag, delay, first}, o, &results);
         }
       }
     }
   }
   session->Close();
-  std::printf("lateral RMSE (m, rear axle), mean +- std over %d seeds; [n failed] = runs that did not complete\n",
-              o.seeds);
-  std::printf("| scenario | speed | lag/delay |");
-  for (const std::string& c : o.controllers) std::printf(" %s |", c.c_str());
-  std::printf("\n|---|---|---|");
-  for (size_t i = 0; i < o.controllers.size(); ++i) std::printf("---|");
-  std::printf("\n");
-  for (const std::string& row : row_order) {
-    std::printf("| %s |", row.c_str());
-    for (const std::string& c : o.controllers) {
-      const Cell& cell = table[row][c];
-      double mean = 0, var = 0;
-      for (double x : cell.rmse) mean += x / static_cast<double>(cell.rmse.size());
-      for (double x : cell.rmse) var += (x - mean) * (x - mean) / static_cast<double>(cell.rmse.size());
-      std::printf(" %.3f +- %.3f%s%s |", mean, std::sqrt(var),
-                  cell.failed ? (" [" + std::to_string(cell.failed) + " failed]").c_str() : "",
-                  cell.collisions ? (" (" + std::to_string(cell.collisions) + " collisions)").c_str() : "");
-    }
-    std::printf("\n");
-  }
-  if (!o.json.empty()) WriteFileAtomic(o.json, results.dump(2) + "\n");
-  if (!o.plots.empty()) {
-    const std::filesystem::path dir = o.plots;
-    int written = 0;
-    for (auto& [key, series] : paths) {
-      std::vector<PlotSeries> with_ref{{"reference", references[key]}};
-      with_ref.insert(with_ref.end(), series.begin(), series.end());
-      PlotLines(dir / ("path_" + key + ".png"), "Tracked path, " + key, "x (m)", "y (m)", with_ref, true);
-      PlotLines(dir / ("lateral_error_" + key + ".png"), "Lateral error along the reference, " + key, "s (m)",
-                "l (m, rear axle)", errors[key]);
-      written += 2;
-    }
-    std::vector<PlotSeries> curves;
-    for (const auto& [name, file] : logs) {
-      PlotSeries curve{name, {}};
-      std::ifstream in(file);
-      std::string line;
-      std::getline(in, line);
-      while (std::getline(in, line)) {
-        // steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-        if (cells.size() == 6 && cells[5] != "nan") curve.points.emplace_back(std::stod(cells[0]), std::stod(cells[5]));
-      }
-      if (!curve.points.empty()) curves.push_back(curve);
-    }
-    if (!curves.empty()) {
-      PlotLines(dir / "training_curves.png", "Held-out lateral RMSE during training", "environment steps",
-                "lateral RMSE (m)", curves);
-      ++written;
-    }
-    std::printf("plots      %d figures in %s\n", written, o.plots.c_str());
-  }
-  return 0;
+  PrintTable(o, results);
+  if (!o.json.empty()) WriteFileAtomic(o.json, results.runs.dump(2) + "\n");
+  if (!o.plots.empty()) WritePlots(o.plots, results);
+  return kExitOk;
 }
 
 void AddEvalCommand(CLI::App& app, CommandAction& action) {
