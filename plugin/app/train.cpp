@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -236,122 +238,160 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   session->Close();
 }
 
-int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world) {
-  const std::filesystem::path out = o.out;
-  const auto ckpt = out / "checkpoint.ckpt", best = out / "best.ckpt", state = out / "state.json",
-             log = out / "log.csv";
-  auto session = CreateSession(Backend::kLibsumo);
-  const ObservationKind kind = ObservationFor(cfg.algorithm);
-  SumoEnvironment env(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward);
-  std::unique_ptr<Ddpg> ddpg;
-  std::unique_ptr<Ppo> ppo;
-  if (IsPpo(cfg.algorithm)) {
-    ppo = std::make_unique<Ppo>(env.obs_dim(), 1, cfg.ppo);
-  } else {
-    ddpg = std::make_unique<Ddpg>(env.obs_dim(), 1, cfg.ddpg);
+// Rank 0 (or the only process): the agent, its environment and its output folder (checkpoint, best policy,
+// state, log), one round of collection and learning at a time.
+class Learner {
+ public:
+  Learner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world)
+      : o_(o), cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(Backend::kLibsumo)),
+        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward) {
+    if (IsPpo(cfg.algorithm)) {
+      ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
+    } else {
+      ddpg_ = std::make_unique<Ddpg>(env_.obs_dim(), 1, cfg.ddpg);
+    }
   }
-  double best_rmse = INFINITY;
-  std::string csv = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
-  const auto steps_done = [&] { return ppo ? ppo->steps() : ddpg->steps(); };
-  if (o.resume) {
+
+  long long steps() const { return ppo_ ? ppo_->steps() : ddpg_->steps(); }
+  double best_rmse() const { return best_rmse_; }
+  Session& session() { return *session_; }
+
+  void Resume() {
     // The checkpoint is the commit point (written last): the log may hold rows past it, which the
     // resumed run will write again, and a killed write may have left a temporary file.
-    for (const auto& f : {ckpt, best, state, log}) RemoveAtomicLeftovers(f);
-    if (ppo) ppo->Load(ckpt);
-    else ddpg->Load(ckpt);
-    best_rmse = ReadBestRmse(state);
-    csv = LogUpTo(log, steps_done(), csv);
-    std::fprintf(stderr, "train      resuming %s at step %lld\n", o.out.c_str(), steps_done());
+    for (const auto& f : {Ckpt(), Best(), State(), Log()}) RemoveAtomicLeftovers(f);
+    if (ppo_) ppo_->Load(Ckpt());
+    else ddpg_->Load(Ckpt());
+    best_rmse_ = ReadBestRmse(State());
+    csv_ = LogUpTo(Log(), steps(), csv_);
+    std::fprintf(stderr, "train      resuming %s at step %lld\n", o_.out.c_str(), steps());
   }
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  const auto t0 = std::chrono::steady_clock::now();
-  const long long start = steps_done();
-  double last_return = NAN;
-  const auto save_state = [&] {
-    WriteFileAtomic(state, nlohmann::json{{"steps", steps_done()}, {"best_eval_lateral_rmse_m",
-                                           std::isfinite(best_rmse) ? nlohmann::json(best_rmse) : nlohmann::json()}}
-                               .dump(2) + "\n");
-  };
-  const auto save = [&] {
-    WriteFileAtomic(log, csv);
-    save_state();
-    if (ppo) ppo->Save(ckpt);
-    else ddpg->Save(ckpt);
-  };
-  const auto evaluate = [&](double* ret) {
-    const std::vector<Scenario>& list = cfg.eval_scenarios.empty() ? cfg.scenarios : cfg.eval_scenarios;
-    SumoEnvironment eval(*session, list, kind, Randomisation{}, cfg.reward);
+
+  void Save() {
+    WriteFileAtomic(Log(), csv_);
+    SaveState();
+    if (ppo_) ppo_->Save(Ckpt());
+    else ddpg_->Save(Ckpt());
+  }
+
+  /// One round: `chunk` steps of experience (this rank's and the others') learnt from.
+  void Round(long long chunk) {
+    const long long ranks = world_.size();
+    if (ppo_ && ranks == 1) {
+      last_return_ = ppo_->Iterate(env_, cfg_.seed);
+    } else if (ppo_) {
+      // One PPO iteration split across the ranks: the same rollout length as one process.
+      const long long rollout = cfg_.ppo.rollout;
+      StartRound(world_, rollout, steps(), ppo_->BehaviourState());
+      std::vector<PpoRollout> parts;
+      parts.push_back(ppo_->Collect(env_, cfg_.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks))));
+      for (int r = 1; r < ranks; ++r) {
+        world_.Receive(&packed_, r);
+        parts.push_back(UnpackRollout(packed_, env_.obs_dim(), env_.act_dim()));
+      }
+      last_return_ = ppo_->Learn(parts);
+    } else if (ranks == 1) {
+      last_return_ = TrainOffPolicy(*ddpg_, env_, chunk, cfg_.seed).last_return;
+    } else {
+      StartRound(world_, chunk, steps(), ddpg_->BehaviourState());
+      const LoopStats own = TrainOffPolicy(*ddpg_, env_, chunk - (ranks - 1) * (chunk / ranks), cfg_.seed);
+      if (own.episodes > 0) last_return_ = own.last_return;
+      for (int r = 1; r < ranks; ++r) {
+        world_.Receive(&packed_, r);
+        ObservePacked(*ddpg_, packed_, env_.obs_dim(), env_.act_dim());
+      }
+    }
+  }
+
+  /// The held-out evaluation; keeps the best policy so far. Returns {return, lateral RMSE}.
+  std::pair<double, double> Evaluate() {
+    const std::vector<Scenario>& list = cfg_.eval_scenarios.empty() ? cfg_.scenarios : cfg_.eval_scenarios;
+    SumoEnvironment eval(*session_, list, kind_, Randomisation{}, cfg_.reward);
     double rmse = 0.0, total = 0.0;
     for (size_t i = 0; i < list.size(); ++i) {
       Eigen::VectorXd obs = eval.Reset(1000000 + i);
       for (;;) {
-        const EnvStep st = eval.Step(ppo ? ppo->Act(obs) : ddpg->Act(obs, false));
+        const EnvStep st = eval.Step(ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false));
         total += st.reward;
         obs = st.obs;
         if (st.terminated || st.truncated) break;
       }
       rmse += eval.current().CurrentMetrics().lateral_rmse_m;
     }
-    *ret = total / static_cast<double>(list.size());
-    return rmse / static_cast<double>(list.size());
-  };
+    rmse /= static_cast<double>(list.size());
+    if (rmse < best_rmse_) {
+      best_rmse_ = rmse;
+      if (ppo_) ppo_->Save(Best());
+      else ddpg_->SavePolicy(Best());
+      SaveState();  // so a resume after a crash knows what best.ckpt holds
+    }
+    return {total / static_cast<double>(list.size()), rmse};
+  }
+
+  void LogRow(double wall, double rate, double eval_return, double eval_rmse) {
+    char row[256];
+    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps(), wall, rate, last_return_, eval_return,
+                  eval_rmse);
+    csv_ += row;
+    // PPO learns whole rollouts, so its last one may end past cfg.steps: the bar stays full.
+    const int filled = std::clamp(static_cast<int>(30.0 * static_cast<double>(steps()) / static_cast<double>(cfg_.steps)), 0, 30);
+    const double left = static_cast<double>(std::max(0LL, cfg_.steps - steps()));
+    std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m ",
+                 std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
+                 steps(), cfg_.steps, rate, Duration(left / std::max(rate, 1e-9)).c_str(),
+                 last_return_, best_rmse_);
+  }
+
+ private:
+  std::filesystem::path Ckpt() const { return out_ / "checkpoint.ckpt"; }
+  std::filesystem::path Best() const { return out_ / "best.ckpt"; }
+  std::filesystem::path State() const { return out_ / "state.json"; }
+  std::filesystem::path Log() const { return out_ / "log.csv"; }
+
+  void SaveState() {
+    WriteFileAtomic(State(), nlohmann::json{{"steps", steps()}, {"best_eval_lateral_rmse_m",
+                                            std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()}}
+                                 .dump(2) + "\n");
+  }
+
+  const TrainOptions& o_;
+  const TrainConfig& cfg_;
+  const MpiWorld& world_;
+  const std::filesystem::path out_;
+  std::unique_ptr<Session> session_;
+  const ObservationKind kind_;
+  SumoEnvironment env_;
+  std::unique_ptr<Ddpg> ddpg_;
+  std::unique_ptr<Ppo> ppo_;
+  double best_rmse_ = INFINITY;
+  double last_return_ = NAN;
+  std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
+  std::vector<double> packed_;
+};
+
+int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world) {
+  Learner learner(o, cfg, world);
+  if (o.resume) learner.Resume();
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const auto t0 = std::chrono::steady_clock::now();
+  const long long start = learner.steps();
   const long long ranks = world.size();
-  std::vector<double> packed;
-  long long next_ckpt = (steps_done() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
-  long long next_eval = (steps_done() / cfg.eval_every + 1) * cfg.eval_every;
+  long long next_ckpt = (learner.steps() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
+  long long next_eval = (learner.steps() / cfg.eval_every + 1) * cfg.eval_every;
   try {
-    while (steps_done() < cfg.steps && !g_stop) {
-      const long long chunk = std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - steps_done(),
-                                                   next_ckpt - steps_done()});
-      if (ppo && ranks == 1) {
-        last_return = ppo->Iterate(env, cfg.seed);
-      } else if (ppo) {
-        // One PPO iteration split across the ranks: the same rollout length as one process.
-        const long long rollout = cfg.ppo.rollout;
-        StartRound(world, rollout, steps_done(), ppo->BehaviourState());
-        std::vector<PpoRollout> parts;
-        parts.push_back(ppo->Collect(env, cfg.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks))));
-        for (int r = 1; r < ranks; ++r) {
-          world.Receive(&packed, r);
-          parts.push_back(UnpackRollout(packed, env.obs_dim(), env.act_dim()));
-        }
-        last_return = ppo->Learn(parts);
-      } else if (ranks == 1) {
-        last_return = TrainOffPolicy(*ddpg, env, chunk, cfg.seed).last_return;
-      } else {
-        StartRound(world, chunk, steps_done(), ddpg->BehaviourState());
-        const LoopStats own = TrainOffPolicy(*ddpg, env, chunk - (ranks - 1) * (chunk / ranks), cfg.seed);
-        if (own.episodes > 0) last_return = own.last_return;
-        for (int r = 1; r < ranks; ++r) {
-          world.Receive(&packed, r);
-          ObservePacked(*ddpg, packed, env.obs_dim(), env.act_dim());
-        }
-      }
+    while (learner.steps() < cfg.steps && !g_stop) {
+      learner.Round(std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - learner.steps(), next_ckpt - learner.steps()}));
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double rate = static_cast<double>(steps_done() - start) / std::max(wall, 1e-9);
+      const double rate = static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9);
       double eval_return = NAN, eval_rmse = NAN;
-      if (steps_done() >= next_eval || steps_done() >= cfg.steps) {
-        eval_rmse = evaluate(&eval_return);
+      if (learner.steps() >= next_eval || learner.steps() >= cfg.steps) {
+        std::tie(eval_return, eval_rmse) = learner.Evaluate();
         next_eval += cfg.eval_every;
-        if (eval_rmse < best_rmse) {
-          best_rmse = eval_rmse;
-          if (ppo) ppo->Save(best);
-          else ddpg->SavePolicy(best);
-          save_state();  // so a resume after a crash knows what best.ckpt holds
-        }
       }
-      char row[256];
-      std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps_done(), wall, rate, last_return,
-                    eval_return, eval_rmse);
-      csv += row;
-      const int filled = static_cast<int>(30.0 * static_cast<double>(steps_done()) / static_cast<double>(cfg.steps));
-      std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m ",
-                   std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
-                   steps_done(), cfg.steps, rate, Duration(static_cast<double>(cfg.steps - steps_done()) / std::max(rate, 1e-9)).c_str(),
-                   last_return, best_rmse);
-      if (steps_done() >= next_ckpt) {
-        save();
+      learner.LogRow(wall, rate, eval_return, eval_rmse);
+      if (learner.steps() >= next_ckpt) {
+        learner.Save();
         next_ckpt += cfg.checkpoint_every;
       }
     }
@@ -359,26 +399,26 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
     // SUMO failed mid-training: the learner holds whole transitions only, so keep what it has learnt.
     std::fprintf(stderr, "\n");
     try {
-      save();
+      learner.Save();
     } catch (const std::exception& f) {
       throw RuntimeFailure(std::string(e.what()) + "; the checkpoint could not be saved either: " + f.what());
     }
-    throw RuntimeFailure(std::string(e.what()) + "; checkpoint and log saved at step " + std::to_string(steps_done()) +
+    throw RuntimeFailure(std::string(e.what()) + "; checkpoint and log saved at step " + std::to_string(learner.steps()) +
                          " in " + o.out + " (--resume continues)");
   }
   if (world.parallel()) {
-    std::vector<long long> stop{0, steps_done()};
+    std::vector<long long> stop{0, learner.steps()};
     world.Broadcast(&stop);
   }
-  save();
-  session->Close();
+  learner.Save();
+  learner.session().Close();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "\n");
   std::printf("train      %s: %lld steps of %s on %lld rank%s%s (%.0f steps/s); best eval lateral RMSE %.4f m\n",
-              o.out.c_str(), steps_done(), cfg.algorithm.c_str(), ranks, ranks == 1 ? "" : "s",
+              o.out.c_str(), learner.steps(), cfg.algorithm.c_str(), ranks, ranks == 1 ? "" : "s",
               g_stop ? ", stopped by a signal, checkpoint saved" : "",
-              static_cast<double>(steps_done() - start) / std::max(wall, 1e-9), best_rmse);
-  return 0;
+              static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9), learner.best_rmse());
+  return kExitOk;
 }
 
 // Checks the output folder before anything runs (rank 0 only: the others write nothing).

@@ -25,6 +25,19 @@ std::string Config(long steps, const std::string& extra = "") {
          "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n" + extra;
 }
 
+// PPO learns whole rollouts: a budget that is not a multiple of one ends past it, and says so, instead of
+// failing on the progress bar (it once threw std::length_error there).
+TEST(Train, PpoBudgetNotAMultipleOfTheRolloutEndsPastIt) {
+  TempDir dir;
+  const std::string cfg_text = "algorithm: ppo\n" + Config(700, "ppo: {rollout: 500}\n").substr(16);
+  const auto cfg = dir.Write("train.yaml", cfg_text);
+  const auto out = dir.path() / "out";
+  const CommandResult r = RunFrenettrack("train " + cfg.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find(": 1000 steps of ppo"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("1000/700 steps"), std::string::npos) << r.err;
+}
+
 TEST(Train, ShortRunWritesItsFilesAndAPolicyThatDrives) {
   TempDir dir;
   const auto cfg = dir.Write("train.yaml", Config(3000));
