@@ -417,10 +417,86 @@ TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<Nearby
   return t;
 }
 
+void Episode::SenseTraffic(bool first, TrackingState* s, EpisodeStep* out) {
+  NearbyVehicle self;
+  const std::vector<NearbyVehicle> nearby = session_.Nearby(vid_, &self);
+  const VehicleParams& vp = scenario_.ego.vehicle;
+  const double front = vp.wheelbase + vp.front_overhang();
+  if (!first) CheckEgoInSumo(self, s->s + front);
+  out->traffic = Traffic(*s, nearby);
+  if (!first) {
+    // A closed junction ahead is a stopped leader at the stop line: every controller brakes for it as for a car.
+    const double stop = JunctionStopGap(s->s + front, s->v, nearby, out->traffic);
+    if (stop < out->traffic.leader_gap) {
+      out->traffic.leader_gap = stop;
+      out->traffic.leader_speed = 0.0;
+    }
+    if (std::isfinite(stop) && !waiting_at_junction_) ++junction_stops_;
+    waiting_at_junction_ = std::isfinite(stop);
+    min_ttc_ = std::min(min_ttc_, out->traffic.ttc);
+  }
+  s->leader_gap = out->traffic.leader_gap;
+  s->leader_speed = out->traffic.leader_speed;
+}
+
+double Episode::AccountStep(const TrackingState& s, bool off_lane, bool off_road, bool collision) {
+  const double dt = scenario_.step_length;
+  ++steps_;
+  const double lat = vehicle_->state().lat_accel;
+  acc_.Add(s.l, s.dtheta, s.front_l, s.steer, s.v, lat, off_lane, dt);
+  RewardInputs in;
+  in.l = s.l;
+  in.l_dot = s.l_dot;
+  in.l_ddot = builder_->rear_frenet().l_ddot;
+  in.dtheta = s.dtheta;
+  in.ds = s.s - prev_s_;
+  in.v_ref = std::max(s.v_ref, 0.1);
+  in.dt = dt;
+  in.steer_rate = (s.steer - prev_steer_) / dt;
+  in.lat_jerk = (lat - prev_lat_) / dt;
+  in.collision = collision;
+  in.off_road = off_road;
+  prev_s_ = s.s;
+  prev_lat_ = lat;
+  prev_steer_ = s.steer;
+  return Reward(options_.reward, in);
+}
+
+void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool off_road, EpisodeStep* out) {
+  const VehicleParams& vp = scenario_.ego.vehicle;
+  const double front = vp.wheelbase + vp.front_overhang();
+  const auto removed = [&] {
+    const std::vector<std::string> arrived = session_.ArrivedThisStep();
+    return std::count(arrived.begin(), arrived.end(), vid_) > 0;
+  };
+  if (collision && steps_ == 1) {
+    // SUMO inserted the ego where it judged there was room; a crash in the very next step is the spawn's.
+    ++insertion_collisions_;
+    out->terminated = true;
+    out->reason = "insertion collision";
+  } else if (collision) {
+    ++collisions_;
+    out->terminated = true;
+    out->reason = "collision";
+  } else if (off_road) {
+    out->terminated = true;
+    out->reason = "off road";
+  } else if (s.s + front >= reference_.line.length() - 1.0) {
+    out->terminated = true;
+    out->reason = "route end";
+    completed_ = true;
+  } else if (!first && removed()) {
+    out->terminated = true;
+    out->reason = "ego removed";
+  } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {
+    out->truncated = true;
+    out->reason = "time limit";
+  }
+}
+
 EpisodeStep Episode::Observe(bool first) {
   EpisodeStep out;
   bool collision = false;
-  const std::vector<std::string> arrived = first ? std::vector<std::string>() : session_.ArrivedThisStep();
   if (!first) {
     for (const std::string& id : session_.CollidingThisStep()) {
       if (id == vid_) collision = true;
@@ -428,77 +504,16 @@ EpisodeStep Episode::Observe(bool first) {
   }
   // Traffic first (for the leader), then the state with it.
   TrackingState s = builder_->Build(vehicle_->state(), speed_, scenario_.step_length, prev_action_);
-  NearbyVehicle self;
-  const std::vector<NearbyVehicle> nearby = session_.Nearby(vid_, &self);
-  const VehicleParams& vp = scenario_.ego.vehicle;
-  const double front = vp.wheelbase + vp.front_overhang();
-  if (!first) CheckEgoInSumo(self, s.s + front);
-  out.traffic = Traffic(s, nearby);
-  if (!first) {
-    // A closed junction ahead is a stopped leader at the stop line: every controller brakes for it as for a car.
-    const double stop = JunctionStopGap(s.s + front, s.v, nearby, out.traffic);
-    if (stop < out.traffic.leader_gap) {
-      out.traffic.leader_gap = stop;
-      out.traffic.leader_speed = 0.0;
-    }
-    if (std::isfinite(stop) && !waiting_at_junction_) ++junction_stops_;
-    waiting_at_junction_ = std::isfinite(stop);
-  }
-  if (!first) min_ttc_ = std::min(min_ttc_, out.traffic.ttc);
-  s.leader_gap = out.traffic.leader_gap;
-  s.leader_speed = out.traffic.leader_speed;
+  SenseTraffic(first, &s, &out);
   s.t = vehicle_->state().t;
   out.state = s;
 
   const LaneSpan& span = reference_.SpanAt(s.s);
-  const double reach = std::max(std::abs(s.l), std::abs(s.front_l)) + vp.width / 2;
+  const double reach = std::max(std::abs(s.l), std::abs(s.front_l)) + scenario_.ego.vehicle.width / 2;
   out.off_lane = reach > span.width / 2;
   const bool off_road = s.l > span.left_extent || s.l < -span.right_extent;
-  const double dt = scenario_.step_length;
-  if (!first) {
-    ++steps_;
-    const double lat = vehicle_->state().lat_accel;
-    acc_.Add(s.l, s.dtheta, s.front_l, s.steer, s.v, lat, out.off_lane, dt);
-    RewardInputs in;
-    in.l = s.l;
-    in.l_dot = s.l_dot;
-    in.l_ddot = builder_->rear_frenet().l_ddot;
-    in.dtheta = s.dtheta;
-    in.ds = s.s - prev_s_;
-    in.v_ref = std::max(s.v_ref, 0.1);
-    in.dt = dt;
-    in.steer_rate = (s.steer - prev_steer_) / dt;
-    in.lat_jerk = (lat - prev_lat_) / dt;
-    in.collision = collision;
-    in.off_road = off_road;
-    out.reward = Reward(options_.reward, in);
-    prev_s_ = s.s;
-    prev_lat_ = lat;
-    prev_steer_ = s.steer;
-  }
-  if (collision && steps_ == 1) {
-    // SUMO inserted the ego where it judged there was room; a crash in the very next step is the spawn's.
-    ++insertion_collisions_;
-    out.terminated = true;
-    out.reason = "insertion collision";
-  } else if (collision) {
-    ++collisions_;
-    out.terminated = true;
-    out.reason = "collision";
-  } else if (off_road) {
-    out.terminated = true;
-    out.reason = "off road";
-  } else if (s.s + front >= reference_.line.length() - 1.0) {
-    out.terminated = true;
-    out.reason = "route end";
-    completed_ = true;
-  } else if (!first && std::count(arrived.begin(), arrived.end(), vid_) > 0) {
-    out.terminated = true;
-    out.reason = "ego removed";
-  } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {
-    out.truncated = true;
-    out.reason = "time limit";
-  }
+  if (!first) out.reward = AccountStep(s, out.off_lane, off_road, collision);
+  DecideEnd(first, s, collision, off_road, &out);
   done_ = out.terminated || out.truncated;
   if (options_.gui && !first) {
     // Green on the line, red at half a metre or more.

@@ -104,7 +104,14 @@ class Episode {
   long collisions() const { return collisions_; }  ///< so far in this episode
 
  private:
+  /// The step's observation: traffic, state, reward, termination (and the GUI colour), from SUMO's answer.
   EpisodeStep Observe(bool first);
+  /// The traffic around the ego (leader, a closed junction as a stopped leader) into `out` and `s`.
+  void SenseTraffic(bool first, TrackingState* s, EpisodeStep* out);
+  /// Adds the step to the metrics and returns its reward.
+  double AccountStep(const TrackingState& s, bool off_lane, bool off_road, bool collision);
+  /// Why the episode ends here, if it does.
+  void DecideEnd(bool first, const TrackingState& s, bool collision, bool off_road, EpisodeStep* out);
   void PlaceEgo();
   TrafficContext Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
   /// The SUMO route the ego carries from route edge k: a short window ahead, so that moveToXY, which maps
