@@ -26,6 +26,55 @@ ActionNoise::Kind NoiseKind(const std::string& n) {
   return n == "ou" ? ActionNoise::Kind::kOu : n == "none" ? ActionNoise::Kind::kNone : ActionNoise::Kind::kGaussian;
 }
 
+// The checkpoint's header, field by field in one place: Save writes it, LoadFrom and FromCheckpoint
+// read it, so the layout is never restated by position.
+constexpr double DdpgConfig::*kSavedReals[] = {
+    &DdpgConfig::actor_lr,    &DdpgConfig::critic_lr,    &DdpgConfig::momentum,     &DdpgConfig::critic_l2,
+    &DdpgConfig::clip_norm,   &DdpgConfig::gamma,        &DdpgConfig::tau,          &DdpgConfig::noise_sigma,
+    &DdpgConfig::ou_theta,    &DdpgConfig::reward_scale, &DdpgConfig::target_noise, &DdpgConfig::target_noise_clip};
+
+struct CheckpointHeader {
+  std::string algorithm, actor, critic;  ///< "ddpg"/"td3", the networks' Describe()
+  std::uint64_t obs_dim = 0, act_dim = 0;
+  DdpgConfig config;  ///< the saved hyper-parameters, sizes, optimizer and noise (not the architecture)
+};
+
+void WriteHeader(ByteWriter& w, const CheckpointHeader& h) {
+  w.Str(h.algorithm);
+  w.Str(h.actor);
+  w.Str(h.critic);
+  w.U64(h.obs_dim);
+  w.U64(h.act_dim);
+  for (double DdpgConfig::*field : kSavedReals) w.F64(h.config.*field);
+  for (int v : {h.config.batch, h.config.buffer, h.config.learning_starts, h.config.policy_delay}) {
+    w.U64(static_cast<std::uint64_t>(static_cast<long long>(v)));
+  }
+  w.U64(h.config.seed);
+  w.Str(h.config.optimizer);
+  w.Str(h.config.noise);
+}
+
+/// `algorithm` already read (it tells a full checkpoint from a policy file); `base` gives the fields
+/// the header does not hold.
+CheckpointHeader ReadHeader(ByteReader& r, const std::string& algorithm, const DdpgConfig& base) {
+  CheckpointHeader h;
+  h.algorithm = algorithm;
+  h.actor = r.Str("actor architecture");
+  h.critic = r.Str("critic architecture");
+  h.obs_dim = r.U64("obs_dim");
+  h.act_dim = r.U64("act_dim");
+  h.config = base;
+  for (double DdpgConfig::*field : kSavedReals) h.config.*field = r.F64("hyper-parameters");
+  h.config.batch = static_cast<int>(r.U64("batch"));
+  h.config.buffer = static_cast<int>(r.U64("buffer"));
+  h.config.learning_starts = static_cast<int>(r.U64("learning_starts"));
+  h.config.policy_delay = static_cast<int>(r.U64("policy_delay"));
+  h.config.seed = r.U64("seed");
+  h.config.optimizer = r.Str("optimizer");
+  h.config.noise = r.Str("noise");
+  return h;
+}
+
 }  // namespace
 
 DdpgConfig DdpgConfig::Td3() {
@@ -215,24 +264,8 @@ void Ddpg::Update() {
 
 void Ddpg::Save(const std::filesystem::path& path) const {
   ByteWriter w;
-  w.Str(config_.twin_critics ? "td3" : "ddpg");
-  w.Str(actor_.Describe());
-  w.Str(critic1_.Describe());
-  // Hyper-parameters, for the record and to check a resume uses the same ones.
-  w.U64(static_cast<std::uint64_t>(obs_dim_));
-  w.U64(static_cast<std::uint64_t>(act_dim_));
-  for (double v : {config_.actor_lr, config_.critic_lr, config_.momentum, config_.critic_l2, config_.clip_norm,
-                   config_.gamma, config_.tau, config_.noise_sigma, config_.ou_theta, config_.reward_scale,
-                   config_.target_noise, config_.target_noise_clip}) {
-    w.F64(v);
-  }
-  for (long long v : {static_cast<long long>(config_.batch), static_cast<long long>(config_.buffer),
-                      static_cast<long long>(config_.learning_starts), static_cast<long long>(config_.policy_delay),
-                      static_cast<long long>(config_.seed)}) {
-    w.U64(static_cast<std::uint64_t>(v));
-  }
-  w.Str(config_.optimizer);
-  w.Str(config_.noise);
+  WriteHeader(w, {config_.twin_critics ? "td3" : "ddpg", actor_.Describe(), critic1_.Describe(),
+                  static_cast<std::uint64_t>(obs_dim_), static_cast<std::uint64_t>(act_dim_), config_});
   const auto net = [&](const Mlp<float>& m) { w.Floats(m.params()); };
   net(actor_);
   net(actor_target_);
@@ -289,15 +322,9 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
     return agent;
   }
   if (kind != "ddpg" && kind != "td3") r.Fail("algorithm " + kind + ", expected ddpg or td3");
-  DdpgConfig c = kind == "td3" ? DdpgConfig::Td3() : DdpgConfig();
-  ReadArchitectureThatFits(r, r.Str("actor architecture"), obs_dim, act_dim, &c.hidden, &c.activation);
-  r.Str("critic architecture");
-  r.U64("obs_dim");
-  r.U64("act_dim");
-  for (int i = 0; i < 12; ++i) r.F64("hyper-parameters");
-  c.batch = static_cast<int>(r.U64("batch"));
-  c.buffer = static_cast<int>(r.U64("buffer"));
-  c.learning_starts = static_cast<int>(r.U64("learning_starts"));
+  const CheckpointHeader h = ReadHeader(r, kind, kind == "td3" ? DdpgConfig::Td3() : DdpgConfig());
+  DdpgConfig c = h.config;
+  ReadArchitectureThatFits(r, h.actor, obs_dim, act_dim, &c.hidden, &c.activation);
   // The replay is stored at full capacity (two observation matrices of doubles at least).
   const std::uint64_t buffer_bytes = static_cast<std::uint64_t>(std::max(c.buffer, 0)) * 16u * static_cast<unsigned>(obs_dim);
   if (buffer_bytes > r.remaining()) r.Fail("replay buffer of " + std::to_string(c.buffer) + " transitions is larger than the file");
@@ -323,26 +350,14 @@ void Ddpg::LoadFrom(const std::filesystem::path& path) {
   const std::string kind = r.Str("algorithm");
   const std::string want = config_.twin_critics ? "td3" : "ddpg";
   if (kind != want) r.Fail("algorithm " + kind + ", expected " + want);
-  const std::string actor = r.Str("actor architecture"), critic = r.Str("critic architecture");
-  if (actor != actor_.Describe()) r.Fail("actor architecture " + actor + ", expected " + actor_.Describe());
-  if (critic != critic1_.Describe()) r.Fail("critic architecture " + critic + ", expected " + critic1_.Describe());
-  const std::uint64_t obs = r.U64("obs_dim"), act = r.U64("act_dim");
-  if (obs != static_cast<std::uint64_t>(obs_dim_) || act != static_cast<std::uint64_t>(act_dim_)) {
-    r.Fail("observation/action sizes " + std::to_string(obs) + "/" + std::to_string(act) + ", expected " +
+  const CheckpointHeader h = ReadHeader(r, kind, config_);
+  if (h.actor != actor_.Describe()) r.Fail("actor architecture " + h.actor + ", expected " + actor_.Describe());
+  if (h.critic != critic1_.Describe()) r.Fail("critic architecture " + h.critic + ", expected " + critic1_.Describe());
+  if (h.obs_dim != static_cast<std::uint64_t>(obs_dim_) || h.act_dim != static_cast<std::uint64_t>(act_dim_)) {
+    r.Fail("observation/action sizes " + std::to_string(h.obs_dim) + "/" + std::to_string(h.act_dim) + ", expected " +
            std::to_string(obs_dim_) + "/" + std::to_string(act_dim_));
   }
-  DdpgConfig c = config_;
-  for (double* v : {&c.actor_lr, &c.critic_lr, &c.momentum, &c.critic_l2, &c.clip_norm, &c.gamma, &c.tau,
-                    &c.noise_sigma, &c.ou_theta, &c.reward_scale, &c.target_noise, &c.target_noise_clip}) {
-    *v = r.F64("hyper-parameters");
-  }
-  c.batch = static_cast<int>(r.U64("batch"));
-  c.buffer = static_cast<int>(r.U64("buffer"));
-  c.learning_starts = static_cast<int>(r.U64("learning_starts"));
-  c.policy_delay = static_cast<int>(r.U64("policy_delay"));
-  c.seed = r.U64("seed");
-  c.optimizer = r.Str("optimizer");
-  c.noise = r.Str("noise");
+  DdpgConfig c = h.config;
   if (c.buffer != config_.buffer || c.batch != config_.batch) {
     r.Fail("buffer/batch " + std::to_string(c.buffer) + "/" + std::to_string(c.batch) + " differ from the config's " +
            std::to_string(config_.buffer) + "/" + std::to_string(config_.batch));
