@@ -113,6 +113,17 @@ function(ft_pure_target target)
   target_include_directories(${target} BEFORE PRIVATE "${FT_GUARD_DIR}")
 endfunction()
 
+# policy/ is the layer below plugin/: its include path also starts with a shadow of every plugin/ header.
+set(FT_POLICY_GUARD_DIR "${CMAKE_BINARY_DIR}/policy_guard")
+file(GLOB_RECURSE _plugin_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugin/*.h)
+foreach(_h IN LISTS _plugin_headers ITEMS plugin/app/version.h)
+  file(CONFIGURE OUTPUT "${FT_POLICY_GUARD_DIR}/${_h}"
+       CONTENT "#error \"${_h}: policy/ code may not include plugin/ headers (policy is the layer below plugin)\"\n")
+endforeach()
+function(ft_policy_target target)
+  target_include_directories(${target} BEFORE PRIVATE "${FT_POLICY_GUARD_DIR}")
+endfunction()
+
 include(GNUInstallDirs)
 # The installed layout: headers under include/frenettrack (included as "policy/...", "plugin/..."), the
 # bundled data under share/frenettrack, the CMake package under lib/cmake/FrenetTrack.

@@ -9,4 +9,11 @@ add_library(ft_policy STATIC
 ft_library(ft_policy policy)
 target_link_libraries(ft_policy PUBLIC Eigen3::Eigen)
 ft_pure_target(ft_policy)
+ft_policy_target(ft_policy)
+
+# Proof that the guard holds: policy code that includes a plugin/ header must fail to build (a test).
+add_library(ft_policy_guard_probe STATIC EXCLUDE_FROM_ALL guard_probe.cpp)
+target_link_libraries(ft_policy_guard_probe PRIVATE Eigen3::Eigen)
+target_include_directories(ft_policy_guard_probe PRIVATE ${PROJECT_SOURCE_DIR})
+ft_policy_target(ft_policy_guard_probe)
 ft_target_defaults(ft_policy)

@@ -36,6 +36,10 @@ add_test(NAME Layering.PureCodeCannotIncludeSumo
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ft_guard_probe)
 set_tests_properties(Layering.PureCodeCannotIncludeSumo PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "pure FrenetTrack code .* may not include SUMO")
+add_test(NAME Layering.PolicyCannotIncludePlugin
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ft_policy_guard_probe)
+set_tests_properties(Layering.PolicyCannotIncludePlugin PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "plugin/geometry/frenet.h: policy/ code may not include plugin/ headers")
 
 ft_add_test(vehicle_test unit SOURCES vehicle/vehicle_model_test.cpp LIBS ft_vehicle)
 ft_add_test(controllers_test unit SOURCES policy/controllers_test.cpp LIBS ft_tracking)
