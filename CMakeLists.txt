@@ -29,7 +29,7 @@ if(FRENETTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
-# libFuzzer harnesses (fuzz/): needs clang; every library gets coverage instrumentation for them.
+# libFuzzer harnesses (tests/fuzz/): needs clang; every library gets coverage instrumentation for them.
 option(FRENETTRACK_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 if(FRENETTRACK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -216,7 +216,7 @@ file(WRITE ${PROJECT_BINARY_DIR}/features.txt
 
 if(FRENETTRACK_TESTS OR FRENETTRACK_FUZZ)
   enable_testing()
-  add_subdirectory(fuzz)
+  add_subdirectory(tests/fuzz)
 endif()
 if(FRENETTRACK_TESTS)
   add_subdirectory(tests)

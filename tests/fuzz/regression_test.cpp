@@ -1,4 +1,4 @@
-// Every seed of the fuzz corpus and every input a fuzzer once failed on (fuzz/regressions/<target>/),
+// Every seed of the fuzz corpus and every input a fuzzer once failed on (tests/fuzz/regressions/<target>/),
 // through the same targets libFuzzer drives: each must return normally. In the sanitized build (which
 // CI runs) an out-of-range conversion or overflow they once triggered would also be reported again.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <functional>
 #include <map>
 
-#include "fuzz/targets.h"
+#include "tests/fuzz/targets.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {
@@ -35,10 +35,10 @@ int Replay(const std::string& target, const std::filesystem::path& folder) {
 TEST(FuzzRegression, CorpusAndPastFindingsLoadOrAreRefusedCleanly) {
   int corpus = 0, findings = 0;
   for (const auto& [target, fn] : kTargets) {
-    const int seeds = Replay(target, SourceDir() / "fuzz/corpus" / target);
+    const int seeds = Replay(target, SourceDir() / "tests/fuzz/corpus" / target);
     EXPECT_GT(seeds, 0) << target << ": no seed corpus";
     corpus += seeds;
-    findings += Replay(target, SourceDir() / "fuzz/regressions" / target);
+    findings += Replay(target, SourceDir() / "tests/fuzz/regressions" / target);
   }
   EXPECT_GE(findings, 5);  // the findings so far (checkpoint, recording, frenet_csv, train_config x2)
   std::printf("replayed %d corpus seeds and %d past findings\n", corpus, findings);

@@ -1,4 +1,4 @@
-# The fuzz targets (one per input format) are a library in every build: tests/fuzz replays the corpus and
+# The fuzz targets (one per input format) are a library in every build with tests: regression_test.cpp replays the corpus and
 # past findings through them. With FRENETTRACK_FUZZ=ON (clang) each also becomes a libFuzzer binary in
 # build-*/fuzz/, which scripts/fuzz.sh runs.
 add_library(ft_fuzz_targets STATIC fuzz_util.cpp targets.cpp)

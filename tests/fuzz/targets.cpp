@@ -1,10 +1,10 @@
-#include "fuzz/targets.h"
+#include "tests/fuzz/targets.h"
 
 #include <cstring>
 #include <sstream>
 #include <string>
 
-#include "fuzz/fuzz_util.h"
+#include "tests/fuzz/fuzz_util.h"
 #include "plugin/app/frenet_csv.h"
 #include "plugin/app/recording.h"
 #include "plugin/app/train.h"

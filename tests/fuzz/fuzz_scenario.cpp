@@ -1,4 +1,4 @@
-// libFuzzer entry point for FuzzScenario (fuzz/targets.h says what it checks).
-#include "fuzz/targets.h"
+// libFuzzer entry point for FuzzScenario (tests/fuzz/targets.h says what it checks).
+#include "tests/fuzz/targets.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) { return ft::fuzz::FuzzScenario(data, size); }
