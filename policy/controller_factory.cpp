@@ -1,9 +1,5 @@
 #include "policy/controller_factory.h"
 
-#include "policy/classic/lqr.h"
-#include "policy/classic/mpc.h"
-#include "policy/classic/pure_pursuit.h"
-#include "policy/classic/stanley.h"
 #include "policy/common/errors.h"
 #include "policy/controller_registry.h"
 
@@ -19,22 +15,21 @@ std::vector<std::string> ClassicControllerNames() {
   return names;
 }
 
-const std::vector<std::string>& TunableControllerNames() {
-  static const std::vector<std::string> names{"pure_pursuit", "stanley", "lqr", "mpc"};
+std::vector<std::string> TunableControllerNames() {
+  std::vector<std::string> names;
+  for (const std::string& n : ControllerNames()) {
+    if (ControllerRegistry::Global().Get(n).make_tunable) names.push_back(n);
+  }
   return names;
 }
 
 std::unique_ptr<ClassicController> MakeClassicController(const std::string& name, const ControllerConfig& config,
                                                          const std::map<std::string, double>& gains) {
-  std::unique_ptr<ClassicController> c;
-  if (name == "pure_pursuit") c = std::make_unique<PurePursuit>(config);
-  if (name == "stanley") c = std::make_unique<Stanley>(config);
-  if (name == "lqr") c = std::make_unique<Lqr>(config);
-  if (name == "mpc") c = std::make_unique<Mpc>(config);
-  if (c == nullptr) {
-    ControllerRegistry::Global().Get(name);  // throws for an unknown name, with the known ones
+  const ControllerInfo& info = ControllerRegistry::Global().Get(name);  // throws for an unknown name
+  if (!info.make_tunable) {
     throw InputError("controller '" + name + "' is not one of the built-in classic controllers (with tunable gains)");
   }
+  std::unique_ptr<ClassicController> c = info.make_tunable(ControllerContext{config.vehicle, config.actuator, ""});
   for (const auto& [key, value] : gains) c->SetGain(key, value);
   return c;
 }

@@ -18,7 +18,7 @@ std::vector<std::string> ClassicControllerNames();
 std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config);
 
 /// The built-in classic controllers, whose gains MakeClassicController can set (`bench track`).
-const std::vector<std::string>& TunableControllerNames();
+std::vector<std::string> TunableControllerNames();
 
 /// A classic controller with some gains overridden ("k_lookahead" -> 0.5, ...).
 /// @throws InputError for an unknown controller or gain.

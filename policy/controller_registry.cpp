@@ -17,9 +17,10 @@ ControllerInfo Classic(const std::string& name, const std::string& description) 
   ControllerInfo info;
   info.name = name;
   info.description = description;
-  info.make = [](const ControllerContext& c) -> std::unique_ptr<Controller> {
+  info.make_tunable = [](const ControllerContext& c) -> std::unique_ptr<ClassicController> {
     return std::make_unique<T>(ControllerConfig{c.vehicle, c.actuator});
   };
+  info.make = info.make_tunable;
   return info;
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "policy/classic/classic_controller.h"
 #include "policy/learning/observation.h"
 #include "policy/tracking_state.h"
 
@@ -34,6 +35,8 @@ struct ControllerInfo {
   std::string description;
   Kind kind = Kind::kClassic;
   std::function<std::unique_ptr<Controller>(const ControllerContext&)> make;
+  /// The built-in classic controllers also come as a ClassicController, whose gains can be set (`bench track`).
+  std::function<std::unique_ptr<ClassicController>(const ControllerContext&)> make_tunable;
   // Learned controllers: how `train` makes their policy and where the bundled one is.
   std::string algorithm;  ///< "ddpg", "td3" or "ppo"
   ObservationKind observation = ObservationKind::kFrenet;
