@@ -309,7 +309,7 @@ class Learner {
     SumoEnvironment eval(*session_, list, kind_, Randomisation{}, cfg_.reward);
     double rmse = 0.0, total = 0.0;
     for (size_t i = 0; i < list.size(); ++i) {
-      Eigen::VectorXd obs = eval.Reset(1000000 + i);
+      Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i);  // each validation scenario once
       for (;;) {
         const EnvStep st = eval.Step(ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false));
         total += st.reward;

@@ -1,5 +1,6 @@
 #include "plugin/scenario/sumo_env.h"
 
+#include "policy/common/errors.h"
 #include "policy/learning/components.h"
 #include "policy/learning/learned_controller.h"
 
@@ -15,7 +16,21 @@ SumoEnvironment::SumoEnvironment(Session& session, const std::vector<Scenario>& 
 
 Eigen::VectorXd SumoEnvironment::Reset(std::uint64_t seed) {
   Rng rng(seed);
-  current_ = static_cast<size_t>(rng.Below(episodes_.size()));
+  const auto index = static_cast<size_t>(rng.Below(episodes_.size()));
+  return Start(index, rng, seed);
+}
+
+Eigen::VectorXd SumoEnvironment::ResetScenario(size_t index, std::uint64_t seed) {
+  if (index >= episodes_.size()) {
+    throw InputError("scenario index " + std::to_string(index) + ": expected below " + std::to_string(episodes_.size()));
+  }
+  Rng rng(seed);
+  (void)rng.Below(episodes_.size());  // the same draws after it as Reset(seed) makes
+  return Start(index, rng, seed);
+}
+
+Eigen::VectorXd SumoEnvironment::Start(size_t index, Rng& rng, std::uint64_t seed) {
+  current_ = index;
   Episode& e = *episodes_[current_];
   const auto draw = [&](std::pair<double, double> range, double own) {
     return range.first < 0 || (range.first == 0 && range.second == 0)

@@ -13,6 +13,8 @@
 
 namespace ft {
 
+class Rng;
+
 struct Randomisation {
   std::pair<double, double> speed{0.0, 0.0};  ///< m/s; (0, 0) = each scenario's own
   std::pair<double, double> lag{-1.0, -1.0};  ///< s; negative = each scenario's own
@@ -25,7 +27,11 @@ class SumoEnvironment final : public Environment {
                   const Randomisation& randomisation, const RewardWeights& reward);
   int obs_dim() const override { return ObservationSize(kind_); }
   int act_dim() const override { return 1; }
+  /// An episode of a scenario drawn by the seed.
   Eigen::VectorXd Reset(std::uint64_t seed) override;
+  /// An episode of scenario `index` (the evaluation runs each scenario once this way).
+  Eigen::VectorXd ResetScenario(size_t index, std::uint64_t seed);
+  size_t scenarios() const { return episodes_.size(); }
   EnvStep Step(const Eigen::VectorXf& action) override;
   /// The episode now running (for its metrics).
   Episode& current() { return *episodes_[current_]; }
@@ -34,6 +40,8 @@ class SumoEnvironment final : public Environment {
   ObservationKind kind_;
   Randomisation rand_;
   std::vector<std::unique_ptr<Episode>> episodes_;
+  Eigen::VectorXd Start(size_t index, Rng& rng, std::uint64_t seed);
+
   size_t current_ = 0;
   TrackingState state_;
 };

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "plugin/scenario/sumo_env.h"
 #include "policy/common/errors.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
@@ -278,6 +280,38 @@ TEST(Episode, SumoFailuresComeBackAsRuntimeFailures) {
   } catch (const RuntimeFailure& e) {
     EXPECT_NE(std::string(e.what()).find("Vehicle::setSpeed for vehicle nobody at t="), std::string::npos) << e.what();
   }
+}
+
+// The training's evaluation runs each validation scenario once: ResetScenario(i) is scenario i, with the
+// same conditions drawn as Reset would draw for that seed (Reset picks the scenario from the seed).
+TEST(SumoEnvironment, ResetScenarioRunsThatScenarioWithTheSeedsDraws) {
+  std::vector<Scenario> scenarios;
+  for (const char* f : {"scenarios/default.yaml", "scenarios/ring.yaml", "scenarios/hairpin.yaml"}) {
+    scenarios.push_back(Scenario::Load(SourceDir() / f));
+  }
+  Randomisation rand;
+  rand.speed = {8.0, 16.0};
+  auto session = CreateSession(Backend::kLibsumo);
+  SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, rand, RewardWeights{});
+  std::set<std::string> seen;
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    env.ResetScenario(i, 1000000 + i);
+    EXPECT_EQ(env.current().scenario().file, scenarios[i].file);
+    seen.insert(env.current().scenario().file.string());
+  }
+  EXPECT_EQ(seen.size(), scenarios.size());
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Eigen::VectorXd drawn = env.Reset(seed);
+    const std::filesystem::path file = env.current().scenario().file;
+    const double speed = env.current().target_speed();
+    size_t index = 0;
+    while (scenarios[index].file != file) ++index;
+    const Eigen::VectorXd same = env.ResetScenario(index, seed);
+    EXPECT_EQ(env.current().target_speed(), speed) << seed;
+    EXPECT_EQ(same, drawn) << seed;
+  }
+  EXPECT_THROW(env.ResetScenario(3, 1), InputError);
+  session->Close();
 }
 
 }  // namespace
