@@ -298,17 +298,25 @@ void Ddpg::Save(const std::filesystem::path& path) const {
 
 void Ddpg::SavePolicy(const std::filesystem::path& path) const {
   ByteWriter w;
-  w.Str("ddpg-policy");
+  w.Str(config_.twin_critics ? "td3-policy" : "ddpg-policy");
   w.Str(actor_.Describe());
   w.Floats(actor_.params());
   WriteNormalizer(w, norm_);
   w.Save(path);
 }
 
-std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim) {
+std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim,
+                                           const std::string& algorithm) {
   ByteReader r(path);
   const std::string kind = r.Str("algorithm");
-  if (kind == "ddpg-policy") {
+  const bool policy_only = kind == "ddpg-policy" || kind == "td3-policy";
+  const std::string held = policy_only ? kind.substr(0, kind.find('-')) : kind;
+  if (held != "ddpg" && held != "td3") r.Fail("algorithm " + kind + ", expected ddpg or td3");
+  const bool legacy_td3 = kind == "ddpg-policy" && algorithm == "td3";
+  if (!algorithm.empty() && held != algorithm && !legacy_td3) {
+    r.Fail("a " + held + " policy, expected a " + algorithm + " one (pick the controller it was trained as)");
+  }
+  if (policy_only) {
     DdpgConfig c;
     const std::string arch = r.Str("actor architecture");
     ReadArchitectureThatFits(r, arch, obs_dim, act_dim, &c.hidden, &c.activation);
@@ -321,7 +329,6 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
     r.ExpectEnd();
     return agent;
   }
-  if (kind != "ddpg" && kind != "td3") r.Fail("algorithm " + kind + ", expected ddpg or td3");
   const CheckpointHeader h = ReadHeader(r, kind, kind == "td3" ? DdpgConfig::Td3() : DdpgConfig());
   DdpgConfig c = h.config;
   ReadArchitectureThatFits(r, h.actor, obs_dim, act_dim, &c.hidden, &c.activation);

@@ -67,10 +67,13 @@ class Ddpg {
   void ReseedNoise(std::uint64_t seed);
 
   /// Loads a checkpoint into an agent built to its own architecture (for driving with a trained policy).
-  static std::unique_ptr<Ddpg> FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim);
+  /// `algorithm` "ddpg" or "td3": the file must hold that one ("" takes either). A "ddpg-policy" file may
+  /// also be a TD3 one: TD3 policies were tagged so before "td3-policy" existed.
+  static std::unique_ptr<Ddpg> FromCheckpoint(const std::filesystem::path& path, int obs_dim, int act_dim,
+                                              const std::string& algorithm = "");
 
   void Save(const std::filesystem::path& path) const;
-  /// The deployable part only: algorithm "ddpg-policy", the actor and the normaliser (no replay).
+  /// The deployable part only: algorithm "ddpg-policy" or "td3-policy", the actor and the normaliser (no replay).
   void SavePolicy(const std::filesystem::path& path) const;
   /// @throws InputError for a file that is not a matching checkpoint.
   void Load(const std::filesystem::path& path);

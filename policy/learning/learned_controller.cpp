@@ -30,7 +30,7 @@ LearnedController::LearnedController(const std::string& name, const std::string&
   if (IsPpo(name)) {
     ppo_ = Ppo::FromCheckpoint(policy, obs, 1);
   } else {
-    ddpg_ = Ddpg::FromCheckpoint(policy, obs, 1);
+    ddpg_ = Ddpg::FromCheckpoint(policy, obs, 1, ControllerRegistry::Global().Get(name).algorithm);
   }
 }
 

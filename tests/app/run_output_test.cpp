@@ -91,5 +91,12 @@ TEST(RunOutput, SumoLogInAMissingFolderIsAUsageError) {
   EXPECT_FALSE(std::filesystem::exists(log.parent_path()));
 }
 
+TEST(RunOutput, ATd3PolicyIsRefusedAsDdpg) {
+  const CommandResult r =
+      RunFrenettrack("run --controller ddpg --policy " + (SourceDir() / "policy/models/td3_frenet.policy").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("a td3 policy, expected a ddpg one"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace ft

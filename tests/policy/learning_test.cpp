@@ -220,6 +220,28 @@ TEST(Td3, SolvesTheSyntheticTaskDeterministically) {
   EXPECT_EQ(a.updates(), 10000 - 500 + 1);
 }
 
+// A TD3 policy says so: `--controller ddpg` refuses it (it used to load silently as DDPG). Policy files
+// tagged ddpg-policy still load as TD3, since TD3 policies were tagged so before.
+TEST(Checkpoint, Td3PolicyIsTaggedAndNotLoadedAsDdpg) {
+  test::TempDir dir;
+  const auto td3 = dir.path() / "td3.policy", ddpg = dir.path() / "ddpg.policy", full = dir.path() / "td3.ckpt";
+  Ddpg(2, 1, TaskConfig(true)).SavePolicy(td3);
+  Ddpg(2, 1, TaskConfig(false)).SavePolicy(ddpg);
+  Ddpg(2, 1, TaskConfig(true)).Save(full);
+  EXPECT_NE(Ddpg::FromCheckpoint(td3, 2, 1, "td3"), nullptr);
+  EXPECT_NE(Ddpg::FromCheckpoint(td3, 2, 1), nullptr);
+  EXPECT_NE(Ddpg::FromCheckpoint(ddpg, 2, 1, "ddpg"), nullptr);
+  EXPECT_NE(Ddpg::FromCheckpoint(ddpg, 2, 1, "td3"), nullptr);  // the older tag
+  for (const auto& file : {td3, full}) {
+    try {
+      Ddpg::FromCheckpoint(file, 2, 1, "ddpg");
+      ADD_FAILURE() << file << " loaded as ddpg";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a td3 policy, expected a ddpg one"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Checkpoint, RoundTripIsBitExactAndResumeContinuesExactly) {
   test::TempDir dir;
   for (const bool td3 : {false, true}) {
