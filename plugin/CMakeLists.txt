@@ -57,11 +57,6 @@ ft_library(ft_parallel parallel)
 ft_target_defaults(ft_parallel)
 
 # The command line on top.
-if(FRENETTRACK_WITH_MPI)
-  set(FT_WITH_MPI_CXX true)
-else()
-  set(FT_WITH_MPI_CXX false)
-endif()
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
 add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp)
 ft_library(ft_app app)

@@ -1,5 +1,7 @@
 #include "policy/controller_factory.h"
 
+#include <functional>
+
 #include "policy/common/errors.h"
 #include "policy/controller_registry.h"
 
@@ -7,20 +9,28 @@ namespace ft {
 
 std::vector<std::string> ControllerNames() { return ControllerRegistry::Global().Names(); }
 
-std::vector<std::string> ClassicControllerNames() {
+namespace {
+
+std::vector<std::string> NamesWhere(const std::function<bool(const ControllerInfo&)>& keep) {
   std::vector<std::string> names;
   for (const std::string& n : ControllerNames()) {
-    if (!ControllerRegistry::Global().Get(n).learned()) names.push_back(n);
+    if (keep(ControllerRegistry::Global().Get(n))) names.push_back(n);
   }
   return names;
 }
 
+}  // namespace
+
+std::vector<std::string> ClassicControllerNames() {
+  return NamesWhere([](const ControllerInfo& c) { return !c.learned(); });
+}
+
+std::vector<std::string> LearnedControllerNames() {
+  return NamesWhere([](const ControllerInfo& c) { return c.learned(); });
+}
+
 std::vector<std::string> TunableControllerNames() {
-  std::vector<std::string> names;
-  for (const std::string& n : ControllerNames()) {
-    if (ControllerRegistry::Global().Get(n).make_tunable) names.push_back(n);
-  }
-  return names;
+  return NamesWhere([](const ControllerInfo& c) { return static_cast<bool>(c.make_tunable); });
 }
 
 std::unique_ptr<ClassicController> MakeClassicController(const std::string& name, const ControllerConfig& config,

@@ -13,6 +13,8 @@ namespace ft {
 
 std::vector<std::string> ControllerNames();
 std::vector<std::string> ClassicControllerNames();
+/// The learned ones (what `train` can make).
+std::vector<std::string> LearnedControllerNames();
 
 /// @throws InputError for an unknown name, or a learned controller (those need a policy file).
 std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config);

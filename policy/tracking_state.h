@@ -25,6 +25,7 @@ struct VehicleParams {
   double max_decel = 6.0;
   double max_lat_accel = 4.0;  ///< caps the commanded speed along the previewed curvature
   double front_overhang() const { return 0.55 * (length - wheelbase); }  ///< front axle to front bumper
+  double rear_axle_to_front() const { return wheelbase + front_overhang(); }  ///< rear axle to front bumper
 };
 
 /// Steering actuator: the command is held for `delay` s (transport delay), then followed with a first-order

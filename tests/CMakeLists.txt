@@ -1,4 +1,5 @@
 # Tests mirror the code's folders. Labels: unit (pure, fast), sumo (real SUMO, headless), slow.
+include(GoogleTest)
 add_library(ft_test_util STATIC common/test_util.cpp)
 target_include_directories(ft_test_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ft_test_util PUBLIC GTest::gtest)

@@ -8,6 +8,7 @@
 
 #include "plugin/app/commands.h"
 #include "plugin/app/version.h"
+#include "plugin/parallel/mpi_world.h"
 #include "policy/common/errors.h"
 
 namespace ft {
@@ -30,7 +31,8 @@ int RunCli(int argc, char** argv) {
   CLI::App app{"FrenetTrack: learned and classic path-tracking controllers for an ego vehicle in SUMO,\n"
                "on Frenet references built from the lanes along its route.",
                "frenettrack"};
-  app.set_version_flag("--version", VersionText());
+  app.set_version_flag("--version", VersionText() + "\nparallel train (MPI): " +
+                                        (MpiWorld::Built() ? "yes" : "no, this build has no Open MPI"));
   app.require_subcommand(1);
   app.fallthrough(false);
 

@@ -90,7 +90,10 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
     std::unique_ptr<Controller> controller = MakeNamedController(name, policy.string(), "", s.ego.vehicle, s.ego.actuator);
-    if (!policy.empty() && !TrainingLogOf(policy).empty()) out->logs[name] = TrainingLogOf(policy);
+    if (!policy.empty()) {
+      const std::string log = TrainingLogOf(policy);
+      if (!log.empty()) out->logs[name] = log;
+    }
     Cell& cell = out->table[row][name];
     for (int seed = 1; seed <= o.seeds; ++seed) {
       PlotSeries path{name, {}}, error{name, {}};

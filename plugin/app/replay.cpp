@@ -64,7 +64,7 @@ int RunReplay(const ReplayOptions& o) {
   Episode episode(*session, scenario, eo);
   episode.Reset(rec.info.seed);
   const VehicleParams& vp = scenario.ego.vehicle;
-  const double front = vp.wheelbase + vp.front_overhang();
+  const double front = vp.rear_axle_to_front();
   double ego_dev = 0.0;
   int shots = 0;
   size_t k = 0;

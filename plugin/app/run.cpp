@@ -47,11 +47,16 @@ struct RunSetup {
   SessionOptions session;
 };
 
+long WarningTotal(const std::map<std::string, long>& kinds) {
+  long total = 0;
+  for (const auto& [kind, n] : kinds) total += n;
+  return total;
+}
+
 // "12 warnings: 9 performs emergency braking, 3 junction collision with vehicle" (the most frequent
 // kinds first, at most four).
 std::string WarningSummary(const std::map<std::string, long>& kinds, const std::string& where) {
-  long total = 0;
-  for (const auto& [kind, n] : kinds) total += n;
+  const long total = WarningTotal(kinds);
   if (total == 0) return "no warnings";
   std::vector<std::pair<long, std::string>> order;
   for (const auto& [kind, n] : kinds) order.emplace_back(-n, kind);
@@ -229,9 +234,7 @@ int CmdRun(const RunOptions& o) {
   // SUMO's warnings are complete once it is closed: counted by kind in the summary and the JSON.
   const std::map<std::string, long> warnings = session->WarningCounts();
   nlohmann::json metrics_json = MetricsToJson(outcome.metrics);
-  long warning_total = 0;
-  for (const auto& [kind, n] : warnings) warning_total += n;
-  metrics_json["sumo_warnings"] = warning_total;
+  metrics_json["sumo_warnings"] = WarningTotal(warnings);
   metrics_json["sumo_warning_kinds"] = warnings;
   if (recorder) {
     recorder->Finish(info(""), metrics_json, episode);

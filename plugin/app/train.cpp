@@ -66,9 +66,7 @@ TrainConfig LoadConfig(const std::string& path) {
   const ControllerInfo* info = ControllerRegistry::Global().Find(c.algorithm);
   if (!info || !info->learned()) {
     std::string learned;
-    for (const std::string& name : ControllerNames()) {
-      if (ControllerRegistry::Global().Get(name).learned()) learned += (learned.empty() ? "" : ", ") + name;
-    }
+    for (const std::string& name : LearnedControllerNames()) learned += (learned.empty() ? "" : ", ") + name;
     throw InputError(top.Where("algorithm") + ": expected one of " + learned + ", got '" + c.algorithm + "'");
   }
   const auto scenarios = [&](const char* key) {
@@ -243,7 +241,7 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
 class Learner {
  public:
   Learner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world)
-      : o_(o), cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(Backend::kLibsumo)),
+      : cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(Backend::kLibsumo)),
         kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward) {
     if (IsPpo(cfg.algorithm)) {
       ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
@@ -264,7 +262,7 @@ class Learner {
     else ddpg_->Load(Ckpt());
     best_rmse_ = ReadBestRmse(State());
     csv_ = LogUpTo(Log(), steps(), csv_);
-    std::fprintf(stderr, "train      resuming %s at step %lld\n", o_.out.c_str(), steps());
+    std::fprintf(stderr, "train      resuming %s at step %lld\n", out_.c_str(), steps());
   }
 
   void Save() {
@@ -354,7 +352,6 @@ class Learner {
                                  .dump(2) + "\n");
   }
 
-  const TrainOptions& o_;
   const TrainConfig& cfg_;
   const MpiWorld& world_;
   const std::filesystem::path out_;

@@ -122,7 +122,7 @@ void Episode::AddEgo(const std::string& route_id, const std::string& type_id, bo
 
   // Rear axle on the reference, the front bumper at depart_pos, aligned, at the desired speed (capped).
   const VehicleParams& vp = ego.vehicle;
-  const double front = vp.wheelbase + vp.front_overhang();
+  const double front = vp.rear_axle_to_front();
   const double s0 = std::max(0.0, reference_.start_s - front);
   const ReferencePoint r = reference_.line.At(s0);
   VehicleState vs;
@@ -232,7 +232,7 @@ void Episode::Remove() {
 void Episode::PlaceEgo() {
   const VehicleState& s = vehicle_->state();
   const VehicleParams& vp = scenario_.ego.vehicle;
-  const double front = vp.wheelbase + vp.front_overhang();
+  const double front = vp.rear_axle_to_front();
   const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
   const LaneSpan& span = reference_.SpanAt(builder_->rear_frenet().s + front);
   // keepRoute 2 (exact position, lateral offset kept, off-road allowed) | 1 (map onto the route's edges
@@ -296,7 +296,7 @@ void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
   if (self.road.empty()) return;
   const double s_sumo = reference_.SFromLanePosition(self.road, self.lane_pos, s_front);
   const VehicleState& vs = vehicle_->state();
-  const double front = scenario_.ego.vehicle.wheelbase + scenario_.ego.vehicle.front_overhang();
+  const double front = scenario_.ego.vehicle.rear_axle_to_front();
   const Eigen::Vector2d p(vs.x + front * std::cos(vs.theta), vs.y + front * std::sin(vs.theta));
   const double err = PlacementError(reference_, net_, self.road, self.lane, self.lane_pos, s_front, p);
   if (err > 1.0) ++ego_jumps_;
@@ -369,7 +369,7 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
 TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby) {
   TrafficContext t;
   const VehicleParams& vp = scenario_.ego.vehicle;
-  const double ego_front = s.s + vp.wheelbase + vp.front_overhang();
+  const double ego_front = s.s + vp.rear_axle_to_front();
   const double ego_rear = s.s - (vp.length - vp.wheelbase - vp.front_overhang());
   const LaneSpan& span = reference_.SpanAt(s.s);
   const double half = span.width / 2;
@@ -420,8 +420,7 @@ TrafficContext Episode::Traffic(const TrackingState& s, const std::vector<Nearby
 void Episode::SenseTraffic(bool first, TrackingState* s, EpisodeStep* out) {
   NearbyVehicle self;
   const std::vector<NearbyVehicle> nearby = session_.Nearby(vid_, &self);
-  const VehicleParams& vp = scenario_.ego.vehicle;
-  const double front = vp.wheelbase + vp.front_overhang();
+  const double front = scenario_.ego.vehicle.rear_axle_to_front();
   if (!first) CheckEgoInSumo(self, s->s + front);
   out->traffic = Traffic(*s, nearby);
   if (!first) {
@@ -463,8 +462,7 @@ double Episode::AccountStep(const TrackingState& s, bool off_lane, bool off_road
 }
 
 void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool off_road, EpisodeStep* out) {
-  const VehicleParams& vp = scenario_.ego.vehicle;
-  const double front = vp.wheelbase + vp.front_overhang();
+  const double front = scenario_.ego.vehicle.rear_axle_to_front();
   const auto removed = [&] {
     const std::vector<std::string> arrived = session_.ArrivedThisStep();
     return std::count(arrived.begin(), arrived.end(), vid_) > 0;

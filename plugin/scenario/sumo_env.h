@@ -31,7 +31,6 @@ class SumoEnvironment final : public Environment {
   Eigen::VectorXd Reset(std::uint64_t seed) override;
   /// An episode of scenario `index` (the evaluation runs each scenario once this way).
   Eigen::VectorXd ResetScenario(size_t index, std::uint64_t seed);
-  size_t scenarios() const { return episodes_.size(); }
   EnvStep Step(const Eigen::VectorXf& action) override;
   /// The episode now running (for its metrics).
   Episode& current() { return *episodes_[current_]; }

@@ -85,11 +85,11 @@ long SumoLog::Poll() {
   size_t start = 0;
   for (size_t nl = partial_.find('\n'); nl != std::string::npos; nl = partial_.find('\n', start)) {
     const std::string line = partial_.substr(start, nl - start);
-    if (line.rfind("Warning: ", 0) == 0) {
+    if (StartsWith(line, "Warning: ")) {
       ++warnings_;
       last_warning_ = line.substr(9);
       ++kinds_[WarningKind(last_warning_)];
-    } else if (line.rfind("Error: ", 0) == 0) {
+    } else if (StartsWith(line, "Error: ")) {
       last_error_ = line.substr(7);
     }
     start = nl + 1;

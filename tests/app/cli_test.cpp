@@ -21,6 +21,7 @@ TEST(Cli, VersionNamesProjectSumoAndBuildType) {
   EXPECT_NE(r.out.find("frenettrack 0."), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("SUMO 1.15"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(std::string("build type ") + FT_BUILD_TYPE), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("parallel train (MPI): "), std::string::npos) << r.out;
 }
 
 TEST(Cli, HelpListsEverySubcommand) {
