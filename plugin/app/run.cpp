@@ -78,6 +78,10 @@ std::string SumoLogFile(const RunOptions& o) {
       throw InputError("--sumo-log " + o.sumo_log + ": expected a file in an existing folder, but " + dir.string() +
                        " is not one");
     }
+    // SUMO would only fail once started (exit 3): a folder or an unwritable place is bad input.
+    if (std::filesystem::is_directory(o.sumo_log, ec) || !std::ofstream(o.sumo_log, std::ios::app)) {
+      throw InputError("--sumo-log " + o.sumo_log + ": expected a file that can be written");
+    }
     return o.sumo_log;
   }
   return o.record.empty() ? "" : (std::filesystem::path(o.record) / "sumo.log").string();

@@ -89,6 +89,12 @@ TEST(RunOutput, SumoLogInAMissingFolderIsAUsageError) {
   EXPECT_EQ(::ft::test::LineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("--sumo-log " + log.string()), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(log.parent_path()));
+  for (const std::string& bad : {dir.path().string(), std::string("/proc/frenettrack-no.log")}) {
+    const CommandResult b = RunFrenettrack("run --controller mpc --sumo-log " + bad);
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.err;
+    EXPECT_EQ(::ft::test::LineCount(b.err), 1) << b.err;
+    EXPECT_NE(b.err.find("--sumo-log " + bad + ": expected a file that can be written"), std::string::npos) << b.err;
+  }
 }
 
 TEST(RunOutput, ATd3PolicyIsRefusedAsDdpg) {
