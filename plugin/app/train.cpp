@@ -184,24 +184,28 @@ std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
 // A rank's exploration noise, drawn apart from the episode seeds it is mixed from.
 constexpr std::uint64_t kNoiseSeedMix = 0x9e3779b97f4a7c15ULL;
 
-// A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done} (0 steps = stop) and the
-// behaviour state; `share(seed, steps)` explores this rank's part and returns it packed for rank 0.
+// A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done, cut} (0 steps = stop) and the
+// behaviour state; `share(seed, steps, cursor)` explores this rank's part from the episode in progress
+// (cut first when rank 0 cut its own) and returns it packed for rank 0.
 template <class Agent, class Share>
 void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, Share share) {
   std::vector<long long> control;
   std::vector<double> behaviour;
+  EpisodeCursor cursor;
   for (;;) {
     world.Broadcast(&control);
     if (control.at(0) == 0) break;
+    if (control.at(2) != 0) cursor.Cut();
     world.Broadcast(&behaviour);
     agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
-    world.Send(share(RankSeed(base_seed, world.rank(), control[1]), control[0] / world.size()), 0);
+    world.Send(share(RankSeed(base_seed, world.rank(), control[1]), control[0] / world.size(), &cursor), 0);
   }
 }
 
-// Rank 0 opens a round: its size, where training stands, and the behaviour state to act with.
-void StartRound(const MpiWorld& world, long long steps, long long steps_done, const Eigen::VectorXd& behaviour) {
-  std::vector<long long> control{steps, steps_done};
+// Rank 0 opens a round: its size, where training stands, whether the episodes in progress end, and the
+// behaviour state to act with.
+void StartRound(const MpiWorld& world, long long steps, long long steps_done, bool cut, const Eigen::VectorXd& behaviour) {
+  std::vector<long long> control{steps, steps_done, cut ? 1 : 0};
   world.Broadcast(&control);
   std::vector<double> state(behaviour.data(), behaviour.data() + behaviour.size());
   world.Broadcast(&state);
@@ -217,19 +221,19 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
     Ppo agent(env.obs_dim(), 1, cfg.ppo);
-    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps) {
+    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
       agent.Reseed(seed ^ kNoiseSeedMix);
       std::uint64_t episodes = 0;
-      return PackRollout(agent.Collect(env, seed, static_cast<int>(steps), &episodes));
+      return PackRollout(agent.Collect(env, seed, static_cast<int>(steps), &episodes, cursor));
     });
   } else {
     DdpgConfig acting = cfg.ddpg;
     acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
     Ddpg agent(env.obs_dim(), 1, acting);
-    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps) {
+    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
       agent.ReseedNoise(seed ^ kNoiseSeedMix);
       std::vector<double> packed;
-      CollectOffPolicy(agent, env, steps, seed, &packed);
+      CollectOffPolicy(agent, env, steps, seed, &packed, cursor);
       return packed;
     });
   }
@@ -266,6 +270,9 @@ class Learner {
   }
 
   void Save() {
+    // The episodes in progress are not in the checkpoint: they end here, so a resume from it repeats
+    // exactly what the uninterrupted run does next.
+    CutEpisodes();
     WriteFileAtomic(Log(), csv_);
     SaveState();
     if (ppo_) ppo_->Save(Ckpt());
@@ -276,23 +283,26 @@ class Learner {
   void Round(long long chunk) {
     const long long ranks = world_.size();
     if (ppo_ && ranks == 1) {
-      last_return_ = ppo_->Iterate(env_, cfg_.seed);
+      last_return_ = ppo_->Iterate(env_, cfg_.seed, &cursor_);
     } else if (ppo_) {
       // One PPO iteration split across the ranks: the same rollout length as one process.
       const long long rollout = cfg_.ppo.rollout;
-      StartRound(world_, rollout, steps(), ppo_->BehaviourState());
+      StartRound(world_, rollout, steps(), cut_, ppo_->BehaviourState());
+      cut_ = false;
       std::vector<PpoRollout> parts;
-      parts.push_back(ppo_->Collect(env_, cfg_.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks))));
+      parts.push_back(ppo_->Collect(env_, cfg_.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks)), nullptr, &cursor_));
       for (int r = 1; r < ranks; ++r) {
         world_.Receive(&packed_, r);
         parts.push_back(UnpackRollout(packed_, env_.obs_dim(), env_.act_dim()));
       }
       last_return_ = ppo_->Learn(parts);
     } else if (ranks == 1) {
-      last_return_ = TrainOffPolicy(*ddpg_, env_, chunk, cfg_.seed).last_return;
+      const LoopStats own = TrainOffPolicy(*ddpg_, env_, chunk, cfg_.seed, &cursor_);
+      if (own.episodes > 0) last_return_ = own.last_return;
     } else {
-      StartRound(world_, chunk, steps(), ddpg_->BehaviourState());
-      const LoopStats own = TrainOffPolicy(*ddpg_, env_, chunk - (ranks - 1) * (chunk / ranks), cfg_.seed);
+      StartRound(world_, chunk, steps(), cut_, ddpg_->BehaviourState());
+      cut_ = false;
+      const LoopStats own = TrainOffPolicy(*ddpg_, env_, chunk - (ranks - 1) * (chunk / ranks), cfg_.seed, &cursor_);
       if (own.episodes > 0) last_return_ = own.last_return;
       for (int r = 1; r < ranks; ++r) {
         world_.Receive(&packed_, r);
@@ -303,6 +313,7 @@ class Learner {
 
   /// The held-out evaluation; keeps the best policy so far. Returns {return, lateral RMSE}.
   std::pair<double, double> Evaluate() {
+    CutEpisodes();  // the evaluation drives in the same SUMO
     const std::vector<Scenario>& list = cfg_.eval_scenarios.empty() ? cfg_.scenarios : cfg_.eval_scenarios;
     SumoEnvironment eval(*session_, list, kind_, Randomisation{}, cfg_.reward);
     double rmse = 0.0, total = 0.0;
@@ -346,6 +357,11 @@ class Learner {
   std::filesystem::path State() const { return out_ / "state.json"; }
   std::filesystem::path Log() const { return out_ / "log.csv"; }
 
+  void CutEpisodes() {
+    cursor_.Cut();
+    cut_ = true;
+  }
+
   void SaveState() {
     WriteFileAtomic(State(), nlohmann::json{{"steps", steps()}, {"best_eval_lateral_rmse_m",
                                             std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()}}
@@ -360,6 +376,8 @@ class Learner {
   SumoEnvironment env_;
   std::unique_ptr<Ddpg> ddpg_;
   std::unique_ptr<Ppo> ppo_;
+  EpisodeCursor cursor_;  // rank 0's episode in progress
+  bool cut_ = true;       // the other ranks end theirs at the next round
   double best_rmse_ = INFINITY;
   double last_return_ = NAN;
   std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
@@ -378,7 +396,8 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   long long next_eval = (learner.steps() / cfg.eval_every + 1) * cfg.eval_every;
   try {
     while (learner.steps() < cfg.steps && !g_stop) {
-      learner.Round(std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - learner.steps(), next_ckpt - learner.steps()}));
+      learner.Round(std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - learner.steps(), next_ckpt - learner.steps(),
+                                         next_eval - learner.steps()}));
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rate = static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9);
       double eval_return = NAN, eval_rmse = NAN;

@@ -480,7 +480,9 @@ void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool
     out->terminated = true;
     out->reason = "off road";
   } else if (s.s + front >= reference_.line.length() - 1.0) {
-    out->terminated = true;
+    // Not a terminal state: nothing in the observation says the road ends here, so the learners
+    // bootstrap the value past it, as at a time limit.
+    out->truncated = true;
     out->reason = "route end";
     completed_ = true;
   } else if (!first && removed()) {

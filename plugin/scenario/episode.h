@@ -53,8 +53,8 @@ struct TrafficContext {
 struct EpisodeStep {
   TrackingState state;
   double reward = 0.0;
-  bool terminated = false;  ///< route end, collision, off road: the Bellman target stops here
-  bool truncated = false;   ///< time limit: not a terminal state
+  bool terminated = false;  ///< collision, off road, ego removed: the Bellman target stops here
+  bool truncated = false;   ///< route end, time limit: not terminal states (the target bootstraps)
   std::string reason;       ///< "route end", "collision", "off road", "time limit", "ego removed"
   bool off_lane = false;
   TrafficContext traffic;

@@ -16,6 +16,19 @@ struct EnvStep {
   bool truncated = false;
 };
 
+/// The episode a training loop is in the middle of, carried from one call to the next so that episodes
+/// are not cut at every round. Cut() makes the next call start a fresh one; the training cuts only where
+/// its schedule says (checkpoints, evaluations), so a resume from a checkpoint repeats the same episodes.
+struct EpisodeCursor {
+  bool running = false;
+  Eigen::VectorXd obs;  ///< the observation the next step acts on
+  double ret = 0.0;     ///< the episode's return so far
+  void Cut() {
+    running = false;
+    ret = 0.0;
+  }
+};
+
 class Environment {
  public:
   virtual ~Environment() = default;

@@ -118,18 +118,18 @@ Eigen::VectorXf Ppo::Act(const Eigen::VectorXd& obs) {
   return pi_.Forward(x).col(0).cwiseMax(-1.0f).cwiseMin(1.0f);
 }
 
-double Ppo::Iterate(Environment& env, std::uint64_t seed) {
+double Ppo::Iterate(Environment& env, std::uint64_t seed, EpisodeCursor* cursor) {
   std::vector<PpoRollout> parts(1);
-  parts[0] = Collect(env, seed, config_.rollout);
+  parts[0] = Collect(env, seed, config_.rollout, nullptr, cursor);
   return Learn(parts);
 }
 
-PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64_t* episodes) {
+PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64_t* episodes, EpisodeCursor* cursor) {
   if (episodes == nullptr) episodes = &episodes_;
   PpoRollout r;
   r.own = true;
-  Eigen::VectorXd obs_now = env.Reset(seed + *episodes);
-  double episode_return = 0.0;
+  EpisodeCursor local;
+  EpisodeCursor& c = cursor ? *cursor : local;
   r.obs.resize(static_cast<size_t>(T));
   r.act.resize(act_dim_, T);
   r.logp.resize(T);
@@ -140,10 +140,14 @@ PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64
   r.next_values.resize(static_cast<size_t>(T));
   const Eigen::VectorXf std_dev = log_std_.array().exp();
   for (int t = 0; t < T; ++t) {
-    norm_.Update(obs_now);
-    r.obs[static_cast<size_t>(t)] = obs_now;
+    if (!c.running) {
+      c.obs = env.Reset(seed + *episodes);
+      c.ret = 0.0;
+      c.running = true;
+    }
+    r.obs[static_cast<size_t>(t)] = c.obs;
     Eigen::MatrixXf x(obs_dim_, 1);
-    norm_.Apply(obs_now, x.data());
+    norm_.Apply(c.obs, x.data());
     const Eigen::VectorXf mean = pi_.Forward(x).col(0);
     r.values[static_cast<size_t>(t)] = vf_.Forward(x)(0, 0);
     Eigen::VectorXf a(act_dim_);
@@ -159,18 +163,16 @@ PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64
     r.rewards[static_cast<size_t>(t)] = s.reward;
     r.terminated[static_cast<size_t>(t)] = s.terminated;
     r.ended[static_cast<size_t>(t)] = s.terminated || s.truncated || t + 1 == T;
-    episode_return += s.reward;
+    c.ret += s.reward;
     ++steps_;
     // The value after this step: of the real next observation (also when truncated).
     r.next_values[static_cast<size_t>(t)] = s.terminated ? 0.0 : Value(s.obs);
+    c.obs = s.obs;
     if (s.terminated || s.truncated) {
-      r.returns += episode_return;
+      r.returns += c.ret;
       ++r.finished;
       ++*episodes;
-      obs_now = env.Reset(seed + *episodes);
-      episode_return = 0.0;
-    } else {
-      obs_now = s.obs;
+      c.Cut();
     }
   }
   return r;
@@ -194,10 +196,7 @@ double Ppo::Learn(const std::vector<PpoRollout>& parts) {
   int at = 0;
   for (const PpoRollout& p : parts) {
     const int n = static_cast<int>(p.obs.size());
-    if (!p.own) {  // another rank's steps: the normaliser and the step count learn of them here
-      for (const auto& o : p.obs) norm_.Update(o);
-      steps_ += n;
-    }
+    if (!p.own) steps_ += n;  // another rank's steps
     obs.insert(obs.end(), p.obs.begin(), p.obs.end());
     act.middleCols(at, n) = p.act;
     logp.segment(at, n) = p.logp;
@@ -252,6 +251,8 @@ double Ppo::Learn(const std::vector<PpoRollout>& parts) {
       vf_opt_.Step(vf_.params(), g_vf);
     }
   }
+  // Only now: the rollout was collected, and the update ran, on the statistics from before it.
+  for (const auto& o : obs) norm_.Update(o);
   ++iterations_;
   return finished > 0 ? returns / finished : NAN;
 }

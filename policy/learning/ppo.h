@@ -54,7 +54,7 @@ void Gae(const std::vector<double>& rewards, const std::vector<double>& values, 
 
 /// One rank's share of a PPO iteration: its steps with what the update needs of each.
 struct PpoRollout {
-  bool own = false;  ///< collected by the learner itself (its normaliser and step count saw it already)
+  bool own = false;  ///< collected by the learner itself (its step count saw it already)
   std::vector<Eigen::VectorXd> obs;
   Eigen::MatrixXf act;
   Eigen::VectorXf logp;
@@ -74,14 +74,18 @@ class Ppo {
   Ppo(int obs_dim, int act_dim, const PpoConfig& config);
 
   /// Collects one rollout from `env` and updates; returns the mean return of the episodes that ended in
-  /// it (NaN if none). Each rollout starts a fresh episode (seeded by the episode count) and the one cut
-  /// at its end is bootstrapped as truncated, so the learner's state alone, not the environment's,
-  /// decides what comes next: a checkpoint resumes exactly.
-  double Iterate(Environment& env, std::uint64_t seed);
+  /// it (NaN if none). Fresh episodes are seeded by the episode count; the one in progress at the
+  /// rollout's end is bootstrapped from its value there and, with a cursor, goes on in the next rollout
+  /// (without, each rollout starts a fresh one).
+  double Iterate(Environment& env, std::uint64_t seed, EpisodeCursor* cursor = nullptr);
   /// Parallel rollouts: `T` steps with the current policy, episodes seeded seed + *episodes (counted
-  /// up; nullptr = the learner's own count, as Iterate uses).
-  PpoRollout Collect(Environment& env, std::uint64_t seed, int T, std::uint64_t* episodes = nullptr);
-  /// The update on the shares in order (the learner's own first); returns their mean episode return.
+  /// up; nullptr = the learner's own count, as Iterate uses). The observation normaliser stays as it is
+  /// (Learn updates it after the update), so the log-probabilities and values collected here and the
+  /// minibatches Learn builds see the same normalised inputs.
+  PpoRollout Collect(Environment& env, std::uint64_t seed, int T, std::uint64_t* episodes = nullptr,
+                     EpisodeCursor* cursor = nullptr);
+  /// The update on the shares in order (the learner's own first), then the normaliser learns of their
+  /// observations; returns their mean episode return.
   double Learn(const std::vector<PpoRollout>& parts);
   /// What a rank that only collects needs (policy, value, log-std, normaliser) as one vector.
   Eigen::VectorXd BehaviourState() const;

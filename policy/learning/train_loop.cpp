@@ -7,27 +7,32 @@
 namespace ft {
 namespace {
 
-// The exploring loop both callers share. The episode in progress is not part of the agent's state:
-// every call starts a fresh one, seeded through `episode_seed(k)` with k the steps taken so far.
+// The exploring loop both callers share. The episode in progress is not part of the agent's state: it
+// lives in the cursor (or only in this call), and a fresh one is seeded through `episode_seed(k)`, k the
+// steps taken in this call so far.
 template <class EpisodeSeed, class OnStep>
-LoopStats Explore(Ddpg& agent, Environment& env, long long steps, EpisodeSeed episode_seed, OnStep on_step) {
+LoopStats Explore(Ddpg& agent, Environment& env, long long steps, EpisodeCursor* cursor, EpisodeSeed episode_seed,
+                  OnStep on_step) {
   LoopStats stats;
-  Eigen::VectorXd obs = env.Reset(episode_seed(0));
-  agent.ResetNoise();
-  double ret = 0.0;
+  EpisodeCursor local;
+  EpisodeCursor& c = cursor ? *cursor : local;
   for (long long k = 0; k < steps; ++k) {
-    const Eigen::VectorXf a = agent.Act(obs, true);
+    if (!c.running) {
+      c.obs = env.Reset(episode_seed(k));
+      c.ret = 0.0;
+      c.running = true;
+      agent.ResetNoise();
+    }
+    const Eigen::VectorXf a = agent.Act(c.obs, true);
     const EnvStep s = env.Step(a);
-    on_step(obs, a, s);
-    ret += s.reward;
+    on_step(c.obs, a, s);
+    c.ret += s.reward;
     ++stats.steps;
-    obs = s.obs;
+    c.obs = s.obs;
     if (s.terminated || s.truncated) {
       ++stats.episodes;
-      stats.last_return = ret;
-      ret = 0.0;
-      obs = env.Reset(episode_seed(k + 1));
-      agent.ResetNoise();
+      stats.last_return = c.ret;
+      c.Cut();
     }
   }
   return stats;
@@ -35,10 +40,10 @@ LoopStats Explore(Ddpg& agent, Environment& env, long long steps, EpisodeSeed ep
 
 }  // namespace
 
-LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed) {
+LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed, EpisodeCursor* cursor) {
   // Numbered by the agent's step count, so a resume from a checkpoint taken here repeats the sequence.
   return Explore(
-      agent, env, steps, [&](long long) { return seed + static_cast<std::uint64_t>(agent.steps()); },
+      agent, env, steps, cursor, [&](long long) { return seed + static_cast<std::uint64_t>(agent.steps()); },
       [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) {
         agent.Observe(obs, a, s.reward, s.obs, s.terminated);
       });
@@ -47,12 +52,12 @@ LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::ui
 int PackedTransitionSize(int obs_dim, int act_dim) { return 2 * obs_dim + act_dim + 2; }
 
 LoopStats CollectOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
-                           std::vector<double>* packed) {
+                           std::vector<double>* packed, EpisodeCursor* cursor) {
   packed->clear();
   packed->reserve(static_cast<size_t>(steps) *
                   static_cast<size_t>(PackedTransitionSize(env.obs_dim(), env.act_dim())));
   return Explore(
-      agent, env, steps, [&](long long k) { return seed + static_cast<std::uint64_t>(k); },
+      agent, env, steps, cursor, [&](long long k) { return seed + static_cast<std::uint64_t>(k); },
       [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) {
         packed->insert(packed->end(), obs.data(), obs.data() + obs.size());
         for (Eigen::Index i = 0; i < a.size(); ++i) packed->push_back(static_cast<double>(a(i)));

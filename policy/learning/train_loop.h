@@ -15,15 +15,17 @@ struct LoopStats {
   double last_return = 0.0;
 };
 
-/// Runs `steps` environment steps with exploration, episode k seeded by `seed + k`. Continues from
-/// the agent's own step count, so a resumed agent picks up the same episode sequence.
-LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed);
+/// Runs `steps` environment steps with exploration; an episode that starts after k steps of the agent's
+/// is seeded by `seed + k`, so a resumed agent picks up the same episode sequence. With a cursor the
+/// episode in progress goes on from the last call (nullptr: every call starts a fresh one).
+LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
+                         EpisodeCursor* cursor = nullptr);
 
 /// Parallel rollouts: like TrainOffPolicy, but the agent only acts (with noise) and each transition is
 /// appended to `packed` as obs | action | reward | next_obs | terminated. Episode k of the call (k counted
 /// in steps from its start, as TrainOffPolicy counts) is seeded by `seed + k`.
 LoopStats CollectOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
-                           std::vector<double>* packed);
+                           std::vector<double>* packed, EpisodeCursor* cursor = nullptr);
 /// Numbers per packed transition.
 int PackedTransitionSize(int obs_dim, int act_dim);
 /// Feeds packed transitions to the learner in order (each Observe may run an update).

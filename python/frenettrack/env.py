@@ -39,8 +39,9 @@ class Env(EnvBase):
         return self._core.reset(seed)
 
     def step(self, action):
-        """(observation, reward, terminated, truncated, info): terminated at route end, collision or off road;
-        truncated at the scenario's duration. info has t, s, l, heading_error, v, collisions, leader_gap,
+        """(observation, reward, terminated, truncated, info): terminated at a collision or off road;
+        truncated at route end and at the scenario's duration (not terminal states: nothing in the observation
+        says the road ends, so a learner should bootstrap there). info has t, s, l, heading_error, v, collisions, leader_gap,
         off_lane; at the end also reason and episode (the run's metrics, as `run --json`)."""
         return self._core.step(action)
 

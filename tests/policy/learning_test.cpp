@@ -509,3 +509,87 @@ TEST(Ppo, SharesFromOtherRanksLearnLikeTheLearnersOwn) {
 
 }  // namespace
 }  // namespace ft
+
+namespace ft {
+namespace {
+
+// A task that never fails and counts its resets: the time limit at 300 steps is its only end.
+class CountingTask : public Environment {
+ public:
+  int obs_dim() const override { return 2; }
+  int act_dim() const override { return 1; }
+  Eigen::VectorXd Reset(std::uint64_t seed) override {
+    ++resets;
+    t = 0;
+    return Eigen::Vector2d(static_cast<double>(seed % 7) / 7.0, 0.0);
+  }
+  EnvStep Step(const Eigen::VectorXf& action) override {
+    EnvStep s;
+    s.obs = Eigen::Vector2d(std::sin(0.1 * ++t), action(0));
+    s.reward = -std::abs(static_cast<double>(action(0)));
+    s.truncated = t >= 300;
+    if (s.truncated) ++ended;
+    return s;
+  }
+  int resets = 0, ended = 0, t = 0;
+};
+
+// Training in rounds shorter than an episode used to start a fresh episode every round, so episodes
+// longer than a round never reached their end. With the cursor they go on; Cut() ends one on purpose.
+TEST(TrainLoop, EpisodesGoOnAcrossRoundsWithACursor) {
+  CountingTask env;
+  Ddpg agent(2, 1, TaskConfig(false));
+  EpisodeCursor cursor;
+  for (int round = 0; round < 6; ++round) TrainOffPolicy(agent, env, 100, 1, &cursor);
+  EXPECT_EQ(env.resets, 2);  // 600 steps: two whole episodes, the second ended at the last step
+  EXPECT_EQ(env.ended, 2);
+  EXPECT_FALSE(cursor.running);
+  TrainOffPolicy(agent, env, 50, 1, &cursor);
+  cursor.Cut();
+  TrainOffPolicy(agent, env, 50, 1, &cursor);
+  EXPECT_EQ(env.resets, 4);
+  EXPECT_EQ(env.ended, 2);  // the cut one did not end by itself
+  // Without a cursor each call starts afresh, as before.
+  CountingTask fresh;
+  for (int round = 0; round < 6; ++round) TrainOffPolicy(agent, fresh, 100, 1);
+  EXPECT_EQ(fresh.resets, 6);
+  EXPECT_EQ(fresh.ended, 0);
+
+  CountingTask ppo_env;
+  PpoConfig c = PpoTask();
+  c.rollout = 100;
+  Ppo ppo(2, 1, c);
+  EpisodeCursor ppo_cursor;
+  for (int i = 0; i < 6; ++i) ppo.Iterate(ppo_env, 1, &ppo_cursor);
+  EXPECT_EQ(ppo_env.resets, 2);
+  EXPECT_EQ(ppo_env.ended, 2);
+  EXPECT_EQ(ppo.episodes(), 2u);
+}
+
+// The log-probabilities PPO collects are those of the policy on the normalised observation it acted on;
+// the update must see the same inputs. It used to update the normaliser while collecting and normalise
+// the minibatches with the statistics after it, so the first ratio was not 1. Now the statistics hold
+// still through a rollout and its update: the mean the policy gives each collected observation after
+// collecting is the one it acted with.
+TEST(Ppo, CollectsAndLearnsOnTheSameNormalisation) {
+  PointMassLane env;
+  Ppo ppo(2, 1, PpoTask());
+  ppo.Iterate(env, 1);  // statistics from a first rollout
+  const Eigen::VectorXd before = ppo.BehaviourState();
+  const PpoRollout r = ppo.Collect(env, 9, 300);
+  const float log_std = ppo.log_std()(0);
+  for (size_t t = 0; t < r.obs.size(); ++t) {
+    const float mean = ppo.Act(r.obs[t])(0);
+    ASSERT_LT(std::abs(mean), 1.0f) << "clipped: the check needs the raw mean";
+    const double z = (r.act(0, static_cast<Eigen::Index>(t)) - mean) / std::exp(log_std);
+    const double logp = -0.5 * z * z - log_std - 0.5 * 1.8378770664093453;
+    ASSERT_NEAR(logp, r.logp(static_cast<Eigen::Index>(t)), 1e-4) << "step " << t;
+  }
+  EXPECT_EQ(ppo.BehaviourState(), before);  // collecting changed nothing the update uses
+  std::vector<PpoRollout> parts{r};
+  ppo.Learn(parts);
+  EXPECT_NE(ppo.BehaviourState().tail(5), before.tail(5));  // the normaliser learnt of the rollout after it
+}
+
+}  // namespace
+}  // namespace ft

@@ -87,11 +87,12 @@ def test_seeds_follow_on_without_a_seed(make_env):
     assert env.seed == 5
 
 
-def test_route_end_terminates_time_limit_truncates(make_env, tmp_path):
+def test_route_end_and_time_limit_truncate(make_env, tmp_path):
+    # Neither is a terminal state: the observation does not see the road's end coming.
     env = make_env()
     steps = drive(env, env.reset(seed=1)[0], track)
     _, _, terminated, truncated, info = steps[-1]
-    assert terminated and not truncated and info["reason"] == "route end"
+    assert truncated and not terminated and info["reason"] == "route end"
     assert info["episode"]["completed"]
     assert not any(s[2] or s[3] for s in steps[:-1])
 

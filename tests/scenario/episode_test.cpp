@@ -57,6 +57,9 @@ TEST(Episode, EgoFollowsItsRouteThroughJunctions) {
     if (edge[0] != ':' && (edges_seen.empty() || edges_seen.back() != edge)) edges_seen.push_back(edge);
   }
   EXPECT_EQ(step.reason, "route end");
+  // Not terminal: the observation cannot see the road end, so the learners bootstrap past it.
+  EXPECT_TRUE(step.truncated);
+  EXPECT_FALSE(step.terminated);
   EXPECT_EQ(edges_seen, s.ego.route);
   const Metrics m = episode.CurrentMetrics();
   EXPECT_TRUE(m.completed);
