@@ -57,6 +57,26 @@ std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, d
   return {a, b};
 }
 
+void Set(YamlMap& m, const char* key, double lo, double hi, double* out) { *out = m.Number(key, lo, hi).value_or(*out); }
+void Set(YamlMap& m, const char* key, long long lo, long long hi, int* out) {
+  *out = static_cast<int>(m.Integer(key, lo, hi).value_or(*out));
+}
+void Set(YamlMap& m, const char* key, std::string* out) { *out = m.String(key).value_or(*out); }
+
+void ReadLayers(YamlMap& m, std::vector<int>* hidden) {
+  auto h = m.StringList("hidden");
+  if (!h) return;
+  hidden->clear();
+  for (const auto& x : *h) {
+    double width = 0;
+    if (!ParseFinite(x, &width) || width != std::floor(width) || width < 1 || width > 4096) {
+      throw InputError(m.Where("hidden") + ": expected layer widths, whole numbers in [1, 4096], got '" + x + "'");
+    }
+    hidden->push_back(static_cast<int>(width));
+  }
+  if (hidden->empty()) throw InputError(m.Where("hidden") + ": expected at least one layer width");
+}
+
 TrainConfig LoadConfig(const std::string& path) {
   TrainConfig c;
   YamlMap top = YamlMap::LoadFile(path);
@@ -92,40 +112,65 @@ TrainConfig LoadConfig(const std::string& path) {
   }
   if (info->algorithm == "td3") c.ddpg = DdpgConfig::Td3();
   if (auto d = top.Map("ddpg")) {
-    if (auto h = d->StringList("hidden")) {
-      c.ddpg.hidden.clear();
-      for (const auto& x : *h) {
-        double width = 0;
-        if (!ParseFinite(x, &width) || width != std::floor(width) || width < 1 || width > 4096) {
-          throw InputError(d->Where("hidden") + ": expected layer widths, whole numbers in [1, 4096], got '" + x + "'");
-        }
-        c.ddpg.hidden.push_back(static_cast<int>(width));
-      }
-      if (c.ddpg.hidden.empty()) throw InputError(d->Where("hidden") + ": expected at least one layer width");
-    }
-    c.ddpg.actor_lr = d->Number("actor_lr", 1e-7, 1.0).value_or(c.ddpg.actor_lr);
-    c.ddpg.critic_lr = d->Number("critic_lr", 1e-7, 1.0).value_or(c.ddpg.critic_lr);
-    c.ddpg.gamma = d->Number("gamma", 0.0, 0.9999).value_or(c.ddpg.gamma);
-    c.ddpg.tau = d->Number("tau", 1e-6, 1.0).value_or(c.ddpg.tau);
-    c.ddpg.batch = static_cast<int>(d->Integer("batch", 1, 65536).value_or(c.ddpg.batch));
-    c.ddpg.buffer = static_cast<int>(d->Integer("buffer", 1, 100000000).value_or(c.ddpg.buffer));
-    c.ddpg.learning_starts = static_cast<int>(d->Integer("learning_starts", 1, 100000000).value_or(c.ddpg.learning_starts));
-    c.ddpg.noise_sigma = d->Number("noise_sigma", 0.0, 2.0).value_or(c.ddpg.noise_sigma);
-    c.ddpg.reward_scale = d->Number("reward_scale", 1e-6, 1e6).value_or(c.ddpg.reward_scale);
+    ReadLayers(*d, &c.ddpg.hidden);
+    Set(*d, "activation", &c.ddpg.activation);
+    Set(*d, "actor_lr", 1e-7, 1.0, &c.ddpg.actor_lr);
+    Set(*d, "critic_lr", 1e-7, 1.0, &c.ddpg.critic_lr);
+    Set(*d, "optimizer", &c.ddpg.optimizer);
+    Set(*d, "momentum", 0.0, 0.9999, &c.ddpg.momentum);
+    Set(*d, "critic_l2", 0.0, 1.0, &c.ddpg.critic_l2);
+    Set(*d, "clip_norm", 0.0, 1e6, &c.ddpg.clip_norm);
+    Set(*d, "gamma", 0.0, 0.9999, &c.ddpg.gamma);
+    Set(*d, "tau", 1e-6, 1.0, &c.ddpg.tau);
+    Set(*d, "batch", 1, 65536, &c.ddpg.batch);
+    Set(*d, "buffer", 1, 100000000, &c.ddpg.buffer);
+    Set(*d, "learning_starts", 1, 100000000, &c.ddpg.learning_starts);
+    Set(*d, "noise", &c.ddpg.noise);
+    Set(*d, "noise_sigma", 0.0, 2.0, &c.ddpg.noise_sigma);
+    Set(*d, "ou_theta", 0.0, 1.0, &c.ddpg.ou_theta);
+    Set(*d, "reward_scale", 1e-6, 1e6, &c.ddpg.reward_scale);
+    if (auto v = d->Bool("twin_critics")) c.ddpg.twin_critics = *v;
+    Set(*d, "policy_delay", 1, 1000, &c.ddpg.policy_delay);
+    Set(*d, "target_noise", 0.0, 2.0, &c.ddpg.target_noise);
+    Set(*d, "target_noise_clip", 0.0, 2.0, &c.ddpg.target_noise_clip);
     d->Finish();
   }
   if (auto p = top.Map("ppo")) {
-    c.ppo.rollout = static_cast<int>(p->Integer("rollout", 1, 10000000).value_or(c.ppo.rollout));
-    c.ppo.lr = p->Number("lr", 1e-7, 1.0).value_or(c.ppo.lr);
-    c.ppo.gamma = p->Number("gamma", 0.0, 0.9999).value_or(c.ppo.gamma);
+    ReadLayers(*p, &c.ppo.hidden);
+    Set(*p, "activation", &c.ppo.activation);
+    Set(*p, "rollout", 1, 10000000, &c.ppo.rollout);
+    Set(*p, "epochs", 1, 1000, &c.ppo.epochs);
+    Set(*p, "minibatch", 1, 10000000, &c.ppo.minibatch);
+    Set(*p, "lr", 1e-7, 1.0, &c.ppo.lr);
+    Set(*p, "gamma", 0.0, 0.9999, &c.ppo.gamma);
+    Set(*p, "lambda", 0.0, 1.0, &c.ppo.lambda);
+    Set(*p, "clip", 1e-6, 0.9999, &c.ppo.clip);
+    Set(*p, "vf_coef", 1e-6, 1e6, &c.ppo.vf_coef);
+    Set(*p, "ent_coef", 0.0, 1e6, &c.ppo.ent_coef);
+    Set(*p, "max_grad_norm", 0.0, 1e6, &c.ppo.max_grad_norm);
+    Set(*p, "init_log_std", -9.99, 1.99, &c.ppo.init_log_std);
     p->Finish();
+  }
+  if (auto r = top.Map("reward")) {
+    // Weights of plugin/tracking/reward.h; unknown keys are errors, as everywhere.
+    for (auto [key, weight] : std::initializer_list<std::pair<const char*, double*>>{
+             {"lateral", &c.reward.l}, {"lateral_rate", &c.reward.l_dot}, {"lateral_accel", &c.reward.l_ddot},
+             {"heading", &c.reward.heading}, {"progress", &c.reward.progress}, {"steer_rate", &c.reward.steer_rate},
+             {"jerk", &c.reward.jerk}, {"collision", &c.reward.collision}, {"off_road", &c.reward.off_road}}) {
+      Set(*r, key, 0.0, 1e6, weight);
+    }
+    r->Finish();
   }
   c.ddpg.seed = c.ppo.seed = c.seed;
   try {
     c.ddpg.Validate();
+  } catch (const InputError& e) {
+    throw InputError(path + ": ddpg." + e.what());
+  }
+  try {
     c.ppo.Validate();
   } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
+    throw InputError(path + ": ppo." + e.what());
   }
   top.Finish();
   return c;

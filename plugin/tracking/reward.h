@@ -5,7 +5,7 @@
 //       + w_progress (ds / (v_ref dt))          (1 per step at the desired speed)
 //       - w_steer_rate |steer rate| - w_jerk |lateral jerk|
 //       - w_collision [collision] - w_off_road [off road]
-// Every weight comes from the configuration.
+// Every weight comes from the configuration (the `reward` map of a training config).
 
 namespace ft {
 

@@ -25,6 +25,13 @@ std::string Config(long steps, const std::string& extra = "") {
          "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n" + extra;
 }
 
+// The test config with more keys in its ddpg map.
+std::string DdpgKeys(const std::string& keys) {
+  std::string c = Config(100);
+  const std::string end = "learning_starts: 500}";
+  return c.replace(c.find(end), end.size(), "learning_starts: 500" + keys + "}");
+}
+
 // PPO learns whole rollouts: a budget that is not a multiple of one ends past it, and says so, instead of
 // failing on the progress bar (it once threw std::length_error there).
 TEST(Train, PpoBudgetNotAMultipleOfTheRolloutEndsPastIt) {
@@ -236,6 +243,29 @@ TEST_F(TrainMpi, PpoTwoRanksAreDeterministicAndResumeExactly) {
   ExpectTwoRanksDeterministicAndResumable("ppo", "ppo: {rollout: 500}\n");
 }
 
+// The reward weights and the hyper-parameters in the config are the ones trained with: changing one
+// changes the training, and the same config gives the same bytes.
+TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
+  TempDir dir;
+  const auto train = [&](const std::string& name, const std::string& yaml) {
+    const auto out = dir.path() / name;
+    const CommandResult r = RunFrenettrack("train " + dir.Write(name + ".yaml", yaml).string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << name << r.err;
+    return ReadFile(out / "checkpoint.ckpt");
+  };
+  const std::string base = train("base", Config(1000)), again = train("again", Config(1000));
+  ASSERT_FALSE(base.empty());
+  EXPECT_EQ(base, again);
+  EXPECT_NE(train("reward", Config(1000, "reward: {lateral: 5, progress: 0}\n")), base);
+  EXPECT_NE(train("sgd", DdpgKeys(", optimizer: sgd, momentum: 0.5")), base);
+  EXPECT_NE(train("ou", DdpgKeys(", noise: ou, ou_theta: 0.3")), base);
+  EXPECT_NE(train("twin", DdpgKeys(", twin_critics: true, policy_delay: 2, target_noise: 0.2")), base);
+  const std::string ppo = "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500}\n").substr(16);
+  const std::string ppo_base = train("ppo", ppo);
+  EXPECT_NE(train("ppo_epochs", "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500, epochs: 3, clip: 0.1, lambda: 0.9}\n").substr(16)),
+            ppo_base);
+}
+
 TEST(Train, BadConfigsAreClearErrors) {
   TempDir dir;
   const auto out = (dir.path() / "o").string();
@@ -247,6 +277,14 @@ TEST(Train, BadConfigsAreClearErrors) {
       {"algorithm: ddpg\n", "scenarios: expected at least one training scenario"},
       {"algorithm: ddpg\nscenarios: [nowhere.yaml]\n", "nowhere.yaml: file not found"},
       {Config(100, "").replace(Config(100, "").find("speed: [8, 16]"), 14, "speed: [16, 8]"), "randomize.speed: expected lo <= hi"},
+      // Every hyper-parameter and reward weight is a key, checked like the others.
+      {Config(100, "reward: {lateral: 2, curvature: 1}\n"), "reward.curvature: unknown key"},
+      {Config(100, "reward: {off_road: -5}\n"), "reward.off_road"},
+      {DdpgKeys(", optimizer: rmsprop"), "ddpg.optimizer: expected adam or sgd, got 'rmsprop'"},
+      {DdpgKeys(", noise: pink"), "ddpg.noise: expected gaussian, ou or none, got 'pink'"},
+      {DdpgKeys(", twin_critics: maybe"), "ddpg.twin_critics"},
+      {"algorithm: ppo\n" + Config(100, "ppo: {rollout: 100, minibatch: 200}\n").substr(16), "ppo.minibatch: expected in [1, rollout]"},
+      {"algorithm: ppo\n" + Config(100, "ppo: {lambda: 1.5}\n").substr(16), "ppo.lambda"},
   };
   for (const auto& c : cases) {
     const CommandResult r = RunFrenettrack("train " + dir.Write("bad.yaml", c.yaml).string() + " --out " + out);
