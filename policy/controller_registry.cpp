@@ -56,6 +56,13 @@ ControllerRegistry& ControllerRegistry::Global() {
     r->Add(Classic<Stanley>("stanley", "Stanley, front-axle law"));
     r->Add(Classic<Lqr>("lqr", "LQR on the error dynamics with the actuator, curvature feed-forward"));
     r->Add(Classic<Mpc>("mpc", "linear MPC over a preview horizon with the actuator model"));
+    ControllerInfo ff;
+    ff.name = "feedforward";
+    ff.description = "the learned controllers' curvature feed-forward with a zero residual (no feedback)";
+    ff.make = [](const ControllerContext& c) -> std::unique_ptr<Controller> {
+      return std::make_unique<FeedforwardController>(c.vehicle);
+    };
+    r->Add(std::move(ff));
     return r;
   }();
   return *registry;

@@ -66,13 +66,8 @@ class CoreEnv {
     }
     EpisodeOptions eo;
     if (plant) {
-      if (*plant == "kinematic") {
-        eo.model = VehicleModel::Kind::kKinematic;
-      } else if (*plant == "dynamic") {
-        eo.model = VehicleModel::Kind::kDynamic;
-      } else {
-        throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
-      }
+      eo.plant = ParsePlant(*plant);
+      if (!eo.plant) throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
     }
     if (speed && !(std::isfinite(*speed) && *speed > 0)) {
       throw InputError("speed: expected a positive number of m/s, got " + Num(*speed));

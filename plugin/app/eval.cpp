@@ -18,6 +18,7 @@
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/plots.h"
 #include "plugin/scenario/episode.h"
+#include "plugin/tracking/metrics.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
 #include "policy/controller_registry.h"
@@ -43,10 +44,38 @@ std::string PolicyFor(const std::string& controller, const std::vector<std::stri
                    "=FILE)");
 }
 
+// Why a run did not complete, from how its episode ended: "" for a completed run.
+std::string FailureCause(const RunOutcome& r) {
+  if (r.metrics.completed) return "";
+  if (r.reason == "off road") return "off road";
+  if (r.reason == "collision") return "collision";
+  if (r.reason == "insertion collision") return "insertion";
+  return r.reason;  // "time limit" (stuck or too slow), "ego removed" (by SUMO)
+}
+
+// The causes every table, CSV and JSON names, in this order (others, rarer, follow).
+const std::vector<std::string> kCauses = {"off road", "collision", "insertion", "time limit"};
+
 struct Cell {
-  std::vector<double> rmse;
-  int failed = 0;
+  std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
+  std::map<std::string, int> failures;  ///< cause -> runs
+  int runs = 0;
   long off_lane = 0, collisions = 0;
+  int failed() const {
+    int n = 0;
+    for (const auto& [cause, k] : failures) n += k;
+    return n;
+  }
+};
+
+struct Condition {
+  double speed = 0, lag = 0, delay = 0;
+  bool first = false;  ///< the scenario's first condition (its figures)
+};
+
+struct RowKey {
+  std::string scenario, plant;
+  Condition c;
 };
 
 // What the runs leave for the table, the JSON and the figures.
@@ -54,16 +83,13 @@ struct EvalResults {
   nlohmann::json runs = nlohmann::json::array();
   std::map<std::string, std::map<std::string, Cell>> table;  // row (scenario, condition) -> controller -> cell
   std::vector<std::string> row_order;
+  std::map<std::string, RowKey> rows;
   // For the figures: seed 1 of the first condition of each scenario, per controller.
   std::map<std::string, std::vector<PlotSeries>> paths, errors;
   std::map<std::string, std::vector<std::pair<double, double>>> references;
   std::map<std::string, std::string> logs;  // learned controller -> its training log
 };
 
-struct Condition {
-  double speed = 0, lag = 0, delay = 0;
-  bool first = false;  ///< the scenario's first condition (its figures)
-};
 
 // A learned controller's training curve: log.csv beside its policy (a train --out folder) or
 // <stem>_training_log.csv; "" when neither is there.
@@ -78,14 +104,17 @@ std::string TrainingLogOf(const std::filesystem::path& policy) {
 
 // Every controller, every seed, on one scenario under one condition.
 void EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o, EvalResults* out) {
-  char row[256];
-  std::snprintf(row, sizeof row, "%s | %.1f | %.2f/%.2f", s.file.stem().c_str(), c.speed, c.lag, c.delay);
-  out->row_order.push_back(row);
   EpisodeOptions eo;
   eo.speed = c.speed;
   eo.lag = c.lag;
   eo.delay = c.delay;
+  if (o.plant != "scenario") eo.plant = ParsePlant(o.plant);
   Episode episode(session, s, eo);
+  char row[256];
+  std::snprintf(row, sizeof row, "%s | %s | %.1f | %.2f/%.2f", s.file.stem().c_str(), PlantName(episode.plant()), c.speed,
+                c.lag, c.delay);
+  out->row_order.push_back(row);
+  out->rows[row] = RowKey{s.file.stem().string(), PlantName(episode.plant()), c};
   const std::string key = s.file.stem().string();
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
@@ -117,36 +146,100 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
       j["lag"] = c.lag;
       j["delay"] = c.delay;
       j["ended"] = r.reason;
+      const std::string cause = FailureCause(r);
+      j["failure"] = cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(cause);
       out->runs.push_back(j);
-      cell.rmse.push_back(r.metrics.lateral_rmse_m);
-      cell.failed += r.metrics.completed ? 0 : 1;
+      ++cell.runs;
+      if (cause.empty()) cell.rmse.push_back(r.metrics.lateral_rmse_m);
+      else ++cell.failures[cause];
       cell.off_lane += r.metrics.off_lane_steps;
       cell.collisions += r.metrics.collisions;
     }
   }
 }
 
+// The causes in the table's order, then any other.
+std::vector<std::pair<std::string, int>> OrderedFailures(const Cell& cell) {
+  std::vector<std::pair<std::string, int>> out;
+  for (const std::string& c : kCauses) {
+    if (auto it = cell.failures.find(c); it != cell.failures.end()) out.emplace_back(c, it->second);
+  }
+  for (const auto& [c, n] : cell.failures) {
+    if (std::find(kCauses.begin(), kCauses.end(), c) == kCauses.end()) out.emplace_back(c, n);
+  }
+  return out;
+}
+
+std::string CellText(const Cell& cell) {
+  const MeanCi s = MeanWithCi95(cell.rmse);
+  char buf[96];
+  if (s.n == 0) std::snprintf(buf, sizeof buf, "-");
+  else if (s.n == 1) std::snprintf(buf, sizeof buf, "%.3f (1 run)", s.mean);
+  else std::snprintf(buf, sizeof buf, "%.3f +- %.3f", s.mean, s.ci95);
+  std::string text = buf;
+  if (cell.failed() > 0) {
+    std::string causes;
+    for (const auto& [c, n] : OrderedFailures(cell)) causes += (causes.empty() ? "" : ", ") + std::to_string(n) + " " + c;
+    text += " [" + std::to_string(cell.failed()) + "/" + std::to_string(cell.runs) + " failed: " + causes + "]";
+  }
+  if (cell.collisions > 0) text += " (" + std::to_string(cell.collisions) + " collisions)";
+  return text;
+}
+
 void PrintTable(const EvalOptions& o, const EvalResults& r) {
-  std::printf("lateral RMSE (m, rear axle), mean +- std over %d seeds; [n failed] = runs that did not complete\n",
+  std::printf("lateral RMSE (m, rear axle) over the completed runs of %d seeds: mean +- 95%% confidence half-width "
+              "(t); [k/n failed: by cause] = runs that did not complete, not in the RMSE\n",
               o.seeds);
-  std::printf("| scenario | speed | lag/delay |");
+  std::printf("| scenario | plant | speed | lag/delay |");
   for (const std::string& c : o.controllers) std::printf(" %s |", c.c_str());
-  std::printf("\n|---|---|---|");
+  std::printf("\n|---|---|---|---|");
   for (size_t i = 0; i < o.controllers.size(); ++i) std::printf("---|");
   std::printf("\n");
   for (const std::string& row : r.row_order) {
     std::printf("| %s |", row.c_str());
-    for (const std::string& c : o.controllers) {
-      const Cell& cell = r.table.at(row).at(c);
-      double mean = 0, var = 0;
-      for (double x : cell.rmse) mean += x / static_cast<double>(cell.rmse.size());
-      for (double x : cell.rmse) var += (x - mean) * (x - mean) / static_cast<double>(cell.rmse.size());
-      std::printf(" %.3f +- %.3f%s%s |", mean, std::sqrt(var),
-                  cell.failed ? (" [" + std::to_string(cell.failed) + " failed]").c_str() : "",
-                  cell.collisions ? (" (" + std::to_string(cell.collisions) + " collisions)").c_str() : "");
-    }
+    for (const std::string& c : o.controllers) std::printf(" %s |", CellText(r.table.at(row).at(c)).c_str());
     std::printf("\n");
   }
+}
+
+// One row per scenario, condition and controller: what the table shows, as numbers.
+std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
+  std::string out = "scenario,plant,speed,lag,delay,controller,runs,completed,lateral_rmse_mean_m,lateral_rmse_ci95_m,"
+                    "lateral_rmse_min_m,lateral_rmse_max_m,collisions";
+  for (const std::string& c : kCauses) {
+    std::string key = c;
+    std::replace(key.begin(), key.end(), ' ', '_');
+    out += ",failed_" + key;
+  }
+  out += ",failed_other\n";
+  const auto num = [](double x) {
+    if (!std::isfinite(x)) return std::string();
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", x);
+    return std::string(b);
+  };
+  for (const std::string& row : r.row_order) {
+    const RowKey& k = r.rows.at(row);
+    for (const std::string& name : o.controllers) {
+      const Cell& cell = r.table.at(row).at(name);
+      const MeanCi s = MeanWithCi95(cell.rmse);
+      const auto [lo, hi] = cell.rmse.empty() ? std::pair<double, double>{NAN, NAN}
+                                               : std::pair<double, double>{*std::min_element(cell.rmse.begin(), cell.rmse.end()),
+                                                                           *std::max_element(cell.rmse.begin(), cell.rmse.end())};
+      out += k.scenario + "," + k.plant + "," + num(k.c.speed) + "," + num(k.c.lag) + "," + num(k.c.delay) + "," + name +
+             "," + std::to_string(cell.runs) + "," + std::to_string(s.n) + "," + num(s.mean) + "," + num(s.ci95) + "," +
+             num(lo) + "," + num(hi) + "," + std::to_string(cell.collisions);
+      int other = cell.failed();
+      for (const std::string& c : kCauses) {
+        const auto it = cell.failures.find(c);
+        const int n = it == cell.failures.end() ? 0 : it->second;
+        other -= n;
+        out += "," + std::to_string(n);
+      }
+      out += "," + std::to_string(other) + "\n";
+    }
+  }
+  return out;
 }
 
 // The held-out RMSE column of a training log (steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m).
@@ -164,8 +257,24 @@ PlotSeries TrainingCurve(const std::string& name, const std::string& file) {
   return curve;
 }
 
-void WritePlots(const std::filesystem::path& dir, EvalResults& r) {
+void WritePlots(const std::filesystem::path& dir, const EvalOptions& o, EvalResults& r) {
   int written = 0;
+  // A box plot per condition: each controller's RMSE over its completed runs.
+  for (const std::string& row : r.row_order) {
+    const RowKey& k = r.rows.at(row);
+    std::vector<BoxGroup> groups;
+    for (const std::string& name : o.controllers) {
+      const Cell& cell = r.table.at(row).at(name);
+      groups.push_back({name + (cell.failed() ? " (" + std::to_string(cell.failed()) + " failed)" : ""), cell.rmse});
+    }
+    char file[256], title[256];
+    std::snprintf(file, sizeof file, "rmse_%s_%s_v%g_lag%g_delay%g.png", k.scenario.c_str(), k.plant.c_str(), k.c.speed,
+                  k.c.lag, k.c.delay);
+    std::snprintf(title, sizeof title, "Lateral RMSE of the completed runs, %s, %s plant, %.1f m/s, lag %.2f s, delay %.2f s",
+                  k.scenario.c_str(), k.plant.c_str(), k.c.speed, k.c.lag, k.c.delay);
+    PlotBoxes(dir / file, title, "lateral RMSE (m)", groups);
+    ++written;
+  }
   for (auto& [key, series] : r.paths) {
     std::vector<PlotSeries> with_ref{{"reference", r.references[key]}};
     with_ref.insert(with_ref.end(), series.begin(), series.end());
@@ -219,7 +328,8 @@ int RunEval(const EvalOptions& o) {
   session->Close();
   PrintTable(o, results);
   if (!o.json.empty()) WriteFileAtomic(o.json, results.runs.dump(2) + "\n");
-  if (!o.plots.empty()) WritePlots(o.plots, results);
+  if (!o.csv.empty()) WriteFileAtomic(o.csv, SummaryCsv(o, results));
+  if (!o.plots.empty()) WritePlots(o.plots, o, results);
   return kExitOk;
 }
 
@@ -230,12 +340,15 @@ void AddEvalCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--controllers", ev->controllers, "Comma-separated controller names")->required()->delimiter(',');
   cmd->add_option("--policy", ev->policies, "Policy file for the learned controllers, or name=FILE,...")
       ->delimiter(',');
-  cmd->add_option("--seeds", ev->seeds, "Seeds 1..N per condition (default 5)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--seeds", ev->seeds, "Seeds 1..N per condition (default 10)")->check(CLI::Range(1, 1000));
   cmd->add_option("--speed", ev->speeds, "Ego target speeds, m/s (comma-separated)")->delimiter(',')
       ->check(CLI::Range(0.5, 70.0));
   cmd->add_option("--lag", ev->lags, "Steering lags, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
   cmd->add_option("--delay", ev->delays, "Steering delays, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
-  cmd->add_option("--json", ev->json, "Write all metrics to this JSON file");
+  cmd->add_option("--plant", ev->plant, "What moves the ego: dynamic (default), kinematic, or scenario (each one's ego.plant)")
+      ->check(CLI::IsMember({"kinematic", "dynamic", "scenario"}));
+  cmd->add_option("--json", ev->json, "Write every run's metrics to this JSON file");
+  cmd->add_option("--csv", ev->csv, "Write the table (one row per scenario, condition and controller) to this CSV file");
   cmd->add_option("--plots", ev->plots, "Write PNG figures to this folder (gnuplot)");
   cmd->callback([ev, &action] { action = [ev] { return RunEval(*ev); }; });
 }

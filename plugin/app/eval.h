@@ -1,6 +1,7 @@
 #pragma once
 // `frenettrack eval`: every controller over scenarios, seeds and conditions (speed, actuator), in one
-// process (libsumo reloads between runs); a table of mean and spread per controller and condition.
+// process (libsumo reloads between runs); a table per controller and condition of the lateral RMSE over
+// the completed runs (mean and 95% confidence interval) and the failed runs by cause.
 
 #include <string>
 #include <vector>
@@ -10,9 +11,10 @@ namespace ft {
 struct EvalOptions {
   std::vector<std::string> scenarios, controllers;
   std::vector<std::string> policies;  ///< "FILE" (for every learned controller) or "name=FILE"
-  int seeds = 5;
+  int seeds = 10;
   std::vector<double> speeds, lags, delays;  ///< empty: the scenario's own
-  std::string json, plots;
+  std::string plant = "dynamic";  ///< "kinematic", "dynamic" or "scenario" (each scenario's ego.plant)
+  std::string json, csv, plots;
 };
 
 int RunEval(const EvalOptions& options);

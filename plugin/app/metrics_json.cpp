@@ -5,6 +5,7 @@ namespace ft {
 nlohmann::json MetricsToJson(const Metrics& m) {
   return {{"scenario", m.scenario},
           {"controller", m.controller},
+          {"plant", m.plant},
           {"seed", m.seed},
           {"steps", m.steps},
           {"sim_time_s", m.sim_time_s},

@@ -34,6 +34,7 @@ struct RunOptions {
   long long seed = -1;
   std::string sumo_log;  ///< SUMO's warnings and errors, in full, to this file
   double speed = -1, lag = -1, delay = -1;
+  std::string plant;  ///< "" = the scenario's ego.plant
   bool gui = false;
   bool verbose = false;  ///< SUMO's warnings also stream to stderr
 };
@@ -94,6 +95,7 @@ RunSetup Setup(const RunOptions& o) {
   if (o.speed >= 0) r.episode.speed = o.speed;
   if (o.lag >= 0) r.episode.lag = o.lag;
   if (o.delay >= 0) r.episode.delay = o.delay;
+  if (!o.plant.empty()) r.episode.plant = ParsePlant(o.plant);
   // --controller, else the scenario's `controller`, else the default.
   r.controller = !o.controller.empty() ? o.controller : !r.scenario.controller.empty() ? r.scenario.controller : kDefaultController;
   const std::string backend = !o.backend.empty() ? o.backend : (o.gui || !o.traci_server.empty()) ? "traci" : "libsumo";
@@ -165,8 +167,8 @@ void PrintSummary(const RunSetup& r, const RunOutcome& outcome, const Episode& e
   const Metrics& m = outcome.metrics;
   std::printf("scenario   %s (seed %llu, %s)\n", r.scenario.file.c_str(), static_cast<unsigned long long>(r.seed),
               BackendName(r.session.backend));
-  std::printf("controller %s; ego target %.1f m/s, actuator lag %.2f s, delay %.2f s\n", m.controller.c_str(),
-              episode.target_speed(), episode.plant_actuator().lag, episode.plant_actuator().delay);
+  std::printf("controller %s; ego target %.1f m/s, actuator lag %.2f s, delay %.2f s, %s plant\n", m.controller.c_str(),
+              episode.target_speed(), episode.plant_actuator().lag, episode.plant_actuator().delay, m.plant.c_str());
   std::printf("ended      %s after %ld steps (%.1f s simulated), %s\n", outcome.reason.c_str(), m.steps, m.sim_time_s,
               m.completed ? "route completed" : "route not completed");
   std::printf("lateral    rmse %.3f m, p95 %.3f m, max %.3f m (rear axle); heading rmse %.4f rad\n",
@@ -270,6 +272,8 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--speed", o->speed, "Ego target speed, m/s")->check(CLI::NonNegativeNumber);
   cmd->add_option("--lag", o->lag, "Steering actuator lag, s")->check(CLI::NonNegativeNumber);
   cmd->add_option("--delay", o->delay, "Steering actuator delay, s")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--plant", o->plant, "What moves the ego: kinematic or dynamic (default: the scenario's ego.plant)")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_flag("--gui", o->gui, "Drive live in sumo-gui (over libtraci)");
   cmd->add_option("--traci-server", o->traci_server, "Connect to a running SUMO server at HOST:PORT (traci)");
   cmd->add_option("--record", o->record, "Write a recording to this folder");

@@ -43,6 +43,7 @@ struct TrainConfig {
   DdpgConfig ddpg;
   PpoConfig ppo;
   RewardWeights reward;
+  std::optional<VehicleModel::Kind> plant;  ///< `plant` (or --plant): else each scenario's ego.plant
 };
 
 std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, double hi) {
@@ -104,6 +105,10 @@ TrainConfig LoadConfig(const std::string& path) {
   c.checkpoint_every = top.Integer("checkpoint_every", 100, 100000000).value_or(c.checkpoint_every);
   c.eval_every = top.Integer("eval_every", 100, 100000000).value_or(c.eval_every);
   c.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
+  if (auto plant = top.String("plant")) {
+    c.plant = ParsePlant(*plant);
+    if (!c.plant) throw InputError(top.Where("plant") + ": expected kinematic or dynamic, got '" + *plant + "'");
+  }
   if (auto r = top.Map("randomize")) {
     c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
     c.randomisation.lag = Range(*r, "lag", 0.0, 5.0);
@@ -262,7 +267,7 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   auto session = CreateSession(Backend::kLibsumo);
-  SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward);
+  SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward, cfg.plant);
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
     Ppo agent(env.obs_dim(), 1, cfg.ppo);
@@ -291,7 +296,7 @@ class Learner {
  public:
   Learner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world)
       : cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(Backend::kLibsumo)),
-        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward) {
+        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward, cfg.plant) {
     if (IsPpo(cfg.algorithm)) {
       ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
     } else {
@@ -360,7 +365,7 @@ class Learner {
   std::pair<double, double> Evaluate() {
     CutEpisodes();  // the evaluation drives in the same SUMO
     const std::vector<Scenario>& list = cfg_.eval_scenarios.empty() ? cfg_.scenarios : cfg_.eval_scenarios;
-    SumoEnvironment eval(*session_, list, kind_, Randomisation{}, cfg_.reward);
+    SumoEnvironment eval(*session_, list, kind_, Randomisation{}, cfg_.reward, cfg_.plant);
     double rmse = 0.0, total = 0.0;
     for (size_t i = 0; i < list.size(); ++i) {
       Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i);  // each validation scenario once
@@ -499,10 +504,16 @@ void Prepare(const TrainOptions& o) {
 
 void CheckTrainConfig(const std::string& path) { (void)LoadConfig(path); }
 
+TrainConfig LoadConfig(const TrainOptions& o) {
+  TrainConfig c = LoadConfig(o.config);
+  if (!o.plant.empty()) c.plant = ParsePlant(o.plant);
+  return c;
+}
+
 int RunTrain(const TrainOptions& o) {
   MpiWorld world;
   if (!world.parallel()) {
-    const TrainConfig cfg = LoadConfig(o.config);
+    const TrainConfig cfg = LoadConfig(o);
     Prepare(o);
     return RunLearner(o, cfg, world);
   }
@@ -511,7 +522,7 @@ int RunTrain(const TrainOptions& o) {
   TrainConfig cfg;
   std::exception_ptr setup_error;
   try {
-    cfg = LoadConfig(o.config);
+    cfg = LoadConfig(o);
     if (world.rank() == 0) Prepare(o);
   } catch (...) {
     setup_error = std::current_exception();
@@ -538,6 +549,9 @@ void AddTrainCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("config", train->config, "Training config (.yaml)")->required();
   cmd->add_option("--out", train->out, "Output folder")->required();
   cmd->add_flag("--resume", train->resume, "Continue from the last checkpoint in --out");
+  cmd->add_option("--plant", train->plant, "What moves the ego: kinematic or dynamic (default: the config's plant, else "
+                                           "each scenario's ego.plant)")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->callback([train, &action] { action = [train] { return RunTrain(*train); }; });
 }
 

@@ -1,10 +1,10 @@
 #pragma once
-// `frenettrack train CONFIG.yaml --out DIR [--resume]`: trains a learned steering controller over SUMO
+// `frenettrack train CONFIG.yaml --out DIR [--resume] [--plant kinematic|dynamic]`: trains a learned steering controller over SUMO
 // scenarios, in one process or, under mpirun, with rollouts on every rank. DIR gets checkpoint.ckpt
 // (every checkpoint_every steps, atomically, written last: the commit point),
 // best.ckpt (the best evaluation so far: a policy file for `run --policy`; for DDPG/TD3 the actor and
 // normaliser only), log.csv and state.json.
-// SIGINT/SIGTERM save and exit 0; --resume continues from checkpoint.ckpt exactly.
+// SIGINT/SIGTERM save and exit 0; --resume continues from a scheduled checkpoint.ckpt exactly.
 
 #include <string>
 
@@ -13,6 +13,7 @@ namespace ft {
 struct TrainOptions {
   std::string config, out;
   bool resume = false;
+  std::string plant;  ///< "" = the config's `plant`, else each scenario's ego.plant
 };
 
 int RunTrain(const TrainOptions& options);

@@ -48,7 +48,7 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
                      "give ego.route for a controlled ego");
   }
   BuildReference();
-  vehicle_ = std::make_unique<VehicleModel>(options.model, scenario.ego.vehicle, actuator_);
+  vehicle_ = std::make_unique<VehicleModel>(plant(), scenario.ego.vehicle, actuator_);
 }
 
 void Episode::BuildReference(std::optional<RouteReference> built) {
@@ -62,7 +62,7 @@ void Episode::BuildReference(std::optional<RouteReference> built) {
 void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
   speed_ = speed;
   actuator_ = actuator;
-  vehicle_ = std::make_unique<VehicleModel>(options_.model, scenario_.ego.vehicle, actuator_);
+  vehicle_ = std::make_unique<VehicleModel>(plant(), scenario_.ego.vehicle, actuator_);
 }
 
 void Episode::DrawRoute(std::uint64_t seed) {
@@ -527,6 +527,7 @@ Metrics Episode::CurrentMetrics() const {
   Metrics m;
   acc_.Finish(&m);
   m.scenario = scenario_.file.string();
+  m.plant = PlantName(plant());
   m.seed = seed_;
   m.steps = steps_;
   m.sim_time_s = static_cast<double>(steps_) * scenario_.step_length;

@@ -31,7 +31,7 @@ namespace ft {
 
 struct EpisodeOptions {
   std::optional<double> speed, lag, delay;  ///< overrides of the scenario's ego speed and actuator
-  VehicleModel::Kind model = VehicleModel::Kind::kKinematic;
+  std::optional<VehicleModel::Kind> plant;  ///< override of the scenario's ego.plant
   RewardWeights reward;
   double neighbour_range = 100.0;  ///< m around the ego that SUMO reports
   std::string ego_id = "ego";
@@ -97,6 +97,7 @@ class Episode {
   /// Metrics so far (identity, outcome and timings included).
   Metrics CurrentMetrics() const;
   double target_speed() const { return speed_; }
+  VehicleModel::Kind plant() const { return options_.plant.value_or(scenario_.ego.plant); }
   const ActuatorParams& plant_actuator() const { return actuator_; }
   const Scenario& scenario() const { return scenario_; }
   double step_length() const { return scenario_.step_length; }

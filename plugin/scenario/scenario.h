@@ -12,6 +12,7 @@
 #include "plugin/scenario/criteria.h"
 #include "plugin/scenario/net_draw.h"
 #include "plugin/scenario/route_reference.h"
+#include "plugin/vehicle/vehicle_model.h"
 #include "policy/tracking_state.h"
 
 namespace ft {
@@ -29,6 +30,9 @@ struct EgoSpec {
   double speed = 10.0;      ///< desired speed, m/s
   VehicleParams vehicle;
   ActuatorParams actuator;
+  /// What moves the ego between SUMO's steps: the kinematic bicycle (the classic controllers' own model) or
+  /// the dynamic one with saturating tyres. `ego.plant`; run/eval/train --plant override it.
+  VehicleModel::Kind plant = VehicleModel::Kind::kKinematic;
 };
 
 struct Scenario {

@@ -7,10 +7,12 @@
 namespace ft {
 
 SumoEnvironment::SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
-                                 const Randomisation& randomisation, const RewardWeights& reward)
+                                 const Randomisation& randomisation, const RewardWeights& reward,
+                                 std::optional<VehicleModel::Kind> plant)
     : kind_(kind), rand_(randomisation) {
   EpisodeOptions o;
   o.reward = reward;
+  o.plant = plant;
   for (const Scenario& s : scenarios) episodes_.push_back(std::make_unique<Episode>(session, s, o));
 }
 

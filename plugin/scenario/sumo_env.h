@@ -23,8 +23,10 @@ struct Randomisation {
 
 class SumoEnvironment final : public Environment {
  public:
+  /// `plant` overrides each scenario's ego.plant.
   SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
-                  const Randomisation& randomisation, const RewardWeights& reward);
+                  const Randomisation& randomisation, const RewardWeights& reward,
+                  std::optional<VehicleModel::Kind> plant = std::nullopt);
   int obs_dim() const override { return ObservationSize(kind_); }
   int act_dim() const override { return 1; }
   /// An episode of a scenario drawn by the seed.

@@ -48,4 +48,25 @@ void MetricsAccumulator::Finish(Metrics* m) const {
   m->lat_jerk_rms = jerk_n_ > 0 ? std::sqrt(sum_jerk2_ / static_cast<double>(jerk_n_)) : 0.0;
 }
 
+MeanCi MeanWithCi95(const std::vector<double>& samples) {
+  // t_{0.975} for 1..30 degrees of freedom; beyond, the normal 1.96 is within 2%.
+  static constexpr double kT975[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                     2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                     2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  MeanCi out;
+  out.n = static_cast<int>(samples.size());
+  if (out.n == 0) return {0, NAN, NAN};
+  for (double x : samples) out.mean += x / out.n;
+  if (out.n < 2) {
+    out.ci95 = NAN;
+    return out;
+  }
+  double ss = 0.0;
+  for (double x : samples) ss += (x - out.mean) * (x - out.mean);
+  const int dof = out.n - 1;
+  const double t = dof <= 30 ? kT975[dof - 1] : 1.96;
+  out.ci95 = t * std::sqrt(ss / dof) / std::sqrt(static_cast<double>(out.n));
+  return out;
+}
+
 }  // namespace ft

@@ -9,6 +9,7 @@ namespace ft {
 
 struct Metrics {
   std::string scenario, controller;
+  std::string plant;  ///< "kinematic" or "dynamic" (SUMO runs)
   unsigned long long seed = 0;
   long steps = 0;
   double sim_time_s = 0.0;
@@ -33,6 +34,14 @@ struct Metrics {
   long reference_repairs = 0;      ///< spots where the lanes' geometry was repaired to build the reference
   double reference_max_ease_m = 0.0;  ///< m, the farthest the reference passes from a lane point it eased
 };
+
+/// The mean of samples and the half-width of its 95% confidence interval (Student's t, n - 1 degrees of
+/// freedom); the half-width is NaN below two samples, the mean NaN without any.
+struct MeanCi {
+  int n = 0;
+  double mean = 0.0, ci95 = 0.0;
+};
+MeanCi MeanWithCi95(const std::vector<double>& samples);
 
 class MetricsAccumulator {
  public:

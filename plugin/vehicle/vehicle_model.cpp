@@ -9,6 +9,14 @@ VehicleModel::VehicleModel(Kind kind, const VehicleParams& vehicle, const Actuat
                            const TyreParams& tyres)
     : kind_(kind), vehicle_(vehicle), tyres_(tyres), actuator_(actuator, vehicle) {}
 
+std::optional<VehicleModel::Kind> ParsePlant(const std::string& name) {
+  if (name == "kinematic") return VehicleModel::Kind::kKinematic;
+  if (name == "dynamic") return VehicleModel::Kind::kDynamic;
+  return std::nullopt;
+}
+
+const char* PlantName(VehicleModel::Kind kind) { return kind == VehicleModel::Kind::kDynamic ? "dynamic" : "kinematic"; }
+
 void VehicleModel::Reset(const VehicleState& state) {
   state_ = state;
   actuator_.Reset(state.steer);
@@ -68,10 +76,14 @@ void VehicleModel::DynamicSubstep(double h, double steer, double a) {
   };
   const S s0{state_.x + lr * std::cos(state_.theta), state_.y + lr * std::sin(state_.theta), state_.theta, state_.v,
              vy_, state_.yaw_rate};
+  constexpr double kG = 9.81;
+  const double max_f = tyres_.friction * tyres_.mass * kG * lr / vehicle_.wheelbase;
+  const double max_r = tyres_.friction * tyres_.mass * kG * lf / vehicle_.wheelbase;
   const auto f = [&](const S& s) {
     const double alpha_f = steer - (s.vy + lf * s.r) / s.vx;
     const double alpha_r = -(s.vy - lr * s.r) / s.vx;
-    const double fyf = tyres_.cornering_front * alpha_f, fyr = tyres_.cornering_rear * alpha_r;
+    const double fyf = std::clamp(tyres_.cornering_front * alpha_f, -max_f, max_f);
+    const double fyr = std::clamp(tyres_.cornering_rear * alpha_r, -max_r, max_r);
     S d{};
     d.x = s.vx * std::cos(s.th) - s.vy * std::sin(s.th);
     d.y = s.vx * std::sin(s.th) + s.vy * std::cos(s.th);

@@ -3,8 +3,13 @@
 //
 // Kinematic bicycle (reference point: rear axle): x' = v cos(theta), y' = v sin(theta),
 // theta' = v tan(delta) / L, v' = a; integrated exactly per sub-step as an arc (constant delta).
-// Dynamic bicycle (linear tyres, states at the centre of gravity: vx, vy, yaw rate r), RK4; it blends into the
-// kinematic model below 3 m/s, where slip angles are ill-defined. States are reported at the rear axle.
+// Dynamic bicycle (states at the centre of gravity: vx, vy, yaw rate r), RK4, with tyres linear in the slip
+// angle up to the friction limit mu Fz of their axle's static load, where the force saturates; it blends
+// into the kinematic model below 3 m/s, where slip angles are ill-defined. States are reported at the rear
+// axle. Neither the saturation nor the slip is in the models the classic controllers predict with.
+
+#include <optional>
+#include <string>
 
 #include "policy/common/steering_actuator.h"
 #include "policy/tracking_state.h"
@@ -21,13 +26,14 @@ struct VehicleState {
   double steer = 0.0;                    ///< rad, actual road-wheel angle
 };
 
-/// Linear-tyre parameters for the dynamic model; defaults are a mid-size car.
+/// Tyre and body parameters for the dynamic model; defaults are a mid-size car on dry asphalt.
 struct TyreParams {
   double mass = 1500.0;          ///< kg
   double yaw_inertia = 2600.0;   ///< kg m^2
   double cg_to_front = 1.25;     ///< m; cg_to_rear = wheelbase - cg_to_front
   double cornering_front = 9.0e4;  ///< N/rad
   double cornering_rear = 1.0e5;   ///< N/rad
+  double friction = 0.9;           ///< mu: an axle's lateral force is at most mu times its static load
 };
 
 class VehicleModel {
@@ -54,5 +60,9 @@ class VehicleModel {
   VehicleState state_;
   double vy_ = 0.0;  // lateral velocity at the centre of gravity (dynamic model)
 };
+
+/// "kinematic" or "dynamic" (the names of ego.plant and --plant); nullopt for anything else.
+std::optional<VehicleModel::Kind> ParsePlant(const std::string& name);
+const char* PlantName(VehicleModel::Kind kind);
 
 }  // namespace ft

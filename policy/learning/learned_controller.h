@@ -42,6 +42,18 @@ class LearnedController final : public Controller {
   Eigen::VectorXd obs_;
 };
 
+/// The learned controllers' steering without what they learnt: the curvature feed-forward with a zero
+/// residual (MapLearnedAction(0)), so that eval measures what the residual is worth.
+class FeedforwardController final : public Controller {
+ public:
+  explicit FeedforwardController(const VehicleParams& vehicle) : vehicle_(vehicle) {}
+  std::string name() const override { return "feedforward"; }
+  ControlAction Act(const TrackingState& state) override { return MapLearnedAction(0.0f, state, vehicle_); }
+
+ private:
+  VehicleParams vehicle_;
+};
+
 /// The observation and algorithm of a learned controller, as registered (controller_registry.h).
 ObservationKind ObservationFor(const std::string& name);
 bool IsPpo(const std::string& name);

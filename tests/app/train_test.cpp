@@ -9,6 +9,8 @@
 #include <fstream>
 #include <random>
 #include <regex>
+#include <sstream>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -257,6 +259,7 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
   ASSERT_FALSE(base.empty());
   EXPECT_EQ(base, again);
   EXPECT_NE(train("reward", Config(1000, "reward: {lateral: 5, progress: 0}\n")), base);
+  EXPECT_NE(train("dynamic", Config(1000, "plant: dynamic\n")), base);
   EXPECT_NE(train("sgd", DdpgKeys(", optimizer: sgd, momentum: 0.5")), base);
   EXPECT_NE(train("ou", DdpgKeys(", noise: ou, ou_theta: 0.3")), base);
   EXPECT_NE(train("twin", DdpgKeys(", twin_critics: true, policy_delay: 2, target_noise: 0.2")), base);
@@ -314,7 +317,81 @@ TEST(Eval, EveryControllerSeedAndConditionIsOneJsonEntry) {
     EXPECT_TRUE(m["completed"].get<bool>());
     EXPECT_TRUE(m.contains("speed") && m.contains("lag") && m.contains("delay"));
   }
-  EXPECT_NE(r.out.find("| geo_road | 14.0 | 0.20/0.10 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| geo_road | dynamic | 14.0 | 0.20/0.10 |"), std::string::npos) << r.out;  // eval's default plant
+  EXPECT_EQ(j[0]["plant"], "dynamic");
+}
+
+std::vector<std::map<std::string, std::string>> ReadCsv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (line.back() == ',') cells.emplace_back();
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The table's RMSE is over the completed runs only, with a 95% interval, and the failed runs are counted
+// by cause: feedforward (no feedback) does not complete the default scenario in any run, LQR every run.
+TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
+  TempDir dir;
+  const auto json = dir.path() / "e.json", csv = dir.path() / "e.csv";
+  const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/default.yaml").string() +
+                                         " --controllers lqr,feedforward --seeds 3 --plant kinematic --speed 12 --json " +
+                                         json.string() + " --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json runs = nlohmann::json::parse(in);
+  ASSERT_EQ(runs.size(), 6u);
+  const auto rows = ReadCsv(csv);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    const std::string name = row.at("controller");
+    std::vector<double> completed;
+    std::map<std::string, int> causes;
+    for (const auto& m : runs) {
+      if (m["controller"] != name) continue;
+      EXPECT_EQ(m["plant"], "kinematic");
+      if (m["completed"].get<bool>()) {
+        EXPECT_TRUE(m["failure"].is_null());
+        completed.push_back(m["lateral_rmse_m"].get<double>());
+      } else {
+        std::string cause = m["failure"].get<std::string>();
+        std::replace(cause.begin(), cause.end(), ' ', '_');
+        ++causes["failed_" + cause];
+      }
+    }
+    EXPECT_EQ(row.at("runs"), "3");
+    EXPECT_EQ(std::stoi(row.at("completed")), static_cast<int>(completed.size())) << name;
+    for (const char* col : {"failed_off_road", "failed_collision", "failed_insertion", "failed_time_limit"}) {
+      EXPECT_EQ(std::stoi(row.at(col)), causes[col]) << name << " " << col;
+    }
+    EXPECT_EQ(row.at("plant"), "kinematic");
+    if (completed.empty()) {
+      EXPECT_EQ(row.at("lateral_rmse_mean_m"), "") << name;  // no number made of failed runs
+    } else {
+      double mean = 0;
+      for (double x : completed) mean += x / static_cast<double>(completed.size());
+      EXPECT_NEAR(std::stod(row.at("lateral_rmse_mean_m")), mean, 1e-5) << name;
+      EXPECT_FALSE(row.at("lateral_rmse_ci95_m").empty());
+    }
+  }
+  EXPECT_EQ(rows[0].at("controller"), "lqr");
+  EXPECT_EQ(rows[0].at("completed"), "3");
+  EXPECT_EQ(rows[1].at("controller"), "feedforward");
+  EXPECT_EQ(rows[1].at("completed"), "0");
+  EXPECT_NE(r.out.find("| - [3/3 failed: "), std::string::npos) << r.out;
 }
 
 }  // namespace
@@ -329,7 +406,8 @@ TEST(Eval, PlotsArePngFigures) {
   const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/geo_road.yaml").string() +
                                          " --controllers ddpg,mpc --seeds 1 --plots " + figs.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"path_geo_road.png", "lateral_error_geo_road.png", "training_curves.png"}) {
+  for (const char* f : {"path_geo_road.png", "lateral_error_geo_road.png", "training_curves.png",
+                        "rmse_geo_road_dynamic_v14_lag0.2_delay0.1.png"}) {
     const std::string bytes = ReadFile(figs / f);
     ASSERT_GT(bytes.size(), 5000u) << f;
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << f;

@@ -32,7 +32,7 @@ OfflineResult RunController(const std::string& name, double speed, ActuatorParam
 }
 
 TEST(Controllers, IdealActuatorEveryControllerTracksClothoidRoadAt10) {
-  for (const std::string& name : ClassicControllerNames()) {
+  for (const std::string& name : TunableControllerNames()) {
     const OfflineResult r = RunController(name, 10.0, {0.0, 0.0}, {0.0, 0.0});
     ASSERT_TRUE(r.metrics.completed) << name;
     ASSERT_FALSE(r.diverged) << name;
@@ -56,7 +56,7 @@ TEST(Controllers, NominalActuatorAt20MpcBeatsPurePursuitBeatsStanley) {
 TEST(Controllers, SteeringLimitsNeverExceeded) {
   VehicleParams p;
   double hardest = 0.0;
-  for (const std::string& name : ClassicControllerNames()) {
+  for (const std::string& name : TunableControllerNames()) {
     // A sharp start offset and the tight course push every law to its limits.
     OfflineConfig cfg;
     cfg.plant = {0.2, 0.1};
@@ -84,7 +84,7 @@ TEST(Controllers, SpeedKeepsLateralAccelerationWithinTheCap) {
   // Asked for 15 m/s on R = 8-10 m turns: the commanded speed follows the curvature cap (4 m/s^2).
   VehicleParams p;
   const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("tight_course"), 1.0)));
-  for (const std::string& name : ClassicControllerNames()) {
+  for (const std::string& name : TunableControllerNames()) {
     OfflineConfig cfg;
     cfg.plant = {0.2, 0.1};
     cfg.speed = 15.0;

@@ -30,6 +30,24 @@ TEST(Metrics, KnownSequence) {
   EXPECT_NEAR(m.mean_speed_mps, 10.0, 1e-12);
 }
 
+// eval's confidence intervals, against values worked by hand: 10 samples 1..10 have mean 5.5, sample
+// sd 3.0277, t(9) 2.262, so a half-width of 2.166.
+TEST(Metrics, MeanWithCi95) {
+  std::vector<double> x;
+  for (int i = 1; i <= 10; ++i) x.push_back(i);
+  const MeanCi a = MeanWithCi95(x);
+  EXPECT_EQ(a.n, 10);
+  EXPECT_DOUBLE_EQ(a.mean, 5.5);
+  EXPECT_NEAR(a.ci95, 2.262 * 3.0276503540974917 / std::sqrt(10.0), 1e-12);
+  const MeanCi two = MeanWithCi95({1.0, 3.0});  // sd sqrt(2), t(1) 12.706
+  EXPECT_NEAR(two.ci95, 12.706 * std::sqrt(2.0) / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(MeanWithCi95(std::vector<double>(40, 2.0)).ci95, 0.0, 1e-15);
+  const MeanCi one = MeanWithCi95({0.25});
+  EXPECT_EQ(one.mean, 0.25);
+  EXPECT_TRUE(std::isnan(one.ci95));
+  EXPECT_TRUE(std::isnan(MeanWithCi95({}).mean));
+}
+
 TEST(SpeedProfile, RespectsLateralAccelerationAndBrakesAhead) {
   const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("clothoid_road"), 1.0)));
   const SpeedProfile profile(line, 4.0, 2.0);

@@ -118,5 +118,28 @@ TEST(VehicleModel, DynamicUndersteersOnACircle) {
   EXPECT_GT(radius(20.0), radius(10.0));
 }
 
+// The tyres saturate: asked for more lateral acceleration than the road gives (20 m/s on a 0.1 rad
+// steer is 13.8 m/s^2 for the kinematic model), the dynamic one settles at about mu g and runs wide. (v r
+// is the lateral acceleration in steady cornering; while the slip builds up it may overshoot.)
+TEST(VehicleModel, DynamicTyresSaturateAtTheFrictionLimit) {
+  VehicleParams p;
+  const auto settled = [&](VehicleModel::Kind kind, double friction) {
+    TyreParams t;
+    t.friction = friction;
+    VehicleModel m(kind, p, ActuatorParams{0.0, 0.0}, t);
+    VehicleState s;
+    s.v = 20.0;
+    m.Reset(s);
+    for (int k = 0; k < 400; ++k) m.Step({0.1, 0.0}, 0.05);  // 20 s: with both axles at the limit it drifts for a while
+    return m.state().lat_accel;
+  };
+  EXPECT_GT(settled(VehicleModel::Kind::kKinematic, 0.9), 13.0);
+  for (const double mu : {0.9, 0.4}) {
+    const double a = settled(VehicleModel::Kind::kDynamic, mu);
+    EXPECT_LT(a, mu * 9.81 * 1.01) << mu;
+    EXPECT_GT(a, mu * 9.81 * 0.9) << mu;  // at the limit, not far below it
+  }
+}
+
 }  // namespace
 }  // namespace ft
