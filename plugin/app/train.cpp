@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -34,7 +35,8 @@ void OnSignal(int) { g_stop = true; }
 
 struct TrainConfig {
   std::string algorithm = "ddpg";
-  std::vector<Scenario> scenarios, eval_scenarios;
+  std::vector<Scenario> scenarios, eval_scenarios;  ///< training and validation
+  std::vector<Scenario> test_scenarios;             ///< held out: loaded only to check they share no net
   long long steps = 100000;
   long long checkpoint_every = 10000;
   long long eval_every = 20000;
@@ -101,6 +103,27 @@ TrainConfig LoadConfig(const std::string& path) {
   c.scenarios = scenarios("scenarios");
   if (c.scenarios.empty()) throw InputError(top.Where("scenarios") + ": expected at least one training scenario");
   c.eval_scenarios = scenarios("eval_scenarios");
+  c.test_scenarios = scenarios("test_scenarios");
+  // The protocol: no net in two of the splits, so selection never sees a test net and training never
+  // sees what it is selected or tested on.
+  const auto nets = [](const std::vector<Scenario>& list) {
+    std::map<std::string, std::string> out;  // net -> the scenario naming it
+    for (const Scenario& s : list) out.emplace(std::filesystem::weakly_canonical(s.net).string(), s.file.string());
+    return out;
+  };
+  const std::pair<const char*, const std::vector<Scenario>*> splits[] = {
+      {"scenarios", &c.scenarios}, {"eval_scenarios", &c.eval_scenarios}, {"test_scenarios", &c.test_scenarios}};
+  for (size_t a = 0; a < 3; ++a) {
+    for (size_t b = a + 1; b < 3; ++b) {
+      const auto in_a = nets(*splits[a].second);
+      for (const auto& [net, file] : nets(*splits[b].second)) {
+        if (in_a.count(net)) {
+          throw InputError(top.Where(splits[b].first) + ": " + file + " drives on " + net + ", a net of " +
+                           splits[a].first + " too (" + in_a.at(net) + "); expected the splits to share no net");
+        }
+      }
+    }
+  }
   c.steps = top.Integer("steps", 1, 100000000).value_or(c.steps);
   c.checkpoint_every = top.Integer("checkpoint_every", 100, 100000000).value_or(c.checkpoint_every);
   c.eval_every = top.Integer("eval_every", 100, 100000000).value_or(c.eval_every);

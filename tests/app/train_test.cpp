@@ -288,6 +288,12 @@ TEST(Train, BadConfigsAreClearErrors) {
       {DdpgKeys(", twin_critics: maybe"), "ddpg.twin_critics"},
       {"algorithm: ppo\n" + Config(100, "ppo: {rollout: 100, minibatch: 200}\n").substr(16), "ppo.minibatch: expected in [1, rollout]"},
       {"algorithm: ppo\n" + Config(100, "ppo: {lambda: 1.5}\n").substr(16), "ppo.lambda"},
+      // The splits share no net: a test net trained or selected on is refused, naming both.
+      {Config(100, "test_scenarios: [" + (SourceDir() / "scenarios/geo_road.yaml").string() + "]\n"),
+       "test_scenarios: " + (SourceDir() / "scenarios/geo_road.yaml").string() + " drives on"},
+      {Config(100, "test_scenarios: [" + (SourceDir() / "scenarios/default.yaml").string() + "]\n"),
+       "a net of scenarios too"},
+      {Config(100, "plant: rigid\n"), "plant: expected kinematic or dynamic, got 'rigid'"},
   };
   for (const auto& c : cases) {
     const CommandResult r = RunFrenettrack("train " + dir.Write("bad.yaml", c.yaml).string() + " --out " + out);
