@@ -1,6 +1,6 @@
 #pragma once
 // The subcommands of `frenettrack`, one file each (run.cpp, eval.cpp, train.cpp, replay.cpp,
-// test_runner.cpp, make_scenario.cpp, frenet_csv.cpp, bench.cpp). Each adds its options to the parser;
+// test_runner.cpp, make_scenario.cpp, frenet_csv.cpp, bench.cpp, tune.cpp). Each adds its options to the parser;
 // when the user picks it, its callback sets `action`, which RunCli runs after parsing.
 
 #include <functional>
@@ -26,5 +26,6 @@ void AddTestCommand(CLI::App& app, CommandAction& action);
 void AddScenarioCommand(CLI::App& app, CommandAction& action);
 void AddFrenetCommand(CLI::App& app, CommandAction& action);
 void AddBenchCommand(CLI::App& app, CommandAction& action);
+void AddTuneCommand(CLI::App& app, CommandAction& action);
 
 }  // namespace ft

@@ -17,6 +17,7 @@
 #include "plugin/app/controller_choice.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/plots.h"
+#include "plugin/app/tune.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/tracking/metrics.h"
 #include "policy/common/atomic_file.h"
@@ -103,7 +104,8 @@ std::string TrainingLogOf(const std::filesystem::path& policy) {
 }
 
 // Every controller, every seed, on one scenario under one condition.
-void EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o, EvalResults* out) {
+void EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o, const GainTable& gains,
+                   EvalResults* out) {
   EpisodeOptions eo;
   eo.speed = c.speed;
   eo.lag = c.lag;
@@ -118,7 +120,8 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
   const std::string key = s.file.stem().string();
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
-    std::unique_ptr<Controller> controller = MakeNamedController(name, policy.string(), "", s.ego.vehicle, s.ego.actuator);
+    std::unique_ptr<Controller> controller =
+        MakeControllerWithGains(name, policy.string(), "", s.ego.vehicle, s.ego.actuator, gains);
     if (!policy.empty()) {
       const std::string log = TrainingLogOf(policy);
       if (!log.empty()) out->logs[name] = log;
@@ -310,6 +313,7 @@ int RunEval(const EvalOptions& o) {
   for (const std::string& c : o.controllers) {
     if (ControllerRegistry::Global().Get(c).learned()) PolicyFor(c, o.policies);  // checks early (Get: the name itself)
   }
+  const GainTable gains = o.gains.empty() ? GainTable{} : LoadGainFile(o.gains);
   auto session = CreateSession(Backend::kLibsumo);
   EvalResults results;
   for (const Scenario& s : scenarios) {
@@ -320,7 +324,7 @@ int RunEval(const EvalOptions& o) {
       for (double lag : lags) {
         for (double delay : delays) {
           const bool first = v == speeds.front() && lag == lags.front() && delay == delays.front();
-          EvalCondition(*session, s, {v, lag, delay, first}, o, &results);
+          EvalCondition(*session, s, {v, lag, delay, first}, o, gains, &results);
         }
       }
     }
@@ -347,6 +351,7 @@ void AddEvalCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--delay", ev->delays, "Steering delays, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
   cmd->add_option("--plant", ev->plant, "What moves the ego: dynamic (default), kinematic, or scenario (each one's ego.plant)")
       ->check(CLI::IsMember({"kinematic", "dynamic", "scenario"}));
+  cmd->add_option("--gains", ev->gains, "Gains file from `tune` for the classic controllers")->check(CLI::ExistingFile);
   cmd->add_option("--json", ev->json, "Write every run's metrics to this JSON file");
   cmd->add_option("--csv", ev->csv, "Write the table (one row per scenario, condition and controller) to this CSV file");
   cmd->add_option("--plots", ev->plots, "Write PNG figures to this folder (gnuplot)");

@@ -14,6 +14,7 @@ struct EvalOptions {
   int seeds = 10;
   std::vector<double> speeds, lags, delays;  ///< empty: the scenario's own
   std::string plant = "dynamic";  ///< "kinematic", "dynamic" or "scenario" (each scenario's ego.plant)
+  std::string gains;  ///< a gains file from `tune` for the classic controllers ("" = their defaults)
   std::string json, csv, plots;
 };
 

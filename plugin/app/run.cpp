@@ -10,6 +10,7 @@
 
 #include "plugin/app/bundled.h"
 #include "plugin/app/commands.h"
+#include "plugin/app/tune.h"
 #include "plugin/app/controller_choice.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/recording.h"
@@ -35,6 +36,7 @@ struct RunOptions {
   std::string sumo_log;  ///< SUMO's warnings and errors, in full, to this file
   double speed = -1, lag = -1, delay = -1;
   std::string plant;  ///< "" = the scenario's ego.plant
+  std::string gains;  ///< a gains file from `tune`
   bool gui = false;
   bool verbose = false;  ///< SUMO's warnings also stream to stderr
 };
@@ -109,7 +111,9 @@ RunSetup Setup(const RunOptions& o) {
 
 // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
 std::unique_ptr<Controller> MakeController(const RunOptions& o, const RunSetup& r, const EgoSpec& ego) {
-  return MakeNamedController(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator);
+  if (o.gains.empty()) return MakeNamedController(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator);
+  return MakeControllerWithGains(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator,
+                                 LoadGainFile(o.gains));
 }
 
 // A scenario with several egos: one SUMO, each ego drives its route once with its own controller.
@@ -272,6 +276,7 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--speed", o->speed, "Ego target speed, m/s")->check(CLI::NonNegativeNumber);
   cmd->add_option("--lag", o->lag, "Steering actuator lag, s")->check(CLI::NonNegativeNumber);
   cmd->add_option("--delay", o->delay, "Steering actuator delay, s")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--gains", o->gains, "Gains file from `tune` for a classic controller")->check(CLI::ExistingFile);
   cmd->add_option("--plant", o->plant, "What moves the ego: kinematic or dynamic (default: the scenario's ego.plant)")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_flag("--gui", o->gui, "Drive live in sumo-gui (over libtraci)");

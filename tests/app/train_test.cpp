@@ -422,3 +422,48 @@ TEST(Eval, PlotsArePngFigures) {
 
 }  // namespace
 }  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+// `tune` searches on the training scenario and chooses on the validation one; the file it writes is what
+// `eval --gains` drives with. The defaults are the search's first candidate, so the choice is never worse
+// than them on validation; with the slow actuator in the objective, pure pursuit's defaults are far off.
+TEST(Tune, GainsChosenOnValidationAndUsedByEval) {
+  TempDir dir;
+  const auto gains = dir.path() / "gains.json";
+  const std::string train = (SourceDir() / "scenarios/default.yaml").string();
+  const std::string val = (SourceDir() / "scenarios/geo_road.yaml").string();
+  const CommandResult r = RunFrenettrack("tune --scenarios " + train + " --validation " + val +
+                                         " --controllers pure_pursuit --speed 10 --out " + gains.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(gains);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const auto& pp = j["controllers"]["pure_pursuit"];
+  EXPECT_LT(pp["validation_objective_m"].get<double>(), pp["default_validation_objective_m"].get<double>());
+  EXPECT_GT(pp["trials"].get<int>(), 10);
+  EXPECT_NE(pp["gains"], pp["default_gains"]);
+  EXPECT_NE(j["command"].get<std::string>().find("--validation " + val), std::string::npos);
+  // eval with the file drives with those gains: another result than the defaults give.
+  const auto with = dir.path() / "with.csv", without = dir.path() / "without.csv";
+  const std::string eval = "eval --scenarios " + val + " --controllers pure_pursuit --seeds 1 --speed 10 --csv ";
+  ASSERT_EQ(RunFrenettrack(eval + with.string() + " --gains " + gains.string()).exit_code, 0);
+  ASSERT_EQ(RunFrenettrack(eval + without.string()).exit_code, 0);
+  EXPECT_NE(ReadCsv(with).at(0).at("lateral_rmse_mean_m"), ReadCsv(without).at(0).at("lateral_rmse_mean_m"));
+  // A file that is not a gains file, or names a gain the controller lacks, is refused in one line.
+  for (const auto& [text, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"{}", "controllers: expected an object"},
+           {R"({"controllers": {"pure_pursuit": {"gains": {"k_lookahaed": 1}}}})", "controllers.pure_pursuit"},
+           {R"({"controllers": {"ddpg": {"gains": {}}}})", "controllers.ddpg: expected a controller with tunable gains"},
+           {R"({"controllers": {"lqr": {"gains": {"r": -1}}}})", "controllers.lqr.gains.r: expected a positive number"}}) {
+    const auto bad = dir.Write("bad.json", text);
+    const CommandResult e = RunFrenettrack(eval + (dir.path() / "x.csv").string() + " --gains " + bad.string());
+    EXPECT_EQ(e.exit_code, 2) << text;
+    EXPECT_EQ(LineCount(e.err), 1) << e.err;
+    EXPECT_NE(e.err.find(needle), std::string::npos) << e.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.csv"));
+  }
+}
+
+}  // namespace
+}  // namespace ft::test

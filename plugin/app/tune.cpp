@@ -1,0 +1,234 @@
+#include "plugin/app/tune.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "plugin/app/commands.h"
+#include "plugin/app/controller_choice.h"
+#include "plugin/scenario/episode.h"
+#include "policy/common/atomic_file.h"
+#include "policy/common/errors.h"
+#include "policy/controller_factory.h"
+#include "policy/controller_registry.h"
+
+namespace ft {
+namespace {
+
+struct TuneOptions {
+  std::vector<std::string> scenarios, validation, controllers;
+  std::string plant = "dynamic";
+  std::vector<double> speeds{10.0, 20.0};
+  std::string out;
+};
+
+// The scenarios of one split, each with its episode (the reference is built once).
+struct Split {
+  std::vector<Scenario> scenarios;
+  std::vector<std::unique_ptr<Episode>> episodes;
+  Split(Session& session, const std::vector<std::string>& files, VehicleModel::Kind plant) {
+    EpisodeOptions o;
+    o.plant = plant;
+    for (const std::string& f : files) scenarios.push_back(Scenario::Load(f));
+    for (const Scenario& s : scenarios) episodes.push_back(std::make_unique<Episode>(session, s, o));
+  }
+};
+
+// The mean over scenarios, speeds and actuators of the rear-axle lateral RMSE (the benchmark's measure)
+// plus 0.01 m per rad/s of steering-rate RMS; a run that does not complete counts 1 m more than its
+// RMSE so far, so the search keeps away from failing and can still climb out of it.
+double Objective(Split& split, const std::string& name, const std::map<std::string, double>& gains,
+                 const std::vector<double>& speeds) {
+  double sum = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < split.episodes.size(); ++i) {
+    const EgoSpec& ego = split.scenarios[i].ego;
+    // The nominal actuator, and the slow end of the range the learners are trained over.
+    for (const ActuatorParams& plant : {ego.actuator, ActuatorParams{0.3, 0.2}}) {
+      for (double speed : speeds) {
+        split.episodes[i]->SetConditions(speed, plant);
+        auto controller = MakeClassicController(name, ControllerConfig{ego.vehicle, ego.actuator}, gains);
+        const RunOutcome r = RunEpisode(*split.episodes[i], *controller, split.scenarios[i].seed);
+        sum += r.metrics.lateral_rmse_m + (r.metrics.completed ? 0.01 * r.metrics.steer_rate_rms : 1.0);
+        ++n;
+      }
+    }
+  }
+  return sum / n;
+}
+
+std::map<std::string, double> DefaultGains(const std::string& name) {
+  auto c = MakeClassicController(name, ControllerConfig{}, {});
+  std::map<std::string, double> out;
+  for (const GainRef& g : c->Gains()) out[g.name] = *g.value;
+  return out;
+}
+
+nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation, const std::vector<double>& speeds) {
+  std::map<std::string, double> gains = DefaultGains(name);
+  const std::map<std::string, double> defaults = gains;
+  double best = Objective(train, name, gains, speeds);
+  std::vector<std::pair<std::map<std::string, double>, double>> candidates{{gains, best}};
+  int trials = 1;
+  // Coordinate search in log space with a shrinking factor: deterministic and reproducible.
+  for (const double factor : {2.0, 1.4, 1.15}) {
+    for (int round = 0; round < 2; ++round) {
+      bool improved = false;
+      for (auto& [key, value] : gains) {
+        for (const double f : {factor, 1.0 / factor}) {
+          auto trial = gains;
+          trial[key] = value * f;
+          // The MPC's horizon sets its cost (N^3): keep it within what runs in real time.
+          if (key == "horizon" && (trial[key] > 3.0 || trial[key] < 0.5)) continue;
+          const double obj = Objective(train, name, trial, speeds);
+          ++trials;
+          if (obj < best * (1.0 - 1e-3)) {
+            best = obj;
+            gains = trial;
+            improved = true;
+            candidates.emplace_back(gains, best);
+            std::fprintf(stderr, "tune       %s: trial %d, training objective %.4f m\n", name.c_str(), trials, best);
+          }
+        }
+      }
+      if (!improved) break;
+    }
+  }
+  // Chosen on validation: the search's path, each point judged on scenarios it never saw.
+  size_t chosen = 0;
+  double chosen_val = INFINITY, default_val = NAN;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const double v = Objective(validation, name, candidates[i].first, speeds);
+    if (i == 0) default_val = v;
+    if (v < chosen_val) {
+      chosen_val = v;
+      chosen = i;
+    }
+  }
+  std::printf("tune       %s: %d trials, %zu candidates; validation objective %.4f m (defaults %.4f m); training %.4f m:",
+              name.c_str(), trials, candidates.size(), chosen_val, default_val, candidates[chosen].second);
+  nlohmann::json g, d;
+  for (const auto& [key, value] : candidates[chosen].first) {
+    std::printf(" %s=%.4g", key.c_str(), value);
+    g[key] = value;
+  }
+  for (const auto& [key, value] : defaults) d[key] = value;
+  std::printf("\n");
+  return {{"gains", g},
+          {"default_gains", d},
+          {"training_objective_m", candidates[chosen].second},
+          {"validation_objective_m", chosen_val},
+          {"default_validation_objective_m", default_val},
+          {"trials", trials},
+          {"candidates", candidates.size()}};
+}
+
+int RunTune(const TuneOptions& o, const std::string& command_line) {
+  const std::vector<std::string> names = o.controllers.empty() ? TunableControllerNames() : o.controllers;
+  const std::vector<std::string> tunable = TunableControllerNames();
+  for (const std::string& n : names) {
+    if (std::find(tunable.begin(), tunable.end(), n) == tunable.end()) {
+      ControllerRegistry::Global().Get(n);  // an unknown name says so, with the known ones
+      throw InputError("--controllers: " + n + " has no tunable gains (tunable: pure_pursuit, stanley, lqr, mpc)");
+    }
+  }
+  const VehicleModel::Kind plant = *ParsePlant(o.plant);
+  auto session = CreateSession(Backend::kLibsumo);
+  Split train(*session, o.scenarios, plant), validation(*session, o.validation, plant);
+  nlohmann::json out{{"command", command_line},
+                     {"plant", o.plant},
+                     {"speeds", o.speeds},
+                     {"scenarios", o.scenarios},
+                     {"validation", o.validation},
+                     {"controllers", nlohmann::json::object()}};
+  for (const std::string& n : names) {
+    out["controllers"][n] = TuneOne(n, train, validation, o.speeds);
+    WriteFileAtomic(o.out, out.dump(2) + "\n");  // what is tuned so far survives an interruption
+  }
+  session->Close();
+  std::printf("tune       gains in %s (eval --gains %s)\n", o.out.c_str(), o.out.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+GainTable LoadGainFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": file not found");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  if (!j.is_object() || !j.contains("controllers") || !j["controllers"].is_object()) {
+    throw InputError(path + ": controllers: expected an object of controller -> {gains: {...}} (a file from `tune`)");
+  }
+  const std::vector<std::string> tunable = TunableControllerNames();
+  GainTable table;
+  for (const auto& [name, entry] : j["controllers"].items()) {
+    if (std::find(tunable.begin(), tunable.end(), name) == tunable.end()) {
+      throw InputError(path + ": controllers." + name + ": expected a controller with tunable gains");
+    }
+    if (!entry.is_object() || !entry.contains("gains") || !entry["gains"].is_object()) {
+      throw InputError(path + ": controllers." + name + ".gains: expected an object of gain -> number");
+    }
+    for (const auto& [gain, value] : entry["gains"].items()) {
+      if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() <= 0) {
+        throw InputError(path + ": controllers." + name + ".gains." + gain + ": expected a positive number");
+      }
+      table[name][gain] = value.get<double>();
+    }
+    try {
+      MakeClassicController(name, ControllerConfig{}, table[name]);  // an unknown gain is named here
+    } catch (const InputError& e) {
+      throw InputError(path + ": controllers." + name + ": " + e.what());
+    }
+  }
+  return table;
+}
+
+std::unique_ptr<Controller> MakeControllerWithGains(const std::string& name, const std::string& policy,
+                                                    const std::string& fallback_policy, const VehicleParams& vehicle,
+                                                    const ActuatorParams& actuator, const GainTable& table) {
+  const auto it = table.find(name);
+  if (it == table.end()) return MakeNamedController(name, policy, fallback_policy, vehicle, actuator);
+  return MakeClassicController(name, ControllerConfig{vehicle, actuator}, it->second);
+}
+
+void AddTuneCommand(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<TuneOptions>();
+  CLI::App* cmd = app.add_subcommand("tune", "Tune the classic controllers' gains in SUMO (training scenarios), "
+                                             "chosen on validation ones");
+  cmd->add_option("--scenarios", o->scenarios, "Training scenarios (the search)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--validation", o->validation, "Validation scenarios (the choice)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--controllers", o->controllers, "Comma-separated (default: pure_pursuit,stanley,lqr,mpc)")
+      ->delimiter(',');
+  cmd->add_option("--plant", o->plant, "dynamic (default) or kinematic")->check(CLI::IsMember({"kinematic", "dynamic"}));
+  cmd->add_option("--speed", o->speeds, "Ego target speeds, m/s (default 10,20)")->delimiter(',')
+      ->check(CLI::Range(0.5, 70.0));
+  cmd->add_option("--out", o->out, "Gains file to write (JSON)")->required();
+  cmd->callback([o, &action] {
+    // Recorded in the file, so a gains file says how it was made.
+    const auto join = [](const auto& items, const char* sep) {
+      std::string s;
+      for (const auto& x : items) {
+        std::ostringstream v;
+        v << x;
+        s += (s.empty() ? "" : sep) + v.str();
+      }
+      return s;
+    };
+    std::string line = "frenettrack tune --scenarios " + join(o->scenarios, " ") + " --validation " + join(o->validation, " ");
+    if (!o->controllers.empty()) line += " --controllers " + join(o->controllers, ",");
+    line += " --plant " + o->plant + " --speed " + join(o->speeds, ",") + " --out " + o->out;
+    action = [o, line] { return RunTune(*o, line); };
+  });
+}
+
+}  // namespace ft

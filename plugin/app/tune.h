@@ -1,0 +1,29 @@
+#pragma once
+// `frenettrack tune`: the classic controllers' gains tuned where they are evaluated, so the benchmark's
+// baselines are fair: SUMO scenarios at their own step (10 Hz), the dynamic plant, and the actuators the
+// learners train over (the nominal one and the slow end of the training range, the controller assuming
+// the nominal). A coordinate search in log space on the training scenarios; every point it accepts is a
+// candidate, and the one best on the validation scenarios is kept. Writes a gains file (JSON) that
+// `eval --gains` and `run --gains` read.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "policy/tracking_state.h"
+
+namespace ft {
+
+using GainTable = std::map<std::string, std::map<std::string, double>>;  ///< controller -> gain -> value
+
+/// Reads a gains file written by `tune` ({"controllers": {name: {"gains": {...}}}}).
+/// @throws InputError naming the file and what is wrong.
+GainTable LoadGainFile(const std::string& path);
+
+/// `name` with the gains of `table` when it has any for it, else as MakeNamedController makes it.
+std::unique_ptr<Controller> MakeControllerWithGains(const std::string& name, const std::string& policy,
+                                                    const std::string& fallback_policy, const VehicleParams& vehicle,
+                                                    const ActuatorParams& actuator, const GainTable& table);
+
+}  // namespace ft
