@@ -62,3 +62,38 @@ TEST(Observation, FrenetIsInvariantToRotationAndShiftCartesianIsNot) {
 
 }  // namespace
 }  // namespace ft
+
+#include "policy/learning/learned_controller.h"
+
+namespace ft {
+namespace {
+
+// The learned action is a residual on the curvature feed-forward one wheelbase ahead: a = 0 steers
+// atan(L kappa), a = +-1 adds +-kResidualSteer, the sum is clamped to max_steer, and speed stays with the
+// shared longitudinal law.
+TEST(LearnedAction, ResidualOnTheCurvatureFeedForward) {
+  VehicleParams v;
+  TrackingState s;
+  s.preview_step = 1.0;
+  s.v = 12.0;
+  s.v_ref = 15.0;
+  for (int i = 0; i < kPreviewPoints; ++i) {
+    s.preview[static_cast<size_t>(i)].ds = i;
+    s.preview[static_cast<size_t>(i)].kappa = i == static_cast<int>(std::lround(v.wheelbase)) ? 0.02 : 0.5;
+  }
+  const double ff = std::atan(v.wheelbase * 0.02);
+  EXPECT_NEAR(MapLearnedAction(0.0f, s, v).steer, ff, 1e-12);
+  EXPECT_NEAR(MapLearnedAction(1.0f, s, v).steer, ff + kResidualSteer, 1e-12);
+  EXPECT_NEAR(MapLearnedAction(-0.5f, s, v).steer, ff - 0.5 * kResidualSteer, 1e-7);
+  EXPECT_NEAR(MapLearnedAction(7.0f, s, v).steer, ff + kResidualSteer, 1e-12);  // the action is clipped to [-1, 1]
+  EXPECT_DOUBLE_EQ(MapLearnedAction(0.3f, s, v).accel, LongitudinalAccel(s, v, LongitudinalGains()));
+  // The feed-forward and residual together never pass the steering limit.
+  for (auto& p : s.preview) p.kappa = 1.0;
+  EXPECT_DOUBLE_EQ(MapLearnedAction(1.0f, s, v).steer, v.max_steer);
+  // The feedforward controller is that mapping with a zero residual.
+  FeedforwardController ffc(v);
+  EXPECT_EQ(ffc.Act(s).steer, MapLearnedAction(0.0f, s, v).steer);
+}
+
+}  // namespace
+}  // namespace ft

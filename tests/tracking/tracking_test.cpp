@@ -1,6 +1,8 @@
 // Metrics arithmetic and the curvature speed cap.
 #include <gtest/gtest.h>
 
+#include "plugin/tracking/reward.h"
+
 #include <cmath>
 
 #include "plugin/geometry/curves.h"
@@ -46,6 +48,40 @@ TEST(Metrics, MeanWithCi95) {
   EXPECT_EQ(one.mean, 0.25);
   EXPECT_TRUE(std::isnan(one.ci95));
   EXPECT_TRUE(std::isnan(MeanWithCi95({}).mean));
+}
+
+// The reward's terms, against a value worked by hand, and each weight moving it the right way.
+TEST(Reward, TermsAndWeights) {
+  RewardWeights w;
+  RewardInputs in;
+  in.l = -0.4;
+  in.l_dot = 0.5;
+  in.l_ddot = -2.0;
+  in.dtheta = 0.1;
+  in.ds = 1.0;
+  in.v_ref = 10.0;
+  in.dt = 0.1;
+  in.steer_rate = -0.2;
+  in.lat_jerk = 4.0;
+  // -1(0.4) - 0.2(0.5) - 0.05(2) - 0.5(0.1) + 0.5(1.0) - 0.1(0.2) - 0.005(4) = -0.19
+  EXPECT_NEAR(Reward(w, in), -0.4 - 0.1 - 0.1 - 0.05 + 0.5 - 0.02 - 0.02, 1e-12);
+  RewardInputs crash = in;
+  crash.collision = true;
+  EXPECT_NEAR(Reward(w, crash), Reward(w, in) - w.collision, 1e-12);
+  crash.off_road = true;
+  EXPECT_NEAR(Reward(w, crash), Reward(w, in) - w.collision - w.off_road, 1e-12);
+  // Progress is capped at 1.5 steps' worth and may go negative (backwards), down to -1.
+  RewardInputs fast = in, back = in;
+  fast.ds = 10.0;
+  back.ds = -10.0;
+  EXPECT_NEAR(Reward(w, fast) - Reward(w, in), w.progress * 0.5, 1e-12);
+  EXPECT_NEAR(Reward(w, back) - Reward(w, in), -w.progress * 2.0, 1e-12);
+  // Each weight scales its own term only: zero weights, zero reward.
+  RewardWeights none{0, 0, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(Reward(none, crash), 0.0);
+  RewardWeights lateral = none;
+  lateral.l = 3.0;
+  EXPECT_NEAR(Reward(lateral, in), -1.2, 1e-12);
 }
 
 TEST(SpeedProfile, RespectsLateralAccelerationAndBrakesAhead) {
