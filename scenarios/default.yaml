@@ -2,6 +2,7 @@
 net: ../networks/s_curve/s_curve.net.xml
 routes: [s_curve.rou.xml]
 ego:
+  plant: dynamic        # saturating tyres; the bundled policies are trained on it
   route: [e1, e2, e3, e4]
   lane: 0
   depart_pos: 40.0      # m along e1 (front bumper)

@@ -2,6 +2,7 @@
 net: ../networks/geo_road/geo_road.net.xml
 routes: [geo_road.rou.xml]
 ego:
+  plant: dynamic        # saturating tyres; the bundled policies are trained on it
   route: [e1, e2]
   depart_pos: 20.0
   speed: 14.0

@@ -2,6 +2,7 @@
 net: ../networks/overpass/overpass.net.xml
 routes: [overpass.rou.xml]
 ego:
+  plant: dynamic        # saturating tyres; the bundled policies are trained on it
   route: [e1, e2, e3, e4, e5]
   depart_pos: 20.0
   speed: 12.0

@@ -2,6 +2,10 @@
 algorithm: td3
 scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml]
 eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml]
+# Never trained, tuned or selected on (train refuses a net shared between the splits): the README's results.
+test_scenarios: [../../scenarios/mountain.yaml, ../../scenarios/overpass.yaml, ../../scenarios/corpus/acosta.yaml,
+                 ../../scenarios/corpus/pasubio.yaml, ../../scenarios/corpus/joined.yaml, ../../scenarios/corpus/osm_town.yaml]
+plant: dynamic
 steps: 600000
 seed: 1
 checkpoint_every: 20000

@@ -25,7 +25,10 @@ while True:
 print(f"random: {steps} steps, return {total:.1f}, ended by {info['reason']}, "
       f"lateral rmse {info['episode']['lateral_rmse_m']:.3f} m")
 
-# A classic controller on the tracking state; a Command (steer, accel) drives the ego directly.
+# A classic controller on the tracking state; a Command (steer, accel) drives the ego directly. On the
+# kinematic plant, the model MPC predicts with (the bundled scenarios' dynamic plant understeers).
+env.close()
+env = frenettrack.Env(scenario, seed=1, plant="kinematic")
 mpc = frenettrack.controllers.make("mpc", scenario=scenario)
 mpc.reset()
 obs, info = env.reset(seed=1)

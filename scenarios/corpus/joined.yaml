@@ -3,6 +3,7 @@
 # speed benchmark's large net (`frenettrack bench cosim scenarios/corpus/joined.yaml --traffic 0,100,1000,5000`).
 net: /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/joined/joined_buslanes.net.xml
 ego:
+  plant: dynamic        # saturating tyres; the bundled policies are trained on it
   route: {random: {min_length: 500}}
   speed: 10
 traffic: {density: 2}

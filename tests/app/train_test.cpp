@@ -259,7 +259,7 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
   ASSERT_FALSE(base.empty());
   EXPECT_EQ(base, again);
   EXPECT_NE(train("reward", Config(1000, "reward: {lateral: 5, progress: 0}\n")), base);
-  EXPECT_NE(train("dynamic", Config(1000, "plant: dynamic\n")), base);
+  EXPECT_NE(train("kinematic", Config(1000, "plant: kinematic\n")), base);  // default.yaml's plant is dynamic
   EXPECT_NE(train("sgd", DdpgKeys(", optimizer: sgd, momentum: 0.5")), base);
   EXPECT_NE(train("ou", DdpgKeys(", noise: ou, ou_theta: 0.3")), base);
   EXPECT_NE(train("twin", DdpgKeys(", twin_critics: true, policy_delay: 2, target_noise: 0.2")), base);

@@ -88,8 +88,9 @@ def test_seeds_follow_on_without_a_seed(make_env):
 
 
 def test_route_end_and_time_limit_truncate(make_env, tmp_path):
-    # Neither is a terminal state: the observation does not see the road's end coming.
-    env = make_env()
+    # Neither is a terminal state: the observation does not see the road's end coming. The hand-made
+    # residual below holds the road on the kinematic plant (on the dynamic one it understeers off it).
+    env = make_env(plant="kinematic")
     steps = drive(env, env.reset(seed=1)[0], track)
     _, _, terminated, truncated, info = steps[-1]
     assert truncated and not terminated and info["reason"] == "route end"

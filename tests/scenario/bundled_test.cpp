@@ -12,11 +12,13 @@ namespace {
 
 class BundledScenario : public ::testing::TestWithParam<std::string> {};
 
+// With the kinematic plant, MPC's own model: what is checked is the scenario and the co-simulation (on the
+// dynamic plant MPC's model misses the understeer and the offsets grow; eval measures that).
 TEST_P(BundledScenario, RunsToTheRouteEndWithoutIncident) {
   TempDir dir;
   const auto json = dir.path() / "m.json";
   const CommandResult r = RunFrenettrack("run " + (SourceDir() / "scenarios" / (GetParam() + ".yaml")).string() +
-                                         " --controller mpc --json " + json.string());
+                                         " --controller mpc --plant kinematic --json " + json.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(json);
   const nlohmann::json m = nlohmann::json::parse(in);

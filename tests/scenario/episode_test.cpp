@@ -45,7 +45,9 @@ class Reckless : public Controller {
 TEST(Episode, EgoFollowsItsRouteThroughJunctions) {
   const Scenario s = Bundled("urban.yaml");
   auto session = CreateSession(Backend::kLibsumo);
-  Episode episode(*session, s, EpisodeOptions{});
+  EpisodeOptions kinematic;  // pure pursuit's own model: the route and the junctions are what is tested
+  kinematic.plant = VehicleModel::Kind::kKinematic;
+  Episode episode(*session, s, kinematic);
   auto controller = Classic("pure_pursuit", s);
   EpisodeStep step = episode.Reset(s.seed);
   std::vector<std::string> edges_seen;
