@@ -3,6 +3,7 @@
 #include <map>
 
 #include "plugin/app/bench.h"
+#include "plugin/app/gain_search.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/offline_run.h"
 #include "policy/common/errors.h"
@@ -96,28 +97,8 @@ nlohmann::json Tune(const ReferenceLine& line, const std::vector<std::string>& c
     if (start_it == kStart.end()) throw InputError("bench track --tune: '" + name + "' is not a classic controller");
     std::map<std::string, double> gains = start_it->second;
     const double start = Objective(line, name, gains, kind, dt);
-    double best = start;
-    // Coordinate search in log space with a shrinking factor: deterministic and reproducible.
-    for (const double factor : {4.0, 2.0, 1.4, 1.15}) {
-      for (int round = 0; round < 3; ++round) {
-        bool improved = false;
-        for (auto& [key, value] : gains) {
-          for (const double f : {factor, 1.0 / factor}) {
-            auto trial = gains;
-            trial[key] = value * f;
-            // The MPC's horizon sets its cost (N^3): keep it within what runs in real time at 20 Hz.
-            if (key == "horizon" && (trial[key] > 3.0 || trial[key] < 0.5)) continue;
-            const double obj = Objective(line, name, trial, kind, dt);
-            if (obj < best * (1.0 - 1e-3)) {
-              best = obj;
-              gains = trial;
-              improved = true;
-            }
-          }
-        }
-        if (!improved) break;
-      }
-    }
+    const double best = CoordinateSearch(&gains, {4.0, 2.0, 1.4, 1.15}, 3,
+                                         [&](const Gains& g) { return Objective(line, name, g, kind, dt); });
     std::printf("%s: objective %.4f m (textbook start %.4f m):", name.c_str(), best, start);
     nlohmann::json g;
     for (const auto& [key, value] : gains) {

@@ -11,6 +11,7 @@
 
 #include "plugin/app/commands.h"
 #include "plugin/app/controller_choice.h"
+#include "plugin/app/gain_search.h"
 #include "plugin/scenario/episode.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
@@ -62,7 +63,7 @@ double Objective(Split& split, const std::string& name, const std::map<std::stri
   return sum / n;
 }
 
-std::map<std::string, double> DefaultGains(const std::string& name) {
+Gains DefaultGains(const std::string& name) {
   auto c = MakeClassicController(name, ControllerConfig{}, {});
   std::map<std::string, double> out;
   for (const GainRef& g : c->Gains()) out[g.name] = *g.value;
@@ -70,35 +71,21 @@ std::map<std::string, double> DefaultGains(const std::string& name) {
 }
 
 nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation, const std::vector<double>& speeds) {
-  std::map<std::string, double> gains = DefaultGains(name);
-  const std::map<std::string, double> defaults = gains;
-  double best = Objective(train, name, gains, speeds);
-  std::vector<std::pair<std::map<std::string, double>, double>> candidates{{gains, best}};
-  int trials = 1;
-  // Coordinate search in log space with a shrinking factor: deterministic and reproducible.
-  for (const double factor : {2.0, 1.4, 1.15}) {
-    for (int round = 0; round < 2; ++round) {
-      bool improved = false;
-      for (auto& [key, value] : gains) {
-        for (const double f : {factor, 1.0 / factor}) {
-          auto trial = gains;
-          trial[key] = value * f;
-          // The MPC's horizon sets its cost (N^3): keep it within what runs in real time.
-          if (key == "horizon" && (trial[key] > 3.0 || trial[key] < 0.5)) continue;
-          const double obj = Objective(train, name, trial, speeds);
-          ++trials;
-          if (obj < best * (1.0 - 1e-3)) {
-            best = obj;
-            gains = trial;
-            improved = true;
-            candidates.emplace_back(gains, best);
-            std::fprintf(stderr, "tune       %s: trial %d, training objective %.4f m\n", name.c_str(), trials, best);
-          }
-        }
-      }
-      if (!improved) break;
-    }
-  }
+  Gains gains = DefaultGains(name);
+  const Gains defaults = gains;
+  std::vector<std::pair<Gains, double>> candidates;
+  int trials = 0;
+  const auto objective = [&](const Gains& g) {
+    const double obj = Objective(train, name, g, speeds);
+    if (candidates.empty()) candidates.emplace_back(g, obj);  // the defaults: the first candidate
+    return obj;
+  };
+  CoordinateSearch(&gains, {2.0, 1.4, 1.15}, 2, objective,
+                   [&](const Gains& g, double obj, int trial) {
+                     candidates.emplace_back(g, obj);
+                     std::fprintf(stderr, "tune       %s: trial %d, training objective %.4f m\n", name.c_str(), trial, obj);
+                   },
+                   &trials);
   // Chosen on validation: the search's path, each point judged on scenarios it never saw.
   size_t chosen = 0;
   double chosen_val = INFINITY, default_val = NAN;
