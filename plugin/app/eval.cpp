@@ -292,7 +292,7 @@ void WritePlots(const std::filesystem::path& dir, const EvalOptions& o, EvalResu
     if (!curve.points.empty()) curves.push_back(curve);
   }
   if (!curves.empty()) {
-    PlotLines(dir / "training_curves.png", "Held-out lateral RMSE during training", "environment steps",
+    PlotLines(dir / "training_curves.png", "Validation lateral RMSE during training (the checkpoint choice)", "environment steps",
               "lateral RMSE (m)", curves);
     ++written;
   }
