@@ -204,17 +204,30 @@ TrainConfig LoadConfig(const std::string& path) {
   return c;
 }
 
-double ReadBestRmse(const std::filesystem::path& state) {
+// What state.json says: the best evaluation so far and the plant trained on ("" when it does not say).
+struct SavedState {
+  double best_rmse = INFINITY;
+  std::string plant;
+};
+
+SavedState ReadState(const std::filesystem::path& state) {
   std::ifstream in(state);
-  if (!in) return INFINITY;
+  if (!in) return {};
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
+    SavedState out;
     const auto it = j.find("best_eval_lateral_rmse_m");
-    return it != j.end() && it->is_number() ? it->get<double>() : INFINITY;
+    if (it != j.end() && it->is_number()) out.best_rmse = it->get<double>();
+    const auto p = j.find("plant");
+    if (p != j.end() && p->is_string()) out.plant = p->get<std::string>();
+    return out;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(state.string() + ": not a training state file (" + e.what() + ")");
   }
 }
+
+// The plant a training drives, as state.json records it: "scenario" = each scenario's ego.plant.
+std::string PlantKey(const std::optional<VehicleModel::Kind>& plant) { return plant ? PlantName(*plant) : "scenario"; }
 
 // The log's header and its rows up to `steps` (the checkpoint's), or `fresh` when there is no log.
 std::string LogUpTo(const std::filesystem::path& log, long long steps, const std::string& fresh) {
@@ -332,12 +345,18 @@ class Learner {
   Session& session() { return *session_; }
 
   void Resume() {
+    // Another plant would continue a different training under the same name.
+    const SavedState saved = ReadState(State());
+    if (!saved.plant.empty() && saved.plant != PlantKey(cfg_.plant)) {
+      throw InputError(out_.string() + ": trained on the " + saved.plant + " plant, and this run asks for " +
+                       PlantKey(cfg_.plant) + " (the config's plant or --plant); resume with the same one");
+    }
     // The checkpoint is the commit point (written last): the log may hold rows past it, which the
     // resumed run will write again, and a killed write may have left a temporary file.
     for (const auto& f : {Ckpt(), Best(), State(), Log()}) RemoveAtomicLeftovers(f);
     if (ppo_) ppo_->Load(Ckpt());
     else ddpg_->Load(Ckpt());
-    best_rmse_ = ReadBestRmse(State());
+    best_rmse_ = saved.best_rmse;
     csv_ = LogUpTo(Log(), steps(), csv_);
     std::fprintf(stderr, "train      resuming %s at step %lld\n", out_.c_str(), steps());
   }
@@ -436,8 +455,10 @@ class Learner {
   }
 
   void SaveState() {
-    WriteFileAtomic(State(), nlohmann::json{{"steps", steps()}, {"best_eval_lateral_rmse_m",
-                                            std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()}}
+    WriteFileAtomic(State(), nlohmann::json{{"steps", steps()},
+                                            {"best_eval_lateral_rmse_m",
+                                             std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()},
+                                            {"plant", PlantKey(cfg_.plant)}}
                                  .dump(2) + "\n");
   }
 

@@ -304,6 +304,25 @@ TEST(Train, BadConfigsAreClearErrors) {
   EXPECT_EQ(RunFrenettrack("train " + dir.Write("ok.yaml", Config(100)).string() + " --out " + out + " --resume").exit_code, 2);
 }
 
+// A resume drives the plant the training started on: another one is refused, naming both, and the
+// folder is left as it was.
+TEST(Train, ResumeWithAnotherPlantIsRefused) {
+  TempDir dir;
+  const auto cfg = dir.Write("t.yaml", Config(1000, "plant: dynamic\n"));
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(RunFrenettrack("train " + cfg.string() + " --out " + out.string()).exit_code, 0);
+  const std::string before = ReadFile(out / "checkpoint.ckpt");
+  const auto more = dir.Write("more.yaml", Config(2000, "plant: dynamic\n"));
+  const CommandResult r = RunFrenettrack("train " + more.string() + " --out " + out.string() + " --resume --plant kinematic");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(LineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("trained on the dynamic plant, and this run asks for kinematic"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadFile(out / "checkpoint.ckpt"), before);
+  // The same plant resumes.
+  EXPECT_EQ(RunFrenettrack("train " + more.string() + " --out " + out.string() + " --resume").exit_code, 0);
+  EXPECT_NE(ReadFile(out / "checkpoint.ckpt"), before);
+}
+
 }  // namespace
 }  // namespace ft::test
 
