@@ -48,10 +48,8 @@ std::string PolicyFor(const std::string& controller, const std::vector<std::stri
 // Why a run did not complete, from how its episode ended: "" for a completed run.
 std::string FailureCause(const RunOutcome& r) {
   if (r.metrics.completed) return "";
-  if (r.reason == "off road") return "off road";
-  if (r.reason == "collision") return "collision";
   if (r.reason == "insertion collision") return "insertion";
-  return r.reason;  // "time limit" (stuck or too slow), "ego removed" (by SUMO)
+  return r.reason;  // "off road", "collision", "time limit" (stuck or too slow), "ego removed" (by SUMO)
 }
 
 // The causes every table, CSV and JSON names, in this order (others, rarer, follow).
@@ -61,7 +59,7 @@ struct Cell {
   std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
   std::map<std::string, int> failures;  ///< cause -> runs
   int runs = 0;
-  long off_lane = 0, collisions = 0;
+  long collisions = 0;
   int failed() const {
     int n = 0;
     for (const auto& [cause, k] : failures) n += k;
@@ -74,17 +72,18 @@ struct Condition {
   bool first = false;  ///< the scenario's first condition (its figures)
 };
 
-struct RowKey {
+// One scenario under one condition: its label in the table and each controller's cell.
+struct Row {
+  std::string label;  ///< "scenario | plant | speed | lag/delay"
   std::string scenario, plant;
   Condition c;
+  std::map<std::string, Cell> cells;  ///< controller -> cell
 };
 
 // What the runs leave for the table, the JSON and the figures.
 struct EvalResults {
   nlohmann::json runs = nlohmann::json::array();
-  std::map<std::string, std::map<std::string, Cell>> table;  // row (scenario, condition) -> controller -> cell
-  std::vector<std::string> row_order;
-  std::map<std::string, RowKey> rows;
+  std::vector<Row> rows;  // in the order they ran
   // For the figures: seed 1 of the first condition of each scenario, per controller.
   std::map<std::string, std::vector<PlotSeries>> paths, errors;
   std::map<std::string, std::vector<std::pair<double, double>>> references;
@@ -112,11 +111,11 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
   eo.delay = c.delay;
   if (o.plant != "scenario") eo.plant = ParsePlant(o.plant);
   Episode episode(session, s, eo);
-  char row[256];
-  std::snprintf(row, sizeof row, "%s | %s | %.1f | %.2f/%.2f", s.file.stem().c_str(), PlantName(episode.plant()), c.speed,
-                c.lag, c.delay);
-  out->row_order.push_back(row);
-  out->rows[row] = RowKey{s.file.stem().string(), PlantName(episode.plant()), c};
+  char label[256];
+  std::snprintf(label, sizeof label, "%s | %s | %.1f | %.2f/%.2f", s.file.stem().c_str(), PlantName(episode.plant()),
+                c.speed, c.lag, c.delay);
+  out->rows.push_back(Row{label, s.file.stem().string(), PlantName(episode.plant()), c, {}});
+  Row& row = out->rows.back();
   const std::string key = s.file.stem().string();
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
@@ -126,7 +125,7 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
       const std::string log = TrainingLogOf(policy);
       if (!log.empty()) out->logs[name] = log;
     }
-    Cell& cell = out->table[row][name];
+    Cell& cell = row.cells[name];
     for (int seed = 1; seed <= o.seeds; ++seed) {
       PlotSeries path{name, {}}, error{name, {}};
       const bool keep = !o.plots.empty() && seed == 1 && c.first;
@@ -155,7 +154,6 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
       ++cell.runs;
       if (cause.empty()) cell.rmse.push_back(r.metrics.lateral_rmse_m);
       else ++cell.failures[cause];
-      cell.off_lane += r.metrics.off_lane_steps;
       cell.collisions += r.metrics.collisions;
     }
   }
@@ -198,9 +196,9 @@ void PrintTable(const EvalOptions& o, const EvalResults& r) {
   std::printf("\n|---|---|---|---|");
   for (size_t i = 0; i < o.controllers.size(); ++i) std::printf("---|");
   std::printf("\n");
-  for (const std::string& row : r.row_order) {
-    std::printf("| %s |", row.c_str());
-    for (const std::string& c : o.controllers) std::printf(" %s |", CellText(r.table.at(row).at(c)).c_str());
+  for (const Row& row : r.rows) {
+    std::printf("| %s |", row.label.c_str());
+    for (const std::string& c : o.controllers) std::printf(" %s |", CellText(row.cells.at(c)).c_str());
     std::printf("\n");
   }
 }
@@ -221,10 +219,9 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
     std::snprintf(b, sizeof b, "%.6g", x);
     return std::string(b);
   };
-  for (const std::string& row : r.row_order) {
-    const RowKey& k = r.rows.at(row);
+  for (const Row& k : r.rows) {
     for (const std::string& name : o.controllers) {
-      const Cell& cell = r.table.at(row).at(name);
+      const Cell& cell = k.cells.at(name);
       const MeanCi s = MeanWithCi95(cell.rmse);
       const auto [lo, hi] = cell.rmse.empty() ? std::pair<double, double>{NAN, NAN}
                                                : std::pair<double, double>{*std::min_element(cell.rmse.begin(), cell.rmse.end()),
@@ -263,11 +260,10 @@ PlotSeries TrainingCurve(const std::string& name, const std::string& file) {
 void WritePlots(const std::filesystem::path& dir, const EvalOptions& o, EvalResults& r) {
   int written = 0;
   // A box plot per condition: each controller's RMSE over its completed runs.
-  for (const std::string& row : r.row_order) {
-    const RowKey& k = r.rows.at(row);
+  for (const Row& k : r.rows) {
     std::vector<BoxGroup> groups;
     for (const std::string& name : o.controllers) {
-      const Cell& cell = r.table.at(row).at(name);
+      const Cell& cell = k.cells.at(name);
       groups.push_back({name + (cell.failed() ? " (" + std::to_string(cell.failed()) + " failed)" : ""), cell.rmse});
     }
     char file[256], title[256];
