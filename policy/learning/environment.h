@@ -16,19 +16,6 @@ struct EnvStep {
   bool truncated = false;
 };
 
-/// The episode a training loop is in the middle of, carried from one call to the next so that episodes
-/// are not cut at every round. Cut() makes the next call start a fresh one; the training cuts only where
-/// its schedule says (checkpoints, evaluations), so a resume from a checkpoint repeats the same episodes.
-struct EpisodeCursor {
-  bool running = false;
-  Eigen::VectorXd obs;  ///< the observation the next step acts on
-  double ret = 0.0;     ///< the episode's return so far
-  void Cut() {
-    running = false;
-    ret = 0.0;
-  }
-};
-
 class Environment {
  public:
   virtual ~Environment() = default;
@@ -36,6 +23,37 @@ class Environment {
   virtual int act_dim() const = 0;
   virtual Eigen::VectorXd Reset(std::uint64_t seed) = 0;
   virtual EnvStep Step(const Eigen::VectorXf& action) = 0;
+};
+
+/// The episode a training loop is in the middle of, carried from one call to the next so that episodes
+/// are not cut at every round. Cut() makes the next call start a fresh one; the training cuts only where
+/// its schedule says (checkpoints, evaluations), so a resume from a checkpoint repeats the same episodes.
+struct EpisodeCursor {
+  bool running = false;
+  Eigen::VectorXd obs;  ///< the observation the next step acts on
+  double ret = 0.0;     ///< the episode's return so far
+
+  /// Starts a fresh episode seeded `seed` unless one is running; true when it started one.
+  bool Begin(Environment& env, std::uint64_t seed) {
+    if (running) return false;
+    obs = env.Reset(seed);
+    ret = 0.0;
+    running = true;
+    return true;
+  }
+  /// Takes a step's outcome; when it ended the episode, sets *episode_return, cuts, and returns true.
+  bool Advance(const EnvStep& step, double* episode_return) {
+    ret += step.reward;
+    obs = step.obs;
+    if (!step.terminated && !step.truncated) return false;
+    *episode_return = ret;
+    Cut();
+    return true;
+  }
+  void Cut() {
+    running = false;
+    ret = 0.0;
+  }
 };
 
 /// A synthetic lane-keeping task without SUMO: a point mass at lateral offset y with lateral speed v,

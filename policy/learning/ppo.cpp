@@ -140,11 +140,7 @@ PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64
   r.next_values.resize(static_cast<size_t>(T));
   const Eigen::VectorXf std_dev = log_std_.array().exp();
   for (int t = 0; t < T; ++t) {
-    if (!c.running) {
-      c.obs = env.Reset(seed + *episodes);
-      c.ret = 0.0;
-      c.running = true;
-    }
+    c.Begin(env, seed + *episodes);
     r.obs[static_cast<size_t>(t)] = c.obs;
     Eigen::MatrixXf x(obs_dim_, 1);
     norm_.Apply(c.obs, x.data());
@@ -163,16 +159,14 @@ PpoRollout Ppo::Collect(Environment& env, std::uint64_t seed, int T, std::uint64
     r.rewards[static_cast<size_t>(t)] = s.reward;
     r.terminated[static_cast<size_t>(t)] = s.terminated;
     r.ended[static_cast<size_t>(t)] = s.terminated || s.truncated || t + 1 == T;
-    c.ret += s.reward;
     ++steps_;
     // The value after this step: of the real next observation (also when truncated).
     r.next_values[static_cast<size_t>(t)] = s.terminated ? 0.0 : Value(s.obs);
-    c.obs = s.obs;
-    if (s.terminated || s.truncated) {
-      r.returns += c.ret;
+    double episode_return = 0.0;
+    if (c.Advance(s, &episode_return)) {
+      r.returns += episode_return;
       ++r.finished;
       ++*episodes;
-      c.Cut();
     }
   }
   return r;

@@ -17,23 +17,12 @@ LoopStats Explore(Ddpg& agent, Environment& env, long long steps, EpisodeCursor*
   EpisodeCursor local;
   EpisodeCursor& c = cursor ? *cursor : local;
   for (long long k = 0; k < steps; ++k) {
-    if (!c.running) {
-      c.obs = env.Reset(episode_seed(k));
-      c.ret = 0.0;
-      c.running = true;
-      agent.ResetNoise();
-    }
+    if (c.Begin(env, episode_seed(k))) agent.ResetNoise();
     const Eigen::VectorXf a = agent.Act(c.obs, true);
     const EnvStep s = env.Step(a);
     on_step(c.obs, a, s);
-    c.ret += s.reward;
     ++stats.steps;
-    c.obs = s.obs;
-    if (s.terminated || s.truncated) {
-      ++stats.episodes;
-      stats.last_return = c.ret;
-      c.Cut();
-    }
+    if (c.Advance(s, &stats.last_return)) ++stats.episodes;
   }
   return stats;
 }
