@@ -106,20 +106,17 @@ TrainConfig LoadConfig(const std::string& path) {
   c.test_scenarios = scenarios("test_scenarios");
   // The protocol: no net in two of the splits, so selection never sees a test net and training never
   // sees what it is selected or tested on.
-  const auto nets = [](const std::vector<Scenario>& list) {
-    std::map<std::string, std::string> out;  // net -> the scenario naming it
-    for (const Scenario& s : list) out.emplace(std::filesystem::weakly_canonical(s.net).string(), s.file.string());
-    return out;
-  };
-  const std::pair<const char*, const std::vector<Scenario>*> splits[] = {
-      {"scenarios", &c.scenarios}, {"eval_scenarios", &c.eval_scenarios}, {"test_scenarios", &c.test_scenarios}};
-  for (size_t a = 0; a < 3; ++a) {
-    for (size_t b = a + 1; b < 3; ++b) {
-      const auto in_a = nets(*splits[a].second);
-      for (const auto& [net, file] : nets(*splits[b].second)) {
-        if (in_a.count(net)) {
-          throw InputError(top.Where(splits[b].first) + ": " + file + " drives on " + net + ", a net of " +
-                           splits[a].first + " too (" + in_a.at(net) + "); expected the splits to share no net");
+  const char* const keys[] = {"scenarios", "eval_scenarios", "test_scenarios"};
+  std::map<std::string, std::string> nets[3];  // per split: net -> the scenario naming it
+  for (const auto& [i, list] : {std::pair{0, &c.scenarios}, std::pair{1, &c.eval_scenarios}, std::pair{2, &c.test_scenarios}}) {
+    for (const Scenario& s : *list) nets[i].emplace(std::filesystem::weakly_canonical(s.net).string(), s.file.string());
+  }
+  for (int a = 0; a < 3; ++a) {
+    for (int b = a + 1; b < 3; ++b) {
+      for (const auto& [net, file] : nets[b]) {
+        if (const auto it = nets[a].find(net); it != nets[a].end()) {
+          throw InputError(top.Where(keys[b]) + ": " + file + " drives on " + net + ", a net of " + keys[a] + " too (" +
+                           it->second + "); expected the splits to share no net");
         }
       }
     }
@@ -128,10 +125,7 @@ TrainConfig LoadConfig(const std::string& path) {
   c.checkpoint_every = top.Integer("checkpoint_every", 100, 100000000).value_or(c.checkpoint_every);
   c.eval_every = top.Integer("eval_every", 100, 100000000).value_or(c.eval_every);
   c.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
-  if (auto plant = top.String("plant")) {
-    c.plant = ParsePlant(*plant);
-    if (!c.plant) throw InputError(top.Where("plant") + ": expected kinematic or dynamic, got '" + *plant + "'");
-  }
+  c.plant = ReadPlant(top);
   if (auto r = top.Map("randomize")) {
     c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
     c.randomisation.lag = Range(*r, "lag", 0.0, 5.0);

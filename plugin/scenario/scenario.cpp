@@ -62,11 +62,7 @@ void ReadEgo(YamlMap& m, const std::filesystem::path& scenario_file, EgoSpec* eg
   ego->depart_pos = m.Number("depart_pos", 0.0, kInf).value_or(0.0);
   ego->speed = m.Number("speed", 0.0, 70.0).value_or(ego->speed);
   if (auto vehicle = m.Map("vehicle")) ReadVehicle(*vehicle, &ego->vehicle);
-  if (auto plant = m.String("plant")) {
-    const auto kind = ParsePlant(*plant);
-    if (!kind) throw InputError(m.Where("plant") + ": expected kinematic or dynamic, got '" + *plant + "'");
-    ego->plant = *kind;
-  }
+  ego->plant = ReadPlant(m).value_or(ego->plant);
   if (auto actuator = m.Map("actuator")) {
     ego->actuator.lag = actuator->Number("lag", 0.0, 5.0).value_or(ego->actuator.lag);
     ego->actuator.delay = actuator->Number("delay", 0.0, 5.0).value_or(ego->actuator.delay);
@@ -169,6 +165,14 @@ void ResolveEgo(Scenario* s, const NetFile& net_file, bool depart_pos_given, con
 }
 
 }  // namespace
+
+std::optional<VehicleModel::Kind> ReadPlant(YamlMap& m) {
+  const auto name = m.String("plant");
+  if (!name) return std::nullopt;
+  const auto kind = ParsePlant(*name);
+  if (!kind) throw InputError(m.Where("plant") + ": expected kinematic or dynamic, got '" + *name + "'");
+  return kind;
+}
 
 bool IsReservedSumoOption(const std::string& arg) {
   static const char* const kReserved[] = {

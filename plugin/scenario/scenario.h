@@ -73,4 +73,9 @@ struct Scenario {
 /// SUMO options a scenario's `sumo_args` may not set, because FrenetTrack sets them itself.
 bool IsReservedSumoOption(const std::string& arg);
 
+class YamlMap;
+/// The `plant` key of a scenario's ego or a training config: nullopt when absent.
+/// @throws InputError naming the key unless it is kinematic or dynamic.
+std::optional<VehicleModel::Kind> ReadPlant(YamlMap& m);
+
 }  // namespace ft
