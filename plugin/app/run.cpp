@@ -48,6 +48,7 @@ struct RunSetup {
   std::string controller;
   EpisodeOptions episode;
   SessionOptions session;
+  GainTable gains;  ///< --gains, read once for every ego
 };
 
 long WarningTotal(const std::map<std::string, long>& kinds) {
@@ -92,7 +93,7 @@ std::string SumoLogFile(const RunOptions& o) {
 
 RunSetup Setup(const RunOptions& o) {
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
-  RunSetup r{Scenario::Load(path), 0, "", {}, {}};
+  RunSetup r{Scenario::Load(path), 0, "", {}, {}, o.gains.empty() ? GainTable{} : LoadGainFile(o.gains)};
   r.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : r.scenario.seed;
   if (o.speed >= 0) r.episode.speed = o.speed;
   if (o.lag >= 0) r.episode.lag = o.lag;
@@ -111,9 +112,7 @@ RunSetup Setup(const RunOptions& o) {
 
 // The controller assumes the scenario's actuator; --lag/--delay change only the plant (a mismatch).
 std::unique_ptr<Controller> MakeController(const RunOptions& o, const RunSetup& r, const EgoSpec& ego) {
-  if (o.gains.empty()) return MakeNamedController(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator);
-  return MakeControllerWithGains(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator,
-                                 LoadGainFile(o.gains));
+  return MakeControllerWithGains(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator, r.gains);
 }
 
 // A scenario with several egos: one SUMO, each ego drives its route once with its own controller.

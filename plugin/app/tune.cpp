@@ -115,13 +115,16 @@ nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation,
           {"candidates", candidates.size()}};
 }
 
+bool IsTunable(const std::string& name) { return static_cast<bool>(ControllerRegistry::Global().Get(name).make_tunable); }
+
 int RunTune(const TuneOptions& o, const std::string& command_line) {
-  const std::vector<std::string> names = o.controllers.empty() ? TunableControllerNames() : o.controllers;
   const std::vector<std::string> tunable = TunableControllerNames();
+  const std::vector<std::string> names = o.controllers.empty() ? tunable : o.controllers;
   for (const std::string& n : names) {
-    if (std::find(tunable.begin(), tunable.end(), n) == tunable.end()) {
-      ControllerRegistry::Global().Get(n);  // an unknown name says so, with the known ones
-      throw InputError("--controllers: " + n + " has no tunable gains (tunable: pure_pursuit, stanley, lqr, mpc)");
+    if (!IsTunable(n)) {  // Get, inside, names the known controllers for an unknown one
+      std::string list;
+      for (const std::string& t : tunable) list += (list.empty() ? "" : ", ") + t;
+      throw InputError("--controllers: " + n + " has no tunable gains (tunable: " + list + ")");
     }
   }
   const VehicleModel::Kind plant = *ParsePlant(o.plant);
@@ -156,10 +159,9 @@ GainTable LoadGainFile(const std::string& path) {
   if (!j.is_object() || !j.contains("controllers") || !j["controllers"].is_object()) {
     throw InputError(path + ": controllers: expected an object of controller -> {gains: {...}} (a file from `tune`)");
   }
-  const std::vector<std::string> tunable = TunableControllerNames();
   GainTable table;
   for (const auto& [name, entry] : j["controllers"].items()) {
-    if (std::find(tunable.begin(), tunable.end(), name) == tunable.end()) {
+    if (!ControllerRegistry::Global().Find(name) || !IsTunable(name)) {
       throw InputError(path + ": controllers." + name + ": expected a controller with tunable gains");
     }
     if (!entry.is_object() || !entry.contains("gains") || !entry["gains"].is_object()) {
