@@ -186,7 +186,8 @@ std::unique_ptr<Controller> MakeControllerWithGains(const std::string& name, con
                                                     const std::string& fallback_policy, const VehicleParams& vehicle,
                                                     const ActuatorParams& actuator, const GainTable& table) {
   const auto it = table.find(name);
-  if (it == table.end()) return MakeNamedController(name, policy, fallback_policy, vehicle, actuator);
+  // With a policy too, MakeNamedController refuses it for a classic controller, as without gains.
+  if (it == table.end() || !policy.empty()) return MakeNamedController(name, policy, fallback_policy, vehicle, actuator);
   return MakeClassicController(name, ControllerConfig{vehicle, actuator}, it->second);
 }
 

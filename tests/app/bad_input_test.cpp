@@ -228,6 +228,13 @@ const Case kCases[] = {
      "rec"},
     {"checkpoint: wrong algorithm (PPO policy for DDPG)",
      [](const TempDir& d) { return RunPolicy(d, "ddpg", ReadFile(Policy("ppo_frenet.policy"))); }, "bad.policy", "", "rec"},
+    // With tuned gains too, a classic controller refuses a policy (that path once skipped the check).
+    {"run: policy for a classic controller with --gains",
+     [](const TempDir& d) {
+       return "run --controller lqr --gains " + (SourceDir() / "policy/models/classic_gains.json").string() +
+              " --policy " + Policy("ddpg_frenet.policy") + " --record " + (d.path() / "rec").string();
+     },
+     "--policy", "lqr is a classic controller; it takes no policy", "rec"},
     {"checkpoint: resume from a corrupt training checkpoint",
      [](const TempDir& d) {
        std::filesystem::create_directories(d.path() / "run");
