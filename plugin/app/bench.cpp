@@ -20,6 +20,7 @@ struct BenchArgs {
   BenchTrackOptions track;  ///< also cosim's --controllers
   BenchDdpgOptions ddpg;
   BenchSoakOptions soak;
+  BenchTrainOptions train;
   std::string python;
   std::vector<long> traffic;
   std::vector<int> egos;
@@ -33,7 +34,8 @@ void CheckOwnOptions(const CLI::App& cmd, const std::string& kind) {
                  "--vehicle-model", "--dt", "--gains", "--tune"}},
       {"cosim", {"--controllers", "--python", "--traffic", "--egos"}},
       {"ddpg", {"--hidden", "--batch", "--obs", "--act", "--torch"}},
-      {"soak", {"--episodes", "--backend", "--egos", "--max-growth-mb"}}};
+      {"soak", {"--episodes", "--backend", "--egos", "--max-growth-mb"}},
+      {"train", {"--egos", "--steps", "--speed", "--train-every", "--torch"}}};
   const auto& mine = own.at(kind);
   for (const CLI::Option* opt : cmd.get_options()) {
     const std::string name = opt->get_name();
@@ -77,6 +79,15 @@ int RunBench(BenchArgs* a) {
     result = BenchSoak(a->soak, &within);
     if (!a->json.empty()) WriteFileAtomic(a->json, result.dump(2) + "\n");
     return within ? kExitOk : kExitFailedCriteria;
+  } else if (a->kind == "train") {
+    if (a->args.size() > 1) throw InputError("bench train: expected one scenario file");
+    BenchTrainOptions& t = a->train;
+    t.scenario = a->args.empty() ? BundledFile("scenarios/mountain.yaml").string() : a->args[0];
+    if (!a->egos.empty()) t.egos = a->egos;
+    if (a->track.speeds.size() > 1) throw InputError("bench train: --speed: expected one speed");
+    if (!a->track.speeds.empty()) t.speed = a->track.speeds[0];
+    t.torch = a->ddpg.torch;
+    result = BenchTrain(t);
   } else if (a->kind == "track") {
     if (!a->args.empty()) throw InputError("bench track: takes no positional arguments");
     result = BenchTrack(a->track);
@@ -91,9 +102,9 @@ int RunBench(BenchArgs* a) {
 
 void AddBenchCommand(CLI::App& app, CommandAction& action) {
   auto a = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Benchmarks: frenet, track, cosim, ddpg, soak");
-  cmd->add_option("kind", a->kind, "frenet, track, cosim, ddpg or soak")->required()
-      ->check(CLI::IsMember({"frenet", "track", "cosim", "ddpg", "soak"}));
+  CLI::App* cmd = app.add_subcommand("bench", "Benchmarks: frenet, track, cosim, ddpg, soak, train");
+  cmd->add_option("kind", a->kind, "frenet, track, cosim, ddpg, soak or train")->required()
+      ->check(CLI::IsMember({"frenet", "track", "cosim", "ddpg", "soak", "train"}));
   cmd->add_option("args", a->args, "Arguments of the benchmark (e.g. the scenario for cosim)");
   cmd->add_option("--json", a->json, "Write the results to this JSON file");
   cmd->add_option("--length", a->frenet.length, "frenet: reference length, m")
@@ -125,13 +136,18 @@ void AddBenchCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--batch", a->ddpg.batch, "ddpg: batch size")->check(CLI::Range(1, 65536));
   cmd->add_option("--obs", a->ddpg.obs, "ddpg: observation size")->check(CLI::Range(1, 4096));
   cmd->add_option("--act", a->ddpg.act, "ddpg: action size")->check(CLI::Range(1, 64));
-  cmd->add_option("--torch", a->ddpg.torch, "ddpg: also time the PyTorch script with this python3");
+  cmd->add_option("--torch", a->ddpg.torch, "ddpg: also time the PyTorch script with this python3; train: also train "
+                                            "with scripts/bench/train_ddpg_torch.py");
+  cmd->add_option("--steps", a->train.steps, "train: step budget of each training (default 20000)")
+      ->check(CLI::Range(2500LL, 100000000LL));
+  cmd->add_option("--train-every", a->train.train_every, "train: one update per this many transitions (default 1)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--python", a->python,
                         "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
   cmd->add_option("--traffic", a->traffic,
                         "cosim: background vehicles per row, comma-separated (e.g. 0,100,1000,5000), replacing the scenario's")
       ->delimiter(',')->check(CLI::Range(0L, 100000L));
-  cmd->add_option("--egos", a->egos, "cosim: egos sharing one SUMO per row, comma-separated (e.g. 1,16); soak: egos in one SUMO, each re-inserted --episodes times")
+  cmd->add_option("--egos", a->egos, "cosim: egos sharing one SUMO per row, comma-separated (e.g. 1,16); soak: egos in one SUMO, each re-inserted --episodes times; train: one training per entry (default 1,16)")
       ->delimiter(',')->check(CLI::Range(1, 256));
   cmd->add_option("--episodes", a->soak.episodes, "soak: episode resets (default 1000)")
       ->check(CLI::Range(200, 1000000));

@@ -66,6 +66,18 @@ struct BenchDdpgOptions {
 /// DDPG gradient updates per second, single thread.
 nlohmann::json BenchDdpg(const BenchDdpgOptions& options);
 
+struct BenchTrainOptions {
+  std::string scenario;
+  std::vector<int> egos = {1, 16};  ///< one training per entry
+  long long steps = 20000;
+  double speed = 15.0;  ///< m/s, fixed
+  int train_every = 1;  ///< one update per this many transitions
+  std::string torch;    ///< a python3 with torch: also train with scripts/bench/train_ddpg_torch.py
+};
+
+/// Training throughput (steps/s) and the RMSE after it, per number of egos: `rows`, one each (and the Python one).
+nlohmann::json BenchTrain(const BenchTrainOptions& options);
+
 }  // namespace ft
 
 namespace ft {

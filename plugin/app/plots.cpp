@@ -71,7 +71,7 @@ void PlotBoxes(const std::filesystem::path& file, const std::string& title, cons
     if (plot.empty()) plot = "set label 'no completed runs' at graph 0.5, 0.5 center\nplot NaN notitle";
     return Labels(title, "", ylabel) + "set style fill solid 0.3 border -1\nset style boxplot outliers pointtype 7\n"
            "set style data boxplot\nset boxwidth 0.5\nset xtics (" + tics + ") rotate by -30\nset xrange [0.3:" +
-           std::to_string(groups.size() + 0.7) + "]\nset yrange [0:*]\n" + plot + "\n";
+           std::to_string(static_cast<double>(groups.size()) + 0.7) + "]\nset yrange [0:*]\n" + plot + "\n";
   });
 }
 

@@ -46,6 +46,7 @@ struct TrainConfig {
   PpoConfig ppo;
   RewardWeights reward;
   std::optional<VehicleModel::Kind> plant;  ///< `plant` (or --plant): else each scenario's ego.plant
+  int egos = 1;  ///< egos exploring at once in one SUMO (off-policy algorithms)
 };
 
 std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, double hi) {
@@ -126,6 +127,11 @@ TrainConfig LoadConfig(const std::string& path) {
   c.eval_every = top.Integer("eval_every", 100, 100000000).value_or(c.eval_every);
   c.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
   c.plant = ReadPlant(top);
+  c.egos = static_cast<int>(top.Integer("egos", 1, 256).value_or(1));
+  if (c.egos > 1 && IsPpo(c.algorithm)) {
+    throw InputError(top.Where("egos") + ": expected 1 for " + c.algorithm +
+                     " (several egos in one SUMO train the off-policy algorithms: ddpg, td3, ddpg_cartesian)");
+  }
   if (auto r = top.Map("randomize")) {
     c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
     c.randomisation.lag = Range(*r, "lag", 0.0, 5.0);
@@ -147,6 +153,7 @@ TrainConfig LoadConfig(const std::string& path) {
     Set(*d, "batch", 1, 65536, &c.ddpg.batch);
     Set(*d, "buffer", 1, 100000000, &c.ddpg.buffer);
     Set(*d, "learning_starts", 1, 100000000, &c.ddpg.learning_starts);
+    Set(*d, "train_every", 1, 1000, &c.ddpg.train_every);
     Set(*d, "noise", &c.ddpg.noise);
     Set(*d, "noise_sigma", 0.0, 2.0, &c.ddpg.noise_sigma);
     Set(*d, "ou_theta", 0.0, 1.0, &c.ddpg.ou_theta);
@@ -267,11 +274,11 @@ constexpr std::uint64_t kNoiseSeedMix = 0x9e3779b97f4a7c15ULL;
 // A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done, cut} (0 steps = stop) and the
 // behaviour state; `share(seed, steps, cursor)` explores this rank's part from the episode in progress
 // (cut first when rank 0 cut its own) and returns it packed for rank 0.
-template <class Agent, class Share>
+template <class Cursor, class Agent, class Share>
 void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, Share share) {
   std::vector<long long> control;
   std::vector<double> behaviour;
-  EpisodeCursor cursor;
+  Cursor cursor;
   for (;;) {
     world.Broadcast(&control);
     if (control.at(0) == 0) break;
@@ -301,7 +308,7 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
     Ppo agent(env.obs_dim(), 1, cfg.ppo);
-    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
+    ServeRounds<EpisodeCursor>(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
       agent.Reseed(seed ^ kNoiseSeedMix);
       std::uint64_t episodes = 0;
       return PackRollout(agent.Collect(env, seed, static_cast<int>(steps), &episodes, cursor));
@@ -310,12 +317,23 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
     DdpgConfig acting = cfg.ddpg;
     acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
     Ddpg agent(env.obs_dim(), 1, acting);
-    ServeRounds(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
-      agent.ReseedNoise(seed ^ kNoiseSeedMix);
-      std::vector<double> packed;
-      CollectOffPolicy(agent, env, steps, seed, &packed, cursor);
-      return packed;
-    });
+    if (cfg.egos > 1) {
+      SumoFleetEnvironment fleet(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward,
+                                 cfg.plant, cfg.egos);
+      ServeRounds<VecCursor>(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, VecCursor* cursor) {
+        agent.ReseedNoise(seed ^ kNoiseSeedMix);
+        std::vector<double> packed;
+        CollectOffPolicyVec(agent, fleet, steps, seed, &packed, cursor);
+        return packed;
+      });
+    } else {
+      ServeRounds<EpisodeCursor>(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
+        agent.ReseedNoise(seed ^ kNoiseSeedMix);
+        std::vector<double> packed;
+        CollectOffPolicy(agent, env, steps, seed, &packed, cursor);
+        return packed;
+      });
+    }
   }
   session->Close();
 }
@@ -331,6 +349,10 @@ class Learner {
       ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
     } else {
       ddpg_ = std::make_unique<Ddpg>(env_.obs_dim(), 1, cfg.ddpg);
+      if (cfg.egos > 1) {
+        fleet_ = std::make_unique<SumoFleetEnvironment>(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward,
+                                                        cfg.plant, cfg.egos);
+      }
     }
   }
 
@@ -383,12 +405,12 @@ class Learner {
       }
       last_return_ = ppo_->Learn(parts);
     } else if (ranks == 1) {
-      const LoopStats own = TrainOffPolicy(*ddpg_, env_, chunk, cfg_.seed, &cursor_);
+      const LoopStats own = OwnShare(chunk);
       if (own.episodes > 0) last_return_ = own.last_return;
     } else {
       StartRound(world_, chunk, steps(), cut_, ddpg_->BehaviourState());
       cut_ = false;
-      const LoopStats own = TrainOffPolicy(*ddpg_, env_, chunk - (ranks - 1) * (chunk / ranks), cfg_.seed, &cursor_);
+      const LoopStats own = OwnShare(chunk - (ranks - 1) * (chunk / ranks));
       if (own.episodes > 0) last_return_ = own.last_return;
       for (int r = 1; r < ranks; ++r) {
         world_.Receive(&packed_, r);
@@ -423,11 +445,12 @@ class Learner {
     return {total / static_cast<double>(list.size()), rmse};
   }
 
-  void LogRow(double wall, double rate, double eval_return, double eval_rmse) {
+  void LogRow(double wall, double rate, double eval_return, double eval_rmse, bool progress) {
     char row[256];
     std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps(), wall, rate, last_return_, eval_return,
                   eval_rmse);
     csv_ += row;
+    if (!progress) return;
     // PPO learns whole rollouts, so its last one may end past cfg.steps: the bar stays full.
     const int filled = std::clamp(static_cast<int>(30.0 * static_cast<double>(steps()) / static_cast<double>(cfg_.steps)), 0, 30);
     const double left = static_cast<double>(std::max(0LL, cfg_.steps - steps()));
@@ -445,7 +468,14 @@ class Learner {
 
   void CutEpisodes() {
     cursor_.Cut();
+    vec_cursor_.Cut();
     cut_ = true;
+  }
+
+  // Rank 0's off-policy share of a round, with one ego or several.
+  LoopStats OwnShare(long long steps) {
+    if (fleet_) return TrainOffPolicyVec(*ddpg_, *fleet_, steps, cfg_.seed, &vec_cursor_);
+    return TrainOffPolicy(*ddpg_, env_, steps, cfg_.seed, &cursor_);
   }
 
   void SaveState() {
@@ -464,7 +494,9 @@ class Learner {
   SumoEnvironment env_;
   std::unique_ptr<Ddpg> ddpg_;
   std::unique_ptr<Ppo> ppo_;
+  std::unique_ptr<SumoFleetEnvironment> fleet_;  // egos > 1
   EpisodeCursor cursor_;  // rank 0's episode in progress
+  VecCursor vec_cursor_;  // or its simulation of several egos
   bool cut_ = true;       // the other ranks end theirs at the next round
   double best_rmse_ = INFINITY;
   double last_return_ = NAN;
@@ -493,7 +525,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
         std::tie(eval_return, eval_rmse) = learner.Evaluate();
         next_eval += cfg.eval_every;
       }
-      learner.LogRow(wall, rate, eval_return, eval_rmse);
+      learner.LogRow(wall, rate, eval_return, eval_rmse, !o.quiet);
       if (learner.steps() >= next_ckpt) {
         learner.Save();
         next_ckpt += cfg.checkpoint_every;
@@ -517,6 +549,11 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   learner.Save();
   learner.session().Close();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.stats) {
+    *o.stats = {learner.steps(), wall, static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9),
+                learner.best_rmse(), g_stop.load()};
+  }
+  if (o.quiet) return kExitOk;
   std::fprintf(stderr, "\n");
   std::printf("train      %s: %lld steps of %s on %lld rank%s%s (%.0f steps/s); best eval lateral RMSE %.4f m\n",
               o.out.c_str(), learner.steps(), cfg.algorithm.c_str(), ranks, ranks == 1 ? "" : "s",
@@ -545,6 +582,12 @@ void CheckTrainConfig(const std::string& path) { (void)LoadConfig(path); }
 TrainConfig LoadConfig(const TrainOptions& o) {
   TrainConfig c = LoadConfig(o.config);
   if (!o.plant.empty()) c.plant = ParsePlant(o.plant);
+  if (o.steps > 0) c.steps = o.steps;
+  if (o.egos > 0) c.egos = o.egos;
+  if (c.egos > 1 && IsPpo(c.algorithm)) {
+    throw InputError("--egos " + std::to_string(c.egos) + ": expected 1 for " + c.algorithm +
+                     " (several egos in one SUMO train the off-policy algorithms: ddpg, td3, ddpg_cartesian)");
+  }
   return c;
 }
 
@@ -590,6 +633,9 @@ void AddTrainCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--plant", train->plant, "What moves the ego: kinematic or dynamic (default: the config's plant, else "
                                            "each scenario's ego.plant)")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  cmd->add_option("--steps", train->steps, "Step budget (default: the config's steps)")->check(CLI::Range(1LL, 100000000LL));
+  cmd->add_option("--egos", train->egos, "Egos exploring at once in one SUMO (default: the config's egos, else 1)")
+      ->check(CLI::Range(1, 256));
   cmd->callback([train, &action] { action = [train] { return RunTrain(*train); }; });
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// `frenettrack train CONFIG.yaml --out DIR [--resume] [--plant kinematic|dynamic]`: trains a learned steering controller over SUMO
+// `frenettrack train CONFIG.yaml --out DIR [--resume] [--plant kinematic|dynamic] [--steps N] [--egos N]`: trains a learned steering controller over SUMO
 // scenarios, in one process or, under mpirun, with rollouts on every rank. DIR gets checkpoint.ckpt
 // (every checkpoint_every steps, atomically, written last: the commit point),
 // best.ckpt (the best evaluation so far: a policy file for `run --policy`; for DDPG/TD3 the actor and
@@ -10,10 +10,22 @@
 
 namespace ft {
 
+/// What a finished training measured (for `bench train`).
+struct TrainStats {
+  long long steps = 0;
+  double wall_s = 0.0, steps_per_s = 0.0;
+  double best_rmse = 0.0;  ///< best validation lateral RMSE, m
+  bool stopped = false;    ///< by a signal, before the budget
+};
+
 struct TrainOptions {
   std::string config, out;
   bool resume = false;
   std::string plant;  ///< "" = the config's `plant`, else each scenario's ego.plant
+  long long steps = 0;  ///< > 0: overrides the config's `steps`
+  int egos = 0;         ///< > 0: overrides the config's `egos`
+  bool quiet = false;   ///< no progress bar and no summary line
+  TrainStats* stats = nullptr;  ///< filled when the training ends (rank 0)
 };
 
 int RunTrain(const TrainOptions& options);

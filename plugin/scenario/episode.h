@@ -83,6 +83,9 @@ class Episode {
   /// After a SUMO step: true once SUMO has inserted the ego, with its first state in `first`.
   bool Inserted(EpisodeStep* first);
   bool pending() const { return pending_; }
+  /// A fresh simulation (a Fleet's Reset): lives are numbered from 1 again, so the SUMO ids, and with them
+  /// SUMO's order of vehicles, depend only on the simulation's own history.
+  void BeginSimulation() { lives_ = 0; }
   /// Takes the ego out of SUMO (after its episode ended, before the next Insert).
   void Remove();
   void Act(const ControlAction& action);

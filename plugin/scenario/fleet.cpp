@@ -1,11 +1,12 @@
 #include "plugin/scenario/fleet.h"
 
+#include <algorithm>
 
 #include "policy/common/errors.h"
 
 namespace ft {
 
-Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options)
+Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options, double max_speed)
     : session_(session), scenario_(scenario), options_(options), net_(NetFile::Load(scenario.net)) {
   if (egos < 0) throw InputError(scenario.file.string() + ": egos: expected at least 1, got " + std::to_string(egos));
   std::vector<EgoSpec> specs = scenario.egos;
@@ -22,7 +23,7 @@ Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const Episode
     egos_.push_back(std::make_unique<Episode>(session_, one, o));
     // One vType per ego for all its lives: its speed factor must cover the ego on any route.
     VehicleTypeSpec type = egos_.back()->EgoType("ft_fleet_type" + std::to_string(i));
-    type.speed_factor = EgoSpeedFactor(net_, options.speed.value_or(specs[i].speed));
+    type.speed_factor = EgoSpeedFactor(net_, std::max(max_speed, options.speed.value_or(specs[i].speed)));
     types_.push_back(type);
   }
 }
@@ -46,7 +47,8 @@ std::vector<FleetObservation> Fleet::Reset(std::uint64_t seed) {
   session_.SetWarningLimit(scenario_.max_sumo_warnings);
   session_.Load(args);
   for (const VehicleTypeSpec& type : types_) session_.AddVehicleType(type);
-  for (size_t i = 0; i < egos_.size(); ++i) egos_[i]->Insert(SeedFor(static_cast<int>(i), 0), types_[i], &routes_);
+  for (auto& e : egos_) e->BeginSimulation();
+  for (size_t i = 0; i < egos_.size(); ++i) Insert(static_cast<int>(i), SeedFor(static_cast<int>(i), 0));
   return Step(std::vector<ControlAction>(egos_.size()));
 }
 
@@ -54,7 +56,13 @@ void Fleet::Reinsert(int i) {
   Episode& e = *egos_[static_cast<size_t>(i)];
   e.Remove();
   if (!reinsert_) return;
-  e.Insert(SeedFor(i, ++lives_[static_cast<size_t>(i)]), types_[static_cast<size_t>(i)], &routes_);
+  Insert(i, SeedFor(i, ++lives_[static_cast<size_t>(i)]));
+}
+
+void Fleet::Insert(int i, std::uint64_t seed) {
+  Episode& e = *egos_[static_cast<size_t>(i)];
+  if (before_insert_) before_insert_(i, seed, e);
+  e.Insert(seed, types_[static_cast<size_t>(i)], &routes_);
 }
 
 bool Fleet::any_active() const {

@@ -5,6 +5,7 @@
 // simulation goes on: no Simulation::load per episode, so SUMO's step is shared by every ego.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -26,8 +27,12 @@ class Fleet {
  public:
   /// `egos` egos of the scenario's `ego:`, or (egos = 0) the scenario's `egos:` (one ego when it has none).
   /// Each life drives the route drawn for its own seed when the route is random; egos on one fixed route
-  /// queue at its start. SUMO starts at Reset().
-  Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options);
+  /// queue at its start. SUMO starts at Reset(). `max_speed` (m/s, 0 = the desired speed) is the fastest
+  /// desired speed a life may be given (before_insert), which the egos' vTypes must allow.
+  Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options, double max_speed = 0.0);
+  /// Called before each life of ego i is inserted with that life's seed: e.g. to set its conditions
+  /// (Episode::SetConditions) for domain randomisation.
+  void set_before_insert(std::function<void(int ego, std::uint64_t seed, Episode& episode)> f) { before_insert_ = std::move(f); }
   /// false: an ego whose episode ended stays out (a `run` drives each ego once).
   void set_reinsert(bool reinsert) { reinsert_ = reinsert; }
   /// True while some ego is driving or waiting to be inserted.
@@ -49,6 +54,7 @@ class Fleet {
 
   int size() const { return static_cast<int>(egos_.size()); }
   Episode& ego(int i) { return *egos_[static_cast<size_t>(i)]; }
+  const Episode& ego(int i) const { return *egos_[static_cast<size_t>(i)]; }
   /// Metrics of every episode that ended since Reset or the last TakeFinished, in the order they ended.
   const std::vector<Metrics>& finished() const { return finished_; }
   /// Hands them over and forgets them (a long run that kept them all would grow without bound).
@@ -56,11 +62,12 @@ class Fleet {
   /// Ego steps driven (sum over egos) since Reset.
   long ego_steps() const { return ego_steps_; }
   /// Simulation time, s.
-  double time() { return session_.Time(); }
+  double time() const { return session_.Time(); }
 
  private:
   std::uint64_t SeedFor(int ego, long life) const;
   void Reinsert(int i);
+  void Insert(int i, std::uint64_t seed);
 
   Session& session_;
   Scenario scenario_;
@@ -78,6 +85,7 @@ class Fleet {
   long ego_steps_ = 0;
   std::vector<VehicleTypeSpec> types_;  ///< one per ego
   bool reinsert_ = true;
+  std::function<void(int, std::uint64_t, Episode&)> before_insert_;
 };
 
 }  // namespace ft

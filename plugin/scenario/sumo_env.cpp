@@ -5,6 +5,21 @@
 #include "policy/learning/learned_controller.h"
 
 namespace ft {
+namespace {
+
+// Draws the episode's desired speed and steering actuator from `rand` (each scenario's own where a range
+// is unset) and sets them on `e`.
+void DrawConditions(const Randomisation& rand, Rng& rng, Episode& e) {
+  const auto draw = [&](std::pair<double, double> range, double own) {
+    return range.first < 0 || (range.first == 0 && range.second == 0)
+               ? own
+               : range.first + (range.second - range.first) * rng.Uniform();
+  };
+  const ActuatorParams own = e.scenario().ego.actuator;
+  e.SetConditions(draw(rand.speed, e.scenario().ego.speed), {draw(rand.lag, own.lag), draw(rand.delay, own.delay)});
+}
+
+}  // namespace
 
 SumoEnvironment::SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
                                  const Randomisation& randomisation, const RewardWeights& reward,
@@ -34,13 +49,7 @@ Eigen::VectorXd SumoEnvironment::ResetScenario(size_t index, std::uint64_t seed)
 Eigen::VectorXd SumoEnvironment::Start(size_t index, Rng& rng, std::uint64_t seed) {
   current_ = index;
   Episode& e = *episodes_[current_];
-  const auto draw = [&](std::pair<double, double> range, double own) {
-    return range.first < 0 || (range.first == 0 && range.second == 0)
-               ? own
-               : range.first + (range.second - range.first) * rng.Uniform();
-  };
-  const ActuatorParams own = e.scenario().ego.actuator;
-  e.SetConditions(draw(rand_.speed, e.scenario().ego.speed), {draw(rand_.lag, own.lag), draw(rand_.delay, own.delay)});
+  DrawConditions(rand_, rng, e);
   const EpisodeStep first = e.Reset(seed);
   state_ = first.state;
   Eigen::VectorXd obs;
@@ -58,6 +67,73 @@ EnvStep SumoEnvironment::Step(const Eigen::VectorXf& action) {
   out.terminated = st.terminated;
   out.truncated = st.truncated;
   return out;
+}
+
+SumoFleetEnvironment::SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios,
+                                           ObservationKind kind, const Randomisation& randomisation,
+                                           const RewardWeights& reward, std::optional<VehicleModel::Kind> plant,
+                                           int egos)
+    : kind_(kind), rand_(randomisation), egos_(egos) {
+  if (egos < 1) throw InputError("egos: expected at least 1, got " + std::to_string(egos));
+  EpisodeOptions o;
+  o.reward = reward;
+  o.plant = plant;
+  const double max_speed = rand_.speed.second > 0 ? rand_.speed.second : 0.0;
+  for (const Scenario& s : scenarios) {
+    fleets_.push_back(std::make_unique<Fleet>(session, s, egos, o, max_speed));
+    fleets_.back()->set_before_insert([this](int, std::uint64_t seed, Episode& e) {
+      Rng rng(seed);
+      DrawConditions(rand_, rng, e);
+    });
+  }
+  state_.resize(static_cast<size_t>(egos));
+  slots_.resize(static_cast<size_t>(egos));
+  controls_.resize(static_cast<size_t>(egos));
+}
+
+const std::vector<VecSlot>& SumoFleetEnvironment::Reset(std::uint64_t seed) {
+  Rng rng(seed);
+  current_ = static_cast<size_t>(rng.Below(fleets_.size()));
+  for (VecSlot& slot : slots_) slot = VecSlot{};
+  started_ = true;
+  return Take(fleets_[current_]->Reset(seed));
+}
+
+const std::vector<VecSlot>& SumoFleetEnvironment::Step(const std::vector<Eigen::VectorXf>& actions) {
+  if (!started_) throw RuntimeFailure("SumoFleetEnvironment::Step before Reset");
+  Fleet& fleet = *fleets_[current_];
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    if (slots_[i].acts) controls_[i] = MapLearnedAction(actions.at(i)(0), state_[i], fleet.ego(static_cast<int>(i)).scenario().ego.vehicle);
+  }
+  return Take(fleet.Step(controls_));
+}
+
+const std::vector<VecSlot>& SumoFleetEnvironment::Take(const std::vector<FleetObservation>& seen) {
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    VecSlot& slot = slots_[i];
+    const FleetObservation& o = seen[i];
+    slot.stepped = slot.acts;  // it acted in this step: o.step is the outcome
+    if (slot.stepped) {
+      BuildObservation(kind_, o.step.state, &slot.step.obs);
+      slot.step.reward = o.step.reward;
+      slot.step.terminated = o.step.terminated;
+      slot.step.truncated = o.step.truncated;
+    }
+    slot.acts = o.driving;
+    if (slot.acts) {
+      state_[i] = o.step.state;
+      if (slot.stepped) slot.obs = slot.step.obs;
+      else BuildObservation(kind_, o.step.state, &slot.obs);
+    }
+  }
+  return slots_;
+}
+
+bool SumoFleetEnvironment::expired() const {
+  if (!started_) return true;
+  const Fleet& f = *fleets_[current_];
+  const Scenario& s = f.ego(0).scenario();
+  return f.time() >= s.EffectiveDuration() - s.step_length - 1e-9;
 }
 
 }  // namespace ft

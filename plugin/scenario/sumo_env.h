@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/fleet.h"
 #include "policy/learning/environment.h"
 #include "policy/learning/observation.h"
 
@@ -45,6 +46,38 @@ class SumoEnvironment final : public Environment {
 
   size_t current_ = 0;
   TrackingState state_;
+};
+
+/// The same task with `egos` egos in one SUMO (a Fleet per scenario): each life of each ego has its own
+/// conditions drawn by its seed; an ego whose episode ended is re-inserted on a new route while the others
+/// drive on. A simulation is one scenario, drawn by the reset's seed, and expires when its generated
+/// traffic does (the scenario's duration).
+class SumoFleetEnvironment final : public VectorEnvironment {
+ public:
+  SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
+                       const Randomisation& randomisation, const RewardWeights& reward,
+                       std::optional<VehicleModel::Kind> plant, int egos);
+  int size() const override { return egos_; }
+  int obs_dim() const override { return ObservationSize(kind_); }
+  int act_dim() const override { return 1; }
+  const std::vector<VecSlot>& Reset(std::uint64_t seed) override;
+  const std::vector<VecSlot>& Step(const std::vector<Eigen::VectorXf>& actions) override;
+  bool expired() const override;
+  /// The simulation now running.
+  Fleet& current() { return *fleets_[current_]; }
+
+ private:
+  const std::vector<VecSlot>& Take(const std::vector<FleetObservation>& seen);
+
+  ObservationKind kind_;
+  Randomisation rand_;
+  int egos_;
+  std::vector<std::unique_ptr<Fleet>> fleets_;
+  size_t current_ = 0;
+  bool started_ = false;
+  std::vector<TrackingState> state_;
+  std::vector<VecSlot> slots_;
+  std::vector<ControlAction> controls_;
 };
 
 }  // namespace ft

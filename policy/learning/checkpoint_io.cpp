@@ -49,14 +49,23 @@ void ByteWriter::DoublesM(const Eigen::MatrixXd& m) {
   Raw(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
 }
 
-void ByteWriter::Save(const std::filesystem::path& path) const {
-  std::string out(kMagic, sizeof kMagic);
+ByteWriter::ByteWriter(size_t reserve) {
+  data_.reserve(reserve + sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t));
+  data_.append(kMagic, sizeof kMagic);
   const std::uint32_t version = kCheckpointVersion;
-  out.append(reinterpret_cast<const char*>(&version), sizeof version);
-  out += data_;
-  const std::uint64_t sum = Fnv1a(out.data(), out.size());
-  out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  WriteFileAtomic(path, out);
+  Raw(&version, sizeof version);
+}
+
+void ByteWriter::Save(const std::filesystem::path& path) {
+  const std::uint64_t sum = Fnv1a(data_.data(), data_.size());
+  Raw(&sum, sizeof sum);
+  try {
+    WriteFileAtomic(path, data_);
+  } catch (...) {
+    data_.resize(data_.size() - sizeof sum);
+    throw;
+  }
+  data_.resize(data_.size() - sizeof sum);
 }
 
 ByteReader::ByteReader(const std::filesystem::path& path) : file_(path.string()) {

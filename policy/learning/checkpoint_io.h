@@ -16,6 +16,8 @@ constexpr std::uint32_t kCheckpointVersion = 1;
 
 class ByteWriter {
  public:
+  /// `reserve`: the bytes expected, so a large checkpoint is built without regrowing (and copying) its buffer.
+  explicit ByteWriter(size_t reserve = 0);
   void U64(std::uint64_t v);
   void F64(double v);
   void Str(const std::string& s);
@@ -24,12 +26,11 @@ class ByteWriter {
   void Doubles(const Eigen::VectorXd& v);
   void DoublesM(const Eigen::MatrixXd& m);
   /// Header + payload + checksum, written atomically.
-  void Save(const std::filesystem::path& path) const;
-  const std::string& bytes() const { return data_; }
+  void Save(const std::filesystem::path& path);
 
  private:
   void Raw(const void* p, size_t n) { data_.append(static_cast<const char*>(p), n); }
-  std::string data_;
+  std::string data_;  ///< header, then the payload
 };
 
 class ByteReader {

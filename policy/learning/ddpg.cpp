@@ -101,6 +101,7 @@ void DdpgConfig::Validate() const {
   CheckKey(batch >= 1, "batch", "at least 1", batch);
   CheckKey(buffer >= batch, "buffer", "at least batch", buffer);
   CheckKey(learning_starts >= batch, "learning_starts", "at least batch", learning_starts);
+  CheckKey(train_every >= 1, "train_every", "a whole number >= 1", train_every);
   if (noise != "gaussian" && noise != "ou" && noise != "none") {
     throw InputError("noise: expected gaussian, ou or none, got '" + noise + "'");
   }
@@ -141,7 +142,7 @@ Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
   critic1_opt_ = Optimizer(opt(config.critic_lr, config.critic_l2), critic1_.params().size());
   if (config.twin_critics) critic2_opt_ = Optimizer(opt(config.critic_lr, config.critic_l2), critic2_.params().size());
   replay_ = ReplayBuffer(config.buffer, obs_dim, act_dim);
-  noise_ = ActionNoise(NoiseKind(config.noise), act_dim, config.noise_sigma, config.ou_theta);
+  noise_ = MakeNoise();
   norm_ = Normalizer(obs_dim);
   const int B = config.batch;
   obs_b_.resize(obs_dim, B);
@@ -160,11 +161,22 @@ void Ddpg::SoftUpdate(const Eigen::VectorXf& source, Eigen::VectorXf& target, do
 }
 
 Eigen::VectorXf Ddpg::Act(const Eigen::VectorXd& obs, bool explore) {
+  if (explore) return Act(obs, noise_);
+  Eigen::MatrixXf x(obs_dim_, 1);
+  norm_.Apply(obs, x.data());
+  return actor_.Forward(x).col(0).cwiseMax(-1.0f).cwiseMin(1.0f);
+}
+
+Eigen::VectorXf Ddpg::Act(const Eigen::VectorXd& obs, ActionNoise& noise) {
   Eigen::MatrixXf x(obs_dim_, 1);
   norm_.Apply(obs, x.data());
   Eigen::VectorXf a = actor_.Forward(x).col(0);
-  if (explore) a += noise_.Sample(rng_);
+  a += noise.Sample(rng_);
   return a.cwiseMax(-1.0f).cwiseMin(1.0f);
+}
+
+ActionNoise Ddpg::MakeNoise() const {
+  return ActionNoise(NoiseKind(config_.noise), act_dim_, config_.noise_sigma, config_.ou_theta);
 }
 
 Eigen::VectorXd Ddpg::BehaviourState() const {
@@ -199,7 +211,7 @@ void Ddpg::Observe(const Eigen::VectorXd& obs, const Eigen::VectorXf& action, do
   norm_.Update(obs);
   replay_.Add(obs, action, reward, next_obs, terminated);
   ++steps_;
-  if (replay_.size() >= config_.learning_starts) Update();
+  if (replay_.size() >= config_.learning_starts && steps_ % config_.train_every == 0) Update();
 }
 
 void Ddpg::CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf& target_q) {
@@ -263,7 +275,11 @@ void Ddpg::Update() {
 }
 
 void Ddpg::Save(const std::filesystem::path& path) const {
-  ByteWriter w;
+  // The replay buffer is nearly all of it.
+  const auto bytes = [](const auto& m) { return static_cast<size_t>(m.size()) * sizeof(*m.data()) + 16; };
+  ByteWriter w(bytes(replay_.obs) + bytes(replay_.next_obs) + bytes(replay_.action) + bytes(replay_.reward) +
+               bytes(replay_.done) +
+               12 * sizeof(float) * static_cast<size_t>(actor_.params().size() + critic1_.params().size()) + 65536);
   WriteHeader(w, {config_.twin_critics ? "td3" : "ddpg", actor_.Describe(), critic1_.Describe(),
                   static_cast<std::uint64_t>(obs_dim_), static_cast<std::uint64_t>(act_dim_), config_});
   const auto net = [&](const Mlp<float>& m) { w.Floats(m.params()); };

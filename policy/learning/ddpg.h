@@ -32,6 +32,7 @@ struct DdpgConfig {
   int batch = 128;
   int buffer = 200000;
   int learning_starts = 1000;
+  int train_every = 1;  ///< one gradient update per this many transitions (Stable-Baselines3's train_freq)
   std::string noise = "gaussian";  ///< "gaussian", "ou" or "none"
   double noise_sigma = 0.1, ou_theta = 0.15;
   double reward_scale = 1.0;
@@ -51,7 +52,11 @@ class Ddpg {
 
   /// The action for one observation; with exploration noise when `explore`.
   Eigen::VectorXf Act(const Eigen::VectorXd& obs, bool explore);
-  /// Stores a transition, updates the normaliser, and runs one update once learning has started.
+  /// The action with exploration from `noise` (one per ego when several explore at once; MakeNoise()).
+  Eigen::VectorXf Act(const Eigen::VectorXd& obs, ActionNoise& noise);
+  ActionNoise MakeNoise() const;
+  /// Stores a transition, updates the normaliser, and once learning has started runs an update every
+  /// `train_every` transitions.
   void Observe(const Eigen::VectorXd& obs, const Eigen::VectorXf& action, double reward,
                const Eigen::VectorXd& next_obs, bool terminated);
   /// One gradient update on a sampled batch (critic, then actor and targets when due).

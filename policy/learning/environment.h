@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <vector>
 
 namespace ft {
 
@@ -23,6 +24,29 @@ class Environment {
   virtual int act_dim() const = 0;
   virtual Eigen::VectorXd Reset(std::uint64_t seed) = 0;
   virtual EnvStep Step(const Eigen::VectorXf& action) = 0;
+};
+
+/// One slot of a VectorEnvironment after a reset or step.
+struct VecSlot {
+  bool acts = false;  ///< `obs` is what its next action acts on (false: between episodes, its action is ignored)
+  Eigen::VectorXd obs;
+  bool stepped = false;  ///< it acted in the last step: `step` is the outcome (step.obs the next observation)
+  EnvStep step;
+};
+
+/// Several episodes stepped together: egos sharing one simulation. A slot whose episode ended
+/// (terminated or truncated) waits before its next episode starts (`acts` false meanwhile), as a car
+/// waits for room to enter. `expired()` says the simulation has run its course: Reset before stepping on.
+class VectorEnvironment {
+ public:
+  virtual ~VectorEnvironment() = default;
+  virtual int size() const = 0;
+  virtual int obs_dim() const = 0;
+  virtual int act_dim() const = 0;
+  virtual const std::vector<VecSlot>& Reset(std::uint64_t seed) = 0;
+  /// `actions[i]` is read for the slots that act.
+  virtual const std::vector<VecSlot>& Step(const std::vector<Eigen::VectorXf>& actions) = 0;
+  virtual bool expired() const = 0;
 };
 
 /// The episode a training loop is in the middle of, carried from one call to the next so that episodes

@@ -27,7 +27,69 @@ LoopStats Explore(Ddpg& agent, Environment& env, long long steps, EpisodeCursor*
   return stats;
 }
 
+// Explore over a VectorEnvironment; a fresh simulation is seeded through `sim_seed(k)`.
+template <class SimSeed, class OnStep>
+LoopStats ExploreVec(Ddpg& agent, VectorEnvironment& env, long long steps, VecCursor& c, SimSeed sim_seed,
+                     OnStep on_step) {
+  LoopStats stats;
+  const auto n = static_cast<size_t>(env.size());
+  std::vector<Eigen::VectorXf> actions(n, Eigen::VectorXf::Zero(env.act_dim()));
+  const auto take = [&](const std::vector<VecSlot>& slots) {
+    for (size_t i = 0; i < n; ++i) {
+      if (slots[i].acts && !c.acting[i]) {  // a new episode
+        c.ret[i] = 0.0;
+        c.noise[i].Reset();
+      }
+      c.acting[i] = slots[i].acts;
+      if (slots[i].acts) c.obs[i] = slots[i].obs;
+    }
+  };
+  while (stats.steps < steps) {
+    if (!c.running || env.expired()) {
+      c.acting.assign(n, false);
+      c.obs.assign(n, Eigen::VectorXd());
+      c.ret.assign(n, 0.0);
+      c.noise.assign(n, agent.MakeNoise());
+      take(env.Reset(sim_seed(stats.steps)));
+      c.running = true;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (c.acting[i]) actions[i] = agent.Act(c.obs[i], c.noise[i]);
+    }
+    const std::vector<VecSlot>& slots = env.Step(actions);
+    for (size_t i = 0; i < n; ++i) {
+      if (!slots[i].stepped) continue;
+      const EnvStep& s = slots[i].step;
+      on_step(c.obs[i], actions[i], s);
+      ++stats.steps;
+      c.ret[i] += s.reward;
+      if (s.terminated || s.truncated) {
+        ++stats.episodes;
+        stats.last_return = c.ret[i];
+      }
+    }
+    take(slots);
+  }
+  return stats;
+}
+
+void Pack(const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s, std::vector<double>* packed) {
+  packed->insert(packed->end(), obs.data(), obs.data() + obs.size());
+  for (Eigen::Index i = 0; i < a.size(); ++i) packed->push_back(static_cast<double>(a(i)));
+  packed->push_back(s.reward);
+  packed->insert(packed->end(), s.obs.data(), s.obs.data() + s.obs.size());
+  packed->push_back(s.terminated ? 1.0 : 0.0);
+}
+
 }  // namespace
+
+LoopStats TrainOffPolicyVec(Ddpg& agent, VectorEnvironment& env, long long steps, std::uint64_t seed, VecCursor* cursor) {
+  return ExploreVec(
+      agent, env, steps, *cursor, [&](long long) { return seed + static_cast<std::uint64_t>(agent.steps()); },
+      [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) {
+        agent.Observe(obs, a, s.reward, s.obs, s.terminated);
+      });
+}
 
 LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed, EpisodeCursor* cursor) {
   // Numbered by the agent's step count, so a resume from a checkpoint taken here repeats the sequence.
@@ -47,13 +109,15 @@ LoopStats CollectOffPolicy(Ddpg& agent, Environment& env, long long steps, std::
                   static_cast<size_t>(PackedTransitionSize(env.obs_dim(), env.act_dim())));
   return Explore(
       agent, env, steps, cursor, [&](long long k) { return seed + static_cast<std::uint64_t>(k); },
-      [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) {
-        packed->insert(packed->end(), obs.data(), obs.data() + obs.size());
-        for (Eigen::Index i = 0; i < a.size(); ++i) packed->push_back(static_cast<double>(a(i)));
-        packed->push_back(s.reward);
-        packed->insert(packed->end(), s.obs.data(), s.obs.data() + s.obs.size());
-        packed->push_back(s.terminated ? 1.0 : 0.0);
-      });
+      [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) { Pack(obs, a, s, packed); });
+}
+
+LoopStats CollectOffPolicyVec(Ddpg& agent, VectorEnvironment& env, long long steps, std::uint64_t seed,
+                              std::vector<double>* packed, VecCursor* cursor) {
+  packed->clear();
+  return ExploreVec(
+      agent, env, steps, *cursor, [&](long long k) { return seed + static_cast<std::uint64_t>(k); },
+      [&](const Eigen::VectorXd& obs, const Eigen::VectorXf& a, const EnvStep& s) { Pack(obs, a, s, packed); });
 }
 
 void ObservePacked(Ddpg& agent, const std::vector<double>& packed, int obs_dim, int act_dim) {

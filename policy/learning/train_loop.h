@@ -21,11 +21,33 @@ struct LoopStats {
 LoopStats TrainOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
                          EpisodeCursor* cursor = nullptr);
 
+/// The VectorEnvironment counterpart of EpisodeCursor: the simulation in progress, what each slot acts on
+/// next, its episode's return and its own exploration noise.
+struct VecCursor {
+  bool running = false;
+  std::vector<bool> acting;
+  std::vector<Eigen::VectorXd> obs;
+  std::vector<double> ret;
+  std::vector<ActionNoise> noise;
+  void Cut() { running = false; }
+};
+
+/// TrainOffPolicy over several egos at once: every slot that acts explores with its own noise, and each
+/// step's transitions are observed (and learnt from) in slot order. A fresh simulation, seeded `seed` +
+/// the agent's step count, starts when the cursor is not running or the environment expired (which
+/// truncates the episodes in progress). At least `steps` transitions: a step's are all taken, so up to
+/// size() - 1 more.
+LoopStats TrainOffPolicyVec(Ddpg& agent, VectorEnvironment& env, long long steps, std::uint64_t seed, VecCursor* cursor);
+
 /// Parallel rollouts: like TrainOffPolicy, but the agent only acts (with noise) and each transition is
 /// appended to `packed` as obs | action | reward | next_obs | terminated. Episode k of the call (k counted
 /// in steps from its start, as TrainOffPolicy counts) is seeded by `seed + k`.
 LoopStats CollectOffPolicy(Ddpg& agent, Environment& env, long long steps, std::uint64_t seed,
                            std::vector<double>* packed, EpisodeCursor* cursor = nullptr);
+/// CollectOffPolicy over several egos (a rollout rank's TrainOffPolicyVec); a fresh simulation is seeded
+/// `seed` + the transitions collected in this call so far.
+LoopStats CollectOffPolicyVec(Ddpg& agent, VectorEnvironment& env, long long steps, std::uint64_t seed,
+                              std::vector<double>* packed, VecCursor* cursor);
 /// Numbers per packed transition.
 int PackedTransitionSize(int obs_dim, int act_dim);
 /// Feeds packed transitions to the learner in order (each Observe may run an update).

@@ -68,19 +68,36 @@ TEST(Train, ShortRunWritesItsFilesAndAPolicyThatDrives) {
   EXPECT_EQ(RunFrenettrack("train " + cfg.string() + " --out " + out.string()).exit_code, 2);
 }
 
-TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) {
+// A run stopped at 2000 steps and resumed to 3000 ends with the uninterrupted run's checkpoint, byte for
+// byte. Returns the uninterrupted run's stdout.
+std::string ExpectResumeExact(const std::string& extra) {
   TempDir dir;
   const auto whole = dir.path() / "whole", parts = dir.path() / "parts";
-  ASSERT_EQ(RunFrenettrack("train " + dir.Write("a.yaml", Config(3000)).string() + " --out " + whole.string()).exit_code, 0);
-  ASSERT_EQ(RunFrenettrack("train " + dir.Write("b.yaml", Config(2000)).string() + " --out " + parts.string()).exit_code, 0);
-  const CommandResult r = RunFrenettrack("train " + dir.Write("c.yaml", Config(3000)).string() + " --out " +
+  const CommandResult w = RunFrenettrack("train " + dir.Write("a.yaml", Config(3000, extra)).string() + " --out " + whole.string());
+  EXPECT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_EQ(RunFrenettrack("train " + dir.Write("b.yaml", Config(2000, extra)).string() + " --out " + parts.string()).exit_code, 0);
+  const CommandResult r = RunFrenettrack("train " + dir.Write("c.yaml", Config(3000, extra)).string() + " --out " +
                                          parts.string() + " --resume");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::string a = ReadFile(whole / "checkpoint.ckpt"), b = ReadFile(parts / "checkpoint.ckpt");
-  ASSERT_EQ(a.size(), b.size());
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a.size(), b.size());
   size_t first = 0;
-  while (first < a.size() && a[first] == b[first]) ++first;
+  while (first < a.size() && first < b.size() && a[first] == b[first]) ++first;
   EXPECT_EQ(first, a.size()) << "checkpoints differ from byte " << first;
+  return w.out;
+}
+
+TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) { ExpectResumeExact(""); }
+
+// Several egos explore in one SUMO: the budget is met (a step's transitions are all taken, so it may end a
+// few past it), and a resume is as exact as with one.
+TEST(Train, SeveralEgosInOneSumoTrainAndResumeExactly) {
+  const std::string out = ExpectResumeExact("egos: 4\n");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(": (\\d+) steps of ddpg on 1 rank"))) << out;
+  EXPECT_GE(std::stol(m[1]), 3000);
+  EXPECT_LE(std::stol(m[1]), 3000 + 3);  // at most egos - 1 past the last round's end
 }
 
 // The MPI tests need a build with MPI (it is optional; mpi_world_none_test covers the build without).
@@ -102,14 +119,18 @@ CommandResult Mpirun(int ranks, const std::string& args) {
 
 // Two 2-rank runs give the same checkpoint, a run resumed half-way the same again, and one process with
 // the same seed another (the other rank's steps really are in it).
-void ExpectTwoRanksDeterministicAndResumable(const std::string& algorithm, const std::string& extra) {
+// `slack`: steps a run may end past its budget (several egos take a step's transitions together).
+void ExpectTwoRanksDeterministicAndResumable(const std::string& algorithm, const std::string& extra, int slack = 0) {
   TempDir dir;
   const auto config = [&](long steps) { return "algorithm: " + algorithm + "\n" + Config(steps, extra).substr(16); };
   const auto full = dir.Write("full.yaml", config(3000)), part = dir.Write("part.yaml", config(2000));
   const auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c", one = dir.path() / "one";
   const CommandResult ra = Mpirun(2, "train " + full.string() + " --out " + a.string());
   ASSERT_EQ(ra.exit_code, 0) << ra.out << ra.err;
-  EXPECT_NE(ra.out.find("3000 steps of " + algorithm + " on 2 ranks"), std::string::npos) << ra.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(ra.out, m, std::regex(": (\\d+) steps of " + algorithm + " on 2 ranks"))) << ra.out;
+  EXPECT_GE(std::stol(m[1]), 3000);
+  EXPECT_LE(std::stol(m[1]), 3000 + slack);
   ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + b.string()).exit_code, 0);
   EXPECT_EQ(ReadFile(a / "checkpoint.ckpt"), ReadFile(b / "checkpoint.ckpt"));
   ASSERT_EQ(Mpirun(2, "train " + part.string() + " --out " + c.string()).exit_code, 0);
@@ -120,6 +141,10 @@ void ExpectTwoRanksDeterministicAndResumable(const std::string& algorithm, const
 }
 
 TEST_F(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) { ExpectTwoRanksDeterministicAndResumable("ddpg", ""); }
+// Each rank explores with several egos in its own SUMO.
+TEST_F(TrainMpi, TwoRanksWithSeveralEgosEachAreDeterministicAndResumeExactly) {
+  ExpectTwoRanksDeterministicAndResumable("ddpg", "egos: 3\n", 4);
+}
 
 TEST_F(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
   TempDir dir;
@@ -263,6 +288,8 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
   EXPECT_NE(train("sgd", DdpgKeys(", optimizer: sgd, momentum: 0.5")), base);
   EXPECT_NE(train("ou", DdpgKeys(", noise: ou, ou_theta: 0.3")), base);
   EXPECT_NE(train("twin", DdpgKeys(", twin_critics: true, policy_delay: 2, target_noise: 0.2")), base);
+  EXPECT_NE(train("every", DdpgKeys(", train_every: 4")), base);
+  EXPECT_NE(train("egos", Config(1000, "egos: 4\n")), base);
   const std::string ppo = "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500}\n").substr(16);
   const std::string ppo_base = train("ppo", ppo);
   EXPECT_NE(train("ppo_epochs", "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500, epochs: 3, clip: 0.1, lambda: 0.9}\n").substr(16)),
@@ -294,6 +321,9 @@ TEST(Train, BadConfigsAreClearErrors) {
       {Config(100, "test_scenarios: [" + (SourceDir() / "scenarios/default.yaml").string() + "]\n"),
        "a net of scenarios too"},
       {Config(100, "plant: rigid\n"), "plant: expected kinematic or dynamic, got 'rigid'"},
+      {Config(100, "egos: 0\n"), "egos: expected"},
+      {"algorithm: ppo\n" + Config(100, "egos: 4\n").substr(16), "egos: expected 1 for ppo"},
+      {DdpgKeys(", train_every: 0"), "ddpg.train_every"},
   };
   for (const auto& c : cases) {
     const CommandResult r = RunFrenettrack("train " + dir.Write("bad.yaml", c.yaml).string() + " --out " + out);

@@ -220,6 +220,79 @@ TEST(Td3, SolvesTheSyntheticTaskDeterministically) {
   EXPECT_EQ(a.updates(), 10000 - 500 + 1);
 }
 
+// n point-mass lanes stepped together, as egos in one SUMO: a lane whose episode ended waits a step
+// before its next one (as an ego waits for room to enter), and the simulation expires every 300 steps.
+class PointMassLanes final : public VectorEnvironment {
+ public:
+  explicit PointMassLanes(int n) : lanes_(static_cast<size_t>(n)), slots_(static_cast<size_t>(n)) {}
+  int size() const override { return static_cast<int>(lanes_.size()); }
+  int obs_dim() const override { return 2; }
+  int act_dim() const override { return 1; }
+  const std::vector<VecSlot>& Reset(std::uint64_t seed) override {
+    seed_ = seed * 7919;
+    t_ = 0;
+    for (size_t i = 0; i < lanes_.size(); ++i) slots_[i] = VecSlot{true, lanes_[i].Reset(seed_++), false, {}};
+    return slots_;
+  }
+  const std::vector<VecSlot>& Step(const std::vector<Eigen::VectorXf>& actions) override {
+    ++t_;
+    for (size_t i = 0; i < lanes_.size(); ++i) {
+      VecSlot& s = slots_[i];
+      s.stepped = s.acts;
+      if (s.acts) {
+        s.step = lanes_[i].Step(actions[i]);
+        s.acts = !s.step.terminated && !s.step.truncated;
+        s.obs = s.step.obs;
+      } else {
+        s.obs = lanes_[i].Reset(seed_++);
+        s.acts = true;
+      }
+    }
+    return slots_;
+  }
+  bool expired() const override { return t_ >= 300; }
+
+ private:
+  std::vector<PointMassLane> lanes_;
+  std::vector<VecSlot> slots_;
+  std::uint64_t seed_ = 0;
+  int t_ = 0;
+};
+
+TEST(Ddpg, SolvesTheSyntheticTaskWithSeveralEgosAtOnceDeterministically) {
+  const auto train = [](Ddpg& agent) {
+    PointMassLanes lanes(4);
+    PointMassLane env;
+    VecCursor cursor;
+    double best = -1e9;
+    long long transitions = 0;
+    for (int round = 0; round < 10; ++round) {
+      const LoopStats st = TrainOffPolicyVec(agent, lanes, 1000, 1, &cursor);
+      EXPECT_GE(st.steps, 1000);
+      EXPECT_LE(st.steps, 1003);
+      transitions += st.steps;
+      best = std::max(best, Evaluate(agent, env, 10, 1000));
+    }
+    EXPECT_EQ(agent.steps(), transitions);
+    return best;
+  };
+  Ddpg a(2, 1, TaskConfig(false)), b(2, 1, TaskConfig(false));
+  const double best_a = train(a), best_b = train(b);
+  EXPECT_GT(best_a, -12.0);
+  EXPECT_EQ(best_a, best_b);
+  EXPECT_EQ(a.actor().params(), b.actor().params());
+}
+
+TEST(Ddpg, TrainEveryRunsOneUpdatePerThatManyTransitions) {
+  DdpgConfig c = TaskConfig(false);
+  c.train_every = 4;
+  Ddpg agent(2, 1, c);
+  PointMassLane env;
+  TrainOffPolicy(agent, env, 2000, 1);
+  // Updates at the transitions numbered 500 (learning_starts), 504, ..., 2000.
+  EXPECT_EQ(agent.updates(), (2000 - 500) / 4 + 1);
+}
+
 // A TD3 policy says so: `--controller ddpg` refuses it (it used to load silently as DDPG). Policy files
 // tagged ddpg-policy still load as TD3, since TD3 policies were tagged so before.
 TEST(Checkpoint, Td3PolicyIsTaggedAndNotLoadedAsDdpg) {

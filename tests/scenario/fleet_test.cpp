@@ -1,6 +1,7 @@
 // Several controlled egos in one SUMO (real SUMO, headless): each drives its own route, an ego whose
 // episode ends is re-inserted on a new one while the simulation goes on, and the same seed repeats.
 #include "plugin/scenario/fleet.h"
+#include "plugin/scenario/sumo_env.h"
 
 #include <gtest/gtest.h>
 
@@ -145,6 +146,69 @@ TEST(Fleet, RunDrivesEveryEgoOfTheScenario) {
   const CommandResult ev = RunFrenettrack("eval --scenarios " + file.string() + " --controllers mpc --seeds 1");
   EXPECT_EQ(ev.exit_code, 2);
   EXPECT_NE(ev.err.find("egos: 2 egos run with `run`"), std::string::npos) << ev.err;
+}
+
+// The learning environment over a Fleet: a transition for exactly the egos that acted, each life's own
+// conditions drawn from the randomisation, a slot between lives never acting, the same seed repeating.
+struct VecRun {
+  long transitions = 0, episodes = 0, ego_steps = 0;
+  std::vector<double> rewards;
+  std::set<double> speeds;
+  bool expired = false;
+};
+
+VecRun DriveVec(const Scenario& s, int egos, long steps, std::uint64_t seed) {
+  auto session = CreateSession(Backend::kLibsumo);
+  Randomisation rand;
+  rand.speed = {8.0, 16.0};
+  rand.lag = {0.1, 0.3};
+  SumoFleetEnvironment env(*session, {s}, ObservationKind::kFrenet, rand, RewardWeights{}, std::nullopt, egos);
+  EXPECT_EQ(env.size(), egos);
+  std::vector<VecSlot> last = env.Reset(seed);
+  VecRun run;
+  std::vector<Eigen::VectorXf> actions(static_cast<size_t>(egos), Eigen::VectorXf::Constant(1, 0.1f));
+  for (long k = 0; k < steps && !env.expired(); ++k) {
+    const std::vector<VecSlot>& now = env.Step(actions);
+    for (int i = 0; i < egos; ++i) {
+      const VecSlot& slot = now[static_cast<size_t>(i)];
+      EXPECT_EQ(slot.stepped, last[static_cast<size_t>(i)].acts) << "ego " << i << " step " << k;
+      if (slot.stepped) {
+        ++run.transitions;
+        EXPECT_EQ(slot.step.obs.size(), env.obs_dim());
+        EXPECT_TRUE(std::isfinite(slot.step.reward));
+        run.rewards.push_back(slot.step.reward);
+        if (slot.step.terminated || slot.step.truncated) {
+          ++run.episodes;
+          EXPECT_FALSE(slot.acts) << "an ego acts in the step its episode ended";
+        }
+      }
+      if (slot.acts) run.speeds.insert(env.current().ego(i).target_speed());
+    }
+    last = now;
+  }
+  run.ego_steps = env.current().ego_steps();
+  run.expired = env.expired();
+  session->Close();
+  return run;
+}
+
+TEST(SumoFleetEnvironment, OneTransitionPerEgoThatActedAndEachLifeItsOwnConditions) {
+  TempDir dir;
+  const Scenario s = Scenario::Load(dir.Write("vec.yaml",
+                                              "net: /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml\n"
+                                              "ego:\n  route: {random: {min_length: 200}}\n  speed: 10\n"
+                                              "traffic: {density: 2}\nseed: 1\nduration: 100\n"));
+  const VecRun run = DriveVec(s, 4, 1300, 3);
+  EXPECT_EQ(run.transitions, run.ego_steps);
+  EXPECT_GE(run.episodes, 4);  // lives end (200 m routes) and come back
+  EXPECT_GE(run.speeds.size(), 5u) << "one desired speed per life, drawn in [8, 16]";
+  for (double v : run.speeds) {
+    EXPECT_GE(v, 8.0);
+    EXPECT_LE(v, 16.0);
+  }
+  EXPECT_TRUE(run.expired) << "the simulation expires with its traffic (the scenario's 100 s)";
+  EXPECT_EQ(DriveVec(s, 4, 1300, 3).rewards, run.rewards);
+  EXPECT_NE(DriveVec(s, 4, 1300, 4).rewards, run.rewards);
 }
 
 }  // namespace

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""The training task of `frenettrack bench train`, run by the Python stack: DDPG in PyTorch on
+frenettrack.Env (Gymnasium's API over our libsumo), for a side-by-side figure.
+
+The same task and budget as the C++ run beside it: the scenario at a fixed desired speed, DDPG with
+64x64 ReLU networks, Adam 1e-3, gamma 0.98, tau 0.005, batch 128, a 200,000-transition buffer, 2,000
+steps before learning, one update per step, Gaussian exploration 0.1, reward x 0.1, observations
+normalised by running statistics; episodes seeded 1 + the steps taken; then one deterministic episode
+seeded 1000000 at the scenario's own speed. A loop written for this, leaner than Stable-Baselines3's
+(whose update the issue measured at about 3 ms): a conservative anchor.
+With --sb3 it trains Stable-Baselines3's DDPG instead, where that is installed (not in Debian 12).
+
+Usage: /usr/bin/python3 scripts/bench/train_ddpg_torch.py MODULE_DIR SCENARIO.yaml STEPS SPEED [--sb3]
+Prints one JSON line: steps, wall_s, steps_per_s, lateral_rmse_m, learner. Needs python3-torch.
+"""
+import json
+import sys
+import time
+
+import numpy as np
+
+
+def evaluate(frenettrack, scenario, act):
+    env = frenettrack.Env(scenario)
+    obs, _ = env.reset(seed=1000000)
+    while True:
+        obs, _, terminated, truncated, info = env.step(act(obs))
+        if terminated or truncated:
+            break
+    env.close()
+    return info["episode"]["lateral_rmse_m"]
+
+
+def train_sb3(frenettrack, scenario, steps, speed):
+    from stable_baselines3 import DDPG
+    from stable_baselines3.common.noise import NormalActionNoise
+    env = frenettrack.Env(scenario, speed=speed)
+    model = DDPG("MlpPolicy", env, action_noise=NormalActionNoise(np.zeros(1), 0.1 * np.ones(1)),
+                 learning_rate=1e-3, buffer_size=200_000, batch_size=128, learning_starts=2000, tau=0.005,
+                 gamma=0.98, policy_kwargs={"net_arch": [64, 64]}, seed=1, device="cpu")
+    t0 = time.perf_counter()
+    model.learn(total_timesteps=steps)
+    wall = time.perf_counter() - t0
+    return wall, lambda o: model.predict(o, deterministic=True)[0], "stable-baselines3"
+
+
+def train_torch(frenettrack, scenario, steps, speed):
+    import torch
+    from torch import nn
+    torch.set_num_threads(1)
+    torch.manual_seed(1)
+    rng = np.random.default_rng(1)
+    env = frenettrack.Env(scenario, speed=speed)
+    k = env.observation_space.shape[0]
+
+    def mlp(sizes, last):
+        layers = []
+        for i in range(len(sizes) - 1):
+            layers += [nn.Linear(sizes[i], sizes[i + 1]), nn.ReLU() if i + 2 < len(sizes) else last]
+        return nn.Sequential(*layers)
+
+    actor, actor_t = mlp([k, 64, 64, 1], nn.Tanh()), mlp([k, 64, 64, 1], nn.Tanh())
+    critic, critic_t = mlp([k + 1, 64, 64, 1], nn.Identity()), mlp([k + 1, 64, 64, 1], nn.Identity())
+    actor_t.load_state_dict(actor.state_dict())
+    critic_t.load_state_dict(critic.state_dict())
+    opt_a = torch.optim.Adam(actor.parameters(), lr=1e-3)
+    opt_c = torch.optim.Adam(critic.parameters(), lr=1e-3)
+    cap, batch, starts, gamma, tau = 200_000, 128, 2000, 0.98, 0.005
+    buf_o, buf_n = np.zeros((cap, k), np.float32), np.zeros((cap, k), np.float32)
+    buf_a, buf_r, buf_d = np.zeros((cap, 1), np.float32), np.zeros((cap, 1), np.float32), np.zeros((cap, 1), np.float32)
+    mean, m2, count = np.zeros(k), np.zeros(k), 0
+
+    def norm(x):
+        std = np.sqrt(m2 / max(count - 1, 1)) if count > 1 else np.ones(k)
+        return np.clip((x - mean) / np.maximum(std, 1e-2), -5, 5).astype(np.float32)
+
+    def act(o):
+        with torch.no_grad():
+            return actor(torch.from_numpy(norm(o)).unsqueeze(0)).numpy()[0]
+
+    t0 = time.perf_counter()
+    obs, _ = env.reset(seed=1)
+    for t in range(steps):
+        a = np.clip(act(obs) + rng.normal(0, 0.1, 1), -1, 1).astype(np.float32)
+        nxt, r, terminated, truncated, _ = env.step(a)
+        i = t % cap
+        buf_o[i], buf_a[i], buf_r[i], buf_n[i], buf_d[i] = obs, a, 0.1 * r, nxt, float(terminated)
+        count += 1
+        d = obs - mean
+        mean += d / count
+        m2 += d * (obs - mean)
+        obs = nxt
+        if terminated or truncated:
+            obs, _ = env.reset(seed=2 + t)
+        if t + 1 >= starts:
+            idx = rng.integers(0, min(t + 1, cap), batch)
+            o, nx = torch.from_numpy(norm(buf_o[idx])), torch.from_numpy(norm(buf_n[idx]))
+            ac, rw, dn = torch.from_numpy(buf_a[idx]), torch.from_numpy(buf_r[idx]), torch.from_numpy(buf_d[idx])
+            with torch.no_grad():
+                y = rw + gamma * (1 - dn) * critic_t(torch.cat([nx, actor_t(nx)], 1))
+            loss_c = ((critic(torch.cat([o, ac], 1)) - y) ** 2).mean()
+            opt_c.zero_grad()
+            loss_c.backward()
+            opt_c.step()
+            loss_a = -critic(torch.cat([o, actor(o)], 1)).mean()
+            opt_a.zero_grad()
+            loss_a.backward()
+            opt_a.step()
+            with torch.no_grad():
+                for net, tgt in ((actor, actor_t), (critic, critic_t)):
+                    for p, q in zip(net.parameters(), tgt.parameters()):
+                        q.mul_(1 - tau).add_(tau * p)
+    wall = time.perf_counter() - t0
+    env.close()
+    return wall, act, "pytorch"
+
+
+def main():
+    sys.path.insert(0, sys.argv[1])
+    import frenettrack
+    scenario, steps, speed = sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+    train = train_sb3 if "--sb3" in sys.argv[5:] else train_torch
+    wall, act, learner = train(frenettrack, scenario, steps, speed)
+    print(json.dumps({"steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
+                      "lateral_rmse_m": evaluate(frenettrack, scenario, act), "learner": learner}))
+
+
+if __name__ == "__main__":
+    main()
