@@ -63,6 +63,8 @@ class SumoFleetEnvironment final : public VectorEnvironment {
   const std::vector<VecSlot>& Reset(std::uint64_t seed) override;
   const std::vector<VecSlot>& Step(const std::vector<Eigen::VectorXf>& actions) override;
   bool expired() const override;
+  /// What the last Reset or Step returned.
+  const std::vector<VecSlot>& slots() const { return slots_; }
   /// The simulation now running.
   Fleet& current() { return *fleets_[current_]; }
 

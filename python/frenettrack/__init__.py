@@ -1,4 +1,4 @@
-"""FrenetTrack from Python: a Gymnasium-style environment over SUMO co-simulation (Env, VectorEnv),
+"""FrenetTrack from Python: a Gymnasium-style environment over SUMO co-simulation (Env, VectorEnv; FleetEnv: several egos in one SUMO),
 Frenet references (ReferenceLine) and FrenetTrack's controllers (controllers.make).
 
 Bad input raises ValueError and SUMO failures RuntimeError, with the command line's one-line message.
@@ -12,10 +12,11 @@ from ._core import Command, ReferenceLine, TrackingState, __version__, sumo_vers
 from . import controllers  # noqa: E402
 from .env import Env  # noqa: E402
 from .vector import VectorEnv  # noqa: E402
+from .fleet import FleetEnv  # noqa: E402
 from .spaces import gymnasium as _gymnasium  # noqa: E402
 
 if _gymnasium is not None and "FrenetTrack-v0" not in _gymnasium.registry:
     _gymnasium.register(id="FrenetTrack-v0", entry_point="frenettrack.env:Env")
 
-__all__ = ["Env", "VectorEnv", "ReferenceLine", "TrackingState", "Command", "controllers", "__version__",
+__all__ = ["Env", "VectorEnv", "FleetEnv", "ReferenceLine", "TrackingState", "Command", "controllers", "__version__",
            "sumo_version"]
