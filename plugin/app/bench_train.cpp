@@ -69,7 +69,7 @@ nlohmann::json BenchTrain(const BenchTrainOptions& o) {
       const nlohmann::json py = RunJsonCommand(
           "env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE OMP_NUM_THREADS=1 " + o.torch + " " +
               BundledFile("scripts/bench/train_ddpg_torch.py").string() + " " + module_dir.string() + " " + o.scenario +
-              " " + std::to_string(o.steps) + " " + speed,
+              " " + std::to_string(o.steps) + " " + speed + " --train-every " + std::to_string(o.train_every),
           "bench train --torch");
       nlohmann::json row{{"learner", py.value("learner", "pytorch")}, {"egos", 1}, {"steps", py["steps"]},
                          {"wall_s", py["wall_s"]}, {"steps_per_s", py["steps_per_s"]},

@@ -4,15 +4,16 @@ frenettrack.Env (Gymnasium's API over our libsumo), for a side-by-side figure.
 
 The same task and budget as the C++ run beside it: the scenario at a fixed desired speed, DDPG with
 64x64 ReLU networks, Adam 1e-3, gamma 0.98, tau 0.005, batch 128, a 200,000-transition buffer, 2,000
-steps before learning, one update per step, Gaussian exploration 0.1, reward x 0.1, observations
+steps before learning, one update per step (or per --train-every K steps), Gaussian exploration 0.1, reward x 0.1, observations
 normalised by running statistics; episodes seeded 1 + the steps taken; then one deterministic episode
 seeded 1000000 at the scenario's own speed. A loop written for this, leaner than Stable-Baselines3's
 (whose update the issue measured at about 3 ms): a conservative anchor.
 With --sb3 it trains Stable-Baselines3's DDPG instead, where that is installed (not in Debian 12).
 
-Usage: /usr/bin/python3 scripts/bench/train_ddpg_torch.py MODULE_DIR SCENARIO.yaml STEPS SPEED [--sb3]
+Usage: /usr/bin/python3 scripts/bench/train_ddpg_torch.py MODULE_DIR SCENARIO.yaml STEPS SPEED [--train-every K] [--sb3]
 Prints one JSON line: steps, wall_s, steps_per_s, lateral_rmse_m, learner. Needs python3-torch.
 """
+import argparse
 import json
 import sys
 import time
@@ -31,20 +32,21 @@ def evaluate(frenettrack, scenario, act):
     return info["episode"]["lateral_rmse_m"]
 
 
-def train_sb3(frenettrack, scenario, steps, speed):
+def train_sb3(frenettrack, scenario, steps, speed, every):
     from stable_baselines3 import DDPG
     from stable_baselines3.common.noise import NormalActionNoise
     env = frenettrack.Env(scenario, speed=speed)
     model = DDPG("MlpPolicy", env, action_noise=NormalActionNoise(np.zeros(1), 0.1 * np.ones(1)),
                  learning_rate=1e-3, buffer_size=200_000, batch_size=128, learning_starts=2000, tau=0.005,
-                 gamma=0.98, policy_kwargs={"net_arch": [64, 64]}, seed=1, device="cpu")
+                 gamma=0.98, train_freq=every, gradient_steps=1, policy_kwargs={"net_arch": [64, 64]}, seed=1,
+                 device="cpu")
     t0 = time.perf_counter()
     model.learn(total_timesteps=steps)
     wall = time.perf_counter() - t0
     return wall, lambda o: model.predict(o, deterministic=True)[0], "stable-baselines3"
 
 
-def train_torch(frenettrack, scenario, steps, speed):
+def train_torch(frenettrack, scenario, steps, speed, every):
     import torch
     from torch import nn
     torch.set_num_threads(1)
@@ -92,7 +94,7 @@ def train_torch(frenettrack, scenario, steps, speed):
         obs = nxt
         if terminated or truncated:
             obs, _ = env.reset(seed=2 + t)
-        if t + 1 >= starts:
+        if t + 1 >= starts and (t + 1) % every == 0:
             idx = rng.integers(0, min(t + 1, cap), batch)
             o, nx = torch.from_numpy(norm(buf_o[idx])), torch.from_numpy(norm(buf_n[idx]))
             ac, rw, dn = torch.from_numpy(buf_a[idx]), torch.from_numpy(buf_r[idx]), torch.from_numpy(buf_d[idx])
@@ -116,11 +118,19 @@ def train_torch(frenettrack, scenario, steps, speed):
 
 
 def main():
-    sys.path.insert(0, sys.argv[1])
+    p = argparse.ArgumentParser()
+    p.add_argument("module_dir")
+    p.add_argument("scenario")
+    p.add_argument("steps", type=int)
+    p.add_argument("speed", type=float)
+    p.add_argument("--train-every", type=int, default=1)
+    p.add_argument("--sb3", action="store_true")
+    a = p.parse_args()
+    sys.path.insert(0, a.module_dir)
     import frenettrack
-    scenario, steps, speed = sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
-    train = train_sb3 if "--sb3" in sys.argv[5:] else train_torch
-    wall, act, learner = train(frenettrack, scenario, steps, speed)
+    train = train_sb3 if a.sb3 else train_torch
+    wall, act, learner = train(frenettrack, a.scenario, a.steps, a.speed, a.train_every)
+    steps, scenario = a.steps, a.scenario
     print(json.dumps({"steps": steps, "wall_s": wall, "steps_per_s": steps / wall,
                       "lateral_rmse_m": evaluate(frenettrack, scenario, act), "learner": learner}))
 
