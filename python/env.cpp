@@ -49,6 +49,28 @@ std::string Num(double v) {
   return buf;
 }
 
+ObservationKind ParseObservation(const std::string& observation) {
+  if (observation == "frenet") return ObservationKind::kFrenet;
+  if (observation == "cartesian") return ObservationKind::kCartesian;
+  throw InputError("observation: expected 'frenet' or 'cartesian', got '" + observation + "'");
+}
+
+std::optional<VehicleModel::Kind> PlantArg(const std::optional<std::string>& plant) {
+  if (!plant) return std::nullopt;
+  const std::optional<VehicleModel::Kind> kind = ParsePlant(*plant);
+  if (!kind) throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
+  return kind;
+}
+
+// The overrides of the scenario's ego speed and actuator, checked before anything is loaded.
+void CheckConditions(std::optional<double> speed, std::optional<double> lag, std::optional<double> delay) {
+  if (speed && !(std::isfinite(*speed) && *speed > 0)) {
+    throw InputError("speed: expected a positive number of m/s, got " + Num(*speed));
+  }
+  if (lag && !(std::isfinite(*lag) && *lag >= 0)) throw InputError("lag: expected s >= 0, got " + Num(*lag));
+  if (delay && !(std::isfinite(*delay) && *delay >= 0)) throw InputError("delay: expected s >= 0, got " + Num(*delay));
+}
+
 py::dict MetricsDict(const Metrics& m) {
   return py::module_::import("json").attr("loads")(MetricsToJson(m).dump()).cast<py::dict>();
 }
@@ -58,25 +80,10 @@ class CoreEnv {
   CoreEnv(const std::string& scenario, const std::string& backend, std::optional<long long> seed,
           const std::string& observation, const std::optional<std::string>& plant, std::optional<double> speed,
           std::optional<double> lag, std::optional<double> delay, bool gui) {
-    if (observation == "frenet") {
-      kind_ = ObservationKind::kFrenet;
-    } else if (observation == "cartesian") {
-      kind_ = ObservationKind::kCartesian;
-    } else {
-      throw InputError("observation: expected 'frenet' or 'cartesian', got '" + observation + "'");
-    }
+    kind_ = ParseObservation(observation);
     EpisodeOptions eo;
-    if (plant) {
-      eo.plant = ParsePlant(*plant);
-      if (!eo.plant) throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
-    }
-    if (speed && !(std::isfinite(*speed) && *speed > 0)) {
-      throw InputError("speed: expected a positive number of m/s, got " + Num(*speed));
-    }
-    if (lag && !(std::isfinite(*lag) && *lag >= 0)) throw InputError("lag: expected s >= 0, got " + Num(*lag));
-    if (delay && !(std::isfinite(*delay) && *delay >= 0)) {
-      throw InputError("delay: expected s >= 0, got " + Num(*delay));
-    }
+    eo.plant = PlantArg(plant);
+    CheckConditions(speed, lag, delay);
     if (seed) next_seed_ = Seed(*seed);  // checked before the scenario is loaded, as the other arguments
     eo.speed = speed;
     eo.lag = lag;
@@ -264,32 +271,14 @@ class CoreFleetEnv {
   CoreFleetEnv(const std::string& scenario, int egos, std::optional<long long> seed, const std::string& observation,
                const std::optional<std::string>& plant, std::optional<double> speed, std::optional<double> lag,
                std::optional<double> delay) {
-    if (observation == "frenet") {
-      kind_ = ObservationKind::kFrenet;
-    } else if (observation == "cartesian") {
-      kind_ = ObservationKind::kCartesian;
-    } else {
-      throw InputError("observation: expected 'frenet' or 'cartesian', got '" + observation + "'");
-    }
+    kind_ = ParseObservation(observation);
     if (egos < 1 || egos > 256) throw InputError("num_egos: expected 1 to 256, got " + std::to_string(egos));
-    std::optional<VehicleModel::Kind> kind;
-    if (plant) {
-      kind = ParsePlant(*plant);
-      if (!kind) throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
-    }
+    const std::optional<VehicleModel::Kind> kind = PlantArg(plant);
+    CheckConditions(speed, lag, delay);
     Randomisation fixed;  // the scenario's own conditions unless given
-    if (speed) {
-      if (!(std::isfinite(*speed) && *speed > 0)) throw InputError("speed: expected a positive number of m/s, got " + Num(*speed));
-      fixed.speed = {*speed, *speed};
-    }
-    if (lag) {
-      if (!(std::isfinite(*lag) && *lag >= 0)) throw InputError("lag: expected s >= 0, got " + Num(*lag));
-      fixed.lag = {*lag, *lag};
-    }
-    if (delay) {
-      if (!(std::isfinite(*delay) && *delay >= 0)) throw InputError("delay: expected s >= 0, got " + Num(*delay));
-      fixed.delay = {*delay, *delay};
-    }
+    if (speed) fixed.speed = {*speed, *speed};
+    if (lag) fixed.lag = {*lag, *lag};
+    if (delay) fixed.delay = {*delay, *delay};
     if (seed) next_seed_ = Seed(*seed);
     scenario_ = Scenario::Load(scenario);
     if (!seed) next_seed_ = scenario_.seed;
