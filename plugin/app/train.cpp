@@ -272,10 +272,10 @@ std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
 constexpr std::uint64_t kNoiseSeedMix = 0x9e3779b97f4a7c15ULL;
 
 // A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done, cut} (0 steps = stop) and the
-// behaviour state; `share(seed, steps, cursor)` explores this rank's part from the episode in progress
-// (cut first when rank 0 cut its own) and returns it packed for rank 0.
-template <class Cursor, class Agent, class Share>
-void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, Share share) {
+// behaviour state; `share(seed, steps, cursor)` explores this rank's part (`part(round steps)`) from the
+// episode in progress (cut first when rank 0 cut its own) and returns it packed for rank 0.
+template <class Cursor, class Agent, class Part, class Share>
+void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, Part part, Share share) {
   std::vector<long long> control;
   std::vector<double> behaviour;
   Cursor cursor;
@@ -285,8 +285,22 @@ void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, S
     if (control.at(2) != 0) cursor.Cut();
     world.Broadcast(&behaviour);
     agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
-    world.Send(share(RankSeed(base_seed, world.rank(), control[1]), control[0] / world.size(), &cursor), 0);
+    world.Send(share(RankSeed(base_seed, world.rank(), control[1]), part(control[0]), &cursor), 0);
   }
+}
+
+// A rank's packed transitions with, last, its episodes ended and the last one's return (for the log).
+std::vector<double> WithReturn(const LoopStats& stats, std::vector<double> packed) {
+  packed.push_back(static_cast<double>(stats.episodes));
+  packed.push_back(stats.last_return);
+  return packed;
+}
+
+// Off-policy rounds on several ranks are collected by the ranks > 0 alone, rank `rank`'s part of `total`
+// this: rank 0 only learns, from the previous round's transitions while the others collect the next.
+long long CollectorShare(long long total, int rank, int ranks) {
+  const long long collectors = ranks - 1;
+  return total / collectors + (rank <= total % collectors ? 1 : 0);
 }
 
 // Rank 0 opens a round: its size, where training stands, whether the episodes in progress end, and the
@@ -308,7 +322,8 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
     Ppo agent(env.obs_dim(), 1, cfg.ppo);
-    ServeRounds<EpisodeCursor>(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
+    const auto part = [&](long long total) { return total / world.size(); };
+    ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
       agent.Reseed(seed ^ kNoiseSeedMix);
       std::uint64_t episodes = 0;
       return PackRollout(agent.Collect(env, seed, static_cast<int>(steps), &episodes, cursor));
@@ -317,21 +332,22 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
     DdpgConfig acting = cfg.ddpg;
     acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
     Ddpg agent(env.obs_dim(), 1, acting);
+    const auto part = [&](long long total) { return CollectorShare(total, world.rank(), world.size()); };
     if (cfg.egos > 1) {
       SumoFleetEnvironment fleet(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward,
                                  cfg.plant, cfg.egos);
-      ServeRounds<VecCursor>(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, VecCursor* cursor) {
+      ServeRounds<VecCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, VecCursor* cursor) {
         agent.ReseedNoise(seed ^ kNoiseSeedMix);
         std::vector<double> packed;
-        CollectOffPolicyVec(agent, fleet, steps, seed, &packed, cursor);
-        return packed;
+        const LoopStats stats = CollectOffPolicyVec(agent, fleet, steps, seed, &packed, cursor);
+        return WithReturn(stats, std::move(packed));
       });
     } else {
-      ServeRounds<EpisodeCursor>(world, cfg.seed, agent, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
+      ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
         agent.ReseedNoise(seed ^ kNoiseSeedMix);
         std::vector<double> packed;
-        CollectOffPolicy(agent, env, steps, seed, &packed, cursor);
-        return packed;
+        const LoopStats stats = CollectOffPolicy(agent, env, steps, seed, &packed, cursor);
+        return WithReturn(stats, std::move(packed));
       });
     }
   }
@@ -378,6 +394,7 @@ class Learner {
   }
 
   void Save() {
+    Drain();
     // The episodes in progress are not in the checkpoint: they end here, so a resume from it repeats
     // exactly what the uninterrupted run does next.
     CutEpisodes();
@@ -387,8 +404,12 @@ class Learner {
     else ddpg_->Save(Ckpt());
   }
 
-  /// One round: `chunk` steps of experience (this rank's and the others') learnt from.
-  void Round(long long chunk) {
+  /// One round: `chunk` steps of experience (this rank's and the others') learnt from. With several ranks
+  /// off-policy, the round in flight is learnt from instead (the others collected it while rank 0 learnt
+  /// the one before), and `next(steps after it)` sizes the round they collect meanwhile (0: none, the
+  /// training cuts or stops there).
+  template <class Next>
+  void Round(long long chunk, Next next) {
     const long long ranks = world_.size();
     if (ppo_ && ranks == 1) {
       last_return_ = ppo_->Iterate(env_, cfg_.seed, &cursor_);
@@ -408,15 +429,28 @@ class Learner {
       const LoopStats own = OwnShare(chunk);
       if (own.episodes > 0) last_return_ = own.last_return;
     } else {
-      StartRound(world_, chunk, steps(), cut_, ddpg_->BehaviourState());
-      cut_ = false;
-      const LoopStats own = OwnShare(chunk - (ranks - 1) * (chunk / ranks));
-      if (own.episodes > 0) last_return_ = own.last_return;
+      if (inflight_ == 0) Start(chunk);
+      std::vector<std::vector<double>> parts(static_cast<size_t>(ranks));
+      long long arrived = 0;
       for (int r = 1; r < ranks; ++r) {
-        world_.Receive(&packed_, r);
-        ObservePacked(*ddpg_, packed_, env_.obs_dim(), env_.act_dim());
+        std::vector<double>& part = parts[static_cast<size_t>(r)];
+        world_.Receive(&part, r);
+        if (part.size() < 2) throw RuntimeFailure("rank " + std::to_string(r) + " sent no round");
+        if (part[part.size() - 2] > 0) last_return_ = part.back();
+        part.resize(part.size() - 2);
+        arrived += static_cast<long long>(part.size()) / PackedTransitionSize(env_.obs_dim(), env_.act_dim());
       }
+      inflight_ = 0;
+      // The next round is collected with the policy as it is now, while this one is learnt.
+      if (const long long n = next(steps() + arrived); n > 0) Start(n);
+      for (int r = 1; r < ranks; ++r) ObservePacked(*ddpg_, parts[static_cast<size_t>(r)], env_.obs_dim(), env_.act_dim());
     }
+  }
+
+  /// Learns the round in flight, if any (before a save, or when stopping early).
+  void Drain() {
+    if (inflight_ == 0) return;
+    Round(0, [](long long) { return 0LL; });
   }
 
   /// The held-out evaluation; keeps the best policy so far. Returns {return, lateral RMSE}.
@@ -472,6 +506,12 @@ class Learner {
     cut_ = true;
   }
 
+  void Start(long long steps) {
+    StartRound(world_, steps, this->steps(), cut_, ddpg_->BehaviourState());
+    cut_ = false;
+    inflight_ = steps;
+  }
+
   // Rank 0's off-policy share of a round, with one ego or several.
   LoopStats OwnShare(long long steps) {
     if (fleet_) return TrainOffPolicyVec(*ddpg_, *fleet_, steps, cfg_.seed, &vec_cursor_);
@@ -498,6 +538,7 @@ class Learner {
   EpisodeCursor cursor_;  // rank 0's episode in progress
   VecCursor vec_cursor_;  // or its simulation of several egos
   bool cut_ = true;       // the other ranks end theirs at the next round
+  long long inflight_ = 0;  // steps of the round the other ranks are collecting (off-policy, several ranks)
   double best_rmse_ = INFINITY;
   double last_return_ = NAN;
   std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
@@ -515,9 +556,14 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   long long next_ckpt = (learner.steps() / cfg.checkpoint_every + 1) * cfg.checkpoint_every;
   long long next_eval = (learner.steps() / cfg.eval_every + 1) * cfg.eval_every;
   try {
+    // The round's size: up to the next checkpoint, evaluation or the end, where the training cuts.
+    const auto chunk = [&](long long at) {
+      return std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - at, next_ckpt - at, next_eval - at});
+    };
     while (learner.steps() < cfg.steps && !g_stop) {
-      learner.Round(std::min<long long>({kStepsPerRankRound * ranks, cfg.steps - learner.steps(), next_ckpt - learner.steps(),
-                                         next_eval - learner.steps()}));
+      learner.Round(chunk(learner.steps()), [&](long long at) {
+        return g_stop || at >= cfg.steps || at >= next_ckpt || at >= next_eval ? 0 : chunk(at);
+      });
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rate = static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9);
       double eval_return = NAN, eval_rmse = NAN;
@@ -542,6 +588,7 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
     throw RuntimeFailure(std::string(e.what()) + "; checkpoint and log saved at step " + std::to_string(learner.steps()) +
                          " in " + o.out + " (--resume continues)");
   }
+  learner.Drain();
   if (world.parallel()) {
     std::vector<long long> stop{0, learner.steps()};
     world.Broadcast(&stop);
