@@ -365,7 +365,7 @@ class Learner {
       ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
     } else {
       ddpg_ = std::make_unique<Ddpg>(env_.obs_dim(), 1, cfg.ddpg);
-      if (cfg.egos > 1) {
+      if (cfg.egos > 1 && !world.parallel()) {  // under mpirun rank 0 only learns
         fleet_ = std::make_unique<SumoFleetEnvironment>(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward,
                                                         cfg.plant, cfg.egos);
       }

@@ -57,6 +57,9 @@ class SumoFleetEnvironment final : public VectorEnvironment {
   SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
                        const Randomisation& randomisation, const RewardWeights& reward,
                        std::optional<VehicleModel::Kind> plant, int egos);
+  // The fleets' insertion hooks hold `this`.
+  SumoFleetEnvironment(const SumoFleetEnvironment&) = delete;
+  SumoFleetEnvironment& operator=(const SumoFleetEnvironment&) = delete;
   int size() const override { return egos_; }
   int obs_dim() const override { return ObservationSize(kind_); }
   int act_dim() const override { return 1; }
