@@ -64,6 +64,10 @@ TEST(Train, ShortRunWritesItsFilesAndAPolicyThatDrives) {
   const CommandResult run = RunFrenettrack("run --controller ddpg --policy " + (out / "best.ckpt").string());
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("controller ddpg"), std::string::npos) << run.out;
+  // --steps overrides the config's budget.
+  const CommandResult shorter = RunFrenettrack("train " + cfg.string() + " --out " + (dir.path() / "short").string() + " --steps 1200");
+  EXPECT_EQ(shorter.exit_code, 0) << shorter.err;
+  EXPECT_NE(shorter.out.find(": 1200 steps of ddpg"), std::string::npos) << shorter.out;
   // A second train into the same folder without --resume is refused.
   EXPECT_EQ(RunFrenettrack("train " + cfg.string() + " --out " + out.string()).exit_code, 2);
 }
