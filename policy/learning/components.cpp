@@ -79,11 +79,21 @@ void Normalizer::Update(const Eigen::VectorXd& x) {
   m2_ += delta.cwiseProduct(x - mean_);
 }
 
+double Normalizer::Sd(Eigen::Index i) const {
+  return count_ > 1 ? std::max(1e-2, std::sqrt(m2_(i) / static_cast<double>(count_ - 1))) : 1.0;
+}
+
+void Normalizer::Scales(Eigen::VectorXd* sd) const {
+  sd->resize(mean_.size());
+  for (Eigen::Index i = 0; i < mean_.size(); ++i) (*sd)(i) = Sd(i);
+}
+
+void Normalizer::Apply(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::VectorXd& sd, float* out) const {
+  for (Eigen::Index i = 0; i < x.size(); ++i) out[i] = static_cast<float>(std::clamp((x(i) - mean_(i)) / sd(i), -5.0, 5.0));
+}
+
 void Normalizer::Apply(const Eigen::VectorXd& x, float* out) const {
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double sd = count_ > 1 ? std::max(1e-2, std::sqrt(m2_(i) / static_cast<double>(count_ - 1))) : 1.0;
-    out[i] = static_cast<float>(std::clamp((x(i) - mean_(i)) / sd, -5.0, 5.0));
-  }
+  for (Eigen::Index i = 0; i < x.size(); ++i) out[i] = static_cast<float>(std::clamp((x(i) - mean_(i)) / Sd(i), -5.0, 5.0));
 }
 
 }  // namespace ft

@@ -74,6 +74,9 @@ class Normalizer {
   void Update(const Eigen::VectorXd& x);
   /// (x - mean) / std, clipped to +-5; std is at least 1e-2 (and 1 before two samples).
   void Apply(const Eigen::VectorXd& x, float* out) const;
+  /// The standard deviations Apply divides by, once for many Apply(x, sd, out) calls (a batch).
+  void Scales(Eigen::VectorXd* sd) const;
+  void Apply(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::VectorXd& sd, float* out) const;
   Eigen::VectorXd& mean() { return mean_; }
   Eigen::VectorXd& m2() { return m2_; }
   long long& count() { return count_; }
@@ -82,6 +85,7 @@ class Normalizer {
   long long count() const { return count_; }
 
  private:
+  double Sd(Eigen::Index i) const;
   Eigen::VectorXd mean_, m2_;
   long long count_ = 0;
 };

@@ -226,10 +226,11 @@ void Ddpg::CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf&
 
 void Ddpg::Update() {
   const int B = config_.batch;
+  norm_.Scales(&sd_);  // once per batch, not per sample
   for (int k = 0; k < B; ++k) {
     const int i = static_cast<int>(rng_.Below(static_cast<std::uint64_t>(replay_.size())));
-    norm_.Apply(replay_.obs.col(i), obs_b_.col(k).data());
-    norm_.Apply(replay_.next_obs.col(i), next_b_.col(k).data());
+    norm_.Apply(replay_.obs.col(i), sd_, obs_b_.col(k).data());
+    norm_.Apply(replay_.next_obs.col(i), sd_, next_b_.col(k).data());
     act_b_.col(k) = replay_.action.col(i);
     reward_b_(k) = replay_.reward(i) * static_cast<float>(config_.reward_scale);
     done_b_(k) = replay_.done(i);

@@ -111,6 +111,7 @@ class Ddpg {
   Eigen::MatrixXf obs_b_, next_b_, act_b_, sa_, target_q_, dq_, grad_scratch_;
   Eigen::VectorXf reward_b_, done_b_, grad_actor_, grad_critic_;
   Eigen::MatrixXf act_in_;
+  Eigen::VectorXd sd_;  ///< the normaliser's scales for the batch being drawn
 };
 
 }  // namespace ft
