@@ -15,11 +15,17 @@
 namespace ft {
 namespace {
 
+// The fixed speed as both sides of the comparison are given it.
+std::string SpeedText(const BenchTrainOptions& o) {
+  char speed[64];
+  std::snprintf(speed, sizeof speed, "%.3f", o.speed);
+  return speed;
+}
+
 // The task: DDPG 64x64 with one update per `train_every` transitions, the scenario at a fixed speed,
 // evaluated once at the end on the same scenario (a throughput figure, not a result).
 std::string TaskConfig(const BenchTrainOptions& o, int egos) {
-  char speed[64];
-  std::snprintf(speed, sizeof speed, "%.3f", o.speed);
+  const std::string speed = SpeedText(o);
   return "algorithm: ddpg\nscenarios: [" + std::filesystem::absolute(o.scenario).lexically_normal().string() + "]\n" +
          "steps: " + std::to_string(o.steps) + "\ncheckpoint_every: " + std::to_string(o.steps) +
          "\neval_every: " + std::to_string(o.steps) + "\nseed: 1\negos: " + std::to_string(egos) +
@@ -64,12 +70,10 @@ nlohmann::json BenchTrain(const BenchTrainOptions& o) {
       if (!std::filesystem::exists(module_dir / "frenettrack" / "__init__.py")) {
         throw RuntimeFailure("bench train --torch: the Python module is not built (" + module_dir.string() + ")");
       }
-      char speed[64];
-      std::snprintf(speed, sizeof speed, "%.3f", o.speed);
       const nlohmann::json py = RunJsonCommand(
           "env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE OMP_NUM_THREADS=1 " + o.torch + " " +
               BundledFile("scripts/bench/train_ddpg_torch.py").string() + " " + module_dir.string() + " " + o.scenario +
-              " " + std::to_string(o.steps) + " " + speed + " --train-every " + std::to_string(o.train_every),
+               " " + std::to_string(o.steps) + " " + SpeedText(o) + " --train-every " + std::to_string(o.train_every),
           "bench train --torch");
       nlohmann::json row{{"learner", py.value("learner", "pytorch")}, {"egos", 1}, {"steps", py["steps"]},
                          {"wall_s", py["wall_s"]}, {"steps_per_s", py["steps_per_s"]},
