@@ -162,6 +162,15 @@ TrainConfig LoadConfig(const std::string& path) {
     Set(*d, "policy_delay", 1, 1000, &c.ddpg.policy_delay);
     Set(*d, "target_noise", 0.0, 2.0, &c.ddpg.target_noise);
     Set(*d, "target_noise_clip", 0.0, 2.0, &c.ddpg.target_noise_clip);
+    if (auto v = d->Bool("mirror"); v && *v) {
+      Eigen::VectorXf signs;
+      if (!ObservationMirror(ObservationFor(c.algorithm), &signs)) {
+        throw InputError(d->Where("mirror") + ": expected false for " + c.algorithm +
+                         " (its observation is in the global frame and has no mirror image)");
+      }
+      c.ddpg.mirror_obs.assign(signs.data(), signs.data() + signs.size());
+      c.ddpg.mirror_act = {-1.0f};  // the steering residual
+    }
     d->Finish();
   }
   if (auto p = top.Map("ppo")) {

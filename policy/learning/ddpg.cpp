@@ -111,6 +111,33 @@ void DdpgConfig::Validate() const {
   CheckKey(policy_delay >= 1, "policy_delay", "at least 1", policy_delay);
   CheckKey(target_noise >= 0, "target_noise", "a number >= 0", target_noise);
   CheckKey(target_noise_clip >= 0, "target_noise_clip", "a number >= 0", target_noise_clip);
+  if (mirror_obs.empty() != mirror_act.empty()) throw InputError("mirror: expected signs for both observation and action");
+  for (const auto* signs : {&mirror_obs, &mirror_act}) {
+    for (float v : *signs) {
+      if (v != 1.0f && v != -1.0f) throw InputError("mirror: expected signs of +1 or -1, got " + std::to_string(v));
+    }
+  }
+}
+
+// The mirror's signs, after everything else (files without them are not mirrored).
+static void WriteMirror(ByteWriter& w, const DdpgConfig& c) {
+  if (c.mirror_obs.empty()) return;
+  w.Str("mirror");
+  const auto vec = [](const std::vector<float>& v) {
+    return Eigen::Map<const Eigen::VectorXf>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
+  w.Floats(vec(c.mirror_obs));
+  w.Floats(vec(c.mirror_act));
+}
+
+static void ReadMirror(ByteReader& r, int obs_dim, int act_dim, std::vector<float>* obs, std::vector<float>* act) {
+  obs->clear();
+  act->clear();
+  if (r.remaining() == 0) return;
+  if (r.Str("mirror section") != "mirror") r.Fail("unexpected data after the end, expected the mirror's signs");
+  const Eigen::VectorXf o = r.Floats("mirror observation signs", obs_dim), a = r.Floats("mirror action signs", act_dim);
+  obs->assign(o.data(), o.data() + o.size());
+  act->assign(a.data(), a.data() + a.size());
 }
 
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
@@ -153,6 +180,47 @@ Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
   done_b_.resize(B);
   target_q_.resize(1, B);
   dq_.resize(1, B);
+  if (mirrored()) {
+    if (static_cast<int>(config_.mirror_obs.size()) != obs_dim || static_cast<int>(config_.mirror_act.size()) != act_dim) {
+      throw InputError("mirror: expected " + std::to_string(obs_dim) + " observation and " + std::to_string(act_dim) +
+                       " action signs");
+    }
+    obs_m_.resize(obs_dim, B);
+    next_m_.resize(obs_dim, B);
+  }
+}
+
+void Ddpg::Normalise(const Eigen::Ref<const Eigen::VectorXd>& obs, const Eigen::VectorXd& sd, float* out, float* out_m) {
+  norm_.Apply(obs, sd, out);
+  if (!mirrored()) return;
+  mirror_raw_.resize(obs_dim_);
+  for (int i = 0; i < obs_dim_; ++i) mirror_raw_(i) = obs(i) * static_cast<double>(config_.mirror_obs[static_cast<size_t>(i)]);
+  norm_.Apply(mirror_raw_, sd, out_m);
+}
+
+const Eigen::MatrixXf& Ddpg::ActorForward(Mlp<float>& net, const Eigen::MatrixXf& x, const Eigen::MatrixXf& xm) {
+  if (!mirrored()) return net.Forward(x);
+  const Eigen::Index n = x.cols();
+  stacked_.resize(obs_dim_, 2 * n);
+  stacked_.leftCols(n) = x;
+  stacked_.rightCols(n) = xm;
+  const Eigen::MatrixXf& y = net.Forward(stacked_);
+  mirrored_a_.resize(act_dim_, n);
+  for (int i = 0; i < act_dim_; ++i) {
+    mirrored_a_.row(i) = 0.5f * (y.row(i).head(n) + config_.mirror_act[static_cast<size_t>(i)] * y.row(i).tail(n));
+  }
+  return mirrored_a_;
+}
+
+const Eigen::MatrixXf& Ddpg::ActorOutputGrad(const Eigen::MatrixXf& da) {
+  if (!mirrored()) return da;
+  const Eigen::Index n = da.cols();
+  da_out_.resize(act_dim_, 2 * n);
+  for (int i = 0; i < act_dim_; ++i) {
+    da_out_.row(i).head(n) = 0.5f * da.row(i);
+    da_out_.row(i).tail(n) = (0.5f * config_.mirror_act[static_cast<size_t>(i)]) * da.row(i);
+  }
+  return da_out_;
 }
 
 void Ddpg::SoftUpdate(const Eigen::VectorXf& source, Eigen::VectorXf& target, double tau) {
@@ -162,15 +230,17 @@ void Ddpg::SoftUpdate(const Eigen::VectorXf& source, Eigen::VectorXf& target, do
 
 Eigen::VectorXf Ddpg::Act(const Eigen::VectorXd& obs, bool explore) {
   if (explore) return Act(obs, noise_);
-  Eigen::MatrixXf x(obs_dim_, 1);
-  norm_.Apply(obs, x.data());
-  return actor_.Forward(x).col(0).cwiseMax(-1.0f).cwiseMin(1.0f);
+  Eigen::MatrixXf x(obs_dim_, 1), xm(obs_dim_, 1);
+  norm_.Scales(&sd_);
+  Normalise(obs, sd_, x.data(), xm.data());
+  return ActorForward(actor_, x, xm).col(0).cwiseMax(-1.0f).cwiseMin(1.0f);
 }
 
 Eigen::VectorXf Ddpg::Act(const Eigen::VectorXd& obs, ActionNoise& noise) {
-  Eigen::MatrixXf x(obs_dim_, 1);
-  norm_.Apply(obs, x.data());
-  Eigen::VectorXf a = actor_.Forward(x).col(0);
+  Eigen::MatrixXf x(obs_dim_, 1), xm(obs_dim_, 1);
+  norm_.Scales(&sd_);
+  Normalise(obs, sd_, x.data(), xm.data());
+  Eigen::VectorXf a = ActorForward(actor_, x, xm).col(0);
   a += noise.Sample(rng_);
   return a.cwiseMax(-1.0f).cwiseMin(1.0f);
 }
@@ -229,14 +299,14 @@ void Ddpg::Update() {
   norm_.Scales(&sd_);  // once per batch, not per sample
   for (int k = 0; k < B; ++k) {
     const int i = static_cast<int>(rng_.Below(static_cast<std::uint64_t>(replay_.size())));
-    norm_.Apply(replay_.obs.col(i), sd_, obs_b_.col(k).data());
-    norm_.Apply(replay_.next_obs.col(i), sd_, next_b_.col(k).data());
+    Normalise(replay_.obs.col(i), sd_, obs_b_.col(k).data(), mirrored() ? obs_m_.col(k).data() : nullptr);
+    Normalise(replay_.next_obs.col(i), sd_, next_b_.col(k).data(), mirrored() ? next_m_.col(k).data() : nullptr);
     act_b_.col(k) = replay_.action.col(i);
     reward_b_(k) = replay_.reward(i) * static_cast<float>(config_.reward_scale);
     done_b_(k) = replay_.done(i);
   }
   // Target: y = r + gamma (1 - done) Q'(s', a'), a' from the target actor (smoothed for TD3).
-  Eigen::MatrixXf next_a = actor_target_.Forward(next_b_);
+  Eigen::MatrixXf next_a = ActorForward(actor_target_, next_b_, next_m_);
   if (config_.target_noise > 0) {
     const float clip = static_cast<float>(config_.target_noise_clip);
     for (Eigen::Index j = 0; j < next_a.cols(); ++j) {
@@ -261,13 +331,13 @@ void Ddpg::Update() {
 
   if (updates_ % config_.policy_delay == 0) {
     // Actor: maximise Q(s, mu(s)); only dQ/da flows back from the critic, not its weight gradients.
-    const Eigen::MatrixXf& a = actor_.Forward(obs_b_);
-    sa_.bottomRows(act_dim_) = a;
+    sa_.bottomRows(act_dim_) = ActorForward(actor_, obs_b_, obs_m_);
     critic1_.Forward(sa_);
     dq_.setConstant(-1.0f / static_cast<float>(B));
     const Eigen::MatrixXf& dsa = critic1_.Backward(dq_, nullptr);
     grad_actor_.setZero(actor_.params().size());
-    actor_.Backward(dsa.bottomRows(act_dim_), &grad_actor_);
+    act_in_ = dsa.bottomRows(act_dim_);
+    actor_.Backward(ActorOutputGrad(act_in_), &grad_actor_);
     actor_opt_.Step(actor_.params(), grad_actor_);
     SoftUpdate(actor_.params(), actor_target_.params(), config_.tau);
     SoftUpdate(critic1_.params(), critic1_target_.params(), config_.tau);
@@ -310,6 +380,7 @@ void Ddpg::Save(const std::filesystem::path& path) const {
   w.FloatsM(replay_.action);
   w.Floats(replay_.reward);
   w.Floats(replay_.done);
+  WriteMirror(w, config_);
   w.Save(path);
 }
 
@@ -319,6 +390,7 @@ void Ddpg::SavePolicy(const std::filesystem::path& path) const {
   w.Str(actor_.Describe());
   w.Floats(actor_.params());
   WriteNormalizer(w, norm_);
+  WriteMirror(w, config_);
   w.Save(path);
 }
 
@@ -343,6 +415,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
     if (arch != agent->actor_.Describe()) r.Fail("actor architecture " + arch + ", expected " + agent->actor_.Describe());
     agent->actor_.params() = r.Floats("actor", agent->actor_.params().size());
     ReadNormalizer(r, obs_dim, &agent->norm_);
+    ReadMirror(r, obs_dim, act_dim, &agent->config_.mirror_obs, &agent->config_.mirror_act);
     r.ExpectEnd();
     return agent;
   }
@@ -358,7 +431,9 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
   } catch (const InputError& e) {
     r.Fail(e.what());
   }
-  agent->Load(path);
+  Ddpg next(*agent);
+  next.LoadFrom(path, true);
+  *agent = next;
   return agent;
 }
 
@@ -369,7 +444,7 @@ void Ddpg::Load(const std::filesystem::path& path) {
   *this = next;
 }
 
-void Ddpg::LoadFrom(const std::filesystem::path& path) {
+void Ddpg::LoadFrom(const std::filesystem::path& path, bool adopt) {
   ByteReader r(path);
   const std::string kind = r.Str("algorithm");
   const std::string want = config_.twin_critics ? "td3" : "ddpg";
@@ -416,8 +491,17 @@ void Ddpg::LoadFrom(const std::filesystem::path& path) {
   replay_.size_ = static_cast<int>(size);
   replay_.head_ = static_cast<int>(head);
   replay_.added_ = static_cast<long long>(added);
+  ReadMirror(r, obs_dim_, act_dim_, &c.mirror_obs, &c.mirror_act);
   r.ExpectEnd();
+  if (!adopt && (c.mirror_obs != config_.mirror_obs || c.mirror_act != config_.mirror_act)) {
+    r.Fail(std::string("a ") + (c.mirror_obs.empty() ? "plain" : "mirror-symmetric") + " actor, expected a " +
+           (mirrored() ? "mirror-symmetric" : "plain") + " one (ddpg.mirror)");
+  }
   config_ = c;
+  if (mirrored()) {
+    obs_m_.resize(obs_dim_, config_.batch);
+    next_m_.resize(obs_dim_, config_.batch);
+  }
 }
 
 }  // namespace ft

@@ -39,6 +39,10 @@ struct DdpgConfig {
   bool twin_critics = false;  ///< TD3
   int policy_delay = 1;       ///< TD3: 2
   double target_noise = 0.0, target_noise_clip = 0.5;  ///< TD3: 0.2, 0.5
+  /// A mirror-symmetric actor: signs per observation value and per action (+-1; empty = off). The actor
+  /// then acts (f(x) + m_a f(m_o x)) / 2, so the mirror image of a state gets the mirror image of the
+  /// action, exactly (on a straight, centred, a zero residual: no learnt bias to drive offset).
+  std::vector<float> mirror_obs, mirror_act;
   std::uint64_t seed = 1;
 
   static DdpgConfig Td3();
@@ -95,7 +99,15 @@ class Ddpg {
 
  private:
   void CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf& target_q);
-  void LoadFrom(const std::filesystem::path& path);
+  /// `adopt`: take the file's mirror signs (a policy being loaded) instead of checking them against ours.
+  void LoadFrom(const std::filesystem::path& path, bool adopt = false);
+  bool mirrored() const { return !config_.mirror_obs.empty(); }
+  /// The actor's action for normalised observations `x` (their mirror images `xm` when mirrored).
+  const Eigen::MatrixXf& ActorForward(Mlp<float>& net, const Eigen::MatrixXf& x, const Eigen::MatrixXf& xm);
+  /// dL/d(net's output) for the last ActorForward, from dL/d(action).
+  const Eigen::MatrixXf& ActorOutputGrad(const Eigen::MatrixXf& da);
+  /// Normalised observation of `obs` into out, and of its mirror image into out_m when mirrored.
+  void Normalise(const Eigen::Ref<const Eigen::VectorXd>& obs, const Eigen::VectorXd& sd, float* out, float* out_m);
 
   int obs_dim_, act_dim_;
   DdpgConfig config_;
@@ -111,6 +123,8 @@ class Ddpg {
   Eigen::MatrixXf obs_b_, next_b_, act_b_, sa_, target_q_, dq_, grad_scratch_;
   Eigen::VectorXf reward_b_, done_b_, grad_actor_, grad_critic_;
   Eigen::MatrixXf act_in_;
+  Eigen::MatrixXf obs_m_, next_m_, stacked_, mirrored_a_, da_out_;  ///< the mirror's workspaces
+  Eigen::VectorXd mirror_raw_;
   Eigen::VectorXd sd_;  ///< the normaliser's scales for the batch being drawn
 };
 

@@ -74,4 +74,12 @@ void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::Vector
   (*low)(static_cast<Eigen::Index>(h.size()) - 3) = 0.0;  // the leader gap
 }
 
+bool ObservationMirror(ObservationKind kind, Eigen::VectorXf* signs) {
+  if (kind != ObservationKind::kFrenet) return false;
+  signs->setOnes(kFrenetObservationSize);
+  for (int i = 0; i < 9; ++i) (*signs)(i) = -1.0f;  // l, l_dot, dtheta, kappa_r, the 5 previewed kappas
+  (*signs)(11) = (*signs)(12) = -1.0f;                // steering and the previous steering command
+  return true;
+}
+
 }  // namespace ft

@@ -28,5 +28,9 @@ void BuildObservation(ObservationKind kind, const TrackingState& s, Eigen::Vecto
 /// Finite bounds per value (SI units), wide enough that a running episode stays inside them (it ends
 /// off road long before): for bounded observation spaces (the Python module's Box).
 void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::VectorXd* high);
+/// The left-right mirror image of an observation, value by value: -1 where mirroring the road flips the
+/// sign (lateral offset, heading error, curvatures, steering), +1 where it does not (speeds, gaps). Only
+/// the Frenet observation has one (the Cartesian one is in the global frame): false for the Cartesian.
+bool ObservationMirror(ObservationKind kind, Eigen::VectorXf* signs);
 
 }  // namespace ft

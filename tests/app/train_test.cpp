@@ -293,6 +293,7 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
   EXPECT_NE(train("ou", DdpgKeys(", noise: ou, ou_theta: 0.3")), base);
   EXPECT_NE(train("twin", DdpgKeys(", twin_critics: true, policy_delay: 2, target_noise: 0.2")), base);
   EXPECT_NE(train("every", DdpgKeys(", train_every: 4")), base);
+  EXPECT_NE(train("mirror", DdpgKeys(", mirror: true")), base);
   EXPECT_NE(train("egos", Config(1000, "egos: 4\n")), base);
   const std::string ppo = "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500}\n").substr(16);
   const std::string ppo_base = train("ppo", ppo);
@@ -328,6 +329,7 @@ TEST(Train, BadConfigsAreClearErrors) {
       {Config(100, "egos: 0\n"), "egos: expected"},
       {"algorithm: ppo\n" + Config(100, "egos: 4\n").substr(16), "egos: expected 1 for ppo"},
       {DdpgKeys(", train_every: 0"), "ddpg.train_every"},
+      {"algorithm: ddpg_cartesian\n" + DdpgKeys(", mirror: true").substr(16), "ddpg.mirror: expected false for ddpg_cartesian"},
   };
   for (const auto& c : cases) {
     const CommandResult r = RunFrenettrack("train " + dir.Write("bad.yaml", c.yaml).string() + " --out " + out);

@@ -293,6 +293,53 @@ TEST(Ddpg, TrainEveryRunsOneUpdatePerThatManyTransitions) {
   EXPECT_EQ(agent.updates(), (2000 - 500) / 4 + 1);
 }
 
+// The mirror-symmetric actor: the mirror image of any state gets exactly the mirror image of the
+// action (so a centred state on a straight gets exactly none), through training, a policy file and a
+// checkpoint; it still solves the task; a plain config does not resume a mirrored run.
+TEST(Ddpg, MirroredActorIsExactlyAntisymmetricAndSurvivesFiles) {
+  DdpgConfig c = TaskConfig(false);
+  c.mirror_obs = {-1.0f, -1.0f};  // the point mass's offset and velocity
+  c.mirror_act = {-1.0f};
+  Ddpg agent(2, 1, c);
+  const double best = BestWithinBudget(agent);
+  EXPECT_GT(best, -12.0);
+  const auto antisymmetric = [](Ddpg& a) {
+    EXPECT_EQ(a.Act(Eigen::Vector2d(0.0, 0.0), false)(0), 0.0f);
+    for (const Eigen::Vector2d o : {Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(-1.7, 0.4), Eigen::Vector2d(5.0, 2.0)}) {
+      const float left = a.Act(o, false)(0), right = a.Act(-o, false)(0);
+      EXPECT_EQ(left, -right) << o.transpose();
+      EXPECT_NE(left, 0.0f) << o.transpose();
+    }
+  };
+  antisymmetric(agent);
+  // A plain agent trained the same way has a bias at the centre (what the mirror removes).
+  Ddpg plain(2, 1, TaskConfig(false));
+  BestWithinBudget(plain);
+  EXPECT_NE(plain.Act(Eigen::Vector2d(0.0, 0.0), false)(0), 0.0f);
+
+  test::TempDir dir;
+  const auto policy = dir.path() / "m.policy", full = dir.path() / "m.ckpt";
+  agent.SavePolicy(policy);
+  agent.Save(full);
+  for (const auto& file : {policy, full}) {
+    auto loaded = Ddpg::FromCheckpoint(file, 2, 1, "ddpg");
+    antisymmetric(*loaded);
+    EXPECT_EQ(loaded->Act(Eigen::Vector2d(0.3, -0.1), false)(0), agent.Act(Eigen::Vector2d(0.3, -0.1), false)(0));
+  }
+  Ddpg resumed(2, 1, c);
+  resumed.Load(full);
+  EXPECT_EQ(resumed.actor().params(), agent.actor().params());
+  Ddpg wrong(2, 1, TaskConfig(false));
+  try {
+    wrong.Load(full);
+    ADD_FAILURE() << "a plain config resumed a mirrored run";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a mirror-symmetric actor, expected a plain one"), std::string::npos) << e.what();
+  }
+  c.mirror_act = {0.5f};
+  EXPECT_THROW(c.Validate(), InputError);
+}
+
 // A TD3 policy says so: `--controller ddpg` refuses it (it used to load silently as DDPG). Policy files
 // tagged ddpg-policy still load as TD3, since TD3 policies were tagged so before.
 TEST(Checkpoint, Td3PolicyIsTaggedAndNotLoadedAsDdpg) {
