@@ -1,7 +1,8 @@
 # Training config for the bundled DDPG + Frenet policy: frenettrack train policy/models/train_ddpg.yaml --out DIR
 algorithm: ddpg
-scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml]
-eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml]
+scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml,
+            ../../scenarios/city_a.yaml, ../../scenarios/city_b.yaml]
+eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml, ../../scenarios/city_c.yaml]
 # Never trained, tuned or selected on (train refuses a net shared between the splits): the README's results.
 test_scenarios: [../../scenarios/mountain.yaml, ../../scenarios/overpass.yaml, ../../scenarios/corpus/acosta.yaml,
                  ../../scenarios/corpus/pasubio.yaml, ../../scenarios/corpus/joined.yaml, ../../scenarios/corpus/osm_town.yaml]
@@ -11,4 +12,5 @@ seed: 1
 checkpoint_every: 20000
 eval_every: 20000
 randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}
-ddpg: {hidden: [64, 64], batch: 128, buffer: 200000, learning_starts: 2000, gamma: 0.98, noise_sigma: 0.1, reward_scale: 0.1}
+ddpg: {hidden: [64, 64], batch: 128, buffer: 200000, learning_starts: 2000, gamma: 0.98, noise_sigma: 0.1, reward_scale: 0.1,
+       mirror: true}  # the mirror-symmetric actor (README, Training and results)

@@ -1,7 +1,8 @@
 # Training config for the bundled ppo_cartesian policy: frenettrack train policy/models/train_ppo_cartesian.yaml --out DIR
 algorithm: ppo_cartesian
-scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml]
-eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml]
+scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml,
+            ../../scenarios/city_a.yaml, ../../scenarios/city_b.yaml]
+eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml, ../../scenarios/city_c.yaml]
 # Never trained, tuned or selected on (train refuses a net shared between the splits): the README's results.
 test_scenarios: [../../scenarios/mountain.yaml, ../../scenarios/overpass.yaml, ../../scenarios/corpus/acosta.yaml,
                  ../../scenarios/corpus/pasubio.yaml, ../../scenarios/corpus/joined.yaml, ../../scenarios/corpus/osm_town.yaml]

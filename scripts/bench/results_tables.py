@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""The README's benchmark tables from the CSVs scripts/bench/benchmark.sh writes, and the counts the
+README's paragraph on the goals quotes (failures per controller and condition, who is lower where).
+Usage: python3 scripts/bench/results_tables.py OUT_DIR"""
+import csv
+import os
+import sys
+
+NETS = ["mountain", "overpass", "acosta", "pasubio", "joined", "osm_town"]
+CONDITIONS = [("nominal", "Dynamic plant, nominal actuator (lag 0.2 s, delay 0.1 s)"),
+              ("inside", "Dynamic plant, lag 0.3 s / delay 0.2 s (inside the training range; the classic controllers assume the nominal)"),
+              ("slower", "Dynamic plant, lag 0.4 s / delay 0.3 s (outside the training range, slower)"),
+              ("faster", "Dynamic plant, lag 0.05 s / delay 0.02 s (outside the training range, faster)"),
+              ("kinematic", "Kinematic plant, nominal actuator (MPC's and LQR's model is exact)")]
+CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedforward", "mpc", "lqr", "pure_pursuit", "stanley"]
+CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc"]
+CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
+          ("failed_time_limit", "time limit"), ("failed_other", "other")]
+
+
+def load(out):
+    rows = {}
+    for cond, _ in CONDITIONS:
+        for net in NETS:
+            path = os.path.join(out, f"{cond}_{net}.csv")
+            if not os.path.exists(path):
+                continue
+            for r in csv.DictReader(open(path)):
+                rows[cond, net, float(r["speed"]), r["controller"]] = r
+    return rows
+
+
+def cell(r):
+    if r is None:
+        return "SUMO aborted"
+    done = int(r["completed"])
+    text = "-" if done == 0 else f"{float(r['lateral_rmse_mean_m']):.3f}"
+    if done >= 2:
+        text += f" ± {float(r['lateral_rmse_ci95_m']):.3f}"
+    fails = [f"{int(r[k])} {name}" for k, name in CAUSES if int(r[k]) > 0]
+    if fails:
+        text += " [" + ", ".join(fails) + "]"
+    if int(r["collisions"]) > 0:
+        text += f" ({r['collisions']} coll.)"
+    return text
+
+
+def main():
+    out = sys.argv[1]
+    rows = load(out)
+    for cond, title in CONDITIONS:
+        print(f"**{title}**\n")
+        print("| scenario | speed | " + " | ".join(CONTROLLERS) + " |")
+        print("|---|---|" + "---|" * len(CONTROLLERS))
+        for net in NETS:
+            for v in (10.0, 20.0):
+                print(f"| {net} | {v:.0f} | " + " | ".join(cell(rows.get((cond, net, v, c))) for c in CONTROLLERS) + " |")
+        print()
+    print("Failed runs out of the runs measured, per condition:")
+    for cond, _ in CONDITIONS:
+        parts = []
+        for c in CONTROLLERS:
+            rs = [r for (k, n, v, cc), r in rows.items() if k == cond and cc == c]
+            parts.append(f"{c} {sum(int(r['runs']) - int(r['completed']) for r in rs)}/{sum(int(r['runs']) for r in rs)}")
+        print(f"  {cond}: " + ", ".join(parts))
+    print("DDPG's RMSE against each other controller (cells where both completed runs), lower in / of:")
+    for cond, _ in CONDITIONS:
+        parts = []
+        for c in CONTROLLERS[1:]:
+            lower = total = 0
+            for net in NETS:
+                for v in (10.0, 20.0):
+                    a, b = rows.get((cond, net, v, "ddpg")), rows.get((cond, net, v, c))
+                    if a is None or b is None or int(a["completed"]) == 0 or int(b["completed"]) == 0:
+                        continue
+                    total += 1
+                    lower += float(a["lateral_rmse_mean_m"]) < float(b["lateral_rmse_mean_m"])
+            parts.append(f"{c} {lower}/{total}")
+        print(f"  {cond}: " + ", ".join(parts))
+
+
+if __name__ == "__main__":
+    main()
