@@ -16,6 +16,11 @@ namespace {
 // further than this from every lane is off the road anyway.
 constexpr double kMoveMatchThreshold = 15.0;
 constexpr int kKeepRoute = 2 | 1;
+// Near a self-crossing the ego is given to SUMO on its lane's centre line, exact position (2) without the
+// route search (1): the lane hint, the heading and the distance then all pick its own lane, not the one below.
+constexpr int kKeepRouteAtCrossing = 2;
+constexpr double kCrossingRadius = 5.0;  // m: beyond half a carriageway and the ego's offsets
+constexpr double kCrossingStep = 1.0;    // m between the reference's samples
 
 double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -57,6 +62,84 @@ void Episode::BuildReference(std::optional<RouteReference> built) {
                                            scenario_.file.string() + ": ego.route");
   builder_ = std::make_unique<StateBuilder>(reference_.line, scenario_.ego.vehicle);
   other_matcher_ = std::make_unique<PathMatcher>(reference_.line);
+  FindSelfCrossings();
+}
+
+void Episode::FindSelfCrossings() {
+  // SUMO keeps the passed edges in a replaced route and moveToXY's route matching searches them too, so
+  // where the route passes over (or beside) an edge it drove before, an ego off its lane's centre line can
+  // be nearer the old edge and is mapped onto it: the overpass jump.
+  self_crossings_.clear();
+  struct Box {
+    int route_index;
+    double x0, y0, x1, y1;
+    const NetEdge* edge;
+  };
+  std::vector<Box> boxes;
+  const std::vector<std::string>& route = scenario_.ego.route;
+  for (size_t r = 0; r < route.size(); ++r) {
+    const NetEdge* e = net_.FindEdge(route[r]);
+    if (e == nullptr) continue;
+    Box b{static_cast<int>(r), INFINITY, INFINITY, -INFINITY, -INFINITY, e};
+    for (const NetLane& l : e->lanes) {
+      for (const auto& [x, y] : l.shape) {
+        b.x0 = std::min(b.x0, x), b.y0 = std::min(b.y0, y), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y);
+      }
+    }
+    boxes.push_back(b);
+  }
+  const double length = reference_.line.length();
+  bool open = false;
+  for (double s = 0.0; s <= length; s += kCrossingStep) {
+    const ReferencePoint p = reference_.line.At(s);
+    const int here = reference_.SpanAt(s).route_index;
+    bool near = false;
+    for (const Box& b : boxes) {
+      if (b.route_index >= here - 1) break;  // only edges passed before the previous one
+      if (p.x < b.x0 - kCrossingRadius || p.x > b.x1 + kCrossingRadius || p.y < b.y0 - kCrossingRadius ||
+          p.y > b.y1 + kCrossingRadius) {
+        continue;
+      }
+      for (const NetLane& l : b.edge->lanes) {
+        for (size_t i = 0; i + 1 < l.shape.size() && !near; ++i) {
+          const Eigen::Vector2d a(l.shape[i].first, l.shape[i].second), c(l.shape[i + 1].first, l.shape[i + 1].second);
+          const Eigen::Vector2d d = c - a, q(p.x, p.y);
+          const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+          near = (a + t * d - q).norm() < kCrossingRadius;
+        }
+      }
+      if (near) break;
+    }
+    if (near && !open) self_crossings_.push_back({s - kCrossingStep, s});
+    if (near) self_crossings_.back().second = s + kCrossingStep;
+    open = near;
+  }
+}
+
+void Episode::SnapToLane(const LaneSpan& span, double* x, double* y) const {
+  // Onto the lane's centre line: SUMO then finds the ego's own lane nearest, whatever lies below.
+  const NetEdge* e = net_.FindEdge(span.edge_id);
+  if (e == nullptr || span.lane_index < 0 || span.lane_index >= static_cast<int>(e->lanes.size())) return;
+  const auto& shape = e->lanes[static_cast<size_t>(span.lane_index)].shape;
+  const Eigen::Vector2d q(*x, *y);
+  double best = INFINITY;
+  Eigen::Vector2d at = q;
+  for (size_t i = 0; i + 1 < shape.size(); ++i) {
+    const Eigen::Vector2d a(shape[i].first, shape[i].second), c(shape[i + 1].first, shape[i + 1].second);
+    const Eigen::Vector2d d = c - a;
+    const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d p = a + t * d;
+    if ((p - q).squaredNorm() < best) best = (p - q).squaredNorm(), at = p;
+  }
+  *x = at.x();
+  *y = at.y();
+}
+
+bool Episode::NearSelfCrossing(double s) const {
+  for (const auto& [a, b] : self_crossings_) {
+    if (s >= a && s <= b) return true;
+  }
+  return false;
 }
 
 void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
@@ -237,8 +320,11 @@ void Episode::PlaceEgo() {
   const LaneSpan& span = reference_.SpanAt(builder_->rear_frenet().s + front);
   // keepRoute 2 (exact position, lateral offset kept, off-road allowed) | 1 (map onto the route's edges
   // only): the ego follows its route, and SUMO's lane search over the route alone costs a third less.
-  session_.MoveToXY(vid_, span.internal ? "" : span.edge_id, span.lane_index, fx, fy, SumoAngle(s.theta),
-                    kKeepRoute, kMoveMatchThreshold);
+  double px = fx, py = fy;
+  const bool crossing = NearSelfCrossing(builder_->rear_frenet().s + front);
+  if (crossing) SnapToLane(span, &px, &py);
+  session_.MoveToXY(vid_, span.internal ? "" : span.edge_id, span.lane_index, px, py, SumoAngle(s.theta),
+                    crossing ? kKeepRouteAtCrossing : kKeepRoute, kMoveMatchThreshold);
   session_.SetPreviousSpeed(vid_, s.v, s.a);
 }
 

@@ -130,6 +130,7 @@ class Episode {
                          const TrafficContext& traffic);
   /// Builds the reference and what depends on it for the scenario's current route.
   void BuildReference(std::optional<RouteReference> built = std::nullopt);
+  void FindSelfCrossings();
   /// A fresh random route (and reference) for `seed`, when the scenario draws its route.
   void DrawRoute(std::uint64_t seed);
   /// Adds the route window and the ego vehicle to SUMO; sets the model at the start of the route.
@@ -149,6 +150,11 @@ class Episode {
   std::unique_ptr<StateBuilder> builder_;
   std::unique_ptr<VehicleModel> vehicle_;
   std::unique_ptr<PathMatcher> other_matcher_;
+  /// Stretches of the reference (s from, s to) that pass within a few metres of an edge the route drove
+  /// earlier (an overpass over its own route): SUMO's route matching also searches the passed edges.
+  std::vector<std::pair<double, double>> self_crossings_;
+  bool NearSelfCrossing(double s) const;
+  void SnapToLane(const LaneSpan& span, double* x, double* y) const;
   std::unordered_map<std::string, double> other_hints_;
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes  // background vehicle -> last matched s
   MetricsAccumulator acc_;

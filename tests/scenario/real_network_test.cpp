@@ -110,15 +110,17 @@ TEST(RealNetwork, RingStartsOnTheFirstLapAndDrivesItAll) {
 
 // The road passes over itself; SUMO's moveToXY, mapping onto the route's edges, must never put the ego on
 // the other level: no ego jumps, and SUMO's lane position within 1 m of the ego's true one at every step.
-// On the kinematic plant: on the dynamic one pure pursuit runs up to 0.46 m off the line and SUMO maps the
-// ego onto the road below for 3 steps of every run (a defect left open; see issue 15's note).
+// On the dynamic plant pure pursuit runs up to 0.46 m off the line, nearer the road below at the crossing,
+// which SUMO (searching the passed edges too) took for the ego's for 3 steps of every run until the ego was
+// handed to SUMO on its lane's centre line near self-crossings.
 TEST(RealNetwork, OverpassKeepsTheEgoOnItsLevel) {
+  for (const auto plant : {VehicleModel::Kind::kKinematic, VehicleModel::Kind::kDynamic})
   for (const char* controller : {"mpc", "pure_pursuit"}) {
     const Scenario s = Scenario::Load(SourceDir() / "scenarios" / "overpass.yaml");
     for (std::uint64_t seed : {1, 2, 3}) {
       auto session = CreateSession(Backend::kLibsumo);
       EpisodeOptions kinematic;
-      kinematic.plant = VehicleModel::Kind::kKinematic;
+      kinematic.plant = plant;
       Episode episode(*session, s, kinematic);
       auto c = MakeController(controller, ControllerConfig{s.ego.vehicle, s.ego.actuator});
       const RunOutcome r = RunEpisode(episode, *c, seed);
