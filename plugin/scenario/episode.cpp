@@ -22,6 +22,22 @@ constexpr int kKeepRouteAtCrossing = 2;
 constexpr double kCrossingRadius = 5.0;  // m: beyond half a carriageway and the ego's offsets
 constexpr double kCrossingStep = 1.0;    // m between the reference's samples
 
+// The point of polyline `shape` nearest to q (q itself for an empty shape).
+Eigen::Vector2d NearestOnPolyline(const std::vector<std::pair<double, double>>& shape, const Eigen::Vector2d& q) {
+  if (shape.size() == 1) return Eigen::Vector2d(shape[0].first, shape[0].second);
+  double best = INFINITY;
+  Eigen::Vector2d at = q;
+  for (size_t i = 0; i + 1 < shape.size(); ++i) {
+    const Eigen::Vector2d a(shape[i].first, shape[i].second), c(shape[i + 1].first, shape[i + 1].second);
+    const Eigen::Vector2d d = c - a;
+    const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d p = a + t * d;
+    if ((p - q).squaredNorm() < best) best = (p - q).squaredNorm(), at = p;
+  }
+  return at;
+}
+
+
 double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // SUMO's navigational angle (deg, 0 = north, clockwise) from a heading (rad, ccw from +x), and back.
@@ -100,13 +116,9 @@ void Episode::FindSelfCrossings() {
           p.y > b.y1 + kCrossingRadius) {
         continue;
       }
+      const Eigen::Vector2d q(p.x, p.y);
       for (const NetLane& l : b.edge->lanes) {
-        for (size_t i = 0; i + 1 < l.shape.size() && !near; ++i) {
-          const Eigen::Vector2d a(l.shape[i].first, l.shape[i].second), c(l.shape[i + 1].first, l.shape[i + 1].second);
-          const Eigen::Vector2d d = c - a, q(p.x, p.y);
-          const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-          near = (a + t * d - q).norm() < kCrossingRadius;
-        }
+        near = near || (!l.shape.empty() && (NearestOnPolyline(l.shape, q) - q).norm() < kCrossingRadius);
       }
       if (near) break;
     }
@@ -120,17 +132,7 @@ void Episode::SnapToLane(const LaneSpan& span, double* x, double* y) const {
   // Onto the lane's centre line: SUMO then finds the ego's own lane nearest, whatever lies below.
   const NetEdge* e = net_.FindEdge(span.edge_id);
   if (e == nullptr || span.lane_index < 0 || span.lane_index >= static_cast<int>(e->lanes.size())) return;
-  const auto& shape = e->lanes[static_cast<size_t>(span.lane_index)].shape;
-  const Eigen::Vector2d q(*x, *y);
-  double best = INFINITY;
-  Eigen::Vector2d at = q;
-  for (size_t i = 0; i + 1 < shape.size(); ++i) {
-    const Eigen::Vector2d a(shape[i].first, shape[i].second), c(shape[i + 1].first, shape[i + 1].second);
-    const Eigen::Vector2d d = c - a;
-    const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    const Eigen::Vector2d p = a + t * d;
-    if ((p - q).squaredNorm() < best) best = (p - q).squaredNorm(), at = p;
-  }
+  const Eigen::Vector2d at = NearestOnPolyline(e->lanes[static_cast<size_t>(span.lane_index)].shape, Eigen::Vector2d(*x, *y));
   *x = at.x();
   *y = at.y();
 }
