@@ -75,6 +75,27 @@ CheckpointHeader ReadHeader(ByteReader& r, const std::string& algorithm, const D
   return h;
 }
 
+// The mirror's signs, after everything else (files without them are not mirrored).
+void WriteMirror(ByteWriter& w, const DdpgConfig& c) {
+  if (c.mirror_obs.empty()) return;
+  w.Str("mirror");
+  const auto vec = [](const std::vector<float>& v) {
+    return Eigen::Map<const Eigen::VectorXf>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
+  w.Floats(vec(c.mirror_obs));
+  w.Floats(vec(c.mirror_act));
+}
+
+void ReadMirror(ByteReader& r, int obs_dim, int act_dim, std::vector<float>* obs, std::vector<float>* act) {
+  obs->clear();
+  act->clear();
+  if (r.remaining() == 0) return;
+  if (r.Str("mirror section") != "mirror") r.Fail("unexpected data after the end, expected the mirror's signs");
+  const Eigen::VectorXf o = r.Floats("mirror observation signs", obs_dim), a = r.Floats("mirror action signs", act_dim);
+  obs->assign(o.data(), o.data() + o.size());
+  act->assign(a.data(), a.data() + a.size());
+}
+
 }  // namespace
 
 DdpgConfig DdpgConfig::Td3() {
@@ -117,27 +138,6 @@ void DdpgConfig::Validate() const {
       if (v != 1.0f && v != -1.0f) throw InputError("mirror: expected signs of +1 or -1, got " + std::to_string(v));
     }
   }
-}
-
-// The mirror's signs, after everything else (files without them are not mirrored).
-static void WriteMirror(ByteWriter& w, const DdpgConfig& c) {
-  if (c.mirror_obs.empty()) return;
-  w.Str("mirror");
-  const auto vec = [](const std::vector<float>& v) {
-    return Eigen::Map<const Eigen::VectorXf>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
-  };
-  w.Floats(vec(c.mirror_obs));
-  w.Floats(vec(c.mirror_act));
-}
-
-static void ReadMirror(ByteReader& r, int obs_dim, int act_dim, std::vector<float>* obs, std::vector<float>* act) {
-  obs->clear();
-  act->clear();
-  if (r.remaining() == 0) return;
-  if (r.Str("mirror section") != "mirror") r.Fail("unexpected data after the end, expected the mirror's signs");
-  const Eigen::VectorXf o = r.Floats("mirror observation signs", obs_dim), a = r.Floats("mirror action signs", act_dim);
-  obs->assign(o.data(), o.data() + o.size());
-  act->assign(a.data(), a.data() + a.size());
 }
 
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
@@ -185,8 +185,6 @@ Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config)
       throw InputError("mirror: expected " + std::to_string(obs_dim) + " observation and " + std::to_string(act_dim) +
                        " action signs");
     }
-    obs_m_.resize(obs_dim, B);
-    next_m_.resize(obs_dim, B);
   }
 }
 
@@ -297,6 +295,10 @@ void Ddpg::CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf&
 void Ddpg::Update() {
   const int B = config_.batch;
   norm_.Scales(&sd_);  // once per batch, not per sample
+  if (mirrored()) {  // no-ops after the first batch; a loaded policy may have become mirrored
+    obs_m_.resize(obs_dim_, B);
+    next_m_.resize(obs_dim_, B);
+  }
   for (int k = 0; k < B; ++k) {
     const int i = static_cast<int>(rng_.Below(static_cast<std::uint64_t>(replay_.size())));
     Normalise(replay_.obs.col(i), sd_, obs_b_.col(k).data(), mirrored() ? obs_m_.col(k).data() : nullptr);
@@ -498,10 +500,6 @@ void Ddpg::LoadFrom(const std::filesystem::path& path, bool adopt) {
            (mirrored() ? "mirror-symmetric" : "plain") + " one (ddpg.mirror)");
   }
   config_ = c;
-  if (mirrored()) {
-    obs_m_.resize(obs_dim_, config_.batch);
-    next_m_.resize(obs_dim_, config_.batch);
-  }
 }
 
 }  // namespace ft
