@@ -138,6 +138,12 @@ TrainConfig LoadConfig(const std::string& path) {
     c.randomisation.delay = Range(*r, "delay", 0.0, 5.0);
     r->Finish();
   }
+  // A section for the other family would be read and silently never used.
+  const bool ppo = IsPpo(c.algorithm);
+  if (top.Has(ppo ? "ddpg" : "ppo")) {
+    throw InputError(top.Where(ppo ? "ddpg" : "ppo") + ": not used by " + c.algorithm + "; expected a " +
+                     (ppo ? "ppo" : "ddpg") + ": section (or none)");
+  }
   if (info->algorithm == "td3") c.ddpg = DdpgConfig::Td3();
   if (auto d = top.Map("ddpg")) {
     ReadLayers(*d, &c.ddpg.hidden);

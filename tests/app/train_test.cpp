@@ -27,6 +27,14 @@ std::string Config(long steps, const std::string& extra = "") {
          "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n" + extra;
 }
 
+// The test config for PPO: no ddpg map (train refuses one there).
+std::string PpoConfig(long steps, const std::string& extra) {
+  std::string c = Config(steps, extra);
+  const std::string ddpg = "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n";
+  c.erase(c.find(ddpg), ddpg.size());
+  return "algorithm: ppo\n" + c.substr(16);
+}
+
 // The test config with more keys in its ddpg map.
 std::string DdpgKeys(const std::string& keys) {
   std::string c = Config(100);
@@ -38,7 +46,7 @@ std::string DdpgKeys(const std::string& keys) {
 // failing on the progress bar (it once threw std::length_error there).
 TEST(Train, PpoBudgetNotAMultipleOfTheRolloutEndsPastIt) {
   TempDir dir;
-  const std::string cfg_text = "algorithm: ppo\n" + Config(700, "ppo: {rollout: 500}\n").substr(16);
+  const std::string cfg_text = PpoConfig(700, "ppo: {rollout: 500}\n");
   const auto cfg = dir.Write("train.yaml", cfg_text);
   const auto out = dir.path() / "out";
   const CommandResult r = RunFrenettrack("train " + cfg.string() + " --out " + out.string());
@@ -126,7 +134,9 @@ CommandResult Mpirun(int ranks, const std::string& args) {
 // `slack`: steps a run may end past its budget (several egos take a step's transitions together).
 void ExpectTwoRanksDeterministicAndResumable(const std::string& algorithm, const std::string& extra, int slack = 0) {
   TempDir dir;
-  const auto config = [&](long steps) { return "algorithm: " + algorithm + "\n" + Config(steps, extra).substr(16); };
+  const auto config = [&](long steps) {
+    return algorithm == "ppo" ? PpoConfig(steps, extra) : "algorithm: " + algorithm + "\n" + Config(steps, extra).substr(16);
+  };
   const auto full = dir.Write("full.yaml", config(3000)), part = dir.Write("part.yaml", config(2000));
   const auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c", one = dir.path() / "one";
   const CommandResult ra = Mpirun(2, "train " + full.string() + " --out " + a.string());
@@ -295,9 +305,9 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
   EXPECT_NE(train("every", DdpgKeys(", train_every: 4")), base);
   EXPECT_NE(train("mirror", DdpgKeys(", mirror: true")), base);
   EXPECT_NE(train("egos", Config(1000, "egos: 4\n")), base);
-  const std::string ppo = "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500}\n").substr(16);
+  const std::string ppo = PpoConfig(1000, "ppo: {rollout: 500}\n");
   const std::string ppo_base = train("ppo", ppo);
-  EXPECT_NE(train("ppo_epochs", "algorithm: ppo\n" + Config(1000, "ppo: {rollout: 500, epochs: 3, clip: 0.1, lambda: 0.9}\n").substr(16)),
+  EXPECT_NE(train("ppo_epochs", PpoConfig(1000, "ppo: {rollout: 500, epochs: 3, clip: 0.1, lambda: 0.9}\n")),
             ppo_base);
 }
 
@@ -318,8 +328,8 @@ TEST(Train, BadConfigsAreClearErrors) {
       {DdpgKeys(", optimizer: rmsprop"), "ddpg.optimizer: expected adam or sgd, got 'rmsprop'"},
       {DdpgKeys(", noise: pink"), "ddpg.noise: expected gaussian, ou or none, got 'pink'"},
       {DdpgKeys(", twin_critics: maybe"), "ddpg.twin_critics"},
-      {"algorithm: ppo\n" + Config(100, "ppo: {rollout: 100, minibatch: 200}\n").substr(16), "ppo.minibatch: expected in [1, rollout]"},
-      {"algorithm: ppo\n" + Config(100, "ppo: {lambda: 1.5}\n").substr(16), "ppo.lambda"},
+      {PpoConfig(100, "ppo: {rollout: 100, minibatch: 200}\n"), "ppo.minibatch: expected in [1, rollout]"},
+      {PpoConfig(100, "ppo: {lambda: 1.5}\n"), "ppo.lambda"},
       // The splits share no net: a test net trained or selected on is refused, naming both.
       {Config(100, "test_scenarios: [" + (SourceDir() / "scenarios/geo_road.yaml").string() + "]\n"),
        "test_scenarios: " + (SourceDir() / "scenarios/geo_road.yaml").string() + " drives on"},
@@ -327,9 +337,12 @@ TEST(Train, BadConfigsAreClearErrors) {
        "a net of scenarios too"},
       {Config(100, "plant: rigid\n"), "plant: expected kinematic or dynamic, got 'rigid'"},
       {Config(100, "egos: 0\n"), "egos: expected"},
-      {"algorithm: ppo\n" + Config(100, "egos: 4\n").substr(16), "egos: expected 1 for ppo"},
+      {PpoConfig(100, "egos: 4\n"), "egos: expected 1 for ppo"},
       {DdpgKeys(", train_every: 0"), "ddpg.train_every"},
       {"algorithm: ddpg_cartesian\n" + DdpgKeys(", mirror: true").substr(16), "ddpg.mirror: expected false for ddpg_cartesian"},
+      // A section of the other family would otherwise be read and never used.
+      {"algorithm: ppo\n" + DdpgKeys(", mirror: true").substr(16), "ddpg: not used by ppo; expected a ppo: section"},
+      {Config(100, "ppo: {lr: 0.001}\n"), "ppo: not used by ddpg; expected a ddpg: section"},
   };
   for (const auto& c : cases) {
     const CommandResult r = RunFrenettrack("train " + dir.Write("bad.yaml", c.yaml).string() + " --out " + out);
