@@ -20,6 +20,7 @@ function(ft_add_test name label)
 endfunction()
 
 ft_add_test(cli_test unit SOURCES app/cli_test.cpp LIBS ft_app)
+ft_add_test(isolated_test unit SOURCES app/isolated_test.cpp LIBS ft_app)
 add_dependencies(cli_test frenettrack)
 target_compile_definitions(cli_test PRIVATE FT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 ft_add_test(scenario_test unit SOURCES scenario/scenario_test.cpp LIBS ft_scenario)

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "plugin/app/cli.h"
 #include "plugin/app/commands.h"
 #include "plugin/app/controller_choice.h"
+#include "plugin/app/isolated.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/plots.h"
 #include "plugin/app/tune.h"
@@ -54,6 +56,8 @@ std::string FailureCause(const RunOutcome& r) {
 
 // The causes every table, CSV and JSON names, in this order (others, rarer, follow).
 const std::vector<std::string> kCauses = {"off road", "collision", "insertion", "time limit"};
+// A run whose process crashed (SUMO 1.15 aborts on some of its own assertions); in the CSV's failed_other.
+constexpr const char* kSumoAbort = "SUMO abort";
 
 struct Cell {
   std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
@@ -127,23 +131,60 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
     }
     Cell& cell = row.cells[name];
     for (int seed = 1; seed <= o.seeds; ++seed) {
-      PlotSeries path{name, {}}, error{name, {}};
       const bool keep = !o.plots.empty() && seed == 1 && c.first;
-      const RunOutcome r = RunEpisode(episode, *controller, static_cast<std::uint64_t>(seed),
-                                      [&](const EpisodeStep& st, const ControlAction&) {
-                                        if (!keep) return;
-                                        path.points.emplace_back(st.state.x, st.state.y);
-                                        error.points.emplace_back(st.state.s, st.state.l);
-                                      });
-      if (keep) {
-        out->paths[key].push_back(path);
-        out->errors[key].push_back(error);
-        if (out->references[key].empty()) {
+      const bool want_reference = keep && out->references[key].empty();
+      // In a child process: a SUMO crash then costs this run only, counted as a failure.
+      const IsolatedOutcome iso = RunIsolated([&] {
+        nlohmann::json child;
+        std::vector<std::pair<double, double>> path, error;
+        const RunOutcome r = RunEpisode(episode, *controller, static_cast<std::uint64_t>(seed),
+                                        [&](const EpisodeStep& st, const ControlAction&) {
+                                          if (!keep) return;
+                                          path.emplace_back(st.state.x, st.state.y);
+                                          error.emplace_back(st.state.s, st.state.l);
+                                        });
+        child["metrics"] = MetricsToJson(r.metrics);
+        child["reason"] = r.reason;
+        child["completed"] = r.metrics.completed;
+        child["rmse"] = r.metrics.lateral_rmse_m;
+        child["collisions"] = r.metrics.collisions;
+        child["path"] = path;
+        child["error"] = error;
+        if (want_reference) {
+          std::vector<std::pair<double, double>> ref;
           const ReferenceLine& line = episode.reference().line;
-          for (double d = 0.0; d <= line.length(); d += 1.0) out->references[key].emplace_back(line.At(d).x, line.At(d).y);
+          for (double d = 0.0; d <= line.length(); d += 1.0) ref.emplace_back(line.At(d).x, line.At(d).y);
+          child["reference"] = ref;
         }
+        return child.dump();
+      });
+      RunOutcome r;
+      nlohmann::json j;
+      if (iso.ok) {
+        const nlohmann::json child = nlohmann::json::parse(iso.payload);
+        r.reason = child["reason"].get<std::string>();
+        r.metrics.completed = child["completed"].get<bool>();
+        r.metrics.lateral_rmse_m = child["rmse"].get<double>();
+        r.metrics.collisions = child["collisions"].get<long>();
+        j = child["metrics"];
+        if (keep) {
+          out->paths[key].push_back(PlotSeries{name, child["path"].get<std::vector<std::pair<double, double>>>()});
+          out->errors[key].push_back(PlotSeries{name, child["error"].get<std::vector<std::pair<double, double>>>()});
+          if (want_reference) out->references[key] = child["reference"].get<std::vector<std::pair<double, double>>>();
+        }
+      } else if (iso.signal == SIGABRT || iso.signal == SIGSEGV || iso.signal == SIGBUS || iso.signal == SIGFPE) {
+        r.reason = kSumoAbort;
+        r.metrics.scenario = s.file.string();
+        r.metrics.controller = name;
+        r.metrics.seed = static_cast<unsigned long long>(seed);
+        r.metrics.plant = PlantName(episode.plant());
+        j = MetricsToJson(r.metrics);
+        std::fprintf(stderr, "eval: the run of %s on %s, seed %d, ended in a crash (%s), most likely SUMO's; counted as "
+                     "a failure (%s)\n", name.c_str(), s.file.c_str(), seed, iso.Describe().c_str(), kSumoAbort);
+      } else {
+        throw RuntimeFailure("eval: the run of " + name + " on " + s.file.string() + ", seed " + std::to_string(seed) +
+                             " stopped: " + iso.Describe());
       }
-      nlohmann::json j = MetricsToJson(r.metrics);
       j["speed"] = c.speed;
       j["lag"] = c.lag;
       j["delay"] = c.delay;

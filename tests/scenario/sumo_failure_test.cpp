@@ -149,6 +149,34 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
   ExpectNoSumoLeft(dir);
 }
 
+// SUMO 1.15 aborts the process on some of its own assertions (here MSVehicle::getBackPositionOnLane, with
+// the bundled DDPG on the Bologna net, seed 5): `eval` runs each run in a child, so the crash costs that
+// run, counted as a failure by its cause, and the other runs are measured as before.
+TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
+  TempDir dir;
+  const auto json = dir.path() / "runs.json";
+  const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
+                                         " --controllers ddpg --seeds 5 --speed 10 --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("[1/5 failed: 1 SUMO abort]"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("seed 5, ended in a crash (signal 6"), std::string::npos) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json runs = nlohmann::json::parse(in);
+  ASSERT_EQ(runs.size(), 5u);
+  for (const nlohmann::json& run : runs) {
+    if (run["seed"] == 5) {
+      EXPECT_EQ(run["failure"], "SUMO abort");
+      EXPECT_EQ(run["controller"], "ddpg");
+    } else {
+      EXPECT_TRUE(run["failure"].is_null()) << run.dump();
+      EXPECT_GT(run["steps"].get<long>(), 100);  // a real drive, measured as before
+    }
+  }
+  // The same run alone still takes the process down: the crash is SUMO's, not made up by eval.
+  EXPECT_EQ(RunFrenettrack("run " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
+                           " --controller ddpg --seed 5 --speed 10").exit_code, 128 + SIGABRT);
+}
+
 // Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
 TEST(SumoFailure, TrainingSavesItsCheckpointAndLogBeforeReportingAFailure) {
   TempDir dir;

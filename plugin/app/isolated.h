@@ -1,0 +1,24 @@
+#pragma once
+// One piece of work in a forked child, so that a crash inside SUMO (libsumo aborts on its own assertions,
+// e.g. MSVehicle::getBackPositionOnLane in 1.15) costs that piece and not the whole command.
+
+#include <functional>
+#include <string>
+
+namespace ft {
+
+struct IsolatedOutcome {
+  bool ok = false;       ///< the child returned normally; `payload` is what it returned
+  std::string payload;
+  int signal = 0;        ///< the signal that ended the child, 0 if none
+  int exit_code = 0;     ///< the child's exit code when it did not return normally
+  std::string Describe() const;  ///< "signal 6 (Aborted)", "exit code 127"
+};
+
+/// Runs `work` in a fork of this process (its state as it is now, copy on write) and returns what it
+/// returned. An InputError or RuntimeFailure thrown in the child is thrown again here, same type and
+/// message; a crash comes back as `signal`. The child never returns to the caller.
+/// Use only where no other thread runs (libsumo in-process has none).
+IsolatedOutcome RunIsolated(const std::function<std::string()>& work);
+
+}  // namespace ft

@@ -1,0 +1,53 @@
+// RunIsolated: what the child returns, throws or dies of reaches the parent, and the parent goes on.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+
+#include "plugin/app/isolated.h"
+#include "policy/common/errors.h"
+
+namespace ft {
+namespace {
+
+TEST(Isolated, ReturnsTheChildsResultAndLeavesTheParentsStateAlone) {
+  int counter = 1;
+  const IsolatedOutcome r = RunIsolated([&] {
+    counter = 99;  // the child's copy
+    return std::string(3 << 20, 'x') + "end";  // more than a pipe holds: read while the child writes
+  });
+  ASSERT_TRUE(r.ok) << r.Describe();
+  EXPECT_EQ(r.payload.size(), (3u << 20) + 3);
+  EXPECT_EQ(r.payload.substr(r.payload.size() - 3), "end");
+  EXPECT_EQ(counter, 1);
+  EXPECT_TRUE(RunIsolated([] { return std::string(); }).ok);  // an empty result is a result
+}
+
+TEST(Isolated, ACrashIsReportedAndTheNextRunStillWorks) {
+  const IsolatedOutcome crash = RunIsolated([]() -> std::string { std::abort(); });
+  EXPECT_FALSE(crash.ok);
+  EXPECT_EQ(crash.signal, SIGABRT);
+  EXPECT_TRUE(crash.payload.empty());
+  EXPECT_NE(crash.Describe().find("signal 6"), std::string::npos) << crash.Describe();
+  const IsolatedOutcome after = RunIsolated([] { return std::string("fine"); });
+  ASSERT_TRUE(after.ok);
+  EXPECT_EQ(after.payload, "fine");
+}
+
+TEST(Isolated, TheChildsErrorsAreThrownAgainWithTheirTypeAndMessage) {
+  try {
+    RunIsolated([]() -> std::string { throw InputError("a.yaml: speed: expected > 0"); });
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "a.yaml: speed: expected > 0");
+  }
+  try {
+    RunIsolated([]() -> std::string { throw RuntimeFailure("sumo: gone"); });
+    ADD_FAILURE() << "no exception";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_STREQ(e.what(), "sumo: gone");
+  }
+}
+
+}  // namespace
+}  // namespace ft
