@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
@@ -55,9 +56,9 @@ std::string FailureCause(const RunOutcome& r) {
 }
 
 // The causes every table, CSV and JSON names, in this order (others, rarer, follow).
-const std::vector<std::string> kCauses = {"off road", "collision", "insertion", "time limit"};
-// A run whose process crashed (SUMO 1.15 aborts on some of its own assertions); in the CSV's failed_other.
+// A run whose process crashed (SUMO 1.15 aborts on some of its own assertions).
 constexpr const char* kSumoAbort = "SUMO abort";
+const std::vector<std::string> kCauses = {"off road", "collision", "insertion", "time limit", kSumoAbort};
 
 struct Cell {
   std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
@@ -251,6 +252,7 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
   for (const std::string& c : kCauses) {
     std::string key = c;
     std::replace(key.begin(), key.end(), ' ', '_');
+    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return std::tolower(ch); });
     out += ",failed_" + key;
   }
   out += ",failed_other\n";

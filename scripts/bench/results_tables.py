@@ -15,7 +15,7 @@ CONDITIONS = [("nominal", "Dynamic plant, nominal actuator (lag 0.2 s, delay 0.1
 CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedforward", "mpc", "lqr", "pure_pursuit", "stanley"]
 CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc"]
 CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
-          ("failed_time_limit", "time limit"), ("failed_other", "other")]
+          ("failed_time_limit", "time limit"), ("failed_sumo_abort", "SUMO abort"), ("failed_other", "other")]
 
 
 def load(out):
@@ -61,7 +61,9 @@ def main():
         parts = []
         for c in CONTROLLERS:
             rs = [r for (k, n, v, cc), r in rows.items() if k == cond and cc == c]
-            parts.append(f"{c} {sum(int(r['runs']) - int(r['completed']) for r in rs)}/{sum(int(r['runs']) for r in rs)}")
+            aborts = sum(int(r["failed_sumo_abort"]) for r in rs)
+            parts.append(f"{c} {sum(int(r['runs']) - int(r['completed']) for r in rs)}/{sum(int(r['runs']) for r in rs)}"
+                         + (f" ({aborts} SUMO aborts)" if aborts else ""))
         print(f"  {cond}: " + ", ".join(parts))
     print("DDPG's RMSE against each other controller (cells where both completed runs), lower in / of:")
     for cond, _ in CONDITIONS:

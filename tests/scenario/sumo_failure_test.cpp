@@ -156,10 +156,15 @@ TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
   TempDir dir;
   const auto json = dir.path() / "runs.json";
   const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                                         " --controllers ddpg --seeds 5 --speed 10 --json " + json.string());
+                                         " --controllers ddpg --seeds 5 --speed 10 --json " + json.string() +
+                                         " --csv " + (dir.path() / "table.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("[1/5 failed: 1 SUMO abort]"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("seed 5, ended in a crash (signal 6"), std::string::npos) << r.err;
+  const std::string csv = ReadFile(dir.path() / "table.csv");
+  const std::string header = csv.substr(0, csv.find('\n')), row = csv.substr(csv.find('\n') + 1);
+  EXPECT_NE(header.find(",failed_time_limit,failed_sumo_abort,failed_other"), std::string::npos) << header;
+  EXPECT_NE(row.find(",0,0,0,0,1,0"), std::string::npos) << row;  // one SUMO abort, nothing else failed
   std::ifstream in(json);
   const nlohmann::json runs = nlohmann::json::parse(in);
   ASSERT_EQ(runs.size(), 5u);
