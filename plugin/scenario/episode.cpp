@@ -57,7 +57,7 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
       options_(options),
       speed_(options.speed.value_or(scenario.ego.speed)),
       actuator_(scenario.ego.actuator),
-      net_(NetFile::Load(scenario.net)) {
+      net_(options.net ? options.net : std::make_shared<const NetFile>(NetFile::Load(scenario.net))) {
   if (!options.shared && scenario.egos.size() > 1) {
     throw InputError(scenario.file.string() + ": egos: " + std::to_string(scenario.egos.size()) +
                      " egos run with `run` and `bench cosim --egos` only so far; this command drives one ego");
@@ -74,7 +74,7 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
 
 void Episode::BuildReference(std::optional<RouteReference> built) {
   reference_ = built ? std::move(*built)
-                     : BuildRouteReference(net_, scenario_.ego.route, scenario_.ego.lane, scenario_.ego.depart_pos,
+                     : BuildRouteReference(*net_, scenario_.ego.route, scenario_.ego.lane, scenario_.ego.depart_pos,
                                            scenario_.file.string() + ": ego.route");
   builder_ = std::make_unique<StateBuilder>(reference_.line, scenario_.ego.vehicle);
   other_matcher_ = std::make_unique<PathMatcher>(reference_.line);
@@ -94,7 +94,7 @@ void Episode::FindSelfCrossings() {
   std::vector<Box> boxes;
   const std::vector<std::string>& route = scenario_.ego.route;
   for (size_t r = 0; r < route.size(); ++r) {
-    const NetEdge* e = net_.FindEdge(route[r]);
+    const NetEdge* e = net_->FindEdge(route[r]);
     if (e == nullptr) continue;
     Box b{static_cast<int>(r), INFINITY, INFINITY, -INFINITY, -INFINITY, e};
     for (const NetLane& l : e->lanes) {
@@ -130,7 +130,7 @@ void Episode::FindSelfCrossings() {
 
 void Episode::SnapToLane(const LaneSpan& span, double* x, double* y) const {
   // Onto the lane's centre line: SUMO then finds the ego's own lane nearest, whatever lies below.
-  const NetEdge* e = net_.FindEdge(span.edge_id);
+  const NetEdge* e = net_->FindEdge(span.edge_id);
   if (e == nullptr || span.lane_index < 0 || span.lane_index >= static_cast<int>(e->lanes.size())) return;
   const Eigen::Vector2d at = NearestOnPolyline(e->lanes[static_cast<size_t>(span.lane_index)].shape, Eigen::Vector2d(*x, *y));
   *x = at.x();
@@ -153,7 +153,7 @@ void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
 void Episode::DrawRoute(std::uint64_t seed) {
   if (scenario_.ego.random_route && scenario_.route_seed != seed) {
     RouteReference drawn;
-    scenario_.ResolveRoute(net_, seed, &drawn);  // a fresh route per seed, its reference built by the check
+    scenario_.ResolveRoute(*net_, seed, &drawn);  // a fresh route per seed, its reference built by the check
     BuildReference(drawn.spans.empty() ? std::nullopt : std::optional<RouteReference>(std::move(drawn)));
   }
 }
@@ -163,7 +163,7 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   wall0_ = Now();
   seed_ = seed;
   DrawRoute(seed);
-  traffic_.Write(scenario_, net_, seed, TrafficHorizon(scenario_, reference_.line.length(), speed_));
+  traffic_.Write(scenario_, *net_, seed, TrafficHorizon(scenario_, reference_.line.length(), speed_));
   std::vector<std::string> args =
       BuildSumoArgs(scenario_, seed, traffic_.path(), sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance));
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());
@@ -171,7 +171,7 @@ EpisodeStep Episode::Reset(std::uint64_t seed) {
   session_.Load(args);
   vid_ = options_.ego_id;
   VehicleTypeSpec type = EgoType("ft_ego_type");
-  type.speed_factor = EgoSpeedFactor(reference_, net_, speed_);
+  type.speed_factor = EgoSpeedFactor(reference_, *net_, speed_);
   session_.AddVehicleType(type);
   AddEgo("ft_ego_route", type.id);
   const EgoSpec& ego = scenario_.ego;
@@ -372,7 +372,7 @@ std::vector<std::string> Episode::RouteWindow(int k) const {
   for (size_t i = static_cast<size_t>(k); i < route.size(); ++i) {
     out.push_back(route[i]);
     if (i > static_cast<size_t>(k)) {
-      const NetEdge* e = net_.FindEdge(route[i]);
+      const NetEdge* e = net_->FindEdge(route[i]);
       ahead += e != nullptr && !e->lanes.empty() ? e->lanes.front().length : 0.0;
       if (ahead >= kAhead) break;
     }
@@ -386,7 +386,7 @@ void Episode::CheckEgoInSumo(const NearbyVehicle& self, double s_front) {
   const VehicleState& vs = vehicle_->state();
   const double front = scenario_.ego.vehicle.rear_axle_to_front();
   const Eigen::Vector2d p(vs.x + front * std::cos(vs.theta), vs.y + front * std::sin(vs.theta));
-  const double err = PlacementError(reference_, net_, self.road, self.lane, self.lane_pos, s_front, p);
+  const double err = PlacementError(reference_, *net_, self.road, self.lane, self.lane_pos, s_front, p);
   if (err > 1.0) ++ego_jumps_;
   sumo_s_err_ = std::max(sumo_s_err_, std::isfinite(err) ? err : 1e9);
   if (self.road[0] == ':' || std::isnan(s_sumo)) return;

@@ -39,6 +39,8 @@ struct EpisodeOptions {
   bool gui = false;  ///< the session is sumo-gui's: draw the reference, follow the ego, colour it by its error
   /// SUMO runs for a Fleet of egos: Insert() and Act()/Sense() around its steps, never Reset() (no load).
   bool shared = false;
+  /// The scenario's net already parsed (a Fleet's egos share one); loaded from scenario.net when null.
+  std::shared_ptr<const NetFile> net;
 };
 
 /// Background traffic seen from the ego, in its reference's Frenet frame.
@@ -143,7 +145,7 @@ class Episode {
   EpisodeOptions options_;
   double speed_;
   ActuatorParams actuator_;
-  NetFile net_;
+  std::shared_ptr<const NetFile> net_;  // shared by a fleet's egos
   RouteReference reference_;
   GeneratedTraffic traffic_;
   SumoNet sumo_net_;

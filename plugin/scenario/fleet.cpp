@@ -7,13 +7,14 @@
 namespace ft {
 
 Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options, double max_speed)
-    : session_(session), scenario_(scenario), options_(options), net_(NetFile::Load(scenario.net)) {
+    : session_(session), scenario_(scenario), options_(options), net_(std::make_shared<const NetFile>(NetFile::Load(scenario.net))) {
   if (egos < 0) throw InputError(scenario.file.string() + ": egos: expected at least 1, got " + std::to_string(egos));
   std::vector<EgoSpec> specs = scenario.egos;
   if (egos > 0) specs.assign(static_cast<size_t>(egos), scenario.ego);
   if (specs.empty()) specs.push_back(scenario.ego);
   options_.shared = true;
   options_.gui = false;
+  options_.net = net_;
   for (size_t i = 0; i < specs.size(); ++i) {
     EpisodeOptions o = options_;
     o.ego_id = "ego" + std::to_string(i);
@@ -23,7 +24,7 @@ Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const Episode
     egos_.push_back(std::make_unique<Episode>(session_, one, o));
     // One vType per ego for all its lives: its speed factor must cover the ego on any route.
     VehicleTypeSpec type = egos_.back()->EgoType("ft_fleet_type" + std::to_string(i));
-    type.speed_factor = EgoSpeedFactor(net_, std::max(max_speed, options.speed.value_or(specs[i].speed)));
+    type.speed_factor = EgoSpeedFactor(*net_, std::max(max_speed, options.speed.value_or(specs[i].speed)));
     types_.push_back(type);
   }
 }
@@ -40,7 +41,7 @@ std::vector<FleetObservation> Fleet::Reset(std::uint64_t seed) {
   lives_.assign(egos_.size(), 0);
   last_.assign(egos_.size(), FleetObservation{});
   routes_.clear();
-  traffic_.Write(scenario_, net_, seed, scenario_.EffectiveDuration());
+  traffic_.Write(scenario_, *net_, seed, scenario_.EffectiveDuration());
   std::vector<std::string> args =
       BuildSumoArgs(scenario_, seed, traffic_.path(), sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance));
   args.insert(args.end(), options_.extra_sumo_args.begin(), options_.extra_sumo_args.end());

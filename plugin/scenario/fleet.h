@@ -72,7 +72,7 @@ class Fleet {
   Session& session_;
   Scenario scenario_;
   EpisodeOptions options_;
-  NetFile net_;
+  std::shared_ptr<const NetFile> net_;  // parsed once, shared by every ego
   SumoNet sumo_net_;
   GeneratedTraffic traffic_;
   std::vector<std::unique_ptr<Episode>> egos_;
