@@ -333,9 +333,15 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   auto session = CreateSession(Backend::kLibsumo);
-  SumoEnvironment env(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward, cfg.plant);
+  const ObservationKind kind = ObservationFor(cfg.algorithm);
+  // The one-ego environment only where it drives (with several egos the fleet does: no net loaded twice).
+  const auto one_ego = [&] {
+    return std::make_unique<SumoEnvironment>(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant);
+  };
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
+    const auto env_ptr = one_ego();
+    SumoEnvironment& env = *env_ptr;
     Ppo agent(env.obs_dim(), 1, cfg.ppo);
     const auto part = [&](long long total) { return total / world.size(); };
     ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
@@ -346,11 +352,10 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   } else {
     DdpgConfig acting = cfg.ddpg;
     acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
-    Ddpg agent(env.obs_dim(), 1, acting);
+    Ddpg agent(ObservationSize(kind), 1, acting);
     const auto part = [&](long long total) { return CollectorShare(total, world.rank(), world.size()); };
     if (cfg.egos > 1) {
-      SumoFleetEnvironment fleet(*session, cfg.scenarios, ObservationFor(cfg.algorithm), cfg.randomisation, cfg.reward,
-                                 cfg.plant, cfg.egos);
+      SumoFleetEnvironment fleet(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant, cfg.egos);
       ServeRounds<VecCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, VecCursor* cursor) {
         agent.ReseedNoise(seed ^ kNoiseSeedMix);
         std::vector<double> packed;
@@ -358,10 +363,11 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
         return WithReturn(stats, std::move(packed));
       });
     } else {
+      const auto env = one_ego();
       ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
         agent.ReseedNoise(seed ^ kNoiseSeedMix);
         std::vector<double> packed;
-        const LoopStats stats = CollectOffPolicy(agent, env, steps, seed, &packed, cursor);
+        const LoopStats stats = CollectOffPolicy(agent, *env, steps, seed, &packed, cursor);
         return WithReturn(stats, std::move(packed));
       });
     }
