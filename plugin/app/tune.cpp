@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "plugin/app/commands.h"
 #include "plugin/app/controller_choice.h"
 #include "plugin/app/gain_search.h"
+#include "plugin/app/isolated.h"
 #include "plugin/scenario/episode.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
@@ -54,8 +56,20 @@ double Objective(Split& split, const std::string& name, const std::map<std::stri
       for (double speed : speeds) {
         split.episodes[i]->SetConditions(speed, plant);
         auto controller = MakeClassicController(name, ControllerConfig{ego.vehicle, ego.actuator}, gains);
-        const RunOutcome r = RunEpisode(*split.episodes[i], *controller, split.scenarios[i].seed);
-        sum += r.metrics.lateral_rmse_m + (r.metrics.completed ? 0.01 * r.metrics.steer_rate_rms : 1.0);
+        // In a child process: a SUMO crash costs this run (counted as failing at 1 m), not the search.
+        const IsolatedOutcome run = RunIsolated([&] {
+          const RunOutcome r = RunEpisode(*split.episodes[i], *controller, split.scenarios[i].seed);
+          const double v = r.metrics.lateral_rmse_m + (r.metrics.completed ? 0.01 * r.metrics.steer_rate_rms : 1.0);
+          return std::string(reinterpret_cast<const char*>(&v), sizeof v);  // bit for bit
+        });
+        double v = 2.0;
+        if (run.ok && run.payload.size() == sizeof v) {
+          std::memcpy(&v, run.payload.data(), sizeof v);
+        } else {
+          std::fprintf(stderr, "tune: %s on %s at %.1f m/s ended in a crash (%s), most likely SUMO's; counted as a "
+                       "failed run: 2 m (1 m more than an RMSE taken as 1 m)\n", name.c_str(), split.scenarios[i].file.c_str(), speed, run.Describe().c_str());
+        }
+        sum += v;
         ++n;
       }
     }
