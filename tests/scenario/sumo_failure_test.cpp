@@ -150,13 +150,14 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
 }
 
 // SUMO 1.15 aborts the process on some of its own assertions (here MSVehicle::getBackPositionOnLane, with
-// the bundled DDPG on the Bologna net, seed 5): `eval` runs each run in a child, so the crash costs that
-// run, counted as a failure by its cause, and the other runs are measured as before.
+// the bundled TD3 on the Bologna net, seed 5, as the bundled PPO; a retrained policy may drive past it):
+// `eval` runs each run in a child, so the crash costs that run, counted as a failure by its cause, and the
+// other runs are measured as before.
 TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
   TempDir dir;
   const auto json = dir.path() / "runs.json";
   const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                                         " --controllers ddpg --seeds 5 --speed 10 --json " + json.string() +
+                                         " --controllers td3 --seeds 5 --speed 10 --json " + json.string() +
                                          " --csv " + (dir.path() / "table.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("[1/5 failed: 1 SUMO abort]"), std::string::npos) << r.out;
@@ -171,7 +172,7 @@ TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
   for (const nlohmann::json& run : runs) {
     if (run["seed"] == 5) {
       EXPECT_EQ(run["failure"], "SUMO abort");
-      EXPECT_EQ(run["controller"], "ddpg");
+      EXPECT_EQ(run["controller"], "td3");
     } else {
       EXPECT_TRUE(run["failure"].is_null()) << run.dump();
       EXPECT_GT(run["steps"].get<long>(), 100);  // a real drive, measured as before
@@ -179,7 +180,7 @@ TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
   }
   // The same run alone still takes the process down: the crash is SUMO's, not made up by eval.
   EXPECT_EQ(RunFrenettrack("run " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                           " --controller ddpg --seed 5 --speed 10").exit_code, 128 + SIGABRT);
+                           " --controller td3 --seed 5 --speed 10").exit_code, 128 + SIGABRT);
 }
 
 // Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
