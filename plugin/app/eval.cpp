@@ -116,6 +116,7 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
   eo.delay = c.delay;
   if (o.plant != "scenario") eo.plant = ParsePlant(o.plant);
   Episode episode(session, s, eo);
+  episode.Prepare();  // once here, not in every run's child
   char label[256];
   std::snprintf(label, sizeof label, "%s | %s | %.1f | %.2f/%.2f", s.file.stem().c_str(), PlantName(episode.plant()),
                 c.speed, c.lag, c.delay);

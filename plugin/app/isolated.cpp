@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
+#include <vector>
 #include <stdexcept>
 
 #include "policy/common/errors.h"
@@ -30,6 +32,19 @@ bool WriteAll(int fd, const std::string& s) {
     done += static_cast<size_t>(n);
   }
   return true;
+}
+
+// Our temporary files carry the pid of the process that made them ("frenettrack-KIND-PID-N..."): a child
+// ends with _exit or a crash, so its destructors never remove the ones it made.
+void RemoveTemporaryFilesOf(pid_t pid) {
+  std::error_code ec;
+  const std::string mark = "-" + std::to_string(pid) + "-";
+  std::vector<std::filesystem::path> doomed;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::temp_directory_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frenettrack-", 0) == 0 && name.find(mark) != std::string::npos) doomed.push_back(entry.path());
+  }
+  for (const auto& p : doomed) std::filesystem::remove_all(p, ec);
 }
 
 }  // namespace
@@ -74,6 +89,7 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw RuntimeFailure(std::string("waitpid failed: ") + std::strerror(errno));
   }
+  RemoveTemporaryFilesOf(pid);
   if (WIFSIGNALED(status)) out.signal = WTERMSIG(status);
   if (WIFEXITED(status)) out.exit_code = WEXITSTATUS(status);
   if (!WIFEXITED(status) || out.exit_code != 0 || out.payload.empty()) {

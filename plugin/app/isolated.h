@@ -17,7 +17,8 @@ struct IsolatedOutcome {
 
 /// Runs `work` in a fork of this process (its state as it is now, copy on write) and returns what it
 /// returned. An InputError or RuntimeFailure thrown in the child is thrown again here, same type and
-/// message; a crash comes back as `signal`. The child never returns to the caller.
+/// message; a crash comes back as `signal`. The child never returns to the caller; the temporary files it
+/// made (ours are named with their process's pid) are removed when it has ended.
 /// Use only where no other thread runs (libsumo in-process has none).
 IsolatedOutcome RunIsolated(const std::function<std::string()>& work);
 

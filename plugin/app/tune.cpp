@@ -38,7 +38,10 @@ struct Split {
     EpisodeOptions o;
     o.plant = plant;
     for (const std::string& f : files) scenarios.push_back(Scenario::Load(f));
-    for (const Scenario& s : scenarios) episodes.push_back(std::make_unique<Episode>(session, s, o));
+    for (const Scenario& s : scenarios) {
+      episodes.push_back(std::make_unique<Episode>(session, s, o));
+      episodes.back()->Prepare();  // once here, not in every run's child
+    }
   }
 };
 

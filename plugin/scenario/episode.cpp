@@ -158,6 +158,8 @@ void Episode::DrawRoute(std::uint64_t seed) {
   }
 }
 
+void Episode::Prepare() { sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance); }
+
 EpisodeStep Episode::Reset(std::uint64_t seed) {
   if (options_.shared) throw RuntimeFailure("Episode::Reset on a shared simulation: use Insert");
   wall0_ = Now();

@@ -71,6 +71,9 @@ class Episode {
   void SetConditions(double speed, const ActuatorParams& actuator);
   /// Loads the scenario in SUMO with `seed`, inserts the ego and returns the first state.
   EpisodeStep Reset(std::uint64_t seed);
+  /// What every Reset needs first and then keeps (SUMO's thinned copy of the net), made now: before runs in
+  /// forked children (eval, tune), so that they share it instead of each making its own.
+  void Prepare();
   EpisodeStep Step(const ControlAction& action);
   /// A replay step: the ego is put at `next` (a recorded state) instead of being driven by the model.
   EpisodeStep StepTo(const VehicleState& next);

@@ -3,6 +3,10 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
 
 #include "plugin/app/isolated.h"
 #include "policy/common/errors.h"
@@ -32,6 +36,30 @@ TEST(Isolated, ACrashIsReportedAndTheNextRunStillWorks) {
   const IsolatedOutcome after = RunIsolated([] { return std::string("fine"); });
   ASSERT_TRUE(after.ok);
   EXPECT_EQ(after.payload, "fine");
+}
+
+// A child that dies leaves its temporary files behind (no destructor runs): the parent removes ours,
+// which carry the pid that made them, and only the child's.
+TEST(Isolated, TheChildsTemporaryFilesAreRemovedEvenAfterACrash) {
+  const auto tmp = std::filesystem::temp_directory_path();
+  const auto mine = tmp / ("frenettrack-test-" + std::to_string(::getpid()) + "-0.tmp");
+  std::ofstream(mine) << "the parent's";
+  std::filesystem::path childs;
+  const IsolatedOutcome r = RunIsolated([&]() -> std::string {
+    const auto p = tmp / ("frenettrack-test-" + std::to_string(::getpid()) + "-0.tmp");
+    std::ofstream(p) << "the child's";
+    std::filesystem::create_directory(tmp / ("frenettrack-dir-" + std::to_string(::getpid()) + "-1"));
+    std::abort();
+  });
+  EXPECT_EQ(r.signal, SIGABRT);
+  for (const auto& e : std::filesystem::directory_iterator(tmp)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frenettrack-test-", 0) == 0 || name.rfind("frenettrack-dir-", 0) == 0) {
+      EXPECT_EQ(e.path(), mine) << "left behind: " << name;
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(mine));
+  std::filesystem::remove(mine);
 }
 
 TEST(Isolated, TheChildsErrorsAreThrownAgainWithTheirTypeAndMessage) {

@@ -156,12 +156,16 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
 TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
   TempDir dir;
   const auto json = dir.path() / "runs.json";
-  const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
+  const auto tmp = dir.path() / "tmp";  // the runs' temporary files, which the children cannot remove
+  std::filesystem::create_directories(tmp);
+  const CommandResult r = RunCommand("TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " eval --scenarios " +
+                                     (SourceDir() / "scenarios/corpus/joined.yaml").string() +
                                          " --controllers td3 --seeds 5 --speed 10 --json " + json.string() +
                                          " --csv " + (dir.path() / "table.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("[1/5 failed: 1 SUMO abort]"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("seed 5, ended in a crash (signal 6"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(tmp)) << (*std::filesystem::directory_iterator(tmp)).path();
   const std::string csv = ReadFile(dir.path() / "table.csv");
   const std::string header = csv.substr(0, csv.find('\n')), row = csv.substr(csv.find('\n') + 1);
   EXPECT_NE(header.find(",failed_time_limit,failed_sumo_abort,failed_other"), std::string::npos) << header;
