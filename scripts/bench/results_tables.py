@@ -1,17 +1,23 @@
 #!/usr/bin/env python3
 """The README's benchmark tables from the CSVs scripts/bench/benchmark.sh writes, and the counts the
 README's paragraph on the goals quotes (failures per controller and condition, who is lower where).
-Usage: python3 scripts/bench/results_tables.py OUT_DIR"""
+The nets, conditions and controllers are defined here only: `--plan` prints them for benchmark.sh.
+Usage: python3 scripts/bench/results_tables.py OUT_DIR | --plan"""
 import csv
 import os
 import sys
 
-NETS = ["mountain", "overpass", "acosta", "pasubio", "joined", "osm_town"]
-CONDITIONS = [("nominal", "Dynamic plant, nominal actuator (lag 0.2 s, delay 0.1 s)"),
-              ("inside", "Dynamic plant, lag 0.3 s / delay 0.2 s (inside the training range; the classic controllers assume the nominal)"),
-              ("slower", "Dynamic plant, lag 0.4 s / delay 0.3 s (outside the training range, slower)"),
-              ("faster", "Dynamic plant, lag 0.05 s / delay 0.02 s (outside the training range, faster)"),
-              ("kinematic", "Kinematic plant, nominal actuator (MPC's and LQR's model is exact)")]
+NET_FILES = {"mountain": "scenarios/mountain.yaml", "overpass": "scenarios/overpass.yaml",
+             "acosta": "scenarios/corpus/acosta.yaml", "pasubio": "scenarios/corpus/pasubio.yaml",
+             "joined": "scenarios/corpus/joined.yaml", "osm_town": "scenarios/corpus/osm_town.yaml"}
+NETS = list(NET_FILES)
+# name, steering lag (s), delay (s), plant, table title
+PLAN = [("nominal", "0.2", "0.1", "dynamic", "Dynamic plant, nominal actuator (lag 0.2 s, delay 0.1 s)"),
+        ("inside", "0.3", "0.2", "dynamic", "Dynamic plant, lag 0.3 s / delay 0.2 s (inside the training range; the classic controllers assume the nominal)"),
+        ("slower", "0.4", "0.3", "dynamic", "Dynamic plant, lag 0.4 s / delay 0.3 s (outside the training range, slower)"),
+        ("faster", "0.05", "0.02", "dynamic", "Dynamic plant, lag 0.05 s / delay 0.02 s (outside the training range, faster)"),
+        ("kinematic", "0.2", "0.1", "kinematic", "Kinematic plant, nominal actuator (MPC's and LQR's model is exact)")]
+CONDITIONS = [(name, title) for name, _, _, _, title in PLAN]
 CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedforward", "mpc", "lqr", "pure_pursuit", "stanley"]
 CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc"]
 CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
@@ -45,7 +51,17 @@ def cell(r):
     return text
 
 
+def plan():
+    """One line per eval for benchmark.sh: condition lag delay plant net_name net_file controllers."""
+    for name, lag, delay, plant, _ in PLAN:
+        for net, path in NET_FILES.items():
+            print(name, lag, delay, plant, net, path, ",".join(CONTROLLERS))
+
+
 def main():
+    if sys.argv[1:] == ["--plan"]:
+        plan()
+        return
     out = sys.argv[1]
     rows = load(out)
     for cond, title in CONDITIONS:
