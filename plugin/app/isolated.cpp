@@ -6,10 +6,10 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <vector>
 #include <stdexcept>
 
 #include "policy/common/errors.h"
@@ -34,22 +34,27 @@ bool WriteAll(int fd, const std::string& s) {
   return true;
 }
 
-// Our temporary files carry the pid of the process that made them ("frenettrack-KIND-PID-N..."): a child
-// ends with _exit or a crash, so its destructors never remove the ones it made.
-void RemoveTemporaryFilesOf(pid_t pid) {
-  std::error_code ec;
-  const std::string mark = "-" + std::to_string(pid) + "-";
-  std::vector<std::filesystem::path> doomed;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::temp_directory_path(), ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("frenettrack-", 0) == 0 && name.find(mark) != std::string::npos) doomed.push_back(entry.path());
-  }
-  for (const auto& p : doomed) std::filesystem::remove_all(p, ec);
-}
-
 }  // namespace
 
+bool IsolatedOutcome::crashed() const {
+  return signal == SIGABRT || signal == SIGSEGV || signal == SIGBUS || signal == SIGFPE;
+}
+
 IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
+  // The child's own temporary folder (its TMPDIR): a child ends by _exit or a crash and never runs the
+  // destructors that remove its temporary files, so the parent removes the folder.
+  std::string tmp = (std::filesystem::temp_directory_path() / "frenettrack-run-XXXXXX").string();
+  if (::mkdtemp(tmp.data()) == nullptr) {
+    throw RuntimeFailure("cannot create a temporary folder in " + std::filesystem::temp_directory_path().string() +
+                         ": " + std::strerror(errno));
+  }
+  struct RemoveTmp {
+    std::string dir;
+    ~RemoveTmp() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } remove_tmp{tmp};
   int fds[2];
   if (::pipe(fds) != 0) throw RuntimeFailure(std::string("pipe failed: ") + std::strerror(errno));
   std::fflush(nullptr);  // or buffered output would be written twice, once by each process
@@ -61,6 +66,7 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
   }
   if (pid == 0) {
     ::close(fds[0]);
+    ::setenv("TMPDIR", tmp.c_str(), 1);
     // The first byte says what follows: 'R' the result, 'I'/'F' an InputError/RuntimeFailure's message.
     std::string message;
     try {
@@ -89,7 +95,6 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw RuntimeFailure(std::string("waitpid failed: ") + std::strerror(errno));
   }
-  RemoveTemporaryFilesOf(pid);
   if (WIFSIGNALED(status)) out.signal = WTERMSIG(status);
   if (WIFEXITED(status)) out.exit_code = WEXITSTATUS(status);
   if (!WIFEXITED(status) || out.exit_code != 0 || out.payload.empty()) {

@@ -13,12 +13,13 @@ struct IsolatedOutcome {
   int signal = 0;        ///< the signal that ended the child, 0 if none
   int exit_code = 0;     ///< the child's exit code when it did not return normally
   std::string Describe() const;  ///< "signal 6 (Aborted)", "exit code 127"
+  bool crashed() const;          ///< ended by SIGABRT, SIGSEGV, SIGBUS or SIGFPE (SUMO's assertions abort)
 };
 
 /// Runs `work` in a fork of this process (its state as it is now, copy on write) and returns what it
 /// returned. An InputError or RuntimeFailure thrown in the child is thrown again here, same type and
-/// message; a crash comes back as `signal`. The child never returns to the caller; the temporary files it
-/// made (ours are named with their process's pid) are removed when it has ended.
+/// message; a crash comes back as `signal`. The child never returns to the caller; it runs with a TMPDIR of
+/// its own, removed with all it holds when the child has ended.
 /// Use only where no other thread runs (libsumo in-process has none).
 IsolatedOutcome RunIsolated(const std::function<std::string()>& work);
 

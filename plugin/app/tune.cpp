@@ -68,9 +68,13 @@ double Objective(Split& split, const std::string& name, const std::map<std::stri
         double v = 2.0;
         if (run.ok && run.payload.size() == sizeof v) {
           std::memcpy(&v, run.payload.data(), sizeof v);
-        } else {
+        } else if (run.crashed()) {
           std::fprintf(stderr, "tune: %s on %s at %.1f m/s ended in a crash (%s), most likely SUMO's; counted as a "
-                       "failed run: 2 m (1 m more than an RMSE taken as 1 m)\n", name.c_str(), split.scenarios[i].file.c_str(), speed, run.Describe().c_str());
+                       "failed run: 2 m (1 m more than an RMSE taken as 1 m)\n",
+                       name.c_str(), split.scenarios[i].file.c_str(), speed, run.Describe().c_str());
+        } else {
+          throw RuntimeFailure("tune: the run of " + name + " on " + split.scenarios[i].file.string() + " stopped: " +
+                               run.Describe());
         }
         sum += v;
         ++n;

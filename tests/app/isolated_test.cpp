@@ -38,26 +38,27 @@ TEST(Isolated, ACrashIsReportedAndTheNextRunStillWorks) {
   EXPECT_EQ(after.payload, "fine");
 }
 
-// A child that dies leaves its temporary files behind (no destructor runs): the parent removes ours,
-// which carry the pid that made them, and only the child's.
+// A child that dies leaves its temporary files behind (no destructor runs): it makes them in a TMPDIR of
+// its own, which the parent removes, and the parent's own files stay.
 TEST(Isolated, TheChildsTemporaryFilesAreRemovedEvenAfterACrash) {
   const auto tmp = std::filesystem::temp_directory_path();
   const auto mine = tmp / ("frenettrack-test-" + std::to_string(::getpid()) + "-0.tmp");
   std::ofstream(mine) << "the parent's";
-  std::filesystem::path childs;
+  const auto where = tmp / ("frenettrack-test-" + std::to_string(::getpid()) + "-where.txt");
   const IsolatedOutcome r = RunIsolated([&]() -> std::string {
-    const auto p = tmp / ("frenettrack-test-" + std::to_string(::getpid()) + "-0.tmp");
-    std::ofstream(p) << "the child's";
-    std::filesystem::create_directory(tmp / ("frenettrack-dir-" + std::to_string(::getpid()) + "-1"));
+    const auto child_tmp = std::filesystem::temp_directory_path();  // where our code makes its files
+    std::ofstream(where) << child_tmp.string();
+    std::ofstream(child_tmp / ("frenettrack-test-" + std::to_string(::getpid()) + "-0.tmp")) << "the child's";
+    std::filesystem::create_directory(child_tmp / ("frenettrack-dir-" + std::to_string(::getpid()) + "-1"));
     std::abort();
   });
   EXPECT_EQ(r.signal, SIGABRT);
-  for (const auto& e : std::filesystem::directory_iterator(tmp)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("frenettrack-test-", 0) == 0 || name.rfind("frenettrack-dir-", 0) == 0) {
-      EXPECT_EQ(e.path(), mine) << "left behind: " << name;
-    }
-  }
+  std::string child_tmp;
+  std::getline(std::ifstream(where), child_tmp);
+  std::filesystem::remove(where);
+  ASSERT_FALSE(child_tmp.empty());
+  EXPECT_NE(std::filesystem::path(child_tmp), tmp);
+  EXPECT_FALSE(std::filesystem::exists(child_tmp)) << "left behind: " << child_tmp;
   EXPECT_TRUE(std::filesystem::exists(mine));
   std::filesystem::remove(mine);
 }
