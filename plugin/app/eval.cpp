@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -147,9 +146,6 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
                                         });
         child["metrics"] = MetricsToJson(r.metrics);
         child["reason"] = r.reason;
-        child["completed"] = r.metrics.completed;
-        child["rmse"] = r.metrics.lateral_rmse_m;
-        child["collisions"] = r.metrics.collisions;
         child["path"] = path;
         child["error"] = error;
         if (want_reference) {
@@ -165,16 +161,16 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
       if (iso.ok) {
         const nlohmann::json child = nlohmann::json::parse(iso.payload);
         r.reason = child["reason"].get<std::string>();
-        r.metrics.completed = child["completed"].get<bool>();
-        r.metrics.lateral_rmse_m = child["rmse"].get<double>();
-        r.metrics.collisions = child["collisions"].get<long>();
         j = child["metrics"];
+        r.metrics.completed = j["completed"].get<bool>();
+        r.metrics.lateral_rmse_m = j["lateral_rmse_m"].get<double>();
+        r.metrics.collisions = j["collisions"].get<long>();
         if (keep) {
           out->paths[key].push_back(PlotSeries{name, child["path"].get<std::vector<std::pair<double, double>>>()});
           out->errors[key].push_back(PlotSeries{name, child["error"].get<std::vector<std::pair<double, double>>>()});
           if (want_reference) out->references[key] = child["reference"].get<std::vector<std::pair<double, double>>>();
         }
-      } else if (iso.signal == SIGABRT || iso.signal == SIGSEGV || iso.signal == SIGBUS || iso.signal == SIGFPE) {
+      } else if (iso.crashed()) {
         r.reason = kSumoAbort;
         r.metrics.scenario = s.file.string();
         r.metrics.controller = name;

@@ -340,14 +340,13 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
   };
   if (IsPpo(cfg.algorithm)) {
     // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
-    const auto env_ptr = one_ego();
-    SumoEnvironment& env = *env_ptr;
-    Ppo agent(env.obs_dim(), 1, cfg.ppo);
+    const auto env = one_ego();
+    Ppo agent(ObservationSize(kind), 1, cfg.ppo);
     const auto part = [&](long long total) { return total / world.size(); };
     ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
       agent.Reseed(seed ^ kNoiseSeedMix);
       std::uint64_t episodes = 0;
-      return PackRollout(agent.Collect(env, seed, static_cast<int>(steps), &episodes, cursor));
+      return PackRollout(agent.Collect(*env, seed, static_cast<int>(steps), &episodes, cursor));
     });
   } else {
     DdpgConfig acting = cfg.ddpg;

@@ -7,7 +7,10 @@
 namespace ft {
 
 Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const EpisodeOptions& options, double max_speed)
-    : session_(session), scenario_(scenario), options_(options), net_(std::make_shared<const NetFile>(NetFile::Load(scenario.net))) {
+    : session_(session),
+      scenario_(scenario),
+      options_(options),
+      net_(std::make_shared<const NetFile>(NetFile::Load(scenario.net))) {
   if (egos < 0) throw InputError(scenario.file.string() + ": egos: expected at least 1, got " + std::to_string(egos));
   std::vector<EgoSpec> specs = scenario.egos;
   if (egos > 0) specs.assign(static_cast<size_t>(egos), scenario.ego);
