@@ -525,11 +525,26 @@ def osm_town():
     print(f"osm_town: {len(nodes)} OSM nodes, {len(ways)} ways")
 
 
+def crossing():
+    # A signalised four-arm crossing of straight one-lane roads: a left turn from the south yields on its
+    # minor green to oncoming traffic from the north, at the internal junction netconvert puts in the turn.
+    arm = 300.0
+    ends = {"S": (0.0, -arm), "N": (0.0, arm), "W": (-arm, 0.0), "E": (arm, 0.0)}
+    nodes = [("C", 0.0, 0.0, "traffic_light")] + [(k, x, y, "priority") for k, (x, y) in ends.items()]
+    edges = []
+    for k, p in ends.items():
+        for a, b, pa, pb in ((k, "C", p, (0.0, 0.0)), ("C", k, (0.0, 0.0), p)):
+            edges.append(dict(id=f"{a}{b}", **{"from": a, "to": b}, lanes=1, speed=16.67, width=3.2, shape=[pa, pb]))
+    write_net("crossing", nodes, edges, description="A signalised crossing of straight one-lane roads.")
+    print("crossing: 5 nodes, 8 edges")
+
+
 NETWORKS = {"osm_town": osm_town,
             "city_a": lambda: osm_city("city_a", 1, (11.3000, 44.5000)),
             "city_b": lambda: osm_city("city_b", 2, (11.3100, 44.5000)),
             "city_c": lambda: osm_city("city_c", 3, (11.3200, 44.5000)),
-            "s_curve": s_curve, "overpass": overpass, "mountain": mountain, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban}
+            "s_curve": s_curve, "overpass": overpass, "mountain": mountain, "geo_road": geo_road, "hairpin": hairpin, "ring": ring, "highway": highway, "urban": urban,
+            "crossing": crossing}
 
 if __name__ == "__main__":
     names = sys.argv[1:] or list(NETWORKS)

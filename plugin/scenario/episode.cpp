@@ -404,25 +404,18 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
                                 const TrafficContext& traffic) {
   constexpr double kComfortDecel = 3.0;  // m/s^2: closer than this needs to stop, the ego is committed
   constexpr double kLookAhead = 15.0;    // m beyond the comfortable stopping distance
+  // m/s^2: an internal junction's foe (oncoming traffic) shows up late, when SUMO's driver registers its
+  // approach; the ego brakes as hard as SUMO's drivers would (their default decel) rather than drive into it.
+  constexpr double kYieldDecel = 4.5;
   constexpr double kLineMargin = 1.0;    // m: the gap the controllers keep to a leader stops them short of the line
   const auto& spans = reference_.spans;
   const size_t k = static_cast<size_t>(&reference_.SpanAt(s_front) - spans.data());
-  const LaneSpan& here = spans[k];
-  if (here.internal || k + 1 >= spans.size()) return INFINITY;
-  const double d = here.s1 - s_front;
-  if (d > v * v / (2.0 * kComfortDecel) + kLookAhead) return INFINITY;
-  const LaneSpan& next = spans[k + 1];
-  if (next.edge_id == here.edge_id) return INFINITY;  // a lane change within the edge, not a junction
+  const double reach = v * v / (2.0 * kComfortDecel) + kLookAhead;
   // Too late to stop comfortably and not already stopping: go on (a yellow is meant for this; a foe
   // that appears now yields to a car that is already committed, as SUMO's drivers do).
-  if (!waiting_at_junction_ && d < v * v / (2.0 * kComfortDecel)) return INFINITY;
-  // No room beyond the junction (a queue on the exit): wait at the line rather than block the junction.
-  size_t exit = k + 1;
-  while (exit < spans.size() && spans[exit].internal) ++exit;
-  const double clear = (exit < spans.size() ? spans[exit].s0 : reference_.line.length()) - s_front;
-  if (traffic.leader_gap < clear + scenario_.ego.vehicle.length + 2.0 && traffic.leader_speed < 3.0) return d + kLineMargin;
-  // A car standing (or still driving) on a junction lane that crosses the ego's path: wait until it is clear,
-  // as SUMO's own drivers do; the link's state does not show it.
+  const auto committed = [&](double d, double decel) { return !waiting_at_junction_ && d < v * v / (2.0 * decel); };
+  // A car standing (or still driving) on a junction lane that crosses the ego's path from span `from` on:
+  // wait until it is clear, as SUMO's own drivers do; the link's state does not show it.
   // SUMO lists a lane's foes from the side that must yield, so the relation is checked both ways.
   const auto foes_of = [&](const std::string& lane) -> const std::vector<std::string>& {
     auto it = internal_foes_.find(lane);
@@ -432,26 +425,54 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
   const auto contains = [](const std::vector<std::string>& list, const std::string& x) {
     return std::find(list.begin(), list.end(), x) != list.end();
   };
-  for (size_t j = k + 1; j < spans.size() && spans[j].internal; ++j) {
-    for (const NearbyVehicle& o : nearby) {
-      if (o.lane.empty() || o.lane[0] != ':' || o.lane == spans[j].lane_id) continue;
-      if (contains(foes_of(spans[j].lane_id), o.lane) || contains(foes_of(o.lane), spans[j].lane_id)) return d + kLineMargin;
+  const auto path_blocked = [&](size_t from) {
+    for (size_t j = from; j < spans.size() && spans[j].internal; ++j) {
+      for (const NearbyVehicle& o : nearby) {
+        if (o.lane.empty() || o.lane[0] != ':' || o.lane == spans[j].lane_id) continue;
+        if (contains(foes_of(spans[j].lane_id), o.lane) || contains(foes_of(o.lane), spans[j].lane_id)) return true;
+      }
+    }
+    return false;
+  };
+  // SUMO's verdict on the link from span j into span j + 1: a red or yellow light, or a foe on a link the
+  // ego must yield to (SUMO's `opened` times the ego's passage, so a foe due before it has left counts).
+  const auto link_blocks = [&](size_t j) {
+    for (const LaneLink& link : session_.LaneLinks(spans[j].lane_id)) {
+      if (link.via_lane != spans[j + 1].lane_id && link.to_lane != spans[j + 1].lane_id) continue;
+      switch (link.state) {
+        case 'r':
+        case 'u':
+        case 'y':
+        case 'Y':
+          return true;
+        default:
+          return !link.has_prio && (link.has_foe || !link.is_open);
+      }
+    }
+    return false;
+  };
+  if (k + 1 >= spans.size()) return INFINITY;
+  const LaneSpan& here = spans[k];
+  if (!here.internal) {
+    const double d = here.s1 - s_front;
+    if (d > reach) return INFINITY;
+    const LaneSpan& next = spans[k + 1];
+    if (next.edge_id == here.edge_id) return INFINITY;  // a lane change within the edge, not a junction
+    if (!committed(d, kComfortDecel)) {
+      // No room beyond the junction (a queue on the exit): wait at the line rather than block the junction.
+      size_t exit = k + 1;
+      while (exit < spans.size() && spans[exit].internal) ++exit;
+      const double clear = (exit < spans.size() ? spans[exit].s0 : reference_.line.length()) - s_front;
+      if (traffic.leader_gap < clear + scenario_.ego.vehicle.length + 2.0 && traffic.leader_speed < 3.0) return d + kLineMargin;
+      if (path_blocked(k + 1) || link_blocks(k)) return d + kLineMargin;
     }
   }
-  for (const LaneLink& link : session_.LaneLinks(here.lane_id)) {
-    if (link.via_lane != next.lane_id && link.to_lane != next.lane_id) continue;
-    bool stop = false;
-    switch (link.state) {
-      case 'r':
-      case 'u':
-      case 'y':
-      case 'Y':
-        stop = true;
-        break;
-      default:
-        stop = !link.has_prio && (link.has_foe || !link.is_open);
-    }
-    return stop ? d + kLineMargin : INFINITY;
+  // Inside the junction, an internal junction (one junction lane into the next): where SUMO's left-turners
+  // wait for the oncoming traffic their minor link yields to. The entry's link does not cover that conflict.
+  const size_t j = here.internal ? k : k + 1;
+  if (j + 1 < spans.size() && spans[j].internal && spans[j + 1].internal) {
+    const double d = spans[j].s1 - s_front;
+    if (d <= reach && !committed(d, kYieldDecel) && (path_blocked(j + 1) || link_blocks(j))) return d + kLineMargin;
   }
   return INFINITY;
 }

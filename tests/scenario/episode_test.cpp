@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -76,6 +77,42 @@ std::string WriteScenario(const TempDir& dir, const std::string& routes_xml, con
   const auto file = dir.Write("s.yaml", "net: " + (SourceDir() / "networks" / net / (net + ".net.xml")).string() +
                                             "\nroutes: [r.rou.xml]\nego: " + ego_yaml + "\nduration: 60\nseed: 1\n");
   return file.string();
+}
+
+// A left turn on a minor green: the link into the crossing is open, but at the internal junction inside it
+// the turn yields to the oncoming straight traffic (a car every 2.5 s). The ego must wait there, not force
+// an oncoming car to brake hard or drive into it (before it waited there, 18 m/s from 40 m collided, and
+// three more of these eight drives made an oncoming car brake hard).
+TEST(Episode, LeftTurnYieldsToOncomingTrafficAtTheInternalJunction) {
+  TempDir dir;
+  dir.Write("r.rou.xml",
+            "<routes><vType id=\"car\" maxSpeed=\"16.67\" sigma=\"0\"/>"
+            "<flow id=\"oncoming\" type=\"car\" from=\"NC\" to=\"CS\" begin=\"0\" end=\"200\" period=\"2.5\" "
+            "departSpeed=\"max\"/></routes>");
+  for (const double speed : {10.0, 15.0, 18.0, 20.0}) {
+    for (const double depart : {10.0, 40.0}) {
+      const std::string at = "speed " + std::to_string(speed) + ", depart_pos " + std::to_string(depart);
+      const auto file = dir.Write("s.yaml", "net: " + (SourceDir() / "networks/crossing/crossing.net.xml").string() +
+                                                "\nroutes: [r.rou.xml]\nego: {route: [SC, CW], depart_pos: " +
+                                                std::to_string(depart) + ", speed: " + std::to_string(speed) +
+                                                "}\nlateral_resolution: 0\nduration: 150\n");
+      const Scenario s = Scenario::Load(file);
+      auto session = CreateSession(Backend::kLibsumo);
+      Episode episode(*session, s, EpisodeOptions{});
+      auto controller = Classic("mpc", s);
+      bool waited_inside = false;  // stood still on the turn's first junction lane, before the internal junction
+      const RunOutcome r = RunEpisode(episode, *controller, 1, [&](const EpisodeStep& st, const ControlAction&) {
+        if (st.state.v < 0.5 && session->HasVehicle("ego") && session->GetVehicle("ego").lane == ":C_8_0") waited_inside = true;
+      });
+      session->Close();
+      EXPECT_TRUE(r.metrics.completed) << at << ": " << r.reason;
+      EXPECT_EQ(r.metrics.collisions, 0) << at;
+      const std::map<std::string, long> warnings = session->WarningCounts();
+      EXPECT_EQ(warnings.count("performs emergency braking"), 0u) << at;
+      EXPECT_EQ(warnings.count("junction collision with vehicle"), 0u) << at;
+      EXPECT_TRUE(waited_inside) << at;
+    }
+  }
 }
 
 TEST(Episode, FollowerBrakesForTheEgo) {
