@@ -13,8 +13,10 @@ ObservationKind ObservationFor(const std::string& name) { return ControllerRegis
 bool IsPpo(const std::string& name) { return ControllerRegistry::Global().Get(name).algorithm == "ppo"; }
 
 ControlAction MapLearnedAction(float a, const TrackingState& s, const VehicleParams& vehicle) {
-  // Feed-forward from the curvature one wheelbase ahead of the rear axle (where the front wheels are).
-  const int i = std::clamp(static_cast<int>(std::lround(vehicle.wheelbase / std::max(s.preview_step, 1e-3))), 0,
+  // Feed-forward from the curvature where the rear axle will be when the command takes effect (the nominal
+  // actuator's delay plus lag ahead): one wheelbase ahead instead led by 3 m at walking pace, more than the
+  // residual can take back in a tight junction turn, and by 0.1 s at 20 m/s.
+  const int i = std::clamp(static_cast<int>(std::lround(s.v * kFeedForwardLead / std::max(s.preview_step, 1e-3))), 0,
                            kPreviewPoints - 1);
   const double ff = std::atan(vehicle.wheelbase * s.preview[static_cast<size_t>(i)].kappa);
   ControlAction c;

@@ -18,6 +18,8 @@ namespace ft {
 
 /// The steering residual's range, rad: a small range keeps exploration and corrections smooth.
 constexpr double kResidualSteer = 0.15;
+/// s: the feed-forward reads the curvature this far ahead in time (the nominal actuator's delay + lag).
+constexpr double kFeedForwardLead = 0.3;
 
 /// The action -> command mapping shared by training and driving.
 ControlAction MapLearnedAction(float a, const TrackingState& s, const VehicleParams& vehicle);

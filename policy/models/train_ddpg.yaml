@@ -8,7 +8,7 @@ test_scenarios: [../../scenarios/mountain.yaml, ../../scenarios/overpass.yaml, .
                  ../../scenarios/corpus/pasubio.yaml, ../../scenarios/corpus/joined.yaml, ../../scenarios/corpus/osm_town.yaml]
 plant: dynamic
 steps: 600000
-seed: 2  # of seeds 1-4, the lowest validation RMSE (README, What was tried)
+seed: 1  # of seeds 1-4, the lowest validation RMSE (README, What was tried)
 checkpoint_every: 20000
 eval_every: 20000
 randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}

@@ -417,12 +417,13 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const std::filesystem::p
 }
 
 // The table's RMSE is over the completed runs only, with a 95% interval, and the failed runs are counted
-// by cause: feedforward (no feedback) does not complete the default scenario in any run, LQR every run.
+// by cause: feedforward (no feedback) leaves the road of the default scenario on the dynamic plant in every
+// run, LQR completes every run.
 TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
   TempDir dir;
   const auto json = dir.path() / "e.json", csv = dir.path() / "e.csv";
   const CommandResult r = RunFrenettrack("eval --scenarios " + (SourceDir() / "scenarios/default.yaml").string() +
-                                         " --controllers lqr,feedforward --seeds 3 --plant kinematic --speed 12 --json " +
+                                         " --controllers lqr,feedforward --seeds 3 --plant dynamic --speed 12 --json " +
                                          json.string() + " --csv " + csv.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(json);
@@ -436,7 +437,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
     std::map<std::string, int> causes;
     for (const auto& m : runs) {
       if (m["controller"] != name) continue;
-      EXPECT_EQ(m["plant"], "kinematic");
+      EXPECT_EQ(m["plant"], "dynamic");
       if (m["completed"].get<bool>()) {
         EXPECT_TRUE(m["failure"].is_null());
         completed.push_back(m["lateral_rmse_m"].get<double>());
@@ -451,7 +452,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
     for (const char* col : {"failed_off_road", "failed_collision", "failed_insertion", "failed_time_limit"}) {
       EXPECT_EQ(std::stoi(row.at(col)), causes[col]) << name << " " << col;
     }
-    EXPECT_EQ(row.at("plant"), "kinematic");
+    EXPECT_EQ(row.at("plant"), "dynamic");
     if (completed.empty()) {
       EXPECT_EQ(row.at("lateral_rmse_mean_m"), "") << name;  // no number made of failed runs
     } else {

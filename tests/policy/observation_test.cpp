@@ -68,19 +68,28 @@ TEST(Observation, FrenetIsInvariantToRotationAndShiftCartesianIsNot) {
 namespace ft {
 namespace {
 
-// The learned action is a residual on the curvature feed-forward one wheelbase ahead: a = 0 steers
-// atan(L kappa), a = +-1 adds +-kResidualSteer, the sum is clamped to max_steer, and speed stays with the
-// shared longitudinal law.
+// The learned action is a residual on the curvature feed-forward where the rear axle will be when the
+// command takes effect (kFeedForwardLead s ahead at the current speed): a = 0 steers atan(L kappa) there,
+// a = +-1 adds +-kResidualSteer, the sum is clamped to max_steer, and speed stays with the shared
+// longitudinal law.
 TEST(LearnedAction, ResidualOnTheCurvatureFeedForward) {
   VehicleParams v;
   TrackingState s;
   s.preview_step = 1.0;
-  s.v = 12.0;
   s.v_ref = 15.0;
-  for (int i = 0; i < kPreviewPoints; ++i) {
-    s.preview[static_cast<size_t>(i)].ds = i;
-    s.preview[static_cast<size_t>(i)].kappa = i == static_cast<int>(std::lround(v.wheelbase)) ? 0.02 : 0.5;
-  }
+  const auto curvature_only_at = [&](int at) {
+    for (int i = 0; i < kPreviewPoints; ++i) {
+      s.preview[static_cast<size_t>(i)].ds = i;
+      s.preview[static_cast<size_t>(i)].kappa = i == at ? 0.02 : 0.5;
+    }
+  };
+  // At walking pace the command takes effect within half a metre: the matched point's curvature, not the
+  // one a wheelbase ahead.
+  s.v = 1.5;
+  curvature_only_at(0);
+  EXPECT_NEAR(MapLearnedAction(0.0f, s, v).steer, std::atan(v.wheelbase * 0.02), 1e-12);
+  s.v = 12.0;
+  curvature_only_at(4);  // 12 m/s * 0.3 s = 3.6 m, the point 4 m ahead
   const double ff = std::atan(v.wheelbase * 0.02);
   EXPECT_NEAR(MapLearnedAction(0.0f, s, v).steer, ff, 1e-12);
   EXPECT_NEAR(MapLearnedAction(1.0f, s, v).steer, ff + kResidualSteer, 1e-12);

@@ -150,33 +150,37 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
 }
 
 // SUMO 1.15 aborts the process on some of its own assertions (here MSVehicle::getBackPositionOnLane, with
-// the bundled TD3 on the Bologna net, seed 5, as the bundled PPO; a retrained policy may drive past it):
-// `eval` runs each run in a child, so the crash costs that run, counted as a failure by its cause, and the
-// other runs are measured as before.
+// Stanley and the tuned gains on the Bologna net, seed 5, behind a slow actuator; a classic controller, so
+// that retraining the policies cannot move it): `eval` runs each run in a child, so the crash costs that
+// run, counted as a failure by its cause, and the other runs are measured as before (seed 1 leaves the road).
 TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
+  const std::string kGains = (SourceDir() / "policy/models/classic_gains.json").string();
   TempDir dir;
   const auto json = dir.path() / "runs.json";
   const auto tmp = dir.path() / "tmp";  // the runs' temporary files, which the children cannot remove
   std::filesystem::create_directories(tmp);
   const CommandResult r = RunCommand("TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " eval --scenarios " +
                                      (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                                         " --controllers td3 --seeds 5 --speed 10 --json " + json.string() +
+                                         " --controllers stanley --gains " + kGains + " --lag 0.3 --delay 0.2 --seeds 5 --speed 10 --json " +
+                                         json.string() +
                                          " --csv " + (dir.path() / "table.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("[1/5 failed: 1 SUMO abort]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[2/5 failed: 1 off road, 1 SUMO abort]"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("seed 5, ended in a crash (signal 6"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(tmp)) << (*std::filesystem::directory_iterator(tmp)).path();
   const std::string csv = ReadFile(dir.path() / "table.csv");
   const std::string header = csv.substr(0, csv.find('\n')), row = csv.substr(csv.find('\n') + 1);
   EXPECT_NE(header.find(",failed_time_limit,failed_sumo_abort,failed_other"), std::string::npos) << header;
-  EXPECT_NE(row.find(",0,0,0,0,1,0"), std::string::npos) << row;  // one SUMO abort, nothing else failed
+  EXPECT_NE(row.find(",1,0,0,0,1,0"), std::string::npos) << row;  // one off road, one SUMO abort, nothing else
   std::ifstream in(json);
   const nlohmann::json runs = nlohmann::json::parse(in);
   ASSERT_EQ(runs.size(), 5u);
   for (const nlohmann::json& run : runs) {
     if (run["seed"] == 5) {
       EXPECT_EQ(run["failure"], "SUMO abort");
-      EXPECT_EQ(run["controller"], "td3");
+      EXPECT_EQ(run["controller"], "stanley");
+    } else if (run["seed"] == 1) {
+      EXPECT_EQ(run["failure"], "off road");
     } else {
       EXPECT_TRUE(run["failure"].is_null()) << run.dump();
       EXPECT_GT(run["steps"].get<long>(), 100);  // a real drive, measured as before
@@ -184,7 +188,8 @@ TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
   }
   // The same run alone still takes the process down: the crash is SUMO's, not made up by eval.
   EXPECT_EQ(RunFrenettrack("run " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                           " --controller td3 --seed 5 --speed 10").exit_code, 128 + SIGABRT);
+                           " --controller stanley --gains " + kGains + " --lag 0.3 --delay 0.2 --seed 5 --speed 10").exit_code,
+            128 + SIGABRT);
 }
 
 // Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
