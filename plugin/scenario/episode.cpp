@@ -453,6 +453,7 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
   };
   if (k + 1 >= spans.size()) return INFINITY;
   const LaneSpan& here = spans[k];
+  bool path_checked = false;  // the entry's check covered the whole path through the junction
   if (!here.internal) {
     const double d = here.s1 - s_front;
     if (d > reach) return INFINITY;
@@ -465,6 +466,7 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
       const double clear = (exit < spans.size() ? spans[exit].s0 : reference_.line.length()) - s_front;
       if (traffic.leader_gap < clear + scenario_.ego.vehicle.length + 2.0 && traffic.leader_speed < 3.0) return d + kLineMargin;
       if (path_blocked(k + 1) || link_blocks(k)) return d + kLineMargin;
+      path_checked = true;
     }
   }
   // Inside the junction, an internal junction (one junction lane into the next): where SUMO's left-turners
@@ -472,7 +474,9 @@ double Episode::JunctionStopGap(double s_front, double v, const std::vector<Near
   const size_t j = here.internal ? k : k + 1;
   if (j + 1 < spans.size() && spans[j].internal && spans[j + 1].internal) {
     const double d = spans[j].s1 - s_front;
-    if (d <= reach && !committed(d, kYieldDecel) && (path_blocked(j + 1) || link_blocks(j))) return d + kLineMargin;
+    if (d <= reach && !committed(d, kYieldDecel) && ((!path_checked && path_blocked(j + 1)) || link_blocks(j))) {
+      return d + kLineMargin;
+    }
   }
   return INFINITY;
 }

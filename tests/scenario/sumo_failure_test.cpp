@@ -154,16 +154,16 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
 // that retraining the policies cannot move it): `eval` runs each run in a child, so the crash costs that
 // run, counted as a failure by its cause, and the other runs are measured as before (seed 1 leaves the road).
 TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
-  const std::string kGains = (SourceDir() / "policy/models/classic_gains.json").string();
+  const std::string joined = (SourceDir() / "scenarios/corpus/joined.yaml").string();
+  const std::string stanley_slow = "stanley --gains " + (SourceDir() / "policy/models/classic_gains.json").string() +
+                                   " --lag 0.3 --delay 0.2";
   TempDir dir;
   const auto json = dir.path() / "runs.json";
   const auto tmp = dir.path() / "tmp";  // the runs' temporary files, which the children cannot remove
   std::filesystem::create_directories(tmp);
   const CommandResult r = RunCommand("TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " eval --scenarios " +
-                                     (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                                         " --controllers stanley --gains " + kGains + " --lag 0.3 --delay 0.2 --seeds 5 --speed 10 --json " +
-                                         json.string() +
-                                         " --csv " + (dir.path() / "table.csv").string());
+                                     joined + " --controllers " + stanley_slow + " --seeds 5 --speed 10 --json " +
+                                     json.string() + " --csv " + (dir.path() / "table.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("[2/5 failed: 1 off road, 1 SUMO abort]"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("seed 5, ended in a crash (signal 6"), std::string::npos) << r.err;
@@ -187,8 +187,7 @@ TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
     }
   }
   // The same run alone still takes the process down: the crash is SUMO's, not made up by eval.
-  EXPECT_EQ(RunFrenettrack("run " + (SourceDir() / "scenarios/corpus/joined.yaml").string() +
-                           " --controller stanley --gains " + kGains + " --lag 0.3 --delay 0.2 --seed 5 --speed 10").exit_code,
+  EXPECT_EQ(RunFrenettrack("run " + joined + " --controller " + stanley_slow + " --seed 5 --speed 10").exit_code,
             128 + SIGABRT);
 }
 
