@@ -136,6 +136,7 @@ TrainConfig LoadConfig(const std::string& path) {
     c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
     c.randomisation.lag = Range(*r, "lag", 0.0, 5.0);
     c.randomisation.delay = Range(*r, "delay", 0.0, 5.0);
+    Set(*r, "slow_share", 0.0, 1.0, &c.randomisation.slow_share);
     r->Finish();
   }
   // A section for the other family would be read and silently never used.

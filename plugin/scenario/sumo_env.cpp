@@ -16,6 +16,12 @@ void DrawConditions(const Randomisation& rand, Rng& rng, Episode& e) {
                : range.first + (range.second - range.first) * rng.Uniform();
   };
   const ActuatorParams own = e.scenario().ego.actuator;
+  // No draw for the share when it is 0, and the line below as it was: configs without it draw as before.
+  if (rand.slow_share > 0 && rng.Uniform() < rand.slow_share) {
+    e.SetConditions(draw(rand.speed, e.scenario().ego.speed),
+                    {rand.lag.first < 0 ? own.lag : rand.lag.second, rand.delay.first < 0 ? own.delay : rand.delay.second});
+    return;
+  }
   e.SetConditions(draw(rand.speed, e.scenario().ego.speed), {draw(rand.lag, own.lag), draw(rand.delay, own.delay)});
 }
 

@@ -20,6 +20,9 @@ struct Randomisation {
   std::pair<double, double> speed{0.0, 0.0};  ///< m/s; (0, 0) = each scenario's own
   std::pair<double, double> lag{-1.0, -1.0};  ///< s; negative = each scenario's own
   std::pair<double, double> delay{-1.0, -1.0};
+  /// The share of episodes whose actuator is the slowest of the ranges (both maxima): a uniform draw
+  /// of each reaches that corner, where the benchmark's mismatch inside the range sits, rarely.
+  double slow_share = 0.0;
 };
 
 class SumoEnvironment final : public Environment {

@@ -322,6 +322,8 @@ TEST(Train, BadConfigsAreClearErrors) {
       {"algorithm: ddpg\n", "scenarios: expected at least one training scenario"},
       {"algorithm: ddpg\nscenarios: [nowhere.yaml]\n", "nowhere.yaml: file not found"},
       {Config(100, "").replace(Config(100, "").find("speed: [8, 16]"), 14, "speed: [16, 8]"), "randomize.speed: expected lo <= hi"},
+      {Config(100, "").replace(Config(100, "").find("delay: [0.05, 0.2]"), 18, "delay: [0.05, 0.2], slow_share: 1.5"),
+       "randomize.slow_share"},
       // Every hyper-parameter and reward weight is a key, checked like the others.
       {Config(100, "reward: {lateral: 2, curvature: 1}\n"), "reward.curvature: unknown key"},
       {Config(100, "reward: {off_road: -5}\n"), "reward.off_road"},

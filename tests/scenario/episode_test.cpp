@@ -356,5 +356,42 @@ TEST(SumoEnvironment, ResetScenarioRunsThatScenarioWithTheSeedsDraws) {
   session->Close();
 }
 
+// randomize.slow_share: that share of episodes drives the slowest actuator of the ranges, the rest draw
+// lag and delay inside them.
+TEST(SumoEnvironment, SlowShareDrivesThatShareAtTheSlowCornerOfTheRanges) {
+  const std::vector<Scenario> scenarios{Scenario::Load(SourceDir() / "scenarios/default.yaml")};
+  Randomisation rand;
+  rand.speed = {8.0, 16.0};
+  rand.lag = {0.1, 0.3};
+  rand.delay = {0.05, 0.2};
+  auto session = CreateSession(Backend::kLibsumo);
+  const auto draws = [&](double share) {
+    Randomisation r = rand;
+    r.slow_share = share;
+    SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, r, RewardWeights{});
+    std::vector<ActuatorParams> out;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      env.Reset(seed);
+      out.push_back(env.current().plant_actuator());
+      EXPECT_GE(env.current().target_speed(), 8.0);
+      EXPECT_LE(env.current().target_speed(), 16.0);
+    }
+    return out;
+  };
+  const auto corner = [](const ActuatorParams& a) { return a.lag == 0.3 && a.delay == 0.2; };
+  const auto none = draws(0.0), half = draws(0.5), all = draws(1.0);
+  int at_corner = 0;
+  for (size_t i = 0; i < none.size(); ++i) {
+    EXPECT_FALSE(corner(none[i])) << i;
+    EXPECT_GE(none[i].lag, 0.1);
+    EXPECT_LE(none[i].lag, 0.3);
+    EXPECT_TRUE(corner(all[i])) << i;
+    at_corner += corner(half[i]);
+  }
+  EXPECT_GT(at_corner, 10);
+  EXPECT_LT(at_corner, 30);
+  session->Close();
+}
+
 }  // namespace
 }  // namespace ft::test
