@@ -57,6 +57,10 @@ struct TrackingState {
   double yaw_rate = 0.0;  ///< rad/s
   double steer = 0.0;     ///< rad, actual road-wheel angle now
   double prev_steer_cmd = 0.0, prev_accel_cmd = 0.0;  ///< the last action sent
+  /// rad: the steering commands sent 2, 3 and 4 steps ago and the road-wheel angle one step ago (the
+  /// episode's first values where it is younger): how the actuator answered, its lag and delay unknown.
+  std::array<double, 3> older_steer_cmds{};
+  double prev_steer = 0.0;
 
   // Frenet errors at the rear axle.
   double s = 0.0, l = 0.0, l_dot = 0.0, dtheta = 0.0, s_dot = 0.0;

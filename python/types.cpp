@@ -26,6 +26,11 @@ void BindTypes(py::module_& m) {
       .def_readonly("steer", &TrackingState::steer)
       .def_readonly("prev_steer_cmd", &TrackingState::prev_steer_cmd)
       .def_readonly("prev_accel_cmd", &TrackingState::prev_accel_cmd)
+      .def_readonly("prev_steer", &TrackingState::prev_steer)
+      .def_property_readonly("older_steer_cmds",
+                             [](const TrackingState& s) {
+                               return py::make_tuple(s.older_steer_cmds[0], s.older_steer_cmds[1], s.older_steer_cmds[2]);
+                             })
       .def_readonly("s", &TrackingState::s)
       .def_readonly("l", &TrackingState::l)
       .def_readonly("l_dot", &TrackingState::l_dot)

@@ -111,7 +111,7 @@ if(FRENETTRACK_PYTHON)
   add_test(NAME Python.InstalledModuleImports
            COMMAND bash -c "rm -rf '${_prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_prefix}' >/dev/null && cd / && PYTHONPATH='${_prefix}/${FT_PYTHON_SITE}' '${Python_EXECUTABLE}' -c 'import frenettrack, sys; assert frenettrack.__file__.startswith(sys.argv[1]), frenettrack.__file__; env = frenettrack.Env(sys.argv[2]); obs, _ = env.reset(); env.close(); print(\"installed ok\", obs.shape)' '${_prefix}' '${PROJECT_SOURCE_DIR}/scenarios/default.yaml'")
   set_tests_properties(Python.InstalledModuleImports PROPERTIES LABELS "python;sumo" ENVIRONMENT "${FT_TEST_ENV}"
-                       PASS_REGULAR_EXPRESSION "installed ok \\(17,\\)")
+                       PASS_REGULAR_EXPRESSION "installed ok \\(21,\\)")
 endif()
 
 # A project of its own builds against the installed CMake package and uses its controller by name.

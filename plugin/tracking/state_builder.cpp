@@ -13,6 +13,7 @@ StateBuilder::StateBuilder(const ReferenceLine& line, const VehicleParams& vehic
 void StateBuilder::Reset(double s_hint) {
   hint_rear_ = s_hint;
   hint_front_ = NAN;
+  fresh_ = true;
 }
 
 TrackingState StateBuilder::Build(const VehicleState& vs, double v_target, double dt, const ControlAction& prev,
@@ -29,6 +30,17 @@ TrackingState StateBuilder::Build(const VehicleState& vs, double v_target, doubl
   s.steer = vs.steer;
   s.prev_steer_cmd = prev.steer;
   s.prev_accel_cmd = prev.accel;
+  if (fresh_) {
+    cmds_.fill(prev.steer);
+    last_steer_ = vs.steer;
+    fresh_ = false;
+  } else {
+    std::copy_backward(cmds_.begin(), cmds_.end() - 1, cmds_.end());
+    cmds_[0] = prev.steer;
+  }
+  std::copy(cmds_.begin() + 1, cmds_.end(), s.older_steer_cmds.begin());
+  s.prev_steer = last_steer_;
+  last_steer_ = vs.steer;
 
   const MatchResult m = matcher_.Match({vs.x, vs.y}, vs.theta, hint_rear_);
   hint_rear_ = m.ref.s;

@@ -33,6 +33,10 @@ class StateBuilder {
   SpeedProfile profile_;
   double hint_rear_ = NAN, hint_front_ = NAN;
   FrenetState rear_;
+  // The last four steering commands (newest first) and the last road-wheel angle; empty after Reset.
+  std::array<double, 4> cmds_{};
+  double last_steer_ = 0.0;
+  bool fresh_ = true;
 };
 
 }  // namespace ft

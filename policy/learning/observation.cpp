@@ -9,6 +9,7 @@ namespace ft {
 namespace {
 
 constexpr int kPreviewPick[5] = {2, 4, 8, 12, 20};
+constexpr int kCommonSize = 10;
 
 void Common(const TrackingState& s, double* out) {
   const bool leader = std::isfinite(s.leader_gap);
@@ -18,6 +19,8 @@ void Common(const TrackingState& s, double* out) {
   out[3] = leader ? std::min(s.leader_gap, 100.0) : 100.0;
   out[4] = leader ? s.v - s.leader_speed : 0.0;
   out[5] = s.v_ref - s.v;
+  out[6] = s.prev_steer;
+  for (int i = 0; i < 3; ++i) out[7 + i] = s.older_steer_cmds[static_cast<size_t>(i)];
 }
 
 }  // namespace
@@ -59,8 +62,9 @@ void BuildObservation(ObservationKind kind, const TrackingState& s, Eigen::Vecto
 }
 
 void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::VectorXd* high) {
-  // steer, previous steer and accel commands, leader gap, closing speed, v_ref - v.
-  const double common[6] = {kPi / 2, kPi / 2, 20.0, 100.0, 100.0, 100.0};
+  // steer, previous steer and accel commands, leader gap, closing speed, v_ref - v, previous steer, older
+  // steer commands.
+  const double common[kCommonSize] = {kPi / 2, kPi / 2, 20.0, 100.0, 100.0, 100.0, kPi / 2, kPi / 2, kPi / 2, kPi / 2};
   std::vector<double> h;
   if (kind == ObservationKind::kFrenet) {
     h = {20.0, 60.0, kPi, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 100.0, 100.0};  // l, l_dot, dtheta, kappas, v, s_dot
@@ -68,10 +72,10 @@ void ObservationBounds(ObservationKind kind, Eigen::VectorXd* low, Eigen::Vector
     h = {1.0, 1.0, 100.0, 100.0, 500.0, 500.0, 1.0, 1.0};  // heading, velocity, matched point, its heading
     for (int i = 0; i < 10; ++i) h.push_back(500.0);         // preview offsets
   }
-  h.insert(h.end(), common, common + 6);
+  h.insert(h.end(), common, common + kCommonSize);
   *high = Eigen::Map<const Eigen::VectorXd>(h.data(), static_cast<Eigen::Index>(h.size()));
   *low = -*high;
-  (*low)(static_cast<Eigen::Index>(h.size()) - 3) = 0.0;  // the leader gap
+  (*low)(static_cast<Eigen::Index>(h.size()) - kCommonSize + 3) = 0.0;  // the leader gap
 }
 
 bool ObservationMirror(ObservationKind kind, Eigen::VectorXf* signs) {
@@ -79,6 +83,7 @@ bool ObservationMirror(ObservationKind kind, Eigen::VectorXf* signs) {
   signs->setOnes(kFrenetObservationSize);
   for (int i = 0; i < 9; ++i) (*signs)(i) = -1.0f;  // l, l_dot, dtheta, kappa_r, the 5 previewed kappas
   (*signs)(11) = (*signs)(12) = -1.0f;                // steering and the previous steering command
+  for (int i = 17; i < 21; ++i) (*signs)(i) = -1.0f;  // the previous steering and the older commands
   return true;
 }
 

@@ -3,7 +3,7 @@
 The action is the learned steering residual a in [-1, 1] (shape (1,)), mapped as in training: the
 curvature feed-forward of the road ahead plus a * 0.15 rad; speed follows the shared longitudinal law. A
 frenettrack.Command (steer, accel), e.g. from controllers.make("mpc").act(env.state), drives the ego
-directly instead. The observation is the Frenet (17 values) or Cartesian (24) one of the learned
+directly instead. The observation is the Frenet (21 values) or Cartesian (28) one of the learned
 controllers, float32, within observation_space's bounds.
 """
 import numpy as np

@@ -36,6 +36,51 @@ TrackingState StateOn(const ReferenceLine& line, double s, double l, double dthe
   return b.Build(vs, 15.0, 0.1, ControlAction{0.04, 0.5}, 30.0, 10.0);
 }
 
+// The actuator's recent history: the road-wheel angle one step ago and the commands 2-4 steps ago, the
+// episode's first values until it has them, started again by Reset; both observations carry it.
+TEST(Observation, CarriesTheSteeringHistoryFromTheBuilder) {
+  const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("clothoid_road"), 1.0)));
+  StateBuilder b(line, VehicleParams());
+  VehicleState vs;
+  const ReferencePoint r = line.At(50.0);
+  vs.x = r.x;
+  vs.y = r.y;
+  vs.theta = r.theta;
+  vs.v = 10.0;
+  const auto step = [&](double steer, double cmd) {
+    vs.steer = steer;
+    return b.Build(vs, 10.0, 0.1, ControlAction{cmd, 0.0});
+  };
+  TrackingState s = step(0.01, 0.1);
+  EXPECT_EQ(s.prev_steer, 0.01);
+  for (double c : s.older_steer_cmds) EXPECT_EQ(c, 0.1);
+  step(0.02, 0.2);
+  step(0.03, 0.3);
+  s = step(0.04, 0.4);
+  EXPECT_EQ(s.prev_steer_cmd, 0.4);
+  EXPECT_EQ(s.older_steer_cmds[0], 0.3);
+  EXPECT_EQ(s.older_steer_cmds[1], 0.2);
+  EXPECT_EQ(s.older_steer_cmds[2], 0.1);
+  EXPECT_EQ(s.prev_steer, 0.03);
+  s = step(0.05, 0.5);
+  EXPECT_EQ(s.older_steer_cmds[2], 0.2);
+  Eigen::VectorXd f, c;
+  BuildObservation(ObservationKind::kFrenet, s, &f);
+  BuildObservation(ObservationKind::kCartesian, s, &c);
+  EXPECT_EQ(f(17), 0.04);
+  EXPECT_EQ(f(18), 0.4);
+  EXPECT_EQ(f(20), 0.2);
+  EXPECT_EQ(c(24), 0.04);
+  EXPECT_EQ(c(27), 0.2);
+  Eigen::VectorXf signs;
+  ASSERT_TRUE(ObservationMirror(ObservationKind::kFrenet, &signs));
+  for (int i = 17; i < 21; ++i) EXPECT_EQ(signs(i), -1.0f) << i;
+  b.Reset();
+  s = step(0.06, -0.1);
+  EXPECT_EQ(s.prev_steer, 0.06);
+  for (double v : s.older_steer_cmds) EXPECT_EQ(v, -0.1);
+}
+
 TEST(Observation, FrenetIsInvariantToRotationAndShiftCartesianIsNot) {
   const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("clothoid_road"), 1.0)));
   const TrackingState a = StateOn(line, 150.0, 0.4, 0.03, 0.0, {0, 0});

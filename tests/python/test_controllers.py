@@ -59,7 +59,7 @@ def test_learned_controllers_act_on_observations(make_env):
     assert steps > 100 and info["episode"]["collisions"] == 0
     cart = frenettrack.controllers.make("ddpg_cartesian")
     assert cart.observation == "cartesian"
-    with pytest.raises(ValueError, match="expected an observation of 24 values, got 17"):
+    with pytest.raises(ValueError, match="expected an observation of 28 values, got 21"):
         cart.act(obs)
 
 

@@ -37,29 +37,33 @@ def test_spaces_types_and_bounds(make_env):
     assert env.action_space.shape == (1,) and env.action_space.dtype == np.float32
     assert np.all(env.action_space.low == -1) and np.all(env.action_space.high == 1)
     space = env.observation_space
-    assert space.shape == (17,) and space.dtype == np.float32
+    assert space.shape == (21,) and space.dtype == np.float32
     assert np.all(np.isfinite(space.low)) and np.all(np.isfinite(space.high)) and np.all(space.low < space.high)
     obs, info = env.reset(seed=3)
     first = obs
-    assert isinstance(obs, np.ndarray) and obs.dtype == np.float32 and obs.shape == (17,)
+    assert isinstance(obs, np.ndarray) and obs.dtype == np.float32 and obs.shape == (21,)
     assert space.contains(obs)
     assert INFO_KEYS <= set(info)
     rng = np.random.default_rng(0)
     steps = drive(env, first, lambda i, o: rng.uniform(-1, 1, size=1).astype(np.float32))
     for obs, reward, terminated, truncated, info in steps:
-        assert obs.dtype == np.float32 and obs.shape == (17,) and space.contains(obs)
+        assert obs.dtype == np.float32 and obs.shape == (21,) and space.contains(obs)
         assert isinstance(reward, float) and math.isfinite(reward)
         assert isinstance(terminated, bool) and isinstance(truncated, bool)
         assert INFO_KEYS <= set(info)
     last = steps[-1][4]
     assert last["reason"] and last["episode"]["steps"] == len(steps)
+    # The steering history the observation ends with is the state's.
+    state = env.state
+    assert len(state.older_steer_cmds) == 3
+    np.testing.assert_allclose(steps[-1][0][17:], [state.prev_steer, *state.older_steer_cmds], rtol=1e-6, atol=1e-7)
     assert env.metadata["render_modes"] == ["human"] and env.render_mode is None
 
 
 def test_cartesian_observation(make_env):
     env = make_env(observation="cartesian")
     obs, _ = env.reset()
-    assert obs.shape == (24,) and env.observation_space.shape == (24,)
+    assert obs.shape == (28,) and env.observation_space.shape == (28,)
     assert abs(obs[0] ** 2 + obs[1] ** 2 - 1) < 1e-5  # heading as (cos, sin)
 
 

@@ -18,10 +18,10 @@ def short_routes(tmp_path):
 def drive(scenario, n, seed):
     rewards, ended, lives = [], 0, 0
     with frenettrack.FleetEnv(scenario, n, speed=9.0) as env:
-        assert env.num_egos == n and env.single_observation_space.shape == (17,)
+        assert env.num_egos == n and env.single_observation_space.shape == (21,)
         obs, infos = env.reset(seed=seed)
         acting = infos["acting"]
-        assert obs.shape == (n, 17) and obs.dtype == np.float32 and acting.shape == (n,)
+        assert obs.shape == (n, 21) and obs.dtype == np.float32 and acting.shape == (n,)
         assert not obs[~acting].any()  # rows of egos not yet in are zeros
         while not env.expired:
             obs, r, term, trunc, infos = env.step(np.full(n, 0.1, dtype=np.float32))

@@ -14,14 +14,14 @@ def test_batches_in_separate_processes_with_next_step_autoreset(tmp_path, transp
     with frenettrack.VectorEnv([DEFAULT, short], in_process=False, transport=transport) as venv:
         assert venv.num_envs == 2 and venv.transport == transport
         assert len(set(venv.worker_pids)) == 2 and os.getpid() not in venv.worker_pids
-        assert venv.observation_space.shape == (2, 17) and venv.action_space.shape == (2, 1)
+        assert venv.observation_space.shape == (2, 21) and venv.action_space.shape == (2, 1)
         obs, infos = venv.reset(seed=5)
-        assert obs.shape == (2, 17) and obs.dtype == np.float32
+        assert obs.shape == (2, 21) and obs.dtype == np.float32
         assert infos["t"].tolist() == [0.0, 0.0] and infos["_t"].all()
         zeros = np.zeros((2, 1), dtype=np.float32)
         for step in range(30):
             obs, rewards, terms, truncs, infos = venv.step(zeros)
-            assert obs.shape == (2, 17) and rewards.shape == (2,)
+            assert obs.shape == (2, 21) and rewards.shape == (2,)
         assert truncs.tolist() == [False, True] and not terms.any()
         assert infos["_reason"].tolist() == [False, True] and infos["reason"][1] == "time limit"
         assert infos["episode"]["_steps"].tolist() == [False, True] and infos["episode"]["steps"][1] == 30
