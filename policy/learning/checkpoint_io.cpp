@@ -1,5 +1,6 @@
 #include "policy/learning/checkpoint_io.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -178,6 +179,12 @@ void ReadArchitectureThatFits(ByteReader& r, const std::string& text, int inputs
   }
   inner.pop_back();
   if (weights * sizeof(float) > static_cast<double>(r.remaining())) {
+    // Most often a policy for another observation (one trained before the observation grew): say so.
+    const int file_inputs = std::atoi(text.c_str());
+    if (file_inputs != inputs) {
+      r.Fail("network architecture '" + text + "': a policy for " + std::to_string(file_inputs) +
+             " observation values, expected " + std::to_string(inputs) + " (trained for another observation: retrain it)");
+    }
     r.Fail("network architecture '" + text + "' needs more weights than the file holds");
   }
   *hidden = inner;

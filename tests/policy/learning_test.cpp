@@ -305,7 +305,7 @@ TEST(Ddpg, MirroredActorIsExactlyAntisymmetricAndSurvivesFiles) {
   EXPECT_GT(best, -12.0);
   const auto antisymmetric = [](Ddpg& a) {
     EXPECT_EQ(a.Act(Eigen::Vector2d(0.0, 0.0), false)(0), 0.0f);
-    for (const Eigen::Vector2d o : {Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(-1.7, 0.4), Eigen::Vector2d(5.0, 2.0)}) {
+    for (const Eigen::Vector2d& o : {Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(-1.7, 0.4), Eigen::Vector2d(5.0, 2.0)}) {
       const float left = a.Act(o, false)(0), right = a.Act(-o, false)(0);
       EXPECT_EQ(left, -right) << o.transpose();
       EXPECT_NE(left, 0.0f) << o.transpose();
@@ -352,6 +352,13 @@ TEST(Checkpoint, Td3PolicyIsTaggedAndNotLoadedAsDdpg) {
   EXPECT_NE(Ddpg::FromCheckpoint(td3, 2, 1), nullptr);
   EXPECT_NE(Ddpg::FromCheckpoint(ddpg, 2, 1, "ddpg"), nullptr);
   EXPECT_NE(Ddpg::FromCheckpoint(ddpg, 2, 1, "td3"), nullptr);  // the older tag
+  // A policy for a smaller observation (as every policy from before the steering history) names both sizes.
+  try {
+    Ddpg::FromCheckpoint(ddpg, 6, 1, "ddpg");
+    ADD_FAILURE() << "a 2-input policy loaded for 6 inputs";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a policy for 2 observation values, expected 6"), std::string::npos) << e.what();
+  }
   for (const auto& file : {td3, full}) {
     try {
       Ddpg::FromCheckpoint(file, 2, 1, "ddpg");
