@@ -10,16 +10,17 @@ namespace {
 // Draws the episode's desired speed and steering actuator from `rand` (each scenario's own where a range
 // is unset) and sets them on `e`.
 void DrawConditions(const Randomisation& rand, Rng& rng, Episode& e) {
-  const auto draw = [&](std::pair<double, double> range, double own) {
-    return range.first < 0 || (range.first == 0 && range.second == 0)
-               ? own
-               : range.first + (range.second - range.first) * rng.Uniform();
+  const auto unset = [](std::pair<double, double> range) {
+    return range.first < 0 || (range.first == 0 && range.second == 0);
   };
+  const auto draw = [&](std::pair<double, double> range, double own) {
+    return unset(range) ? own : range.first + (range.second - range.first) * rng.Uniform();
+  };
+  const auto top = [&](std::pair<double, double> range, double own) { return unset(range) ? own : range.second; };
   const ActuatorParams own = e.scenario().ego.actuator;
   // No draw for the share when it is 0, and the line below as it was: configs without it draw as before.
   if (rand.slow_share > 0 && rng.Uniform() < rand.slow_share) {
-    e.SetConditions(draw(rand.speed, e.scenario().ego.speed),
-                    {rand.lag.first < 0 ? own.lag : rand.lag.second, rand.delay.first < 0 ? own.delay : rand.delay.second});
+    e.SetConditions(draw(rand.speed, e.scenario().ego.speed), {top(rand.lag, own.lag), top(rand.delay, own.delay)});
     return;
   }
   e.SetConditions(draw(rand.speed, e.scenario().ego.speed), {draw(rand.lag, own.lag), draw(rand.delay, own.delay)});
