@@ -47,6 +47,10 @@ struct TrainConfig {
   RewardWeights reward;
   std::optional<VehicleModel::Kind> plant;  ///< `plant` (or --plant): else each scenario's ego.plant
   int egos = 1;  ///< egos exploring at once in one SUMO (off-policy algorithms)
+  /// The selection's conditions (`eval:`): each validation scenario once per speed (empty = its own) and
+  /// actuator (its own, and with `slowest_actuator` also the maxima of randomize's lag and delay).
+  std::vector<double> eval_speeds;
+  bool eval_slowest_actuator = false;
 };
 
 std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, double hi) {
@@ -138,6 +142,21 @@ TrainConfig LoadConfig(const std::string& path) {
     c.randomisation.delay = Range(*r, "delay", 0.0, 5.0);
     Set(*r, "slow_share", 0.0, 1.0, &c.randomisation.slow_share);
     r->Finish();
+  }
+  if (auto e = top.Map("eval")) {
+    for (const std::string& x : e->StringList("speeds").value_or(std::vector<std::string>{})) {
+      double v = 0;
+      if (!ParseFinite(x, &v) || !(v >= 0.5 && v <= 70.0)) {
+        throw InputError(e->Where("speeds") + ": expected speeds in [0.5, 70] m/s, got '" + x + "'");
+      }
+      c.eval_speeds.push_back(v);
+    }
+    if (auto v = e->Bool("slowest_actuator")) c.eval_slowest_actuator = *v;
+    if (c.eval_slowest_actuator && (c.randomisation.lag.second <= 0 || c.randomisation.delay.second <= 0)) {
+      throw InputError(e->Where("slowest_actuator") +
+                       ": expected randomize: {lag: [min, max], delay: [min, max]} to say which actuator is the slowest");
+    }
+    e->Finish();
   }
   // A section for the other family would be read and silently never used.
   const bool ppo = IsPpo(c.algorithm);
@@ -277,6 +296,9 @@ std::string Duration(double s) {
 // from each other rank's transitions in rank order. A fixed schedule: the same seed and number of ranks
 // give the same training, and rounds end on checkpoint boundaries so --resume continues exactly.
 constexpr long long kStepsPerRankRound = 1000;
+
+// The validation RMSE a run that failed counts (m): more than any completed run of a usable policy.
+constexpr double kFailedRunRmse = 1.0;
 
 std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
   // Kept below 2^31 (SUMO's --seed is an int); rank 0 keeps the single-process sequence.
@@ -474,30 +496,49 @@ class Learner {
     Round(0, [](long long) { return 0LL; });
   }
 
-  /// The held-out evaluation; keeps the best policy so far. Returns {return, lateral RMSE}.
+  /// The validation; keeps the best policy so far. Returns {return, lateral RMSE}: means over every
+  /// scenario and condition of `eval:`, a run that ended off the road or in a collision counting
+  /// kFailedRunRmse, as a truncated run's RMSE says nothing of the road it did not drive.
   std::pair<double, double> Evaluate() {
     CutEpisodes();  // the evaluation drives in the same SUMO
     const std::vector<Scenario>& list = cfg_.eval_scenarios.empty() ? cfg_.scenarios : cfg_.eval_scenarios;
-    SumoEnvironment eval(*session_, list, kind_, Randomisation{}, cfg_.reward, cfg_.plant);
-    double rmse = 0.0, total = 0.0;
-    for (size_t i = 0; i < list.size(); ++i) {
-      Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i);  // each validation scenario once
-      for (;;) {
-        const EnvStep st = eval.Step(ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false));
-        total += st.reward;
-        obs = st.obs;
-        if (st.terminated || st.truncated) break;
+    std::vector<Randomisation> conditions;
+    const std::vector<double> own_speed{0.0};
+    for (double v : cfg_.eval_speeds.empty() ? own_speed : cfg_.eval_speeds) {
+      Randomisation c;
+      c.speed = {v, v};
+      conditions.push_back(c);
+      if (cfg_.eval_slowest_actuator) {
+        c.lag = {cfg_.randomisation.lag.second, cfg_.randomisation.lag.second};
+        c.delay = {cfg_.randomisation.delay.second, cfg_.randomisation.delay.second};
+        conditions.push_back(c);
       }
-      rmse += eval.current().CurrentMetrics().lateral_rmse_m;
     }
-    rmse /= static_cast<double>(list.size());
+    double rmse = 0.0, total = 0.0;
+    for (size_t k = 0; k < conditions.size(); ++k) {
+      SumoEnvironment eval(*session_, list, kind_, conditions[k], cfg_.reward, cfg_.plant);
+      for (size_t i = 0; i < list.size(); ++i) {
+        Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i + 1000 * k);  // each scenario once per condition
+        bool failed = false;
+        for (;;) {
+          const EnvStep st = eval.Step(ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false));
+          total += st.reward;
+          obs = st.obs;
+          failed = st.terminated;
+          if (st.terminated || st.truncated) break;
+        }
+        rmse += failed ? kFailedRunRmse : eval.current().CurrentMetrics().lateral_rmse_m;
+      }
+    }
+    const auto runs = static_cast<double>(list.size() * conditions.size());
+    rmse /= runs;
     if (rmse < best_rmse_) {
       best_rmse_ = rmse;
       if (ppo_) ppo_->Save(Best());
       else ddpg_->SavePolicy(Best());
       SaveState();  // so a resume after a crash knows what best.ckpt holds
     }
-    return {total / static_cast<double>(list.size()), rmse};
+    return {total / runs, rmse};
   }
 
   void LogRow(double wall, double rate, double eval_return, double eval_rmse, bool progress) {

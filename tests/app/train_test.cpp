@@ -311,6 +311,46 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
             ppo_base);
 }
 
+// The selection drives each validation scenario once per condition of `eval:` (speeds, and the slowest
+// actuator of the ranges), counting a failed run as 1 m: the log's figure is the mean of the same runs
+// driven one by one with `run` (seed 1000000 + 1000 per condition).
+TEST(Train, SelectionDrivesEveryConditionOfEvalAndCountsAFailedRunAsOneMetre) {
+  TempDir dir;
+  const std::string base = "algorithm: ddpg\nscenarios: [" + (SourceDir() / "scenarios/ring.yaml").string() +
+                           "]\neval_scenarios: [" + (SourceDir() / "scenarios/default.yaml").string() +
+                           "]\nsteps: 10000\nseed: 4\ncheckpoint_every: 1000\neval_every: 10000\n"
+                           "randomize: {speed: [8, 16], lag: [0.1, 0.3], delay: [0.05, 0.2]}\n"
+                           "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n";
+  const auto selected = [&](const std::string& name, const std::string& extra) {
+    const auto out = dir.path() / name;
+    const CommandResult r = RunFrenettrack("train " + dir.Write(name + ".yaml", base + extra).string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream log(out / "log.csv");
+    std::string line, last;
+    while (std::getline(log, line)) last = line;
+    return std::pair{std::stod(last.substr(last.rfind(',') + 1)), out / "best.ckpt"};
+  };
+  int completed = 0, failed = 0;
+  const auto driven = [&](const std::filesystem::path& policy, const std::string& args) {
+    const auto json = dir.path() / "m.json";
+    const CommandResult r = RunFrenettrack("run " + (SourceDir() / "scenarios/default.yaml").string() +
+                                           " --controller ddpg --policy " + policy.string() + " " + args + " --json " + json.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json m = nlohmann::json::parse(ReadFile(json));
+    (m.at("completed").get<bool>() ? completed : failed)++;
+    return m.at("completed").get<bool>() ? m.at("lateral_rmse_m").get<double>() : 1.0;
+  };
+  const auto [four, policy] = selected("four", "eval: {speeds: [8, 12], slowest_actuator: true}\n");
+  const double mean = (driven(policy, "--seed 1000000 --speed 8") + driven(policy, "--seed 1001000 --speed 8 --lag 0.3 --delay 0.2") +
+                       driven(policy, "--seed 1002000 --speed 12") + driven(policy, "--seed 1003000 --speed 12 --lag 0.3 --delay 0.2")) / 4;
+  EXPECT_NEAR(four, mean, 1e-5);
+  // Without the key: each scenario once, at its own speed and actuator.
+  const auto [one, own] = selected("one", "");
+  EXPECT_NEAR(one, driven(own, "--seed 1000000"), 1e-5);
+  EXPECT_GT(completed, 0) << "the test needs a completed run";
+  EXPECT_GT(failed, 0) << "the test needs a failed run";
+}
+
 TEST(Train, BadConfigsAreClearErrors) {
   TempDir dir;
   const auto out = (dir.path() / "o").string();
@@ -338,6 +378,10 @@ TEST(Train, BadConfigsAreClearErrors) {
       {Config(100, "test_scenarios: [" + (SourceDir() / "scenarios/default.yaml").string() + "]\n"),
        "a net of scenarios too"},
       {Config(100, "plant: rigid\n"), "plant: expected kinematic or dynamic, got 'rigid'"},
+      {Config(100, "eval: {speeds: [10, fast]}\n"), "eval.speeds: expected speeds in [0.5, 70] m/s, got 'fast'"},
+      {Config(100, "eval: {slowest: true}\n"), "eval.slowest: unknown key"},
+      {std::regex_replace(Config(100, "eval: {slowest_actuator: true}\n"), std::regex(", lag: .*0\\.2\\]"), ""),
+       "eval.slowest_actuator: expected randomize: {lag: [min, max], delay: [min, max]}"},
       {Config(100, "egos: 0\n"), "egos: expected"},
       {PpoConfig(100, "egos: 4\n"), "egos: expected 1 for ppo"},
       {DdpgKeys(", train_every: 0"), "ddpg.train_every"},
