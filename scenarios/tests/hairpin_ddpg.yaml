@@ -1,5 +1,5 @@
 # Regression test: the bundled DDPG + Frenet policy on networks/hairpin (a training net) with the dynamic
-# plant it was trained on; run by `frenettrack test scenarios/tests`. Bounds: measured 0.039 / 0.118 m.
+# plant it was trained on; run by `frenettrack test scenarios/tests`. Bounds: about twice the measured 0.020 / 0.087 m.
 net: ../../networks/hairpin/hairpin.net.xml
 routes: [../hairpin.rou.xml]
 ego: {route: [e1, e2, e3, e4, e5], depart_pos: 30.0, speed: 12.0, plant: dynamic}
@@ -10,5 +10,5 @@ criteria:
   completed: {eq: true}
   collisions: {eq: 0}
   off_lane_steps: {eq: 0}
-  lateral_rmse_m: {max: 0.06}
-  lateral_max_m: {max: 0.2}
+  lateral_rmse_m: {max: 0.04}
+  lateral_max_m: {max: 0.15}
