@@ -240,10 +240,11 @@ TrainConfig LoadConfig(const std::string& path) {
   return c;
 }
 
-// What state.json says: the best evaluation so far and the plant trained on ("" when it does not say).
+// What state.json says: the best evaluation so far, the plant trained on and the validation's conditions
+// ("" when it does not say).
 struct SavedState {
   double best_rmse = INFINITY;
-  std::string plant;
+  std::string plant, selection;
 };
 
 SavedState ReadState(const std::filesystem::path& state) {
@@ -256,6 +257,8 @@ SavedState ReadState(const std::filesystem::path& state) {
     if (it != j.end() && it->is_number()) out.best_rmse = it->get<double>();
     const auto p = j.find("plant");
     if (p != j.end() && p->is_string()) out.plant = p->get<std::string>();
+    const auto e = j.find("selection");
+    if (e != j.end() && e->is_string()) out.selection = e->get<std::string>();
     return out;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(state.string() + ": not a training state file (" + e.what() + ")");
@@ -264,6 +267,22 @@ SavedState ReadState(const std::filesystem::path& state) {
 
 // The plant a training drives, as state.json records it: "scenario" = each scenario's ego.plant.
 std::string PlantKey(const std::optional<VehicleModel::Kind>& plant) { return plant ? PlantName(*plant) : "scenario"; }
+
+// The validation's conditions (`eval:`), as state.json records them: what the best RMSE was measured on.
+std::string SelectionKey(const TrainConfig& c) {
+  std::string speeds;
+  char buf[64];
+  for (double v : c.eval_speeds) {
+    std::snprintf(buf, sizeof buf, "%s%g", speeds.empty() ? "" : ",", v);
+    speeds += buf;
+  }
+  std::string key = "speeds " + (speeds.empty() ? std::string("own") : speeds + " m/s") + ", actuator own";
+  if (c.eval_slowest_actuator) {
+    std::snprintf(buf, sizeof buf, " and lag %g s / delay %g s", c.randomisation.lag.second, c.randomisation.delay.second);
+    key += buf;
+  }
+  return key;
+}
 
 // The log's header and its rows up to `steps` (the checkpoint's), or `fresh` when there is no log.
 std::string LogUpTo(const std::filesystem::path& log, long long steps, const std::string& fresh) {
@@ -426,6 +445,11 @@ class Learner {
       throw InputError(out_.string() + ": trained on the " + saved.plant + " plant, and this run asks for " +
                        PlantKey(cfg_.plant) + " (the config's plant or --plant); resume with the same one");
     }
+    // Another selection would compare its figures with a best measured on other runs.
+    if (!saved.selection.empty() && saved.selection != SelectionKey(cfg_)) {
+      throw InputError(out_.string() + ": best.ckpt was chosen at " + saved.selection + ", and this run asks for " +
+                       SelectionKey(cfg_) + " (the config's eval:); resume with the same one");
+    }
     // The checkpoint is the commit point (written last): the log may hold rows past it, which the
     // resumed run will write again, and a killed write may have left a temporary file.
     for (const auto& f : {Ckpt(), Best(), State(), Log()}) RemoveAtomicLeftovers(f);
@@ -584,7 +608,8 @@ class Learner {
     WriteFileAtomic(State(), nlohmann::json{{"steps", steps()},
                                             {"best_eval_lateral_rmse_m",
                                              std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()},
-                                            {"plant", PlantKey(cfg_.plant)}}
+                                            {"plant", PlantKey(cfg_.plant)},
+                                            {"selection", SelectionKey(cfg_)}}
                                  .dump(2) + "\n");
   }
 

@@ -418,6 +418,27 @@ TEST(Train, ResumeWithAnotherPlantIsRefused) {
   EXPECT_NE(ReadFile(out / "checkpoint.ckpt"), before);
 }
 
+// best.ckpt is the best of the validation runs `eval:` names: a resume with other ones would compare its
+// figures with a best measured elsewhere, so it is refused, naming both, and the folder is left as it was.
+TEST(Train, ResumeWithAnotherSelectionIsRefused) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(RunFrenettrack("train " + dir.Write("t.yaml", Config(1000)).string() + " --out " + out.string()).exit_code, 0);
+  const std::string before = ReadFile(out / "checkpoint.ckpt"), state = ReadFile(out / "state.json");
+  const auto other = dir.Write("other.yaml", Config(2000, "eval: {speeds: [10, 20], slowest_actuator: true}\n"));
+  const CommandResult r = RunFrenettrack("train " + other.string() + " --out " + out.string() + " --resume");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(LineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("best.ckpt was chosen at speeds own, actuator own, and this run asks for speeds 10,20 m/s, "
+                       "actuator own and lag 0.3 s / delay 0.2 s (the config's eval:)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(ReadFile(out / "checkpoint.ckpt"), before);
+  EXPECT_EQ(ReadFile(out / "state.json"), state);
+  EXPECT_EQ(RunFrenettrack("train " + dir.Write("same.yaml", Config(2000)).string() + " --out " + out.string() + " --resume").exit_code, 0);
+  EXPECT_NE(ReadFile(out / "checkpoint.ckpt"), before);
+}
+
 }  // namespace
 }  // namespace ft::test
 
