@@ -526,21 +526,23 @@ class Learner {
   std::pair<double, double> Evaluate() {
     CutEpisodes();  // the evaluation drives in the same SUMO
     const std::vector<Scenario>& list = cfg_.eval_scenarios.empty() ? cfg_.scenarios : cfg_.eval_scenarios;
-    std::vector<Randomisation> conditions;
-    const std::vector<double> own_speed{0.0};
-    for (double v : cfg_.eval_speeds.empty() ? own_speed : cfg_.eval_speeds) {
-      Randomisation c;
-      c.speed = {v, v};
-      conditions.push_back(c);
-      if (cfg_.eval_slowest_actuator) {
-        c.lag = {cfg_.randomisation.lag.second, cfg_.randomisation.lag.second};
-        c.delay = {cfg_.randomisation.delay.second, cfg_.randomisation.delay.second};
-        conditions.push_back(c);
+    if (validation_.empty()) {
+      // Built once: each holds its scenarios' nets and references, the same for every evaluation.
+      const std::vector<double> own_speed{0.0};
+      for (double v : cfg_.eval_speeds.empty() ? own_speed : cfg_.eval_speeds) {
+        Randomisation c;
+        c.speed = {v, v};
+        validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
+        if (cfg_.eval_slowest_actuator) {
+          c.lag = {cfg_.randomisation.lag.second, cfg_.randomisation.lag.second};
+          c.delay = {cfg_.randomisation.delay.second, cfg_.randomisation.delay.second};
+          validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
+        }
       }
     }
     double rmse = 0.0, total = 0.0;
-    for (size_t k = 0; k < conditions.size(); ++k) {
-      SumoEnvironment eval(*session_, list, kind_, conditions[k], cfg_.reward, cfg_.plant);
+    for (size_t k = 0; k < validation_.size(); ++k) {
+      SumoEnvironment& eval = *validation_[k];
       for (size_t i = 0; i < list.size(); ++i) {
         Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i + 1000 * k);  // each scenario once per condition
         bool failed = false;
@@ -554,7 +556,7 @@ class Learner {
         rmse += failed ? kFailedRunRmse : eval.current().CurrentMetrics().lateral_rmse_m;
       }
     }
-    const auto runs = static_cast<double>(list.size() * conditions.size());
+    const auto runs = static_cast<double>(list.size() * validation_.size());
     rmse /= runs;
     if (rmse < best_rmse_) {
       best_rmse_ = rmse;
@@ -619,6 +621,7 @@ class Learner {
   std::unique_ptr<Session> session_;
   const ObservationKind kind_;
   SumoEnvironment env_;
+  std::vector<std::unique_ptr<SumoEnvironment>> validation_;  ///< one per condition of `eval:`, made at the first evaluation
   std::unique_ptr<Ddpg> ddpg_;
   std::unique_ptr<Ppo> ppo_;
   std::unique_ptr<SumoFleetEnvironment> fleet_;  // egos > 1
