@@ -92,18 +92,28 @@ void Episode::FindSelfCrossings() {
     const NetEdge* edge;
   };
   std::vector<Box> boxes;
-  const std::vector<std::string>& route = scenario_.ego.route;
-  for (size_t r = 0; r < route.size(); ++r) {
-    const NetEdge* e = net_->FindEdge(route[r]);
-    if (e == nullptr) continue;
-    Box b{static_cast<int>(r), INFINITY, INFINITY, -INFINITY, -INFINITY, e};
+  const auto add = [&](int route_index, const NetEdge* e) {
+    if (e == nullptr) return;
+    for (const Box& b : boxes) {
+      if (b.edge == e && b.route_index == route_index) return;
+    }
+    Box b{route_index, INFINITY, INFINITY, -INFINITY, -INFINITY, e};
     for (const NetLane& l : e->lanes) {
       for (const auto& [x, y] : l.shape) {
         b.x0 = std::min(b.x0, x), b.y0 = std::min(b.y0, y), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y);
       }
     }
     boxes.push_back(b);
+  };
+  const std::vector<std::string>& route = scenario_.ego.route;
+  for (size_t r = 0; r < route.size(); ++r) add(static_cast<int>(r), net_->FindEdge(route[r]));
+  // The search covers the junction lanes after each passed edge as well: a route through a junction twice
+  // crosses its first pass there, and an ego mapped back onto it leaves SUMO's route index behind, which
+  // SUMO 1.15 turns into a dangling best-lanes entry and a segfault at the route's end.
+  for (const LaneSpan& span : reference_.spans) {
+    if (span.internal) add(span.route_index, net_->FindEdge(span.edge_id));
   }
+  std::stable_sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.route_index < b.route_index; });
   const double length = reference_.line.length();
   bool open = false;
   for (double s = 0.0; s <= length; s += kCrossingStep) {
@@ -130,11 +140,15 @@ void Episode::FindSelfCrossings() {
 
 void Episode::SnapToLane(const LaneSpan& span, double* x, double* y) const {
   // Onto the lane's centre line: SUMO then finds the ego's own lane nearest, whatever lies below.
+  // By id: a junction piece's lane_index is that of the lane leading into it.
   const NetEdge* e = net_->FindEdge(span.edge_id);
-  if (e == nullptr || span.lane_index < 0 || span.lane_index >= static_cast<int>(e->lanes.size())) return;
-  const Eigen::Vector2d at = NearestOnPolyline(e->lanes[static_cast<size_t>(span.lane_index)].shape, Eigen::Vector2d(*x, *y));
-  *x = at.x();
-  *y = at.y();
+  if (e == nullptr) return;
+  for (const NetLane& l : e->lanes) {
+    if (l.id != span.lane_id || l.shape.empty()) continue;
+    const Eigen::Vector2d at = NearestOnPolyline(l.shape, Eigen::Vector2d(*x, *y));
+    *x = at.x();
+    *y = at.y();
+  }
 }
 
 bool Episode::NearSelfCrossing(double s) const {

@@ -176,6 +176,14 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
   }
 
   constexpr double kMinLaneChangeLength = 20.0;  // m of edge per lane changed
+  // The ego is a passenger car: a lane it may not use (bus lane, bike lane, sidewalk) is no lane for its line,
+  // since SUMO will not put it there (moveToXY finds no lane, and SUMO 1.15 then aborts at the route's end).
+  // An edge with no lane that says so keeps all its lanes, and so does the start lane a scenario names.
+  const auto usable = [&](size_t k, size_t j) {
+    const std::vector<NetLane>& ls = edges[k]->lanes;
+    if (ls[j].Allows("passenger") || (k == 0 && static_cast<int>(j) == start_lane)) return true;
+    return std::none_of(ls.begin(), ls.end(), [](const NetLane& l) { return l.Allows("passenger"); });
+  };
   // Lane choice: exit lane per edge by dynamic programming. Changing lanes within an edge costs 10 per lane;
   // straying from the start lane's index 0.1 per lane. Entry lanes follow the connections.
   const double inf = std::numeric_limits<double>::infinity();
@@ -191,6 +199,7 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
     entry_of[k].assign(lanes, -1);
     prev_exit[k] = entry_prev;
     for (size_t j = 0; j < lanes; ++j) {
+      if (!usable(k, j)) continue;
       for (size_t i = 0; i < lanes; ++i) {
         if (entry_cost[i] == inf) continue;
         // A lane change squeezed into a few metres (OSM imports cut edges 2 m long) is not drivable.
@@ -215,6 +224,7 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
     for (const NetConnection& c : net.connections()) {
       if (c.from != route[k] || c.to != route[k + 1]) continue;
       if (c.from_lane >= static_cast<int>(lanes) || c.to_lane >= static_cast<int>(next_cost.size())) continue;
+      if (!usable(k + 1, static_cast<size_t>(c.to_lane))) continue;
       const double v = cost[k][static_cast<size_t>(c.from_lane)];
       if (v < next_cost[static_cast<size_t>(c.to_lane)]) {
         next_cost[static_cast<size_t>(c.to_lane)] = v;

@@ -2,6 +2,7 @@
 // a road that passes over itself, and an ego departing into traffic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <tuple>
@@ -131,6 +132,55 @@ TEST(RealNetwork, OverpassKeepsTheEgoOnItsLevel) {
       EXPECT_EQ(r.metrics.collisions, 0) << controller << " seed " << seed;
     }
   }
+}
+
+// A route through one junction twice (city_b: out of junction 19 on 1021, round the block, back in on -1030
+// and straight across the first pass's junction lane :19_7). SUMO's moveToXY searches the passed edges and
+// their junction lanes too, and put the ego on :19_7, leaving SUMO's route index at the route's first edge;
+// SUMO 1.15 then read a freed best-lanes entry at the route's end and segfaulted (mpc at 8 and 14 m/s,
+// stanley at 8 and 14, pure pursuit at 14, and a training run at 509,000 steps). The first pass's junction
+// lanes count as a self-crossing now, where the ego is handed to SUMO on its own lane's centre line.
+TEST(RealNetwork, RouteThroughAJunctionTwiceKeepsTheEgoOnItsOwnJunctionLane) {
+  TempDir dir;
+  for (const char* controller : {"mpc", "stanley", "pure_pursuit"}) {
+    for (const int speed : {8, 14}) {
+      const auto file = dir.Write("loop.yaml", "net: " + (SourceDir() / "networks/city_b/city_b.net.xml").string() +
+                                                   "\nego: {plant: dynamic, route: [1021, 1029, 1035, -1030, -1028], "
+                                                   "speed: " + std::to_string(speed) +
+                                                   "}\ntraffic: {density: 2}\nseed: 1\nlateral_resolution: 0\n");
+      const Scenario s = Scenario::Load(file);
+      auto session = CreateSession(Backend::kLibsumo);
+      Episode episode(*session, s, EpisodeOptions{});
+      auto c = MakeController(controller, ControllerConfig{s.ego.vehicle, s.ego.actuator});
+      const RunOutcome r = RunEpisode(episode, *c, 1);
+      session->Close();
+      const std::string at = std::string(controller) + " at " + std::to_string(speed) + " m/s";
+      EXPECT_TRUE(r.metrics.completed) << at << ": " << r.reason;
+      EXPECT_EQ(r.metrics.ego_jumps, 0) << at;
+      EXPECT_LT(r.metrics.sumo_s_max_error_m, 1.0) << at;
+    }
+  }
+}
+
+// joined's a109[0] forks into a bus lane (index 0) and a general lane (1) of a109[1][0]+20003, both by
+// connections from its one lane. The ego's line took the bus lane, where SUMO will not put a passenger car:
+// moveToXY found no lane, and SUMO 1.15 aborted on `myFurtherLanes.size() > 0` (PPO, seed 5, at 10 m/s).
+TEST(RealNetwork, ReferenceKeepsOffLanesThePassengerCarMayNotUse) {
+  const NetFile net = NetFile::Load(kRealWorld / "joined/joined_buslanes.net.xml");
+  const RouteReference ref = BuildRouteReference(net, {"a109[0]", "a109[1][0]+20003"}, 0, 0.0, "test");
+  bool reached = false;
+  for (const LaneSpan& span : ref.spans) {
+    const NetEdge* e = net.FindEdge(span.edge_id);
+    ASSERT_NE(e, nullptr) << span.edge_id;
+    const auto lane = std::find_if(e->lanes.begin(), e->lanes.end(), [&](const NetLane& l) { return l.id == span.lane_id; });
+    ASSERT_NE(lane, e->lanes.end()) << span.lane_id;
+    EXPECT_TRUE(lane->Allows("passenger")) << span.lane_id;
+    reached = reached || span.edge_id == "a109[1][0]+20003";
+  }
+  EXPECT_TRUE(reached);
+  // The start lane a scenario names is kept, a bus lane too.
+  const RouteReference bus = BuildRouteReference(net, {"a109[1][0]+20003"}, 0, 0.0, "test");
+  EXPECT_EQ(bus.spans.front().lane_index, 0);
 }
 
 // A flow departing at t = 0 on the ego's first edge: SUMO inserts the ego when there is room, so the run

@@ -149,46 +149,46 @@ TEST(SumoFailure, WarningsFloodStopsTheRunWithExitThree) {
   ExpectNoSumoLeft(dir);
 }
 
-// SUMO 1.15 aborts the process on some of its own assertions (here MSVehicle::getBackPositionOnLane, with
-// Stanley and the tuned gains on the Bologna net, seed 5, behind a slow actuator; a classic controller, so
-// that retraining the policies cannot move it): `eval` runs each run in a child, so the crash costs that
-// run, counted as a failure by its cause, and the other runs are measured as before (seed 1 leaves the road).
-TEST(SumoFailure, ACrashInsideSumoCostsEvalOneRunNotTheWholeEvaluation) {
+// SUMO 1.15 can take a run's process down (it asserted in MSVehicle::getBackPositionOnLane on joined, seed 5,
+// until the ego's line kept off bus lanes; it segfaulted on a route through a junction twice until those
+// junction lanes counted as a self-crossing). `eval` runs each run in a child, so such a crash costs that run,
+// counted as a failure by its cause, and the other runs are measured as before. With no such crash left to
+// provoke, the first run's process is sent SIGABRT from outside while it drives, as SUMO's assert does.
+TEST(SumoFailure, ACrashedRunCostsEvalOneRunNotTheWholeEvaluation) {
   const std::string joined = (SourceDir() / "scenarios/corpus/joined.yaml").string();
-  const std::string stanley_slow = "stanley --gains " + (SourceDir() / "policy/models/classic_gains.json").string() +
-                                   " --lag 0.3 --delay 0.2";
   TempDir dir;
   const auto json = dir.path() / "runs.json";
-  const auto tmp = dir.path() / "tmp";  // the runs' temporary files, which the children cannot remove
+  const auto tmp = dir.path() / "tmp";  // the runs' temporary files, which a killed child cannot remove
   std::filesystem::create_directories(tmp);
-  const CommandResult r = RunCommand("TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " eval --scenarios " +
-                                     joined + " --controllers " + stanley_slow + " --seeds 5 --speed 10 --json " +
-                                     json.string() + " --csv " + (dir.path() / "table.csv").string());
+  const std::string eval = "TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " eval --scenarios " + joined +
+                           " --controllers mpc --seeds 4 --speed 5 --json " + json.string() + " --csv " +
+                           (dir.path() / "table.csv").string();
+  // The first child of eval seen (seed 1's run), once it has driven for a while, gets the signal.
+  const std::string children = "for p in /proc/[0-9]*; do grep -qs \"^PPid:[[:space:]]*$pid\\$\" $p/status && "
+                               "echo ${p#/proc/}; done";
+  const CommandResult r = RunCommand("sh -c '" + eval + " & pid=$!; child=; for i in $(seq 600); do child=$(" +
+                                     children + " | head -n 1); [ -n \"$child\" ] && break; sleep 0.05; done; "
+                                     "sleep 0.3; kill -ABRT $child; wait $pid'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("[2/5 failed: 1 off road, 1 SUMO abort]"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("seed 5, ended in a crash (signal 6"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("[1/4 failed: 1 SUMO abort]"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("seed 1, ended in a crash (signal 6"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(tmp)) << (*std::filesystem::directory_iterator(tmp)).path();
   const std::string csv = ReadFile(dir.path() / "table.csv");
   const std::string header = csv.substr(0, csv.find('\n')), row = csv.substr(csv.find('\n') + 1);
   EXPECT_NE(header.find(",failed_time_limit,failed_sumo_abort,failed_other"), std::string::npos) << header;
-  EXPECT_NE(row.find(",1,0,0,0,1,0"), std::string::npos) << row;  // one off road, one SUMO abort, nothing else
+  EXPECT_NE(row.find(",0,0,0,0,1,0"), std::string::npos) << row;  // one SUMO abort, nothing else
   std::ifstream in(json);
   const nlohmann::json runs = nlohmann::json::parse(in);
-  ASSERT_EQ(runs.size(), 5u);
+  ASSERT_EQ(runs.size(), 4u);
   for (const nlohmann::json& run : runs) {
-    if (run["seed"] == 5) {
+    if (run["seed"] == 1) {
       EXPECT_EQ(run["failure"], "SUMO abort");
-      EXPECT_EQ(run["controller"], "stanley");
-    } else if (run["seed"] == 1) {
-      EXPECT_EQ(run["failure"], "off road");
+      EXPECT_EQ(run["controller"], "mpc");
     } else {
       EXPECT_TRUE(run["failure"].is_null()) << run.dump();
       EXPECT_GT(run["steps"].get<long>(), 100);  // a real drive, measured as before
     }
   }
-  // The same run alone still takes the process down: the crash is SUMO's, not made up by eval.
-  EXPECT_EQ(RunFrenettrack("run " + joined + " --controller " + stanley_slow + " --seed 5 --speed 10").exit_code,
-            128 + SIGABRT);
 }
 
 // Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
