@@ -1,6 +1,6 @@
 # policy/: controllers, learning algorithms and trained models. Eigen only (see style.md).
 add_library(ft_policy STATIC
-  common/atomic_file.cpp common/steering_actuator.cpp
+  common/atomic_file.cpp common/steering_actuator.cpp common/temp_files.cpp
   classic/classic_controller.cpp classic/local_reference.cpp classic/linear_model.cpp classic/qp_admm.cpp
   classic/pure_pursuit.cpp classic/stanley.cpp classic/lqr.cpp classic/mpc.cpp
   learning/observation.cpp learning/mlp.cpp learning/optim.cpp learning/components.cpp learning/environment.cpp learning/checkpoint_io.cpp learning/ddpg.cpp learning/train_loop.cpp learning/ppo.cpp

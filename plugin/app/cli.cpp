@@ -10,6 +10,7 @@
 #include "plugin/app/version.h"
 #include "plugin/parallel/mpi_world.h"
 #include "policy/common/errors.h"
+#include "policy/common/temp_files.h"
 
 namespace ft {
 namespace {
@@ -26,6 +27,7 @@ std::string OneLine(std::string text) {
 int RunCli(int argc, char** argv) {
   // libtraci writes to a socket whose peer may die: report that as an error, do not die of SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
+  RemoveTempFilesOnSignal();
   setenv("SUMO_HOME", kSumoHome, /*overwrite=*/0);
 
   CLI::App app{"FrenetTrack: learned and classic path-tracking controllers for an ego vehicle in SUMO,\n"

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "policy/common/errors.h"
+#include "policy/common/temp_files.h"
 
 namespace ft {
 
@@ -48,9 +49,11 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
     throw RuntimeFailure("cannot create a temporary folder in " + std::filesystem::temp_directory_path().string() +
                          ": " + std::strerror(errno));
   }
+  RegisterTempDir(tmp);
   struct RemoveTmp {
     std::string dir;
     ~RemoveTmp() {
+      UnregisterTempFile(dir);
       std::error_code ec;
       std::filesystem::remove_all(dir, ec);
     }
@@ -82,6 +85,7 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
     ::_exit(WriteAll(fds[1], message) ? 0 : 3);  // no destructors: the parent owns all the fork copied
   }
   ::close(fds[1]);
+  RegisterChild(pid);
   IsolatedOutcome out;
   char buf[65536];
   for (;;) {
@@ -95,6 +99,7 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw RuntimeFailure(std::string("waitpid failed: ") + std::strerror(errno));
   }
+  UnregisterChild(pid);
   if (WIFSIGNALED(status)) out.signal = WTERMSIG(status);
   if (WIFEXITED(status)) out.exit_code = WEXITSTATUS(status);
   if (!WIFEXITED(status) || out.exit_code != 0 || out.payload.empty()) {

@@ -1,4 +1,5 @@
 #include "plugin/scenario/plain_run.h"
+#include "policy/common/temp_files.h"
 
 #include <unistd.h>
 
@@ -32,7 +33,10 @@ std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t s
 
 GeneratedTraffic::~GeneratedTraffic() {
   std::error_code ec;
-  if (!path_.empty()) std::filesystem::remove(path_, ec);
+  if (!path_.empty()) {
+    UnregisterTempFile(path_);
+    std::filesystem::remove(path_, ec);
+  }
 }
 
 void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::uint64_t seed, double horizon) {
@@ -41,6 +45,7 @@ void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::
     static std::atomic<long> counter{0};
     path_ = std::filesystem::temp_directory_path() /
             ("frenettrack-traffic-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".rou.xml");
+    RegisterTempFile(path_);
   }
   TrafficSpec spec = *scenario.traffic;
   // Dense traffic would otherwise fill the ego's departure edge before it is inserted (it waits for room).

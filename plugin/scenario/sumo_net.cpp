@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "policy/common/errors.h"
+#include "policy/common/temp_files.h"
 
 namespace ft {
 namespace {
@@ -86,7 +87,10 @@ std::string ThinShape(const std::string& shape, double tolerance, size_t* kept_c
 
 SumoNet::~SumoNet() {
   std::error_code ec;
-  if (!copy_.empty()) std::filesystem::remove(copy_, ec);
+  if (!copy_.empty()) {
+    UnregisterTempFile(copy_);
+    std::filesystem::remove(copy_, ec);
+  }
 }
 
 const std::filesystem::path& SumoNet::For(const std::filesystem::path& net, double tolerance) {
@@ -117,6 +121,7 @@ const std::filesystem::path& SumoNet::For(const std::filesystem::path& net, doub
     static std::atomic<long> counter{0};
     copy_ = std::filesystem::temp_directory_path() /
             ("frenettrack-net-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".net.xml");
+    RegisterTempFile(copy_);
   }
   const std::filesystem::path part = copy_.string() + ".part";
   if (!doc.save_file(part.c_str(), "  ", pugi::format_raw)) {

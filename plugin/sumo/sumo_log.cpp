@@ -1,4 +1,5 @@
 #include "plugin/sumo/sumo_log.h"
+#include "policy/common/temp_files.h"
 
 #include <unistd.h>
 
@@ -51,11 +52,15 @@ std::string WarningKind(const std::string& warning) {
 }
 
 SumoLog::SumoLog(std::filesystem::path path) : path_(std::move(path)), owned_(path_.empty()) {
-  if (owned_) path_ = OwnLogPath();
+  if (owned_) {
+    path_ = OwnLogPath();
+    RegisterTempFile(path_);
+  }
 }
 
 SumoLog::~SumoLog() {
   if (owned_ && !path_.empty()) {
+    UnregisterTempFile(path_);
     std::error_code ec;
     std::filesystem::remove(path_, ec);
   }

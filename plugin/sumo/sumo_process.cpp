@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "policy/common/errors.h"
+#include "policy/common/temp_files.h"
 
 namespace ft {
 namespace {
@@ -125,6 +126,7 @@ int SumoProcess::Start(const std::string& binary, const std::vector<std::string>
   const int log_fd = ::mkstemp(log_template);
   if (log_fd < 0) throw RuntimeFailure(std::string("could not create a log file for sumo: ") + std::strerror(errno));
   log_path_ = log_template;
+  RegisterTempFile(log_path_);
 
   std::vector<std::string> argv_s{binary};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
@@ -198,6 +200,7 @@ void SumoProcess::ForwardLog() {
     // SUMO's own start-up chatter is noise here; its warnings and errors are not.
     if (line.rfind("Warning", 0) == 0 || line.rfind("Error", 0) == 0) std::cerr << line << "\n";
   }
+  UnregisterTempFile(log_path_);
   ::unlink(log_path_.c_str());
   log_path_.clear();
 }

@@ -3,6 +3,8 @@
 // keep the recording up to the failure (when there was one), and leave no sumo process behind.
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -11,6 +13,8 @@
 
 #include <fstream>
 #include <regex>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -187,6 +191,32 @@ TEST(SumoFailure, ACrashedRunCostsEvalOneRunNotTheWholeEvaluation) {
     } else {
       EXPECT_TRUE(run["failure"].is_null()) << run.dump();
       EXPECT_GT(run["steps"].get<long>(), 100);  // a real drive, measured as before
+    }
+  }
+}
+
+// Interrupted (Ctrl-C, or a batch system's SIGTERM), `run` and `eval` exit as the signal says and leave no
+// temporary file behind: SUMO's copy of the thinned net, SUMO's log, eval's per-run folders. Before, every
+// interrupted run left its copy of the net in /tmp (pasubio's is 390 kB).
+TEST(SumoFailure, InterruptedRunsLeaveNoTemporaryFiles) {
+  const std::string pasubio = (SourceDir() / "scenarios/corpus/pasubio.yaml").string();
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    for (const std::string& command : {"run " + pasubio + " --controller mpc --speed 3",
+                                       "eval --scenarios " + pasubio + " --controllers mpc --seeds 3 --speed 3"}) {
+      TempDir dir;
+      const auto tmp = dir.path() / "tmp";
+      std::filesystem::create_directories(tmp);
+      // Once SUMO's log is there, the run is under way; then the signal. A shell's background job starts with
+      // SIGINT ignored, which frenettrack keeps (as for nohup's SIGHUP): env gives it SIGINT back.
+      const CommandResult r = RunCommand(
+          "sh -c 'TMPDIR=" + tmp.string() + " env --default-signal=INT " + FrenetTrackBinary() + " " + command + " > /dev/null 2>&1 & pid=$!; " +
+          "for i in $(seq 400); do [ -n \"$(find " + tmp.string() + " -name \"frenettrack-sumo-*\")\" ] && break; " +
+          "sleep 0.05; done; sleep 0.3; kill -" + std::to_string(sig) + " $pid; wait $pid; echo exit $?'");
+      const std::string at = command.substr(0, command.find(' ')) + " on signal " + std::to_string(sig);
+      EXPECT_NE(r.out.find("exit " + std::to_string(128 + sig)), std::string::npos) << at << ": " << r.out << r.err;
+      std::vector<std::string> left;
+      for (const auto& e : std::filesystem::recursive_directory_iterator(tmp)) left.push_back(e.path().string());
+      EXPECT_TRUE(left.empty()) << at << ": " << (left.empty() ? "" : left.front());
     }
   }
 }

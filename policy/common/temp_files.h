@@ -1,0 +1,27 @@
+#pragma once
+// Temporary files of this process (SUMO's copy of a thinned net, its log, generated traffic) are removed by
+// their owners' destructors; an interrupting signal skips those. RemoveTempFilesOnSignal makes SIGINT,
+// SIGTERM and SIGHUP remove them first and then end the process as the signal would have: registered
+// child processes get the signal and are waited for, then registered files are unlinked and registered
+// (by then empty) folders removed.
+
+#include <sys/types.h>
+
+#include <filesystem>
+
+namespace ft {
+
+/// Remembers `path` for removal on an interrupting signal (256 entries at once; more are not remembered).
+void RegisterTempFile(const std::filesystem::path& path);
+/// A folder: removed on a signal once empty (its files are their owners' to register).
+void RegisterTempDir(const std::filesystem::path& path);
+/// A child process that gets the signal too, and is waited for, before files and folders go.
+void RegisterChild(pid_t pid);
+/// Forgets `path` (call before removing it normally).
+void UnregisterTempFile(const std::filesystem::path& path);
+void UnregisterChild(pid_t pid);
+/// Installs the handlers for SIGINT, SIGTERM and SIGHUP. A command that handles a signal itself (train
+/// stops cleanly on SIGINT/SIGTERM) installs its own handler after this one.
+void RemoveTempFilesOnSignal();
+
+}  // namespace ft
