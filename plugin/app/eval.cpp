@@ -61,6 +61,7 @@ const std::vector<std::string> kCauses = {"off road", "collision", "insertion", 
 
 struct Cell {
   std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
+  std::vector<double> steer_rate, lat_jerk;  ///< comfort of the completed runs: rad/s and m/s^3, RMS over a run
   std::map<std::string, int> failures;  ///< cause -> runs
   int runs = 0;
   long collisions = 0;
@@ -191,8 +192,13 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
       j["failure"] = cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(cause);
       out->runs.push_back(j);
       ++cell.runs;
-      if (cause.empty()) cell.rmse.push_back(r.metrics.lateral_rmse_m);
-      else ++cell.failures[cause];
+      if (cause.empty()) {
+        cell.rmse.push_back(r.metrics.lateral_rmse_m);
+        cell.steer_rate.push_back(j["steer_rate_rms"].get<double>());
+        cell.lat_jerk.push_back(j["lat_jerk_rms"].get<double>());
+      } else {
+        ++cell.failures[cause];
+      }
       cell.collisions += r.metrics.collisions;
     }
   }
@@ -252,7 +258,12 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
     std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return std::tolower(ch); });
     out += ",failed_" + key;
   }
-  out += ",failed_other\n";
+  out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3\n";
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (const double x : v) sum += x;
+    return v.empty() ? NAN : sum / static_cast<double>(v.size());
+  };
   const auto num = [](double x) {
     if (!std::isfinite(x)) return std::string();
     char b[32];
@@ -276,7 +287,7 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
         other -= n;
         out += "," + std::to_string(n);
       }
-      out += "," + std::to_string(other) + "\n";
+      out += "," + std::to_string(other) + "," + num(mean(cell.steer_rate)) + "," + num(mean(cell.lat_jerk)) + "\n";
     }
   }
   return out;

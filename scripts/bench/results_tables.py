@@ -72,6 +72,22 @@ def main():
             for v in (10.0, 20.0):
                 print(f"| {net} | {v:.0f} | " + " | ".join(cell(rows.get((cond, net, v, c))) for c in CONTROLLERS) + " |")
         print()
+    # Comfort beside accuracy: the steering rate (road wheels, rad/s), RMS over a run, mean of the completed
+    # runs; not a goal, but a controller that tracks closer by steering busier should say so.
+    comfort = [r for r in rows.values() if r.get("steer_rate_rms_mean_rad_s") is not None]
+    if comfort:
+        print("**Steering rate RMS (rad/s, road wheels), dynamic plant, nominal actuator: mean over the completed runs**\n")
+        print("| scenario | speed | " + " | ".join(CONTROLLERS) + " |")
+        print("|---|---|" + "---|" * len(CONTROLLERS))
+        for net in NETS:
+            for v in (10.0, 20.0):
+                cells = []
+                for c in CONTROLLERS:
+                    r = rows.get(("nominal", net, v, c))
+                    x = r.get("steer_rate_rms_mean_rad_s") if r else None
+                    cells.append(f"{float(x):.3f}" if x else "-")
+                print(f"| {net} | {v:.0f} | " + " | ".join(cells) + " |")
+        print()
     print("Failed runs out of the runs measured, per condition:")
     for cond, _ in CONDITIONS:
         parts = []
@@ -95,6 +111,20 @@ def main():
                     lower += float(a["lateral_rmse_mean_m"]) < float(b["lateral_rmse_mean_m"])
             parts.append(f"{c} {lower}/{total}")
         print(f"  {cond}: " + ", ".join(parts))
+    if comfort:
+        print("DDPG's steering rate RMS against each other controller (nominal; cells where both completed runs), lower in / of:")
+        parts = []
+        for c in CONTROLLERS[1:]:
+            lower = total = 0
+            for net in NETS:
+                for v in (10.0, 20.0):
+                    a, b = rows.get(("nominal", net, v, "ddpg")), rows.get(("nominal", net, v, c))
+                    if a is None or b is None or not a.get("steer_rate_rms_mean_rad_s") or not b.get("steer_rate_rms_mean_rad_s"):
+                        continue
+                    total += 1
+                    lower += float(a["steer_rate_rms_mean_rad_s"]) < float(b["steer_rate_rms_mean_rad_s"])
+            parts.append(f"{c} {lower}/{total}")
+        print("  nominal: " + ", ".join(parts))
 
 
 if __name__ == "__main__":

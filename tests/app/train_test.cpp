@@ -484,7 +484,7 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const std::filesystem::p
 }
 
 // The table's RMSE is over the completed runs only, with a 95% interval, and the failed runs are counted
-// by cause: feedforward (no feedback) leaves the road of the default scenario on the dynamic plant in every
+// by cause; the comfort columns are the completed runs' means too: feedforward (no feedback) leaves the road of the default scenario on the dynamic plant in every
 // run, LQR completes every run.
 TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
   TempDir dir;
@@ -501,6 +501,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
   for (const auto& row : rows) {
     const std::string name = row.at("controller");
     std::vector<double> completed;
+    double steer_rate = 0.0, jerk = 0.0;  // sums over the completed runs
     std::map<std::string, int> causes;
     for (const auto& m : runs) {
       if (m["controller"] != name) continue;
@@ -508,6 +509,8 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
       if (m["completed"].get<bool>()) {
         EXPECT_TRUE(m["failure"].is_null());
         completed.push_back(m["lateral_rmse_m"].get<double>());
+        steer_rate += m["steer_rate_rms"].get<double>();
+        jerk += m["lat_jerk_rms"].get<double>();
       } else {
         std::string cause = m["failure"].get<std::string>();
         std::replace(cause.begin(), cause.end(), ' ', '_');
@@ -522,11 +525,17 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
     EXPECT_EQ(row.at("plant"), "dynamic");
     if (completed.empty()) {
       EXPECT_EQ(row.at("lateral_rmse_mean_m"), "") << name;  // no number made of failed runs
+      EXPECT_EQ(row.at("steer_rate_rms_mean_rad_s"), "") << name;
+      EXPECT_EQ(row.at("lat_jerk_rms_mean_m_s3"), "") << name;
     } else {
       double mean = 0;
       for (double x : completed) mean += x / static_cast<double>(completed.size());
       EXPECT_NEAR(std::stod(row.at("lateral_rmse_mean_m")), mean, 1e-5) << name;
       EXPECT_FALSE(row.at("lateral_rmse_ci95_m").empty());
+      const double n = static_cast<double>(completed.size());
+      EXPECT_NEAR(std::stod(row.at("steer_rate_rms_mean_rad_s")), steer_rate / n, 1e-5 * (1.0 + steer_rate / n)) << name;
+      EXPECT_NEAR(std::stod(row.at("lat_jerk_rms_mean_m_s3")), jerk / n, 1e-5 * (1.0 + jerk / n)) << name;
+      EXPECT_GT(steer_rate, 0.0) << name;
     }
   }
   EXPECT_EQ(rows[0].at("controller"), "lqr");
