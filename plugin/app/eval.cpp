@@ -259,11 +259,6 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
     out += ",failed_" + key;
   }
   out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3\n";
-  const auto mean = [](const std::vector<double>& v) {
-    double sum = 0.0;
-    for (const double x : v) sum += x;
-    return v.empty() ? NAN : sum / static_cast<double>(v.size());
-  };
   const auto num = [](double x) {
     if (!std::isfinite(x)) return std::string();
     char b[32];
@@ -287,7 +282,8 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
         other -= n;
         out += "," + std::to_string(n);
       }
-      out += "," + std::to_string(other) + "," + num(mean(cell.steer_rate)) + "," + num(mean(cell.lat_jerk)) + "\n";
+      out += "," + std::to_string(other) + "," + num(MeanWithCi95(cell.steer_rate).mean) + "," +
+             num(MeanWithCi95(cell.lat_jerk).mean) + "\n";
     }
   }
   return out;

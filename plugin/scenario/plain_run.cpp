@@ -32,11 +32,7 @@ std::vector<std::string> BuildSumoArgs(const Scenario& scenario, std::uint64_t s
 }
 
 GeneratedTraffic::~GeneratedTraffic() {
-  std::error_code ec;
-  if (!path_.empty()) {
-    UnregisterTempFile(path_);
-    std::filesystem::remove(path_, ec);
-  }
+  if (!path_.empty()) RemoveTempFile(path_);
 }
 
 void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::uint64_t seed, double horizon) {

@@ -86,11 +86,7 @@ std::string ThinShape(const std::string& shape, double tolerance, size_t* kept_c
 }
 
 SumoNet::~SumoNet() {
-  std::error_code ec;
-  if (!copy_.empty()) {
-    UnregisterTempFile(copy_);
-    std::filesystem::remove(copy_, ec);
-  }
+  if (!copy_.empty()) RemoveTempFile(copy_);
 }
 
 const std::filesystem::path& SumoNet::For(const std::filesystem::path& net, double tolerance) {

@@ -59,11 +59,7 @@ SumoLog::SumoLog(std::filesystem::path path) : path_(std::move(path)), owned_(pa
 }
 
 SumoLog::~SumoLog() {
-  if (owned_ && !path_.empty()) {
-    UnregisterTempFile(path_);
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
+  if (owned_ && !path_.empty()) RemoveTempFile(path_);
 }
 
 void SumoLog::Restart() {

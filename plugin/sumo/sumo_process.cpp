@@ -200,8 +200,7 @@ void SumoProcess::ForwardLog() {
     // SUMO's own start-up chatter is noise here; its warnings and errors are not.
     if (line.rfind("Warning", 0) == 0 || line.rfind("Error", 0) == 0) std::cerr << line << "\n";
   }
-  UnregisterTempFile(log_path_);
-  ::unlink(log_path_.c_str());
+  RemoveTempFile(log_path_);
   log_path_.clear();
 }
 

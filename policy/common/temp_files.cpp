@@ -74,6 +74,12 @@ void UnregisterTempFile(const std::filesystem::path& path) {
   }
 }
 
+void RemoveTempFile(const std::filesystem::path& path) {
+  UnregisterTempFile(path);
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+}
+
 void UnregisterChild(pid_t pid) {
   const int me = static_cast<int>(::getpid());
   for (int i = 0; i < kSlots; ++i) {

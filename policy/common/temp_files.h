@@ -19,6 +19,8 @@ void RegisterTempDir(const std::filesystem::path& path);
 void RegisterChild(pid_t pid);
 /// Forgets `path` (call before removing it normally).
 void UnregisterTempFile(const std::filesystem::path& path);
+/// Forgets and removes a registered file (errors ignored: it may be gone already).
+void RemoveTempFile(const std::filesystem::path& path);
 void UnregisterChild(pid_t pid);
 /// Installs the handlers for SIGINT, SIGTERM and SIGHUP. A command that handles a signal itself (train
 /// stops cleanly on SIGINT/SIGTERM) installs its own handler after this one.

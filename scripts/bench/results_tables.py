@@ -58,6 +58,37 @@ def plan():
             print(name, lag, delay, plant, net, path, ",".join(CONTROLLERS))
 
 
+def table(rows, cond, text):
+    """One table of a condition: a row per net and speed, `text(row or None)` per controller."""
+    print("| scenario | speed | " + " | ".join(CONTROLLERS) + " |")
+    print("|---|---|" + "---|" * len(CONTROLLERS))
+    for net in NETS:
+        for v in (10.0, 20.0):
+            print(f"| {net} | {v:.0f} | " + " | ".join(text(rows.get((cond, net, v, c))) for c in CONTROLLERS) + " |")
+    print()
+
+
+def lower_in(rows, cond, column):
+    """For each controller but DDPG: in how many cells DDPG's `column` is lower, of the cells where both have it."""
+    parts = []
+    for c in CONTROLLERS[1:]:
+        lower = total = 0
+        for net in NETS:
+            for v in (10.0, 20.0):
+                a, b = rows.get((cond, net, v, "ddpg")), rows.get((cond, net, v, c))
+                if a is None or b is None or not a.get(column) or not b.get(column):
+                    continue
+                total += 1
+                lower += float(a[column]) < float(b[column])
+        parts.append(f"{c} {lower}/{total}")
+    return f"  {cond}: " + ", ".join(parts)
+
+
+def steer_rate(r):
+    x = r.get("steer_rate_rms_mean_rad_s") if r else None
+    return f"{float(x):.3f}" if x else "-"
+
+
 def main():
     if sys.argv[1:] == ["--plan"]:
         plan()
@@ -66,28 +97,13 @@ def main():
     rows = load(out)
     for cond, title in CONDITIONS:
         print(f"**{title}**\n")
-        print("| scenario | speed | " + " | ".join(CONTROLLERS) + " |")
-        print("|---|---|" + "---|" * len(CONTROLLERS))
-        for net in NETS:
-            for v in (10.0, 20.0):
-                print(f"| {net} | {v:.0f} | " + " | ".join(cell(rows.get((cond, net, v, c))) for c in CONTROLLERS) + " |")
-        print()
+        table(rows, cond, cell)
     # Comfort beside accuracy: the steering rate (road wheels, rad/s), RMS over a run, mean of the completed
     # runs; not a goal, but a controller that tracks closer by steering busier should say so.
-    comfort = [r for r in rows.values() if r.get("steer_rate_rms_mean_rad_s") is not None]
+    comfort = any(r.get("steer_rate_rms_mean_rad_s") is not None for r in rows.values())
     if comfort:
         print("**Steering rate RMS (rad/s, road wheels), dynamic plant, nominal actuator: mean over the completed runs**\n")
-        print("| scenario | speed | " + " | ".join(CONTROLLERS) + " |")
-        print("|---|---|" + "---|" * len(CONTROLLERS))
-        for net in NETS:
-            for v in (10.0, 20.0):
-                cells = []
-                for c in CONTROLLERS:
-                    r = rows.get(("nominal", net, v, c))
-                    x = r.get("steer_rate_rms_mean_rad_s") if r else None
-                    cells.append(f"{float(x):.3f}" if x else "-")
-                print(f"| {net} | {v:.0f} | " + " | ".join(cells) + " |")
-        print()
+        table(rows, "nominal", steer_rate)
     print("Failed runs out of the runs measured, per condition:")
     for cond, _ in CONDITIONS:
         parts = []
@@ -97,34 +113,13 @@ def main():
             parts.append(f"{c} {sum(int(r['runs']) - int(r['completed']) for r in rs)}/{sum(int(r['runs']) for r in rs)}"
                          + (f" ({aborts} SUMO aborts)" if aborts else ""))
         print(f"  {cond}: " + ", ".join(parts))
+    # A cell without completed runs has an empty mean, so it is left out.
     print("DDPG's RMSE against each other controller (cells where both completed runs), lower in / of:")
     for cond, _ in CONDITIONS:
-        parts = []
-        for c in CONTROLLERS[1:]:
-            lower = total = 0
-            for net in NETS:
-                for v in (10.0, 20.0):
-                    a, b = rows.get((cond, net, v, "ddpg")), rows.get((cond, net, v, c))
-                    if a is None or b is None or int(a["completed"]) == 0 or int(b["completed"]) == 0:
-                        continue
-                    total += 1
-                    lower += float(a["lateral_rmse_mean_m"]) < float(b["lateral_rmse_mean_m"])
-            parts.append(f"{c} {lower}/{total}")
-        print(f"  {cond}: " + ", ".join(parts))
+        print(lower_in(rows, cond, "lateral_rmse_mean_m"))
     if comfort:
         print("DDPG's steering rate RMS against each other controller (nominal; cells where both completed runs), lower in / of:")
-        parts = []
-        for c in CONTROLLERS[1:]:
-            lower = total = 0
-            for net in NETS:
-                for v in (10.0, 20.0):
-                    a, b = rows.get(("nominal", net, v, "ddpg")), rows.get(("nominal", net, v, c))
-                    if a is None or b is None or not a.get("steer_rate_rms_mean_rad_s") or not b.get("steer_rate_rms_mean_rad_s"):
-                        continue
-                    total += 1
-                    lower += float(a["steer_rate_rms_mean_rad_s"]) < float(b["steer_rate_rms_mean_rad_s"])
-            parts.append(f"{c} {lower}/{total}")
-        print("  nominal: " + ", ".join(parts))
+        print(lower_in(rows, "nominal", "steer_rate_rms_mean_rad_s"))
 
 
 if __name__ == "__main__":
