@@ -122,6 +122,7 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
   // Normal equations pieces: B^T B (banded) and B^T P.
   using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> btb;
+  btb.reserve(data.size() * 16);
   Eigen::MatrixXd btp = Eigen::MatrixXd::Zero(n, 2);
   std::vector<int> rows_span(data.size());
   std::vector<std::array<double, 4>> rows_b(data.size());
@@ -142,6 +143,7 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
   std::vector<Triplet> dtd;
   const double coeff[4] = {-1.0, 3.0, -3.0, 1.0};
   const int ndiff = closed ? n : n - 3;
+  dtd.reserve(static_cast<size_t>(ndiff) * 16);
   for (int r = 0; r < ndiff; ++r) {
     for (int i = 0; i < 4; ++i) {
       for (int k = 0; k < 4; ++k) dtd.emplace_back(index(r + i), index(r + k), coeff[i] * coeff[k]);
@@ -157,9 +159,17 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
   const double rows_per_span = total_weight / spans;
   SplineFitResult best;
   bool have = false;
+  // Every rung has the same sparsity pattern, so the fill-reducing ordering is computed once: factorize()
+  // then permutes and factors exactly as a fresh solver would, at a fraction of the cost.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analysed = false;
   for (double lambda : {1e4, 3e3, 1e3, 3e2, 1e2, 3e1, 1e1, 3.0, 1.0, 0.3, 0.1, 3e-2, 1e-2, 1e-3, 1e-4, 1e-6}) {
     Eigen::SparseMatrix<double> A = BtB + (lambda * rows_per_span) * DtD;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    if (!analysed) {
+      solver.analyzePattern(A);
+      analysed = true;
+    }
+    solver.factorize(A);
     if (solver.info() != Eigen::Success) continue;
     const Eigen::MatrixXd c = solver.solve(btp);
     double dev = 0.0;

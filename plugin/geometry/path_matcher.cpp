@@ -1,9 +1,13 @@
 #include "plugin/geometry/path_matcher.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ft {
+namespace {
+constexpr double kGateMargin = 1e-3;  // rad: far beyond the rounding of atan2 and of the unit tangents
+}  // namespace
 
 PathMatcher::PathMatcher(const ReferenceLine& line, const Options& options)
     : line_(&line), options_(options), cos_gate_(std::cos(options.heading_gate)) {
@@ -40,6 +44,29 @@ PathMatcher::PathMatcher(const ReferenceLine& line, const Options& options)
   cell_items_.resize(static_cast<size_t>(nseg));
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int k = 0; k < nseg; ++k) cell_items_[static_cast<size_t>(fill[static_cast<size_t>(cell_of[static_cast<size_t>(k)])]++)] = k;
+  // The gate compares dot products with unit tangents; the angle index stands in for it only while the
+  // tangents are unit to well within its margin.
+  const auto& tans = line.sample_tangents();
+  bool unit = options.heading_gate + kGateMargin < M_PI;
+  for (int k = 0; k < nseg && unit; ++k) unit = std::abs(tans[static_cast<size_t>(k)].norm() - 1.0) < 1e-6;
+  if (unit) {
+    tangent_angles_.reserve(static_cast<size_t>(nseg));
+    for (int k = 0; k < nseg; ++k) {
+      tangent_angles_.push_back(std::atan2(tans[static_cast<size_t>(k)].y(), tans[static_cast<size_t>(k)].x()));
+    }
+    std::sort(tangent_angles_.begin(), tangent_angles_.end());
+  }
+}
+
+bool PathMatcher::NoneWithinGate(double heading) const {
+  if (tangent_angles_.empty() || !std::isfinite(heading)) return false;
+  const double h = std::remainder(heading, 2.0 * M_PI);
+  const double reach = options_.heading_gate + kGateMargin;
+  for (const double shift : {-2.0 * M_PI, 0.0, 2.0 * M_PI}) {
+    const auto it = std::lower_bound(tangent_angles_.begin(), tangent_angles_.end(), h - reach + shift);
+    if (it != tangent_angles_.end() && *it <= h + reach + shift) return false;
+  }
+  return true;
 }
 
 bool PathMatcher::HeadingOk(double theta_ref, double heading) const {
@@ -151,6 +178,9 @@ MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) c
   const int cy = static_cast<int>(std::clamp(std::floor((p.y() - y0_) / cell_), 0.0, static_cast<double>(ny_ - 1)));
   const int max_ring = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy, 0}) + 1;
   const double slack = h;  // a segment may reach out of the cell that holds its midpoint
+  // A vehicle heading where the line never does (oncoming, crossing) takes the nearest segment: the search
+  // may stop at it instead of visiting the whole grid for a gated one that does not exist.
+  const bool ungated = NoneWithinGate(heading);
   for (int ring = 0; ring <= max_ring; ++ring) {
     for (int iy = cy - ring; iy <= cy + ring; ++iy) {
       if (iy < 0 || iy >= ny_) continue;
@@ -176,7 +206,8 @@ MatchResult PathMatcher::MatchGlobal(const Eigen::Vector2d& p, double heading) c
     }
     // Cells beyond this ring are at least ring * cell_ away.
     const double reach = ring * cell_ - slack;
-    if (best_gated < inf && reach > 0 && best_gated <= reach * reach) break;
+    const double best = ungated ? best_any : best_gated;
+    if (best < inf && reach > 0 && best <= reach * reach) break;
   }
   const double s0 = best_gated < inf ? s_gated : s_any;
   double s = s0;

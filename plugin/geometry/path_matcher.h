@@ -64,6 +64,9 @@ class PathMatcher {
   bool ChordWithin(const Eigen::Vector2d& p, double d) const;
   /// Squared distance from `p` to the chord between samples k and k+1; `w` in [0, 1] along it.
   double SegmentDistance2(int k, const Eigen::Vector2d& p, double* w) const;
+  /// True only when no segment of the line can pass the heading gate for `heading` (checked with a margin,
+  /// so a false answer says nothing): MatchGlobal then needs the nearest segment only, not a gated one.
+  bool NoneWithinGate(double heading) const;
 
   const ReferenceLine* line_;
   Options options_;
@@ -73,6 +76,7 @@ class PathMatcher {
   double chord_sagitta_ = 0.0;  ///< m, bound on how far a chord lies inside the curve
   int nx_ = 1, ny_ = 1;
   std::vector<int> cell_start_, cell_items_;
+  std::vector<double> tangent_angles_;  ///< sorted headings of the segments; empty: NoneWithinGate is off
 };
 
 }  // namespace ft

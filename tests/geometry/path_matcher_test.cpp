@@ -103,6 +103,43 @@ TEST(PathMatcher, HairpinColdMatchUsesHeading) {
   EXPECT_NEAR(std::abs(other.l), 6.0, 1e-6);
 }
 
+// A quarter circle, radius 50 m, heading from 0 (at the origin) to pi/2.
+ReferenceLine QuarterArc() {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i <= 80; ++i) {
+    const double a = -kPi / 2 + (kPi / 2) * i / 80.0;
+    pts.emplace_back(50.0 * std::cos(a), 50.0 + 50.0 * std::sin(a));
+  }
+  return ReferenceLine::FromPolyline(pts);
+}
+
+TEST(PathMatcher, AHeadingTheLineNeverHasMatchesTheNearestPoint) {
+  // Oncoming at 5pi/4: no part of the arc is within the gate, so the nearest point is the answer, exactly
+  // as without a heading (the search stops at it instead of scanning the whole grid for a gated one).
+  const ReferenceLine line = QuarterArc();
+  const PathMatcher matcher(line);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> S(0.0, line.length()), L(-20.0, 20.0);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d p = Offset(line, S(rng), L(rng));
+    const MatchResult gated = matcher.MatchGlobal(p, 1.25 * kPi), plain = matcher.MatchGlobal(p, NAN);
+    ASSERT_EQ(gated.ref.s, plain.ref.s) << i;
+    ASSERT_EQ(gated.l, plain.l) << i;
+  }
+}
+
+TEST(PathMatcher, AHeadingJustInsideTheGateStillFindsTheOnePartThatQualifies) {
+  // At -pi/2 + 0.01 only the first 0.5 m of the arc (heading up to 0.01 rad) is within the 90 degree gate:
+  // a point by the far end must match there, not at the nearest point.
+  const ReferenceLine line = QuarterArc();
+  const PathMatcher matcher(line);
+  const Eigen::Vector2d p = Offset(line, 0.9 * line.length(), 1.0);
+  const MatchResult m = matcher.MatchGlobal(p, -kPi / 2 + 0.01);
+  EXPECT_LT(m.ref.theta, 0.011);
+  EXPECT_LT(m.ref.s, 1.0);
+  EXPECT_GT(matcher.MatchGlobal(p, NAN).ref.s, 0.8 * line.length());
+}
+
 TEST(PathMatcher, LostHintRecoversGlobally) {
   const ReferenceLine line = Line("tight_course", 0.5);
   const PathMatcher matcher(line);
