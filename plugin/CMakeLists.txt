@@ -39,7 +39,7 @@ ft_target_defaults(ft_sumo)
 # Scenarios and episodes: files in, SUMO through ft_sumo.
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/net_draw.cpp scenario/scenario.cpp
                                scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
-                               scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp)
+                               scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp scenario/route_prefetch.cpp)
 ft_library(ft_scenario cosim)
 target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml
                       nlohmann_json::nlohmann_json)

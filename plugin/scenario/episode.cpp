@@ -165,11 +165,25 @@ void Episode::SetConditions(double speed, const ActuatorParams& actuator) {
 }
 
 void Episode::DrawRoute(std::uint64_t seed) {
+  std::shared_ptr<RouteDraw> ahead = std::move(next_route_);
   if (scenario_.ego.random_route && scenario_.route_seed != seed) {
     RouteReference drawn;
-    scenario_.ResolveRoute(*net_, seed, &drawn);  // a fresh route per seed, its reference built by the check
+    if (ahead && ahead->seed() == seed) {
+      const Scenario& s = ahead->Take(&drawn);
+      scenario_.ego.route = s.ego.route;
+      scenario_.ego.lane = s.ego.lane;
+      scenario_.route_seed = s.route_seed;
+    } else {
+      scenario_.ResolveRoute(*net_, seed, &drawn);  // a fresh route per seed, its reference built by the check
+    }
     BuildReference(drawn.spans.empty() ? std::nullopt : std::optional<RouteReference>(std::move(drawn)));
   }
+}
+
+void Episode::PrefetchRoute(std::uint64_t seed, RouteWorker& worker) {
+  if (!scenario_.ego.random_route) return;
+  next_route_ = std::make_shared<RouteDraw>(scenario_, net_, seed);
+  worker.Post(next_route_);
 }
 
 void Episode::Prepare() { sumo_net_.For(scenario_.net, scenario_.sumo_shape_tolerance); }

@@ -19,6 +19,7 @@
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/sumo_net.h"
 #include "plugin/scenario/plain_run.h"
+#include "plugin/scenario/route_prefetch.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
@@ -96,6 +97,9 @@ class Episode {
   void Act(const ControlAction& action);
   EpisodeStep Sense();
   const std::string& sumo_id() const { return vid_; }
+  /// Starts drawing, on `worker`'s thread, the random route of a later Insert(seed); that Insert takes it
+  /// (the same route and reference it would draw itself). Nothing when the scenario's route is fixed.
+  void PrefetchRoute(std::uint64_t seed, RouteWorker& worker);
   /// The vType the ego uses (SUMO's copy of its default car with the ego's size).
   VehicleTypeSpec EgoType(const std::string& id) const;
 
@@ -155,6 +159,7 @@ class Episode {
   std::unique_ptr<StateBuilder> builder_;
   std::unique_ptr<VehicleModel> vehicle_;
   std::unique_ptr<PathMatcher> other_matcher_;
+  std::shared_ptr<RouteDraw> next_route_;  // PrefetchRoute's draw, until an Insert takes it
   /// Stretches of the reference (s from, s to) that pass within a few metres of an edge the route drove
   /// earlier (an overpass over its own route): SUMO's route matching also searches the passed edges.
   std::vector<std::pair<double, double>> self_crossings_;

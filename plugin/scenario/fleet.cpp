@@ -67,6 +67,7 @@ void Fleet::Insert(int i, std::uint64_t seed) {
   Episode& e = *egos_[static_cast<size_t>(i)];
   if (before_insert_) before_insert_(i, seed, e);
   e.Insert(seed, types_[static_cast<size_t>(i)], &routes_);
+  if (reinsert_) e.PrefetchRoute(SeedFor(i, lives_[static_cast<size_t>(i)] + 1), *route_worker_);
 }
 
 bool Fleet::any_active() const {

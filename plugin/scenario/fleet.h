@@ -86,6 +86,7 @@ class Fleet {
   std::vector<VehicleTypeSpec> types_;  ///< one per ego
   bool reinsert_ = true;
   std::function<void(int, std::uint64_t, Episode&)> before_insert_;
+  std::unique_ptr<RouteWorker> route_worker_ = std::make_unique<RouteWorker>();  ///< the egos' next routes
 };
 
 }  // namespace ft

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +31,7 @@ struct FleetRun {
   long ego_steps = 0;
   std::set<std::string> ids;
   std::vector<double> last_s;
+  std::map<std::string, std::pair<std::uint64_t, std::vector<std::string>>> lives;  ///< SUMO id: seed, route
 };
 
 FleetRun Drive(const Scenario& s, int egos, long steps, std::uint64_t seed) {
@@ -41,7 +43,10 @@ FleetRun Drive(const Scenario& s, int egos, long steps, std::uint64_t seed) {
   FleetRun run;
   for (long k = 0; k < steps; ++k) {
     obs = fleet.StepWith(controllers);
-    for (int i = 0; i < egos; ++i) run.ids.insert(fleet.ego(i).sumo_id());
+    for (int i = 0; i < egos; ++i) {
+      run.ids.insert(fleet.ego(i).sumo_id());
+      run.lives[fleet.ego(i).sumo_id()] = {fleet.ego(i).CurrentMetrics().seed, fleet.ego(i).scenario().ego.route};
+    }
   }
   for (const FleetObservation& o : obs) run.last_s.push_back(o.driving ? o.step.state.s : -1.0);
   run.finished = fleet.finished();
@@ -70,6 +75,13 @@ TEST(Fleet, EgosDriveTheirOwnRoutesAndComeBackOnNewOnes) {
   EXPECT_EQ(seeds.size(), run.finished.size());                 // a fresh route seed per life
   EXPECT_GE(run.ids.size(), run.finished.size());               // a fresh SUMO id per life
   EXPECT_GT(run.ego_steps, 4 * 1200 * 3 / 4);                    // most of the time all four drive
+  // Each life's route, drawn ahead on the fleet's worker thread, is the route its seed draws.
+  const NetFile net = NetFile::Load(s.net);
+  for (const auto& [id, life] : run.lives) {
+    Scenario c = s;
+    c.ResolveRoute(net, life.first, nullptr);
+    EXPECT_EQ(c.ego.route, life.second) << id;
+  }
 }
 
 TEST(Fleet, TheSameSeedRepeatsTheRun) {
