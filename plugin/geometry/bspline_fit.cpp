@@ -162,13 +162,9 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
   // Every rung has the same sparsity pattern, so the fill-reducing ordering is computed once: factorize()
   // then permutes and factors exactly as a fresh solver would, at a fraction of the cost.
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  bool analysed = false;
+  solver.analyzePattern(Eigen::SparseMatrix<double>(BtB + DtD));
   for (double lambda : {1e4, 3e3, 1e3, 3e2, 1e2, 3e1, 1e1, 3.0, 1.0, 0.3, 0.1, 3e-2, 1e-2, 1e-3, 1e-4, 1e-6}) {
-    Eigen::SparseMatrix<double> A = BtB + (lambda * rows_per_span) * DtD;
-    if (!analysed) {
-      solver.analyzePattern(A);
-      analysed = true;
-    }
+    const Eigen::SparseMatrix<double> A = BtB + (lambda * rows_per_span) * DtD;
     solver.factorize(A);
     if (solver.info() != Eigen::Success) continue;
     const Eigen::MatrixXd c = solver.solve(btp);

@@ -1,4 +1,5 @@
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/route_prefetch.h"
 
 #include <algorithm>
 #include <chrono>

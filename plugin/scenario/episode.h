@@ -19,7 +19,6 @@
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/sumo_net.h"
 #include "plugin/scenario/plain_run.h"
-#include "plugin/scenario/route_prefetch.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
@@ -29,6 +28,9 @@
 #include "plugin/vehicle/vehicle_model.h"
 
 namespace ft {
+
+class RouteDraw;
+class RouteWorker;
 
 struct EpisodeOptions {
   std::optional<double> speed, lag, delay;  ///< overrides of the scenario's ego speed and actuator

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/route_prefetch.h"
 
 namespace ft {
 

@@ -30,14 +30,8 @@ void RouteDraw::RunIfUnclaimed() {
 }
 
 const Scenario& RouteDraw::Take(RouteReference* reference) {
+  RunIfUnclaimed();  // not started by the worker: drawn here
   std::unique_lock<std::mutex> lock(mutex_);
-  if (!claimed_) {
-    claimed_ = true;
-    lock.unlock();
-    Run();
-    lock.lock();
-    done_ = true;
-  }
   cv_.wait(lock, [&] { return done_; });
   if (error_) std::rethrow_exception(error_);
   *reference = std::move(reference_);

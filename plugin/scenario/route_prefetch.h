@@ -10,9 +10,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
-#include <string>
 #include <thread>
-#include <vector>
 
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/route_reference.h"
@@ -29,7 +27,7 @@ class RouteDraw {
   /// reference the draw built (empty spans: none). Draws on this thread unless the worker has started;
   /// rethrows the draw's error. Once only.
   const Scenario& Take(RouteReference* reference);
-  /// The worker's side: draws unless Take() got there first.
+  /// Draws unless someone (the worker, or Take) has started to.
   void RunIfUnclaimed();
 
  private:
