@@ -11,7 +11,7 @@ steps: 600000
 seed: 3  # chosen on validation by the rule in the README (What was tried)
 checkpoint_every: 20000
 eval_every: 20000
-randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2], slow_share: 0.5}  # half the episodes at the slowest actuator (README, What was tried)
+randomize: {speed: [2, 20], lag: [0.1, 0.3], delay: [0.05, 0.2], slow_share: 0.5}  # desired speeds from 2 m/s; half the episodes at the slowest actuator (README, What was tried)
 ddpg: {hidden: [64, 64], batch: 128, buffer: 200000, learning_starts: 2000, gamma: 0.98, noise_sigma: 0.1, reward_scale: 0.1,
        mirror: true}  # the mirror-symmetric actor (README, Training and results)
 eval: {speeds: [10, 20], slowest_actuator: true}  # the validation that chooses best.ckpt (README, Training and results)

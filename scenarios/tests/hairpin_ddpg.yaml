@@ -1,6 +1,7 @@
 # Regression test: the bundled DDPG + Frenet policy on networks/hairpin (a training net) with the dynamic
 # plant it was trained on; run by `frenettrack test scenarios/tests`. Bounds: about twice the previous bundled
-# policy's 0.020 / 0.087 m, kept for its successor (0.031 / 0.126 m, chosen with these bounds as a rule).
+# policy's 0.020 / 0.087 m, kept for its successors (0.031 / 0.126 m, then 0.029 / 0.095 m, each chosen with
+# these bounds as a rule).
 net: ../../networks/hairpin/hairpin.net.xml
 routes: [../hairpin.rou.xml]
 ego: {route: [e1, e2, e3, e4, e5], depart_pos: 30.0, speed: 12.0, plant: dynamic}
