@@ -1,5 +1,4 @@
 #include "plugin/scenario/episode.h"
-#include "plugin/scenario/route_prefetch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,6 +6,7 @@
 #include <optional>
 
 #include "plugin/scenario/plain_run.h"
+#include "plugin/scenario/route_prefetch.h"
 #include "policy/common/errors.h"
 #include "policy/common/math.h"
 
