@@ -63,6 +63,7 @@ endif()
 option(FRENETTRACK_UNITY "Unity build (several sources per compile)" ON)
 set(CMAKE_UNITY_BUILD ${FRENETTRACK_UNITY})
 
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUMO REQUIRED)
 find_package(PROJ CONFIG REQUIRED)

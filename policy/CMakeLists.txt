@@ -7,7 +7,7 @@ add_library(ft_policy STATIC
   learning/learned_controller.cpp
   controller_factory.cpp controller_registry.cpp)
 ft_library(ft_policy policy)
-target_link_libraries(ft_policy PUBLIC Eigen3::Eigen)
+target_link_libraries(ft_policy PUBLIC Eigen3::Eigen Threads::Threads)  # the overlapped training loop
 ft_pure_target(ft_policy)
 ft_policy_target(ft_policy)
 

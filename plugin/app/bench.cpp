@@ -35,7 +35,7 @@ void CheckOwnOptions(const CLI::App& cmd, const std::string& kind) {
       {"cosim", {"--controllers", "--python", "--traffic", "--egos"}},
       {"ddpg", {"--hidden", "--batch", "--obs", "--act", "--torch"}},
       {"soak", {"--episodes", "--backend", "--egos", "--max-growth-mb"}},
-      {"train", {"--egos", "--steps", "--speed", "--train-every", "--torch"}}};
+      {"train", {"--egos", "--steps", "--speed", "--train-every", "--overlap", "--torch"}}};
   const auto& mine = own.at(kind);
   for (const CLI::Option* opt : cmd.get_options()) {
     const std::string name = opt->get_name();
@@ -142,6 +142,8 @@ void AddBenchCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(2500LL, 100000000LL));
   cmd->add_option("--train-every", a->train.train_every, "train: one update per this many transitions (default 1)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_flag("--overlap", a->train.overlap,
+                "train: each number of egos also with the learning on a second thread (train --overlap)");
   cmd->add_option("--python", a->python,
                         "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
   cmd->add_option("--traffic", a->traffic,

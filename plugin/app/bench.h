@@ -72,6 +72,7 @@ struct BenchTrainOptions {
   long long steps = 20000;
   double speed = 15.0;  ///< m/s, fixed
   int train_every = 1;  ///< one update per this many transitions
+  bool overlap = false; ///< each entry of egos also with the learning on a second thread
   std::string torch;    ///< a python3 with torch: also train with scripts/bench/train_ddpg_torch.py
 };
 

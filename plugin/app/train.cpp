@@ -47,6 +47,7 @@ struct TrainConfig {
   RewardWeights reward;
   std::optional<VehicleModel::Kind> plant;  ///< `plant` (or --plant): else each scenario's ego.plant
   int egos = 1;  ///< egos exploring at once in one SUMO (off-policy algorithms)
+  bool overlap = false;  ///< learn on a second thread while the next step is collected (off-policy, one process)
   /// The selection's conditions (`eval:`): each validation scenario once per speed (empty = its own) and
   /// actuator (its own, and with `slowest_actuator` also the maxima of randomize's lag and delay).
   std::vector<double> eval_speeds;
@@ -135,6 +136,11 @@ TrainConfig LoadConfig(const std::string& path) {
   if (c.egos > 1 && IsPpo(c.algorithm)) {
     throw InputError(top.Where("egos") + ": expected 1 for " + c.algorithm +
                      " (several egos in one SUMO train the off-policy algorithms: ddpg, td3, ddpg_cartesian)");
+  }
+  if (auto v = top.Bool("overlap")) c.overlap = *v;
+  if (c.overlap && IsPpo(c.algorithm)) {
+    throw InputError(top.Where("overlap") + ": expected false for " + c.algorithm +
+                     " (learning beside collection is for the off-policy algorithms: ddpg, td3, ddpg_cartesian)");
   }
   if (auto r = top.Map("randomize")) {
     c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
@@ -328,6 +334,12 @@ std::uint64_t RankSeed(std::uint64_t seed, int rank, long long steps_done) {
 // A rank's exploration noise, drawn apart from the episode seeds it is mixed from.
 constexpr std::uint64_t kNoiseSeedMix = 0x9e3779b97f4a7c15ULL;
 
+// An agent that only acts (a rollout rank's, or the overlapped loop's behaviour): no replay worth the memory.
+DdpgConfig ActingConfig(DdpgConfig c) {
+  c.buffer = c.learning_starts = c.batch;
+  return c;
+}
+
 // A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done, cut} (0 steps = stop) and the
 // behaviour state; `share(seed, steps, cursor)` explores this rank's part (`part(round steps)`) from the
 // episode in progress (cut first when rank 0 cut its own) and returns it packed for rank 0.
@@ -391,9 +403,7 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
       return PackRollout(agent.Collect(*env, seed, static_cast<int>(steps), &episodes, cursor));
     });
   } else {
-    DdpgConfig acting = cfg.ddpg;
-    acting.buffer = acting.learning_starts = acting.batch;  // acts only: no replay worth the memory
-    Ddpg agent(ObservationSize(kind), 1, acting);
+    Ddpg agent(ObservationSize(kind), 1, ActingConfig(cfg.ddpg));
     const auto part = [&](long long total) { return CollectorShare(total, world.rank(), world.size()); };
     if (cfg.egos > 1) {
       SumoFleetEnvironment fleet(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant, cfg.egos);
@@ -427,6 +437,7 @@ class Learner {
       ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
     } else {
       ddpg_ = std::make_unique<Ddpg>(env_.obs_dim(), 1, cfg.ddpg);
+      if (cfg.overlap && !world.parallel()) behaviour_ = std::make_unique<Ddpg>(env_.obs_dim(), 1, ActingConfig(cfg.ddpg));
       if (cfg.egos > 1 && !world.parallel()) {  // under mpirun rank 0 only learns
         fleet_ = std::make_unique<SumoFleetEnvironment>(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward,
                                                         cfg.plant, cfg.egos);
@@ -602,6 +613,8 @@ class Learner {
 
   // Rank 0's off-policy share of a round, with one ego or several.
   LoopStats OwnShare(long long steps) {
+    if (behaviour_ && fleet_) return TrainOffPolicyVecOverlapped(*ddpg_, *behaviour_, *fleet_, steps, cfg_.seed, &vec_cursor_);
+    if (behaviour_) return TrainOffPolicyOverlapped(*ddpg_, *behaviour_, env_, steps, cfg_.seed, &cursor_);
     if (fleet_) return TrainOffPolicyVec(*ddpg_, *fleet_, steps, cfg_.seed, &vec_cursor_);
     return TrainOffPolicy(*ddpg_, env_, steps, cfg_.seed, &cursor_);
   }
@@ -623,6 +636,7 @@ class Learner {
   SumoEnvironment env_;
   std::vector<std::unique_ptr<SumoEnvironment>> validation_;  ///< one per condition of `eval:`, made at the first evaluation
   std::unique_ptr<Ddpg> ddpg_;
+  std::unique_ptr<Ddpg> behaviour_;  // overlap: acts while ddpg_ learns
   std::unique_ptr<Ppo> ppo_;
   std::unique_ptr<SumoFleetEnvironment> fleet_;  // egos > 1
   EpisodeCursor cursor_;  // rank 0's episode in progress
@@ -721,9 +735,14 @@ TrainConfig LoadConfig(const TrainOptions& o) {
   if (!o.plant.empty()) c.plant = ParsePlant(o.plant);
   if (o.steps > 0) c.steps = o.steps;
   if (o.egos > 0) c.egos = o.egos;
+  if (o.overlap) c.overlap = true;
   if (c.egos > 1 && IsPpo(c.algorithm)) {
     throw InputError("--egos " + std::to_string(c.egos) + ": expected 1 for " + c.algorithm +
                      " (several egos in one SUMO train the off-policy algorithms: ddpg, td3, ddpg_cartesian)");
+  }
+  if (c.overlap && IsPpo(c.algorithm)) {
+    throw InputError("--overlap: not for " + c.algorithm +
+                     " (learning beside collection is for the off-policy algorithms: ddpg, td3, ddpg_cartesian)");
   }
   return c;
 }
@@ -773,6 +792,8 @@ void AddTrainCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--steps", train->steps, "Step budget (default: the config's steps)")->check(CLI::Range(1LL, 100000000LL));
   cmd->add_option("--egos", train->egos, "Egos exploring at once in one SUMO (default: the config's egos, else 1)")
       ->check(CLI::Range(1, 256));
+  cmd->add_flag("--overlap", train->overlap,
+                "Learn on a second thread while the next step is collected (default: the config's overlap)");
   cmd->callback([train, &action] { action = [train] { return RunTrain(*train); }; });
 }
 

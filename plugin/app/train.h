@@ -1,5 +1,5 @@
 #pragma once
-// `frenettrack train CONFIG.yaml --out DIR [--resume] [--plant kinematic|dynamic] [--steps N] [--egos N]`: trains a learned steering controller over SUMO
+// `frenettrack train CONFIG.yaml --out DIR [--resume] [--plant kinematic|dynamic] [--steps N] [--egos N] [--overlap]`: trains a learned steering controller over SUMO
 // scenarios, in one process or, under mpirun, with rollouts on every rank. DIR gets checkpoint.ckpt
 // (every checkpoint_every steps, atomically, written last: the commit point),
 // best.ckpt (the best evaluation so far: a policy file for `run --policy`; for DDPG/TD3 the actor and
@@ -24,6 +24,7 @@ struct TrainOptions {
   std::string plant;  ///< "" = the config's `plant`, else each scenario's ego.plant
   long long steps = 0;  ///< > 0: overrides the config's `steps`
   int egos = 0;         ///< > 0: overrides the config's `egos`
+  bool overlap = false; ///< true: overrides the config's `overlap`
   bool quiet = false;   ///< no progress bar and no summary line
   TrainStats* stats = nullptr;  ///< filled when the training ends (rank 0)
 };

@@ -39,6 +39,17 @@ struct VecCursor {
 /// size() - 1 more.
 LoopStats TrainOffPolicyVec(Ddpg& agent, VectorEnvironment& env, long long steps, std::uint64_t seed, VecCursor* cursor);
 
+/// TrainOffPolicy and TrainOffPolicyVec with the learning on a second thread: `behaviour` (an agent of the
+/// same architecture; its replay is not used) collects the next 32 transitions with `agent`'s policy as it
+/// was before the 32 (or so: whole steps) collected last, which `agent` learns meanwhile. Steps and episodes
+/// are seeded as in the in-turn loops, the exploration noise from a stream numbered by the agent's steps,
+/// and the call returns with every transition learnt: the same seed gives the same training, and a resume
+/// at a call's end continues it exactly, but it is not the in-turn loop's training.
+LoopStats TrainOffPolicyOverlapped(Ddpg& agent, Ddpg& behaviour, Environment& env, long long steps, std::uint64_t seed,
+                                   EpisodeCursor* cursor);
+LoopStats TrainOffPolicyVecOverlapped(Ddpg& agent, Ddpg& behaviour, VectorEnvironment& env, long long steps,
+                                      std::uint64_t seed, VecCursor* cursor);
+
 /// Parallel rollouts: like TrainOffPolicy, but the agent only acts (with noise) and each transition is
 /// appended to `packed` as obs | action | reward | next_obs | terminated. Episode k of the call (k counted
 /// in steps from its start, as TrainOffPolicy counts) is seeded by `seed + k`.

@@ -92,26 +92,27 @@ TEST(BenchCosim, TrafficWithThePythonLoopIsAUsageError) {
   EXPECT_NE(r.err.find("--traffic and --python"), std::string::npos) << r.err;
 }
 
-// bench train: a training per number of egos on the same task, each meeting its budget, with the RMSE its
+// bench train: a training per number of egos on the same task (with --overlap two: in turn and overlapped), each meeting its budget, with the RMSE its
 // final policy drove; options of other benchmarks are refused.
 TEST(BenchTrain, OneTrainingPerEgoCountOnTheSameTask) {
   TempDir dir;
   const auto json = dir.path() / "train.json";
   const CommandResult r = RunFrenettrack("bench train " + (SourceDir() / "scenarios/default.yaml").string() +
-                                         " --steps 2500 --egos 1,3 --speed 12 --json " + json.string());
+                                         " --steps 2500 --egos 1,3 --speed 12 --overlap --json " + json.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = ReadJson(json)["rows"];
-  ASSERT_EQ(j.size(), 2u);
-  for (size_t i = 0; i < 2; ++i) {
+  ASSERT_EQ(j.size(), 4u);  // each count in turn, then overlapped
+  for (size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(j[i]["learner"], "frenettrack");
-    EXPECT_EQ(j[i]["egos"].get<int>(), i == 0 ? 1 : 3);
+    EXPECT_EQ(j[i]["egos"].get<int>(), i < 2 ? 1 : 3);
+    EXPECT_EQ(j[i]["overlap"].get<bool>(), i % 2 == 1);
     EXPECT_GE(j[i]["steps"].get<long>(), 2500);
     EXPECT_LE(j[i]["steps"].get<long>(), 2502);
     EXPECT_GT(j[i]["steps_per_s"].get<double>(), 0.0);
     EXPECT_GT(j[i]["lateral_rmse_m"].get<double>(), 0.0);
     EXPECT_LT(j[i]["lateral_rmse_m"].get<double>(), 5.0);
   }
-  EXPECT_NE(r.out.find("| frenettrack | 3 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| frenettrack | 3 | overlapped |"), std::string::npos) << r.out;
   const CommandResult bad = RunFrenettrack("bench train --traffic 10");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--traffic is not an option of bench train"), std::string::npos) << bad.err;

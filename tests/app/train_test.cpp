@@ -112,6 +112,17 @@ TEST(Train, SeveralEgosInOneSumoTrainAndResumeExactly) {
   EXPECT_LE(std::stol(m[1]), 3000 + 3);  // at most egos - 1 past the last round's end
 }
 
+// Learning on a second thread while the next step is collected: as deterministic and as exactly
+// resumable as learning in turn, with one ego and with several.
+TEST(Train, OverlappedLearningResumesExactly) { ExpectResumeExact("overlap: true\n"); }
+TEST(Train, OverlappedLearningWithSeveralEgosResumesExactly) {
+  const std::string out = ExpectResumeExact("overlap: true\negos: 4\n");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(": (\\d+) steps of ddpg on 1 rank"))) << out;
+  EXPECT_GE(std::stol(m[1]), 3000);
+  EXPECT_LE(std::stol(m[1]), 3000 + 3);
+}
+
 // The MPI tests need a build with MPI (it is optional; mpi_world_none_test covers the build without).
 class TrainMpi : public ::testing::Test {
  protected:
@@ -305,6 +316,12 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
   EXPECT_NE(train("every", DdpgKeys(", train_every: 4")), base);
   EXPECT_NE(train("mirror", DdpgKeys(", mirror: true")), base);
   EXPECT_NE(train("egos", Config(1000, "egos: 4\n")), base);
+  // The behaviour policy one step behind: another training (the flag and the key are the same switch).
+  const std::string overlap = train("overlap", Config(1000, "overlap: true\n"));
+  EXPECT_NE(overlap, base);
+  const auto flag = dir.path() / "flag";
+  EXPECT_EQ(RunFrenettrack("train " + dir.Write("flag.yaml", Config(1000)).string() + " --out " + flag.string() + " --overlap").exit_code, 0);
+  EXPECT_EQ(ReadFile(flag / "checkpoint.ckpt"), overlap);
   const std::string ppo = PpoConfig(1000, "ppo: {rollout: 500}\n");
   const std::string ppo_base = train("ppo", ppo);
   EXPECT_NE(train("ppo_epochs", PpoConfig(1000, "ppo: {rollout: 500, epochs: 3, clip: 0.1, lambda: 0.9}\n")),
@@ -384,6 +401,8 @@ TEST(Train, BadConfigsAreClearErrors) {
        "eval.slowest_actuator: expected randomize: {lag: [min, max], delay: [min, max]}"},
       {Config(100, "egos: 0\n"), "egos: expected"},
       {PpoConfig(100, "egos: 4\n"), "egos: expected 1 for ppo"},
+      {PpoConfig(100, "overlap: true\n"), "overlap: expected false for ppo"},
+      {Config(100, "overlap: maybe\n"), "overlap: expected"},
       {DdpgKeys(", train_every: 0"), "ddpg.train_every"},
       {"algorithm: ddpg_cartesian\n" + DdpgKeys(", mirror: true").substr(16), "ddpg.mirror: expected false for ddpg_cartesian"},
       // A section of the other family would otherwise be read and never used.

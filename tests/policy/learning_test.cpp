@@ -283,6 +283,55 @@ TEST(Ddpg, SolvesTheSyntheticTaskWithSeveralEgosAtOnceDeterministically) {
   EXPECT_EQ(a.actor().params(), b.actor().params());
 }
 
+// Learning on a second thread while the next step is collected: every transition is learnt by the end of
+// each call, the task is still solved, two runs agree bit for bit, and a run saved and resumed between
+// calls (the episodes cut there, as train does) ends where the uninterrupted one does.
+TEST(Ddpg, OverlappedLearningSolvesTheTaskDeterministicallyAndResumesExactly) {
+  const auto acting = [] {
+    DdpgConfig c = TaskConfig(false);
+    c.buffer = c.learning_starts = c.batch;
+    return c;
+  };
+  const auto train = [&](Ddpg& agent, int from, int to, bool vec) {
+    PointMassLanes lanes(4);
+    PointMassLane env, one;
+    Ddpg behaviour(2, 1, acting());
+    VecCursor vc;
+    EpisodeCursor ec;
+    double best = -1e9;
+    for (int round = from; round < to; ++round) {
+      const long long before = agent.steps();
+      if (round == 5) {  // a checkpoint's cut
+        vc.Cut();
+        ec = EpisodeCursor();
+      }
+      const LoopStats st = vec ? TrainOffPolicyVecOverlapped(agent, behaviour, lanes, 1000, 1, &vc)
+                               : TrainOffPolicyOverlapped(agent, behaviour, one, 1000, 1, &ec);
+      EXPECT_EQ(agent.steps() - before, st.steps);  // all learnt when the call returns
+      best = std::max(best, Evaluate(agent, env, 10, 1000));
+    }
+    return best;
+  };
+  for (const bool vec : {false, true}) {
+    SCOPED_TRACE(vec ? "four lanes" : "one lane");
+    Ddpg a(2, 1, TaskConfig(false)), b(2, 1, TaskConfig(false));
+    const double best_a = train(a, 0, 10, vec), best_b = train(b, 0, 10, vec);
+    EXPECT_GT(best_a, -12.0);
+    EXPECT_EQ(best_a, best_b);
+    EXPECT_EQ(a.actor().params(), b.actor().params());
+    EXPECT_GT(a.updates(), 9000);
+
+    Ddpg first(2, 1, TaskConfig(false)), resumed(2, 1, TaskConfig(false));
+    train(first, 0, 5, vec);
+    test::TempDir dir;
+    first.Save(dir.path() / "c.ckpt");
+    resumed.Load(dir.path() / "c.ckpt");
+    train(resumed, 5, 10, vec);
+    EXPECT_EQ(resumed.actor().params(), a.actor().params());
+    EXPECT_EQ(resumed.steps(), a.steps());
+  }
+}
+
 TEST(Ddpg, TrainEveryRunsOneUpdatePerThatManyTransitions) {
   DdpgConfig c = TaskConfig(false);
   c.train_every = 4;
