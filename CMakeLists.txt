@@ -170,6 +170,7 @@ file(WRITE ${PROJECT_BINARY_DIR}/FrenetTrackConfig.cmake.in [=[
 set_and_check(FrenetTrack_DATA_DIR "@PACKAGE_FT_INSTALL_DATADIR@")
 # FrenetTrack's libraries link these (statically built, so their users link them too).
 include(CMakeFindDependencyMacro)
+find_dependency(Threads)
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(SUMO)
 find_dependency(PROJ CONFIG)
