@@ -12,6 +12,7 @@
 #include "plugin/app/commands.h"
 #include "plugin/app/tune.h"
 #include "plugin/app/controller_choice.h"
+#include "plugin/app/isolated.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/recording.h"
 #include "plugin/scenario/episode.h"
@@ -50,6 +51,11 @@ struct RunSetup {
   SessionOptions session;
   GainTable gains;  ///< --gains, read once for every ego
 };
+
+// --backend, else traci where a sumo-gui or a server is reached over TraCI, else libsumo.
+std::string BackendOf(const RunOptions& o) {
+  return !o.backend.empty() ? o.backend : (o.gui || !o.traci_server.empty()) ? "traci" : "libsumo";
+}
 
 long WarningTotal(const std::map<std::string, long>& kinds) {
   long total = 0;
@@ -101,8 +107,7 @@ RunSetup Setup(const RunOptions& o) {
   if (!o.plant.empty()) r.episode.plant = ParsePlant(o.plant);
   // --controller, else the scenario's `controller`, else the default.
   r.controller = !o.controller.empty() ? o.controller : !r.scenario.controller.empty() ? r.scenario.controller : kDefaultController;
-  const std::string backend = !o.backend.empty() ? o.backend : (o.gui || !o.traci_server.empty()) ? "traci" : "libsumo";
-  r.session.backend = ParseBackend(backend);
+  r.session.backend = ParseBackend(BackendOf(o));
   r.session.gui = o.gui;
   r.session.server = o.traci_server;
   r.session.log_file = SumoLogFile(o);
@@ -260,6 +265,27 @@ int CmdRun(const RunOptions& o) {
   return kExitOk;
 }
 
+// libsumo ends the whole process on one of its own assertions (SUMO 1.15's MSVehicle::getBackPositionOnLane
+// on some OSM imports), so the run goes in a child: such an end is then an error naming it, and what the
+// child left (SUMO's copy of the net, a recording begun) is removed. Over TraCI SUMO is its own process
+// already and its death an error of the run.
+int CmdRunIsolated(const RunOptions& o) {
+  if (BackendOf(o) != "libsumo") return CmdRun(o);
+  std::error_code ec;
+  const bool record_existed = !o.record.empty() && std::filesystem::exists(o.record, ec);
+  const IsolatedOutcome iso = RunIsolated([&] { return std::to_string(CmdRun(o)); });
+  if (iso.ok) return std::stoi(iso.payload);
+  if (!o.record.empty()) {
+    if (record_existed) {
+      for (const char* f : {".fcd.xml.partial", "sumo.log"}) std::filesystem::remove(std::filesystem::path(o.record) / f, ec);
+    } else {
+      std::filesystem::remove_all(o.record, ec);  // made by this run: all of it the child's
+    }
+  }
+  throw RuntimeFailure("run: SUMO ended the process (" + iso.Describe() + (iso.crashed() ? ", an assertion or crash inside libsumo: its message is above" : "") +
+                       "); no metrics or recording written");
+}
+
 }  // namespace
 
 void AddRunCommand(CLI::App& app, CommandAction& action) {
@@ -284,7 +310,7 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--json", o->json, "Write the metrics JSON to this file");
   cmd->add_option("--sumo-log", o->sumo_log, "Write SUMO's warnings and errors, in full, to this file");
   cmd->add_flag("--verbose", o->verbose, "Also print SUMO's warnings as they come (the summary counts them by kind)");
-  cmd->callback([o, &action] { action = [o] { return CmdRun(*o); }; });
+  cmd->callback([o, &action] { action = [o] { return CmdRunIsolated(*o); }; });
 }
 
 }  // namespace ft

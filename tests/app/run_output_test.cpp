@@ -12,6 +12,7 @@ namespace {
 
 using ::ft::test::CommandResult;
 using ::ft::test::ReadFile;
+using ::ft::test::RunCommand;
 using ::ft::test::RunFrenettrack;
 using ::ft::test::SourceDir;
 using ::ft::test::TempDir;
@@ -102,6 +103,37 @@ TEST(RunOutput, ATd3PolicyIsRefusedAsDdpg) {
       RunFrenettrack("run --controller ddpg --policy " + (SourceDir() / "policy/models/td3_frenet.policy").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("a td3 policy, expected a ddpg one"), std::string::npos) << r.err;
+}
+
+// SUMO 1.15 aborts on one of its own assertions on the DRT net of sumo-tools (the README's Real road
+// networks): `run` then fails with an error naming it, exit 3, and leaves no recording, metrics or
+// temporary file (its TMPDIR is the test's, to count them).
+TEST(RunOutput, ASumoAbortIsAnErrorAndLeavesNothingBehind) {
+  const std::filesystem::path net = "/usr/share/sumo/tools/game/DRT/osm.net.xml";
+  ASSERT_TRUE(std::filesystem::exists(net)) << "sumo-tools is installed by scripts/setup.sh";
+  TempDir dir;
+  const auto tmp = dir.path() / "tmp", rec = dir.path() / "rec", json = dir.path() / "m.json";
+  std::filesystem::create_directories(tmp);
+  const auto scenario = dir.Write("drt.yaml", "net: " + net.string() +
+                                                  "\nego: {plant: dynamic, route: {random: {min_length: 500}}, speed: 10}\n"
+                                                  "traffic: {density: 2}\nseed: 1\n");
+  const CommandResult r = RunCommand("TMPDIR=" + tmp.string() + " " + ::ft::test::FrenetTrackBinary() + " run " +
+                                     scenario.string() + " --controller mpc --seed 7 --speed 20 --record " + rec.string() +
+                                     " --json " + json.string());
+  ASSERT_NE(r.err.find("Assertion"), std::string::npos) << "SUMO no longer aborts on this run: " << r.err;
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("run: SUMO ended the process (signal 6"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(rec));
+  EXPECT_FALSE(std::filesystem::exists(json));
+  EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "left in TMPDIR: " << std::filesystem::directory_iterator(tmp)->path();
+  // Into a recording folder that was there already: the folder stays, without the partial files SUMO began.
+  std::filesystem::create_directories(rec);
+  const CommandResult again = RunCommand("TMPDIR=" + tmp.string() + " " + ::ft::test::FrenetTrackBinary() + " run " +
+                                         scenario.string() + " --controller mpc --seed 7 --speed 20 --record " + rec.string());
+  EXPECT_EQ(again.exit_code, 3) << again.err;
+  EXPECT_TRUE(std::filesystem::is_directory(rec));
+  EXPECT_TRUE(std::filesystem::is_empty(rec));
+  EXPECT_TRUE(std::filesystem::is_empty(tmp));
 }
 
 }  // namespace
