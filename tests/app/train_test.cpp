@@ -102,25 +102,23 @@ std::string ExpectResumeExact(const std::string& extra) {
 
 TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) { ExpectResumeExact(""); }
 
-// Several egos explore in one SUMO: the budget is met (a step's transitions are all taken, so it may end a
-// few past it), and a resume is as exact as with one.
-TEST(Train, SeveralEgosInOneSumoTrainAndResumeExactly) {
-  const std::string out = ExpectResumeExact("egos: 4\n");
+// Four egos explore in one SUMO (with `extra`): the budget is met (a step's transitions are all taken, so
+// it may end a few past it), and a resume is as exact as with one.
+void ExpectFourEgosMeetTheBudgetAndResumeExactly(const std::string& extra) {
+  const std::string out = ExpectResumeExact(extra + "egos: 4\n");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(out, m, std::regex(": (\\d+) steps of ddpg on 1 rank"))) << out;
   EXPECT_GE(std::stol(m[1]), 3000);
   EXPECT_LE(std::stol(m[1]), 3000 + 3);  // at most egos - 1 past the last round's end
 }
 
+TEST(Train, SeveralEgosInOneSumoTrainAndResumeExactly) { ExpectFourEgosMeetTheBudgetAndResumeExactly(""); }
+
 // Learning on a second thread while the next step is collected: as deterministic and as exactly
 // resumable as learning in turn, with one ego and with several.
 TEST(Train, OverlappedLearningResumesExactly) { ExpectResumeExact("overlap: true\n"); }
 TEST(Train, OverlappedLearningWithSeveralEgosResumesExactly) {
-  const std::string out = ExpectResumeExact("overlap: true\negos: 4\n");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(out, m, std::regex(": (\\d+) steps of ddpg on 1 rank"))) << out;
-  EXPECT_GE(std::stol(m[1]), 3000);
-  EXPECT_LE(std::stol(m[1]), 3000 + 3);
+  ExpectFourEgosMeetTheBudgetAndResumeExactly("overlap: true\n");
 }
 
 // The MPI tests need a build with MPI (it is optional; mpi_world_none_test covers the build without).
