@@ -41,13 +41,15 @@ void Register(Kind k, const std::string& path, pid_t pid) {
   owner[i].store(static_cast<int>(::getpid()));
 }
 
+bool IsCrash(int sig) { return sig == SIGABRT || sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE; }
+
 void OnSignal(int sig) {
   const int me = static_cast<int>(::getpid());
   for (const int k : {kChild, kFile, kDir}) {
     for (int i = 0; i < kSlots; ++i) {
       if (owner[i].load() != me || kind[i] != k) continue;
       if (k == kChild) {
-        ::kill(child[i], sig);
+        ::kill(child[i], IsCrash(sig) ? SIGTERM : sig);  // our crash is not theirs
         while (::waitpid(child[i], nullptr, 0) < 0 && errno == EINTR) {
         }
       } else if (k == kFile) {
@@ -88,7 +90,7 @@ void UnregisterChild(pid_t pid) {
 }
 
 void RemoveTempFilesOnSignal() {
-  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGABRT, SIGSEGV, SIGBUS, SIGFPE}) {
     struct sigaction was {};
     // An ignored signal stays ignored (nohup, a shell's background job): so it was meant.
     if (::sigaction(sig, nullptr, &was) == 0 && was.sa_handler == SIG_IGN) continue;

@@ -1,9 +1,10 @@
 #pragma once
 // Temporary files of this process (SUMO's copy of a thinned net, its log, generated traffic) are removed by
-// their owners' destructors; an interrupting signal skips those. RemoveTempFilesOnSignal makes SIGINT,
-// SIGTERM and SIGHUP remove them first and then end the process as the signal would have: registered
-// child processes get the signal and are waited for, then registered files are unlinked and registered
-// (by then empty) folders removed.
+// their owners' destructors; an interrupting signal skips those, and so does a crash (libsumo aborts on
+// its own assertions). RemoveTempFilesOnSignal makes SIGINT, SIGTERM, SIGHUP and the crash signals
+// (SIGABRT, SIGSEGV, SIGBUS, SIGFPE) remove them first and then end the process as the signal would have:
+// registered child processes get the signal (SIGTERM for a crash) and are waited for, then registered
+// files are unlinked and registered (by then empty) folders removed.
 
 #include <sys/types.h>
 
@@ -22,7 +23,7 @@ void UnregisterTempFile(const std::filesystem::path& path);
 /// Forgets and removes a registered file (errors ignored: it may be gone already).
 void RemoveTempFile(const std::filesystem::path& path);
 void UnregisterChild(pid_t pid);
-/// Installs the handlers for SIGINT, SIGTERM and SIGHUP. A command that handles a signal itself (train
+/// Installs the handlers for SIGINT, SIGTERM, SIGHUP and the crash signals. A command that handles a signal itself (train
 /// stops cleanly on SIGINT/SIGTERM) installs its own handler after this one.
 void RemoveTempFilesOnSignal();
 

@@ -221,6 +221,33 @@ TEST(SumoFailure, InterruptedRunsLeaveNoTemporaryFiles) {
   }
 }
 
+// A crash (SIGABRT is what SUMO's assertions raise, SIGSEGV a fault) in a command that runs libsumo in its
+// own process, here `train` and `bench cosim`: it still dies of the signal, but its temporary files go
+// first (before, each such crash left SUMO's copy of the net in /tmp; on an OSM import 5 MB).
+TEST(SumoFailure, ACrashLeavesNoTemporaryFiles) {
+  const std::string pasubio = (SourceDir() / "scenarios/corpus/pasubio.yaml").string();
+  for (const int sig : {SIGABRT, SIGSEGV}) {
+    TempDir dir;
+    const auto cfg = dir.Write("train.yaml", "algorithm: ddpg\nscenarios: [" + pasubio + "]\nsteps: 100000\n"
+                                             "ddpg: {hidden: [8], batch: 8, buffer: 64, learning_starts: 8}\n");
+    for (const std::string& command : {"train " + cfg.string() + " --out " + (dir.path() / "out").string(),
+                                       "bench cosim " + pasubio + " --controllers mpc"}) {
+      const auto tmp = dir.path() / "tmp";
+      std::filesystem::create_directories(tmp);
+      const CommandResult r = RunCommand(
+          "sh -c 'TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " " + command + " > /dev/null 2>&1 & pid=$!; " +
+          "for i in $(seq 400); do [ -n \"$(find " + tmp.string() + " -name \"frenettrack-*\")\" ] && break; " +
+          "sleep 0.05; done; sleep 0.5; kill -" + std::to_string(sig) + " $pid; wait $pid; echo exit $?'");
+      const std::string at = command.substr(0, command.find(' ')) + " on signal " + std::to_string(sig);
+      EXPECT_NE(r.out.find("exit " + std::to_string(128 + sig)), std::string::npos) << at << ": " << r.out << r.err;
+      std::vector<std::string> left;
+      for (const auto& e : std::filesystem::recursive_directory_iterator(tmp)) left.push_back(e.path().string());
+      EXPECT_TRUE(left.empty()) << at << ": " << (left.empty() ? "" : left.front());
+      std::filesystem::remove_all(tmp);
+    }
+  }
+}
+
 // Training over a scenario that floods: SUMO's failure comes mid-training, after a checkpoint.
 TEST(SumoFailure, TrainingSavesItsCheckpointAndLogBeforeReportingAFailure) {
   TempDir dir;
