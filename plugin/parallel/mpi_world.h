@@ -34,7 +34,7 @@ class MpiWorld {
   [[noreturn]] void Abort(int exit_code) const;
 
  private:
-  bool initialised_ = false;
+  [[maybe_unused]] bool initialised_ = false;  // only the MPI build (mpi_world.cpp) reads it
   int rank_ = 0, size_ = 1;
 };
 

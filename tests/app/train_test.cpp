@@ -208,6 +208,10 @@ long long ResumedAt(const std::string& err) {
 
 TEST(TrainCrash, KillNineAtRandomMomentsLosesAtMostOneCheckpointInterval) {
   TempDir dir;
+  // SIGKILL leaves a run's temporary files (SUMO's log, its copy of a net) where they are: in the test's folder.
+  const auto tmp = dir.path() / "tmp";
+  std::filesystem::create_directories(tmp);
+  setenv("TMPDIR", tmp.c_str(), 1);
   const long long interval = 500;
   std::string text = Config(10000000);
   text.replace(text.find("checkpoint_every: 1000"), 22, "checkpoint_every: " + std::to_string(interval));
