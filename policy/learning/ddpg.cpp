@@ -299,8 +299,22 @@ void Ddpg::Update() {
     obs_m_.resize(obs_dim_, B);
     next_m_.resize(obs_dim_, B);
   }
+  // The draws first, then their columns fetched together: a training-sized replay is far out of cache,
+  // and one sample's misses would otherwise wait on the previous one's.
+  batch_idx_.resize(static_cast<size_t>(B));
   for (int k = 0; k < B; ++k) {
     const int i = static_cast<int>(rng_.Below(static_cast<std::uint64_t>(replay_.size())));
+    batch_idx_[static_cast<size_t>(k)] = i;
+    __builtin_prefetch(replay_.obs.col(i).data());
+    __builtin_prefetch(replay_.obs.col(i).data() + obs_dim_ - 1);
+    __builtin_prefetch(replay_.next_obs.col(i).data());
+    __builtin_prefetch(replay_.next_obs.col(i).data() + obs_dim_ - 1);
+    __builtin_prefetch(replay_.action.col(i).data());
+    __builtin_prefetch(replay_.reward.data() + i);
+    __builtin_prefetch(replay_.done.data() + i);
+  }
+  for (int k = 0; k < B; ++k) {
+    const int i = batch_idx_[static_cast<size_t>(k)];
     Normalise(replay_.obs.col(i), sd_, obs_b_.col(k).data(), mirrored() ? obs_m_.col(k).data() : nullptr);
     Normalise(replay_.next_obs.col(i), sd_, next_b_.col(k).data(), mirrored() ? next_m_.col(k).data() : nullptr);
     act_b_.col(k) = replay_.action.col(i);

@@ -126,6 +126,7 @@ class Ddpg {
   Eigen::MatrixXf obs_m_, next_m_, stacked_, mirrored_a_, da_out_;  ///< the mirror's workspaces
   Eigen::VectorXd mirror_raw_;
   Eigen::VectorXd sd_;  ///< the normaliser's scales for the batch being drawn
+  std::vector<int> batch_idx_;  ///< the replay columns of the batch being drawn
 };
 
 }  // namespace ft
