@@ -68,11 +68,14 @@ void RecordingWriter::AddStep(const EpisodeStep& step, const VehicleState& v, co
   path_.emplace_back(v.x, v.y);
 }
 
-void RecordingWriter::Discard() {
+void RecordingWriter::DiscardIn(const std::filesystem::path& dir, bool created) {
   std::error_code ec;
-  std::filesystem::remove(fcd_partial(), ec);
-  std::filesystem::remove(dir_ / "sumo.log", ec);
-  if (created_ && std::filesystem::is_empty(dir_, ec)) std::filesystem::remove(dir_, ec);
+  if (created) {
+    std::filesystem::remove_all(dir, ec);  // made by this run: all of it the run's
+    return;
+  }
+  std::filesystem::remove(FcdPartial(dir), ec);
+  std::filesystem::remove(dir / "sumo.log", ec);
 }
 
 void RecordingWriter::Finish(const RecordingInfo& info, const nlohmann::json& metrics, const Episode& episode) {

@@ -32,13 +32,17 @@ class RecordingWriter {
   /// Creates `dir` if needed. @throws RuntimeFailure when it cannot.
   explicit RecordingWriter(const std::filesystem::path& dir);
   /// Where SUMO writes its FCD while running (renamed into place by Finish).
-  std::filesystem::path fcd_partial() const { return dir_ / ".fcd.xml.partial"; }
+  std::filesystem::path fcd_partial() const { return FcdPartial(dir_); }
+  static std::filesystem::path FcdPartial(const std::filesystem::path& dir) { return dir / ".fcd.xml.partial"; }
   void AddStep(const EpisodeStep& step, const VehicleState& vehicle, const ControlAction& action);
   /// Steps recorded so far.
   size_t steps() const { return path_.size(); }
   /// Leaves nothing behind (a run that failed before its first step): SUMO's partial FCD, and the
   /// folder if this writer made it.
-  void Discard();
+  void Discard() { DiscardIn(dir_, created_); }
+  /// What a writer of `dir` leaves before Finish (SUMO's partial FCD and log), and the folder with all in
+  /// it when the run made it (`created`): for a run whose process ended before it could Discard.
+  static void DiscardIn(const std::filesystem::path& dir, bool created);
   /// Writes everything; call after the SUMO session is closed (so the FCD is complete).
   void Finish(const RecordingInfo& info, const nlohmann::json& metrics, const Episode& episode);
 

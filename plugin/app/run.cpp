@@ -275,13 +275,7 @@ int CmdRunIsolated(const RunOptions& o) {
   const bool record_existed = !o.record.empty() && std::filesystem::exists(o.record, ec);
   const IsolatedOutcome iso = RunIsolated([&] { return std::to_string(CmdRun(o)); });
   if (iso.ok) return std::stoi(iso.payload);
-  if (!o.record.empty()) {
-    if (record_existed) {
-      for (const char* f : {".fcd.xml.partial", "sumo.log"}) std::filesystem::remove(std::filesystem::path(o.record) / f, ec);
-    } else {
-      std::filesystem::remove_all(o.record, ec);  // made by this run: all of it the child's
-    }
-  }
+  if (!o.record.empty()) RecordingWriter::DiscardIn(o.record, !record_existed);
   throw RuntimeFailure("run: SUMO ended the process (" + iso.Describe() + (iso.crashed() ? ", an assertion or crash inside libsumo: its message is above" : "") +
                        "); no metrics or recording written");
 }
