@@ -195,6 +195,22 @@ TEST(SumoFailure, ACrashedRunCostsEvalOneRunNotTheWholeEvaluation) {
   }
 }
 
+// Starts `frenettrack COMMAND` with TMPDIR `tmp`, sends it `sig` once its SUMO log is there (the run is
+// under way), and expects it to end of that signal with nothing left in `tmp`. A shell's background job
+// starts with SIGINT ignored, which frenettrack keeps (as for nohup's SIGHUP): env gives it SIGINT back.
+void ExpectSignalLeavesNoTemporaryFiles(const std::string& command, int sig, const std::filesystem::path& tmp) {
+  std::filesystem::create_directories(tmp);
+  const CommandResult r = RunCommand(
+      "sh -c 'TMPDIR=" + tmp.string() + " env --default-signal=INT " + FrenetTrackBinary() + " " + command + " > /dev/null 2>&1 & pid=$!; " +
+      "for i in $(seq 400); do [ -n \"$(find " + tmp.string() + " -name \"frenettrack-sumo-*\")\" ] && break; " +
+      "sleep 0.05; done; sleep 0.3; kill -" + std::to_string(sig) + " $pid; wait $pid; echo exit $?'");
+  const std::string at = command.substr(0, command.find(' ')) + " on signal " + std::to_string(sig);
+  EXPECT_NE(r.out.find("exit " + std::to_string(128 + sig)), std::string::npos) << at << ": " << r.out << r.err;
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(tmp)) left.push_back(e.path().string());
+  EXPECT_TRUE(left.empty()) << at << ": " << (left.empty() ? "" : left.front());
+}
+
 // Interrupted (Ctrl-C, or a batch system's SIGTERM), `run` and `eval` exit as the signal says and leave no
 // temporary file behind: SUMO's copy of the thinned net, SUMO's log, eval's per-run folders. Before, every
 // interrupted run left its copy of the net in /tmp (pasubio's is 390 kB).
@@ -204,19 +220,7 @@ TEST(SumoFailure, InterruptedRunsLeaveNoTemporaryFiles) {
     for (const std::string& command : {"run " + pasubio + " --controller mpc --speed 3",
                                        "eval --scenarios " + pasubio + " --controllers mpc --seeds 3 --speed 3"}) {
       TempDir dir;
-      const auto tmp = dir.path() / "tmp";
-      std::filesystem::create_directories(tmp);
-      // Once SUMO's log is there, the run is under way; then the signal. A shell's background job starts with
-      // SIGINT ignored, which frenettrack keeps (as for nohup's SIGHUP): env gives it SIGINT back.
-      const CommandResult r = RunCommand(
-          "sh -c 'TMPDIR=" + tmp.string() + " env --default-signal=INT " + FrenetTrackBinary() + " " + command + " > /dev/null 2>&1 & pid=$!; " +
-          "for i in $(seq 400); do [ -n \"$(find " + tmp.string() + " -name \"frenettrack-sumo-*\")\" ] && break; " +
-          "sleep 0.05; done; sleep 0.3; kill -" + std::to_string(sig) + " $pid; wait $pid; echo exit $?'");
-      const std::string at = command.substr(0, command.find(' ')) + " on signal " + std::to_string(sig);
-      EXPECT_NE(r.out.find("exit " + std::to_string(128 + sig)), std::string::npos) << at << ": " << r.out << r.err;
-      std::vector<std::string> left;
-      for (const auto& e : std::filesystem::recursive_directory_iterator(tmp)) left.push_back(e.path().string());
-      EXPECT_TRUE(left.empty()) << at << ": " << (left.empty() ? "" : left.front());
+      ExpectSignalLeavesNoTemporaryFiles(command, sig, dir.path() / "tmp");
     }
   }
 }
@@ -230,21 +234,9 @@ TEST(SumoFailure, ACrashLeavesNoTemporaryFiles) {
     TempDir dir;
     const auto cfg = dir.Write("train.yaml", "algorithm: ddpg\nscenarios: [" + pasubio + "]\nsteps: 100000\n"
                                              "ddpg: {hidden: [8], batch: 8, buffer: 64, learning_starts: 8}\n");
-    for (const std::string& command : {"train " + cfg.string() + " --out " + (dir.path() / "out").string(),
-                                       "bench cosim " + pasubio + " --controllers mpc"}) {
-      const auto tmp = dir.path() / "tmp";
-      std::filesystem::create_directories(tmp);
-      const CommandResult r = RunCommand(
-          "sh -c 'TMPDIR=" + tmp.string() + " " + FrenetTrackBinary() + " " + command + " > /dev/null 2>&1 & pid=$!; " +
-          "for i in $(seq 400); do [ -n \"$(find " + tmp.string() + " -name \"frenettrack-*\")\" ] && break; " +
-          "sleep 0.05; done; sleep 0.5; kill -" + std::to_string(sig) + " $pid; wait $pid; echo exit $?'");
-      const std::string at = command.substr(0, command.find(' ')) + " on signal " + std::to_string(sig);
-      EXPECT_NE(r.out.find("exit " + std::to_string(128 + sig)), std::string::npos) << at << ": " << r.out << r.err;
-      std::vector<std::string> left;
-      for (const auto& e : std::filesystem::recursive_directory_iterator(tmp)) left.push_back(e.path().string());
-      EXPECT_TRUE(left.empty()) << at << ": " << (left.empty() ? "" : left.front());
-      std::filesystem::remove_all(tmp);
-    }
+    ExpectSignalLeavesNoTemporaryFiles("train " + cfg.string() + " --out " + (dir.path() / "out").string(), sig,
+                                       dir.path() / "train_tmp");
+    ExpectSignalLeavesNoTemporaryFiles("bench cosim " + pasubio + " --controllers mpc", sig, dir.path() / "bench_tmp");
   }
 }
 
