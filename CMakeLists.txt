@@ -65,6 +65,8 @@ set(CMAKE_UNITY_BUILD ${FRENETTRACK_UNITY})
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Which SUMO: Debian's (/usr/share/sumo/cmake) by default, or another one's SUMOConfig.cmake named by
+# SUMO_DIR (scripts/setup.sh --sumo pip passes the eclipse-sumo wheel's, in .venv/).
 find_package(SUMO REQUIRED)
 find_package(PROJ CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -90,21 +92,51 @@ if(FRENETTRACK_TESTS)
   endif()
 endif()
 
-# The SUMO version we build against, for `frenettrack --version`.
+# The SUMO we build against: its version (for `frenettrack --version` and the API it offers, see
+# plugin/sumo/sumo_build.h.in), its SUMO_HOME and the folder of its binaries (sumo, sumo-gui, netconvert),
+# all taken from the SUMO that find_package found, so a build never mixes two SUMOs.
+get_filename_component(FT_SUMO_PREFIX "${SUMO_DIR}/.." ABSOLUTE)
+# Both layouts have bin/, data/ and tools/ beside cmake/: the wheel's sumo/ folder, and Debian's
+# /usr/share/sumo (whose bin/ links to /usr/bin).
+set(FRENETTRACK_SUMO_BIN_DIR "${FT_SUMO_PREFIX}/bin")
+set(FRENETTRACK_SUMO_HOME "${FT_SUMO_PREFIX}")
 set(FRENETTRACK_SUMO_VERSION "unknown")
-find_program(SUMO_BINARY sumo)
-if(SUMO_BINARY)
-  execute_process(COMMAND ${SUMO_BINARY} --version OUTPUT_VARIABLE _sumo_version_text ERROR_QUIET)
-  if(_sumo_version_text MATCHES "Version ([0-9]+\\.[0-9]+\\.[0-9]+)")
-    set(FRENETTRACK_SUMO_VERSION "${CMAKE_MATCH_1}")
-  endif()
+execute_process(COMMAND "${FRENETTRACK_SUMO_BIN_DIR}/sumo" --version OUTPUT_VARIABLE _sumo_version_text ERROR_QUIET)
+if(_sumo_version_text MATCHES "sumo (Version )?([0-9]+)\\.([0-9]+)\\.([0-9]+)")
+  set(FRENETTRACK_SUMO_VERSION "${CMAKE_MATCH_2}.${CMAKE_MATCH_3}.${CMAKE_MATCH_4}")
+  set(FRENETTRACK_SUMO_VERSION_MAJOR ${CMAKE_MATCH_2})
+  set(FRENETTRACK_SUMO_VERSION_MINOR ${CMAKE_MATCH_3})
+else()
+  message(FATAL_ERROR "could not read the version of ${FRENETTRACK_SUMO_BIN_DIR}/sumo (SUMO_DIR=${SUMO_DIR})")
 endif()
-set(FRENETTRACK_SUMO_HOME "/usr/share/sumo" CACHE PATH "SUMO_HOME used when the environment has none")
+get_target_property(FT_SUMO_INCLUDE_DIR SUMO::libsumocpp INTERFACE_INCLUDE_DIRECTORIES)
+if(NOT EXISTS "${FT_SUMO_INCLUDE_DIR}/libsumo/libsumo.h")
+  set(FT_SUMO_INCLUDE_DIR /usr/include)  # Debian's config names a folder it does not ship; the headers are here
+endif()
+# PROJ: SUMO links one, and two PROJs in one process share C++ symbol names (a PROJ 6 object destroyed by
+# PROJ 9's destructor crashes at exit). So the SUMO session uses the PROJ that SUMO itself loads: Debian's
+# for Debian's SUMO, the wheel's bundled copy (PROJ 6.3, called through the same C API, with Debian's
+# proj.h) for eclipse-sumo, with that copy's data (PROJ_DATA, see plugin/sumo/sumo_process.cpp).
+get_filename_component(_ft_wheel_libs "${FT_SUMO_PREFIX}/../eclipse_sumo.libs" ABSOLUTE)
+file(GLOB FT_SUMO_BUNDLED_PROJ "${_ft_wheel_libs}/libproj-*.so*")
+if(FT_SUMO_BUNDLED_PROJ)
+  list(GET FT_SUMO_BUNDLED_PROJ 0 FT_SUMO_PROJ)  # linked by path (plugin/CMakeLists.txt)
+  set(FT_SUMO_PROJ_DATA "${FRENETTRACK_SUMO_HOME}/data/proj")
+else()
+  set(FT_SUMO_PROJ PROJ::proj)
+  set(FT_SUMO_PROJ_DATA "")
+endif()
+if(FT_SUMO_BUNDLED_PROJ)
+  # The wheel's libsumocpp lives outside the loader's paths: installed binaries and the Python module keep
+  # the path to it (and to the wheel's own libraries beside it).
+  set(CMAKE_INSTALL_RPATH "${FT_SUMO_PREFIX}/lib64;${_ft_wheel_libs}")
+endif()
+message(STATUS "SUMO ${FRENETTRACK_SUMO_VERSION}: headers ${FT_SUMO_INCLUDE_DIR}, binaries ${FRENETTRACK_SUMO_BIN_DIR}, SUMO_HOME ${FRENETTRACK_SUMO_HOME}")
 
 # Pure code (geometry, vehicle models, policy/) must not see SUMO or PROJ: its include path starts with
 # shadow headers that stop the compile with a message, so a stray include fails at build time.
 set(FT_GUARD_DIR "${CMAKE_BINARY_DIR}/pure_guard")
-file(GLOB _sumo_headers RELATIVE /usr/include /usr/include/libsumo/*.h)
+file(GLOB _sumo_headers RELATIVE "${FT_SUMO_INCLUDE_DIR}" "${FT_SUMO_INCLUDE_DIR}/libsumo/*.h")
 foreach(_h IN LISTS _sumo_headers ITEMS proj.h proj/coordinateoperation.hpp)
   file(WRITE "${FT_GUARD_DIR}/${_h}"
        "#error \"${_h}: pure FrenetTrack code (plugin/geometry, plugin/vehicle, policy/) may not include SUMO or PROJ\"\n")
@@ -172,6 +204,11 @@ set_and_check(FrenetTrack_DATA_DIR "@PACKAGE_FT_INSTALL_DATADIR@")
 include(CMakeFindDependencyMacro)
 find_dependency(Threads)
 find_dependency(Eigen3 3.3 NO_MODULE)
+# The SUMO these libraries were built against (Debian's, or the eclipse-sumo wheel's): another release's
+# libsumocpp has another ABI.
+if(NOT SUMO_DIR)
+  set(SUMO_DIR "@SUMO_DIR@")
+endif()
 find_dependency(SUMO)
 find_dependency(PROJ CONFIG)
 find_dependency(yaml-cpp)

@@ -2,7 +2,7 @@
 
 # Pure math: Eigen only (the guard makes a SUMO or PROJ include a compile error).
 add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/path_matcher.cpp
-                               geometry/frenet.cpp geometry/curves.cpp geometry/polyline_clean.cpp)
+                               geometry/frenet.cpp geometry/curves.cpp geometry/polyline_clean.cpp geometry/lane_pose.cpp)
 ft_library(ft_geometry geometry)
 target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_policy)
 ft_pure_target(ft_geometry)
@@ -33,7 +33,12 @@ add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/sessio
 ft_library(ft_sumo sumo)
 # libsumo.h and libtraci.h declare the same names: never in one unity source.
 set_source_files_properties(sumo/session_libsumo.cpp sumo/session_traci.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp PROJ::proj)
+target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp ${FT_SUMO_PROJ})
+if(FT_SUMO_BUNDLED_PROJ)
+  target_compile_definitions(ft_sumo PRIVATE FT_PROJ_BEFORE_8=1)  # the wheel's PROJ 6.3
+endif()
+configure_file(sumo/sumo_build.h.in ${PROJECT_BINARY_DIR}/generated_sumo/plugin/sumo/sumo_build.h @ONLY)
+target_include_directories(ft_sumo PRIVATE ${PROJECT_BINARY_DIR}/generated_sumo)
 ft_target_defaults(ft_sumo)
 
 # Scenarios and episodes: files in, SUMO through ft_sumo.
@@ -58,7 +63,7 @@ ft_target_defaults(ft_parallel)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp app/tune.cpp app/bench_train.cpp app/isolated.cpp)
+add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp app/tune.cpp app/bench_train.cpp app/isolated.cpp app/sumo_aborts.cpp)
 ft_library(ft_app app)
 target_include_directories(ft_app PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "plugin/app/version.h"
+#include "plugin/sumo/sumo_process.h"
 #include "python/bindings.h"
 #include "policy/common/errors.h"
 
@@ -24,6 +25,7 @@ PYBIND11_MODULE(_core, m) {
   });
   m.attr("__version__") = ft::kVersion;
   m.attr("sumo_version") = ft::kSumoVersion;
+  m.attr("sumo_home") = ft::SumoHome();
   m.def("cpp_work_ns", [] { return ft::py_bind::g_cpp_work_ns; },
         "ns spent in C++ work so far (steps, resets, act), for measuring the Python overhead");
   ft::py_bind::BindTypes(m);

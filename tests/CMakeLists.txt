@@ -6,14 +6,15 @@ target_link_libraries(ft_test_util PUBLIC GTest::gtest)
 target_compile_definitions(ft_test_util PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 FT_BINARY="$<TARGET_FILE:frenettrack>")
 
-set(FT_TEST_ENV "SUMO_HOME=/usr/share/sumo")
+set(FT_TEST_ENV "SUMO_HOME=${FRENETTRACK_SUMO_HOME}")
 
 # ft_add_test(NAME LABEL SOURCES... LIBS ...): one gtest binary, every test case registered with ctest.
 function(ft_add_test name label)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} ft_test_util GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE FT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             FT_BUILT_SUMO_VERSION="${FRENETTRACK_SUMO_VERSION}")
   ft_target_defaults(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${FT_TEST_ENV}" DISCOVERY_TIMEOUT 30)
   set_property(GLOBAL APPEND PROPERTY FT_TESTS_${label} ${name})
@@ -32,7 +33,7 @@ ft_add_test(route_prefetch_test unit SOURCES scenario/route_prefetch_test.cpp LI
 ft_add_test(gps_track_test unit SOURCES scenario/gps_track_test.cpp LIBS ft_scenario)
 
 ft_add_test(geometry_test unit SOURCES geometry/reference_line_test.cpp geometry/path_matcher_test.cpp geometry/polyline_clean_test.cpp
-                                       geometry/frenet_test.cpp LIBS ft_geometry)
+                                       geometry/frenet_test.cpp geometry/lane_pose_test.cpp LIBS ft_geometry)
 
 # The layering is enforced by the build: pure code that includes SUMO must not compile.
 add_test(NAME Layering.PureCodeCannotIncludeSumo

@@ -9,6 +9,7 @@
 #include "plugin/app/commands.h"
 #include "plugin/app/version.h"
 #include "plugin/parallel/mpi_world.h"
+#include "plugin/sumo/sumo_process.h"
 #include "policy/common/errors.h"
 #include "policy/common/temp_files.h"
 
@@ -28,7 +29,8 @@ int RunCli(int argc, char** argv) {
   // libtraci writes to a socket whose peer may die: report that as an error, do not die of SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
   RemoveTempFilesOnSignal();
-  setenv("SUMO_HOME", kSumoHome, /*overwrite=*/0);
+  // SUMO's data (schemas, emission tables) must be the linked release's, whatever SUMO_HOME says.
+  setenv("SUMO_HOME", SumoHome().c_str(), /*overwrite=*/1);
 
   CLI::App app{"FrenetTrack: learned and classic path-tracking controllers for an ego vehicle in SUMO,\n"
                "on Frenet references built from the lanes along its route.",

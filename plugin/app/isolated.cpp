@@ -41,7 +41,7 @@ bool IsolatedOutcome::crashed() const {
   return signal == SIGABRT || signal == SIGSEGV || signal == SIGBUS || signal == SIGFPE;
 }
 
-IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
+IsolatedOutcome RunIsolated(const std::function<std::string()>& work, const std::function<void(pid_t)>& started) {
   // The child's own temporary folder (its TMPDIR): a child ends by _exit or a crash and never runs the
   // destructors that remove its temporary files, so the parent removes the folder.
   std::string tmp = (std::filesystem::temp_directory_path() / "frenettrack-run-XXXXXX").string();
@@ -86,6 +86,7 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work) {
   }
   ::close(fds[1]);
   RegisterChild(pid);
+  if (started) started(pid);
   IsolatedOutcome out;
   char buf[65536];
   for (;;) {

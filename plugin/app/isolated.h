@@ -2,6 +2,8 @@
 // One piece of work in a forked child, so that a crash inside SUMO (libsumo aborts on its own assertions,
 // e.g. MSVehicle::getBackPositionOnLane in 1.15) costs that piece and not the whole command.
 
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 
@@ -21,6 +23,8 @@ struct IsolatedOutcome {
 /// message; a crash comes back as `signal`. The child never returns to the caller; it runs with a TMPDIR of
 /// its own, removed with all it holds when the child has ended.
 /// Use only where no other thread runs (libsumo in-process has none).
-IsolatedOutcome RunIsolated(const std::function<std::string()>& work);
+/// `started(pid)` is called in this process once the child runs (to pass signals on to it, say).
+IsolatedOutcome RunIsolated(const std::function<std::string()>& work,
+                            const std::function<void(pid_t)>& started = nullptr);
 
 }  // namespace ft

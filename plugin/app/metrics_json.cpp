@@ -30,6 +30,8 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           {"insertion_collisions", m.insertion_collisions},
           {"ego_jumps", m.ego_jumps},
           {"sumo_s_max_error_m", m.sumo_s_max_error_m},
+          {"lane_placements", m.lane_placements},
+          {"xy_placements", m.xy_placements},
           {"reference_repairs", m.reference_repairs},
           {"reference_max_ease_m", m.reference_max_ease_m}};
 }

@@ -165,13 +165,13 @@ int RunEgos(const RunOptions& o, const RunSetup& r) {
   std::printf("egos       %ld of %zu completed, %ld collisions%s; %.3f s wall\n", completed, r.scenario.egos.size(),
               collisions, never > 0 ? (", " + std::to_string(never) + " still driving or never inserted at the time limit").c_str() : "",
               wall);
-  std::printf("sumo       %s\n", WarningSummary(warnings, r.session.log_file).c_str());
+  std::printf("sumo       %s; %s\n", session->SumoVersion().c_str(), WarningSummary(warnings, r.session.log_file).c_str());
   if (!o.json.empty()) WriteFileAtomic(o.json, out.dump(2) + "\n");
   return kExitOk;
 }
 
 void PrintSummary(const RunSetup& r, const RunOutcome& outcome, const Episode& episode,
-                  const std::map<std::string, long>& warnings) {
+                  const std::map<std::string, long>& warnings, const std::string& sumo_version) {
   const Metrics& m = outcome.metrics;
   std::printf("scenario   %s (seed %llu, %s)\n", r.scenario.file.c_str(), static_cast<unsigned long long>(r.seed),
               BackendName(r.session.backend));
@@ -185,7 +185,7 @@ void PrintSummary(const RunSetup& r, const RunOutcome& outcome, const Episode& e
               m.off_lane_steps, m.min_ttc_s < 1e299 ? (std::to_string(m.min_ttc_s).substr(0, 5) + " s").c_str() : "none");
   std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3, mean speed %.2f m/s\n",
               m.steer_rate_rms, m.lat_jerk_rms, m.mean_speed_mps);
-  std::printf("sumo       %s\n", WarningSummary(warnings, r.session.log_file).c_str());
+  std::printf("sumo       %s; %s\n", sumo_version.c_str(), WarningSummary(warnings, r.session.log_file).c_str());
   std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
               m.control_step_us);
 }
@@ -259,7 +259,7 @@ int CmdRun(const RunOptions& o) {
                       std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
     }
   }
-  PrintSummary(r, outcome, episode, warnings);
+  PrintSummary(r, outcome, episode, warnings, session->SumoVersion());
   if (!o.json.empty()) WriteFileAtomic(o.json, metrics_json.dump(2) + "\n");
   if (recorder) std::printf("recorded   %s\n", o.record.c_str());
   return kExitOk;

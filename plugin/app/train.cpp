@@ -11,16 +11,22 @@
 #include <exception>
 #include <fstream>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 #include "plugin/app/commands.h"
+#include "plugin/app/isolated.h"
+#include "plugin/app/sumo_aborts.h"
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/common/atomic_file.h"
 #include "policy/common/errors.h"
+#include "policy/common/temp_files.h"
 #include "policy/controller_factory.h"
 #include "policy/controller_registry.h"
 #include "policy/common/parse.h"
@@ -32,6 +38,9 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
+
+SumoAbortLedger g_aborts;  // the seeds SUMO died in (this process's copy; see sumo_aborts.h)
+std::uint64_t AdmitSeed(std::uint64_t seed) { return g_aborts.Admit(seed); }
 
 struct TrainConfig {
   std::string algorithm = "ddpg";
@@ -251,6 +260,7 @@ TrainConfig LoadConfig(const std::string& path) {
 struct SavedState {
   double best_rmse = INFINITY;
   std::string plant, selection;
+  std::set<std::uint64_t> sumo_aborts;  ///< seeds of the episodes SUMO died in
 };
 
 SavedState ReadState(const std::filesystem::path& state) {
@@ -265,6 +275,12 @@ SavedState ReadState(const std::filesystem::path& state) {
     if (p != j.end() && p->is_string()) out.plant = p->get<std::string>();
     const auto e = j.find("selection");
     if (e != j.end() && e->is_string()) out.selection = e->get<std::string>();
+    const auto a = j.find("sumo_aborts");
+    if (a != j.end() && a->is_array()) {
+      for (const auto& seed : *a) {
+        if (seed.is_number_unsigned()) out.sumo_aborts.insert(seed.get<std::uint64_t>());
+      }
+    }
     return out;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(state.string() + ": not a training state file (" + e.what() + ")");
@@ -441,8 +457,10 @@ class Learner {
       if (cfg.egos > 1 && !world.parallel()) {  // under mpirun rank 0 only learns
         fleet_ = std::make_unique<SumoFleetEnvironment>(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward,
                                                         cfg.plant, cfg.egos);
+        fleet_->set_seed_filter(AdmitSeed);
       }
     }
+    env_.set_seed_filter(AdmitSeed);
   }
 
   long long steps() const { return ppo_ ? ppo_->steps() : ddpg_->steps(); }
@@ -464,6 +482,7 @@ class Learner {
     // The checkpoint is the commit point (written last): the log may hold rows past it, which the
     // resumed run will write again, and a killed write may have left a temporary file.
     for (const auto& f : {Ckpt(), Best(), State(), Log()}) RemoveAtomicLeftovers(f);
+    for (const std::uint64_t seed : saved.sumo_aborts) g_aborts.Add(seed);
     if (ppo_) ppo_->Load(Ckpt());
     else ddpg_->Load(Ckpt());
     best_rmse_ = saved.best_rmse;
@@ -544,10 +563,12 @@ class Learner {
         Randomisation c;
         c.speed = {v, v};
         validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
+        validation_.back()->set_seed_filter(AdmitSeed);
         if (cfg_.eval_slowest_actuator) {
           c.lag = {cfg_.randomisation.lag.second, cfg_.randomisation.lag.second};
           c.delay = {cfg_.randomisation.delay.second, cfg_.randomisation.delay.second};
           validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
+          validation_.back()->set_seed_filter(AdmitSeed);
         }
       }
     }
@@ -580,17 +601,18 @@ class Learner {
 
   void LogRow(double wall, double rate, double eval_return, double eval_rmse, bool progress) {
     char row[256];
-    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f\n", steps(), wall, rate, last_return_, eval_return,
-                  eval_rmse);
+    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f,%zu\n", steps(), wall, rate, last_return_, eval_return,
+                  eval_rmse, g_aborts.aborted().size());
     csv_ += row;
     if (!progress) return;
     // PPO learns whole rollouts, so its last one may end past cfg.steps: the bar stays full.
     const int filled = std::clamp(static_cast<int>(30.0 * static_cast<double>(steps()) / static_cast<double>(cfg_.steps)), 0, 30);
     const double left = static_cast<double>(std::max(0LL, cfg_.steps - steps()));
-    std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m ",
+    const size_t aborts = g_aborts.aborted().size();
+    std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m%s ",
                  std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
                  steps(), cfg_.steps, rate, Duration(left / std::max(rate, 1e-9)).c_str(),
-                 last_return_, best_rmse_);
+                 last_return_, best_rmse_, aborts > 0 ? ("  SUMO aborts " + std::to_string(aborts)).c_str() : "");
   }
 
  private:
@@ -624,7 +646,8 @@ class Learner {
                                             {"best_eval_lateral_rmse_m",
                                              std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()},
                                             {"plant", PlantKey(cfg_.plant)},
-                                            {"selection", SelectionKey(cfg_)}}
+                                            {"selection", SelectionKey(cfg_)},
+                                            {"sumo_aborts", g_aborts.aborted()}}
                                  .dump(2) + "\n");
   }
 
@@ -645,7 +668,7 @@ class Learner {
   long long inflight_ = 0;  // steps of the round the other ranks are collecting (off-policy, several ranks)
   double best_rmse_ = INFINITY;
   double last_return_ = NAN;
-  std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m\n";
+  std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m,sumo_aborts\n";
   std::vector<double> packed_;
 };
 
@@ -747,12 +770,91 @@ TrainConfig LoadConfig(const TrainOptions& o) {
   return c;
 }
 
+namespace {
+
+// The supervising parent passes SIGINT, SIGTERM and SIGHUP on to the training child, which saves and stops.
+volatile pid_t g_child = 0;
+void PassOn(int sig) {
+  if (g_child > 0) ::kill(g_child, sig);
+}
+
+// Adds `seed` to the aborted seeds in state.json, so a --resume from the last checkpoint skips it too.
+void RecordAbortInState(const std::filesystem::path& state, std::uint64_t seed) {
+  if (!std::filesystem::exists(state)) return;
+  std::ifstream in(state);
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return;  // the child's next save writes it whole
+  std::set<std::uint64_t> seeds = ReadState(state).sumo_aborts;
+  seeds.insert(seed);
+  j["sumo_aborts"] = seeds;
+  WriteFileAtomic(state, j.dump(2) + "\n");
+}
+
+// One process's training (no mpirun), its learner in a forked child so that SUMO dying costs an episode
+// (sumo_aborts.h): after a crash the child starts again from the last checkpoint.
+int SuperviseLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world) {
+  constexpr int kMaxAborts = 100;  // more means something other than SUMO's bad luck on a few episodes
+  AbortBoard* board = NewSharedAbortBoard();
+  const pid_t parent = ::getpid();
+  const std::filesystem::path out = o.out;
+  for (int aborts = 0;; ++aborts) {
+    TrainOptions run = o;
+    if (aborts > 0) run.resume = std::filesystem::exists(out / "checkpoint.ckpt");
+    board->driving = 0;
+    const IsolatedOutcome r = RunIsolated(
+        [&] {
+          ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed parent takes its training along
+          if (::getppid() != parent) ::_exit(137);
+          g_aborts.set_board(board);
+          TrainStats stats;
+          run.stats = &stats;
+          const int code = RunLearner(run, cfg, world);
+          char line[256];
+          std::snprintf(line, sizeof line, "%d %lld %.17g %.17g %.17g %d", code, stats.steps, stats.wall_s,
+                        stats.steps_per_s, stats.best_rmse, stats.stopped ? 1 : 0);
+          return std::string(line);
+        },
+        [](pid_t pid) {
+          g_child = pid;
+          for (const int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, PassOn);
+        });
+    g_child = 0;
+    RemoveTempFilesOnSignal();  // this process's own handlers again
+    if (r.ok) {
+      int code = 0, stopped = 0;
+      TrainStats stats;
+      std::sscanf(r.payload.c_str(), "%d %lld %lf %lf %lf %d", &code, &stats.steps, &stats.wall_s, &stats.steps_per_s,
+                  &stats.best_rmse, &stopped);
+      stats.stopped = stopped != 0;
+      if (o.stats) *o.stats = stats;
+      return code;
+    }
+    if (!r.crashed()) throw RuntimeFailure("train: the training process ended (" + r.Describe() + ")");
+    if (board->driving == 0) {
+      throw RuntimeFailure("train: the training process crashed (" + r.Describe() + ") before it drove an episode");
+    }
+    const std::uint64_t seed = board->seed;
+    if (g_aborts.aborted().count(seed) > 0 || aborts + 1 >= kMaxAborts) {
+      throw RuntimeFailure("train: the training process crashed (" + r.Describe() + ") again in the episode seeded " +
+                           std::to_string(seed) + " after " + std::to_string(aborts) + " SUMO aborts; stopped (" +
+                           o.out + " holds the last checkpoint)");
+    }
+    g_aborts.Add(seed);
+    RecordAbortInState(out / "state.json", seed);
+    std::fprintf(stderr, "\ntrain      SUMO abort (%s) in the episode seeded %llu: counted as failed; SUMO started again %s\n",
+                 r.Describe().c_str(), static_cast<unsigned long long>(seed),
+                 std::filesystem::exists(out / "checkpoint.ckpt") ? "from the last checkpoint" : "from the start");
+  }
+}
+
+}  // namespace
+
 int RunTrain(const TrainOptions& o) {
   MpiWorld world;
   if (!world.parallel()) {
     const TrainConfig cfg = LoadConfig(o);
     Prepare(o);
-    return RunLearner(o, cfg, world);
+    return SuperviseLearner(o, cfg, world);
   }
   // Under mpirun: set-up errors are agreed on first, so no rank waits for one that has given up; rank 0
   // reports a shared error once. After that a failing rank ends the whole job.

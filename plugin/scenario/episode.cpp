@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_prefetch.h"
 #include "policy/common/errors.h"
@@ -287,6 +288,10 @@ EpisodeStep Episode::Start() {
   waiting_at_junction_ = false;
   ego_jumps_ = 0;
   sumo_s_err_ = 0.0;
+  lane_placements_ = 0;
+  xy_placements_ = 0;
+  pending_placement_.reset();
+  placed_.reset();
   min_ttc_ = 1e300;
   completed_ = false;
   done_ = false;
@@ -350,15 +355,70 @@ void Episode::PlaceEgo() {
   const VehicleParams& vp = scenario_.ego.vehicle;
   const double front = vp.rear_axle_to_front();
   const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
-  const LaneSpan& span = reference_.SpanAt(builder_->rear_frenet().s + front);
+  const double s_front = builder_->rear_frenet().s + front;
+  const bool crossing = NearSelfCrossing(s_front);
+  // Near a self-crossing moveToXY's map search can put the ego on the other level (SUMO 1.28 does, with the
+  // route's passed edges in reach); where SUMO can place by lane, the ego goes there by lane: SUMO drives
+  // it through its step at the ego's speed (followers see that speed) and FinishPlacement then puts it
+  // exactly where the model is, with no search. Not everywhere: moveTo takes the ego off its lane and back
+  // every step, which drops its approach at the links ahead, so junction foes stop yielding to it
+  // (measured: junction collisions on acosta with the ego placed by lane at every step).
+  if (crossing && session_.PlacesByLane()) {
+    if (const auto placement = LanePlacementFor(Eigen::Vector2d(fx, fy), s_front)) {
+      session_.SetSpeed(vid_, s.v);
+      pending_placement_ = placement;
+      ++lane_placements_;
+      return;
+    }
+  }
+  ++xy_placements_;
+  const LaneSpan& span = reference_.SpanAt(s_front);
   // keepRoute 2 (exact position, lateral offset kept, off-road allowed) | 1 (map onto the route's edges
   // only): the ego follows its route, and SUMO's lane search over the route alone costs a third less.
   double px = fx, py = fy;
-  const bool crossing = NearSelfCrossing(builder_->rear_frenet().s + front);
   if (crossing) SnapToLane(span, &px, &py);
+  if (lane_placements_ > 0) session_.SetSpeed(vid_, -1.0);  // moveToXY's implied speed rules again
   session_.MoveToXY(vid_, span.internal ? "" : span.edge_id, span.lane_index, px, py, SumoAngle(s.theta),
                     crossing ? kKeepRouteAtCrossing : kKeepRoute, kMoveMatchThreshold);
   session_.SetPreviousSpeed(vid_, s.v, s.a);
+}
+
+const LaneGeometry& Episode::SumoLane(const std::string& lane_id) {
+  auto it = sumo_lanes_.find(lane_id);
+  if (it == sumo_lanes_.end()) it = sumo_lanes_.emplace(lane_id, session_.GetLaneGeometry(lane_id)).first;
+  return it->second;
+}
+
+std::optional<Episode::LanePlacement> Episode::LanePlacementFor(const Eigen::Vector2d& front, double s_front) {
+  // 1 cm: SUMO's position of the ego must agree with the model's; the pieces of a route overlap at their
+  // joints, so a point just past one lane's end is exact on the next.
+  constexpr double kTolerance = 0.01;
+  const auto& spans = reference_.spans;
+  if (spans.empty()) return std::nullopt;
+  const size_t k = static_cast<size_t>(&reference_.SpanAt(s_front) - spans.data());
+  std::optional<LanePlacement> best;
+  for (const size_t j : {k, k + 1, k - 1}) {  // k - 1 wraps to a huge index for k = 0
+    if (j >= spans.size()) continue;
+    const LaneGeometry& lane = SumoLane(spans[j].lane_id);
+    if (lane.shape.size() < 2 || !(lane.length > 0.0)) continue;
+    const LanePose pose = LanePoseOf(lane.shape, lane.length, front);
+    if (!best || pose.error < best->error) best = LanePlacement{&spans[j], pose.pos, pose.pos_lat, pose.error};
+    if (best->error <= kTolerance) break;
+  }
+  if (!best || best->error > kTolerance) return std::nullopt;
+  return best;
+}
+
+void Episode::FinishPlacement() {
+  if (!pending_placement_) return;
+  const LanePlacement p = *pending_placement_;
+  pending_placement_.reset();
+  // SUMO may have taken the ego out in its step (the route's end): nothing to place then.
+  const std::vector<std::string> arrived = session_.ArrivedThisStep();
+  if (std::count(arrived.begin(), arrived.end(), vid_) > 0) return;
+  session_.PlaceOnLane(vid_, p.span->lane_id, p.pos, p.pos_lat);
+  lane_placement_max_error_ = std::max(lane_placement_max_error_, p.error);
+  placed_ = p;
 }
 
 EpisodeStep Episode::Step(const ControlAction& action) {
@@ -565,6 +625,13 @@ void Episode::SenseTraffic(bool first, TrackingState* s, EpisodeStep* out) {
   NearbyVehicle self;
   const std::vector<NearbyVehicle> nearby = session_.Nearby(vid_, &self);
   const double front = scenario_.ego.vehicle.rear_axle_to_front();
+  if (placed_) {
+    // Placed by lane after the step: SUMO's answer to the step predates it; the ego is where it was put.
+    self.road = placed_->span->edge_id;
+    self.lane = placed_->span->lane_id;
+    self.lane_pos = placed_->pos;
+    placed_.reset();
+  }
   if (!first) CheckEgoInSumo(self, s->s + front);
   out->traffic = Traffic(*s, nearby);
   if (!first) {
@@ -641,6 +708,7 @@ void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool
 EpisodeStep Episode::Observe(bool first) {
   EpisodeStep out;
   bool collision = false;
+  if (!first) FinishPlacement();
   if (!first) {
     for (const std::string& id : session_.CollidingThisStep()) {
       if (id == vid_) collision = true;
@@ -682,6 +750,8 @@ Metrics Episode::CurrentMetrics() const {
   m.insertion_collisions = insertion_collisions_;
   m.ego_jumps = ego_jumps_;
   m.sumo_s_max_error_m = sumo_s_err_;
+  m.lane_placements = lane_placements_;
+  m.xy_placements = xy_placements_;
   m.reference_repairs = static_cast<long>(reference_.repairs.size());
   for (const ReferenceRepair& r : reference_.repairs) m.reference_max_ease_m = std::max(m.reference_max_ease_m, r.distance);
   m.wall_time_s = Now() - wall0_;

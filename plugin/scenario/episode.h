@@ -127,7 +127,18 @@ class Episode {
   double AccountStep(const TrackingState& s, bool off_lane, bool off_road, bool collision);
   /// Why the episode ends here, if it does.
   void DecideEnd(bool first, const TrackingState& s, bool collision, bool off_road, EpisodeStep* out);
+  /// Gives SUMO the ego's pose for this step: by lane where SUMO can (the placement itself then comes after
+  /// SUMO's step, FinishPlacement), else by moveToXY (applied during the step).
   void PlaceEgo();
+  void FinishPlacement();
+  struct LanePlacement {
+    const LaneSpan* span = nullptr;
+    double pos = 0.0, pos_lat = 0.0, error = 0.0;
+  };
+  /// The lane, lane position and lateral offset SUMO needs to draw the front bumper at `front`, on the
+  /// reference's lane at s_front (or a neighbouring piece where that one cannot express it).
+  std::optional<LanePlacement> LanePlacementFor(const Eigen::Vector2d& front, double s_front);
+  const LaneGeometry& SumoLane(const std::string& lane_id);
   TrafficContext Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
   /// The SUMO route the ego carries from route edge k: a short window ahead, so that moveToXY, which maps
   /// onto the route's edges, can never pick another lap or the other branch of an overpass.
@@ -168,6 +179,11 @@ class Episode {
   bool NearSelfCrossing(double s) const;
   void SnapToLane(const LaneSpan& span, double* x, double* y) const;
   std::unordered_map<std::string, double> other_hints_;
+  std::unordered_map<std::string, LaneGeometry> sumo_lanes_;  // lane id -> SUMO's shape and length, fetched once
+  std::optional<LanePlacement> pending_placement_;              // to be done after SUMO's step
+  std::optional<LanePlacement> placed_;                         // done after this step, for CheckEgoInSumo
+  long lane_placements_ = 0, xy_placements_ = 0;
+  double lane_placement_max_error_ = 0.0;
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes  // background vehicle -> last matched s
   MetricsAccumulator acc_;
   ControlAction prev_action_;

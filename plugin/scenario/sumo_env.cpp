@@ -39,6 +39,7 @@ SumoEnvironment::SumoEnvironment(Session& session, const std::vector<Scenario>& 
 }
 
 Eigen::VectorXd SumoEnvironment::Reset(std::uint64_t seed) {
+  if (filter_) seed = filter_(seed);
   Rng rng(seed);
   const auto index = static_cast<size_t>(rng.Below(episodes_.size()));
   return Start(index, rng, seed);
@@ -48,6 +49,7 @@ Eigen::VectorXd SumoEnvironment::ResetScenario(size_t index, std::uint64_t seed)
   if (index >= episodes_.size()) {
     throw InputError("scenario index " + std::to_string(index) + ": expected below " + std::to_string(episodes_.size()));
   }
+  if (filter_) seed = filter_(seed);
   Rng rng(seed);
   (void)rng.Below(episodes_.size());  // the same draws after it as Reset(seed) makes
   return Start(index, rng, seed);
@@ -99,6 +101,7 @@ SumoFleetEnvironment::SumoFleetEnvironment(Session& session, const std::vector<S
 }
 
 const std::vector<VecSlot>& SumoFleetEnvironment::Reset(std::uint64_t seed) {
+  if (filter_) seed = filter_(seed);
   Rng rng(seed);
   current_ = static_cast<size_t>(rng.Below(fleets_.size()));
   for (VecSlot& slot : slots_) slot = VecSlot{};

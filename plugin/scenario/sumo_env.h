@@ -3,6 +3,7 @@
 // the steering actuator randomised per episode; the action is the learned steering residual
 // (MapLearnedAction), the observation the Frenet or Cartesian one, the reward the Episode's.
 
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -25,6 +26,10 @@ struct Randomisation {
   double slow_share = 0.0;
 };
 
+/// Decides the seed an episode (or a fleet's simulation) really runs with, given the one asked for; `train`
+/// uses it to drive another episode in place of one SUMO died in (see plugin/app/train.cpp).
+using SeedFilter = std::function<std::uint64_t(std::uint64_t)>;
+
 class SumoEnvironment final : public Environment {
  public:
   /// `plant` overrides each scenario's ego.plant.
@@ -40,11 +45,13 @@ class SumoEnvironment final : public Environment {
   EnvStep Step(const Eigen::VectorXf& action) override;
   /// The episode now running (for its metrics).
   Episode& current() { return *episodes_[current_]; }
+  void set_seed_filter(SeedFilter filter) { filter_ = std::move(filter); }
 
  private:
   ObservationKind kind_;
   Randomisation rand_;
   std::vector<std::unique_ptr<Episode>> episodes_;
+  SeedFilter filter_;
   Eigen::VectorXd Start(size_t index, Rng& rng, std::uint64_t seed);
 
   size_t current_ = 0;
@@ -71,6 +78,7 @@ class SumoFleetEnvironment final : public VectorEnvironment {
   bool expired() const override;
   /// What the last Reset or Step returned.
   const std::vector<VecSlot>& slots() const { return slots_; }
+  void set_seed_filter(SeedFilter filter) { filter_ = std::move(filter); }
   /// The simulation now running.
   Fleet& current() { return *fleets_[current_]; }
 
@@ -81,6 +89,7 @@ class SumoFleetEnvironment final : public VectorEnvironment {
   Randomisation rand_;
   int egos_;
   std::vector<std::unique_ptr<Fleet>> fleets_;
+  SeedFilter filter_;
   size_t current_ = 0;
   bool started_ = false;
   std::vector<TrackingState> state_;

@@ -2,6 +2,7 @@
 
 #include <proj.h>
 
+#include "plugin/sumo/sumo_build.h"
 #include "policy/common/errors.h"
 
 namespace ft {
@@ -11,11 +12,20 @@ Geo::Geo(const std::string& proj_parameter, double offset_x, double offset_y, co
   if (proj_parameter.empty() || proj_parameter == "!") return;
   ctx_ = proj_context_create();
   proj_log_level(ctx_, PJ_LOG_NONE);
+  if (*sumo_build::kProjData != '\0') {
+    // The PROJ that SUMO's wheel bundles reads its own release's database, not the system's.
+    const char* paths[] = {sumo_build::kProjData};
+    proj_context_set_search_paths(ctx_, 1, paths);
+  }
   std::string crs = proj_parameter;
   if (crs.find("+type=crs") == std::string::npos) crs += " +type=crs";
   PJ* raw = proj_create_crs_to_crs(ctx_, "EPSG:4326", crs.c_str(), nullptr);
   if (raw == nullptr) {
+#ifdef FT_PROJ_BEFORE_8
+    const std::string err = proj_errno_string(proj_context_errno(ctx_));
+#else
     const std::string err = proj_context_errno_string(ctx_, proj_context_errno(ctx_));
+#endif
     proj_context_destroy(ctx_);
     ctx_ = nullptr;
     throw InputError(where + ": projParameter '" + proj_parameter + "' is not a projection PROJ knows (" + err + ")");

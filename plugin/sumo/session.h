@@ -4,6 +4,7 @@
 // simulation time. Backends: libsumo in-process (default) and libtraci over a socket to a `sumo` or
 // `sumo-gui` process that the session spawns on loopback (or to a server already running at host:port).
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -40,6 +41,7 @@ struct NearbyVehicle {
   std::string lane;
   std::string road;       ///< edge id (":junction_..." on a junction)
   double lane_pos = 0.0;  ///< m along the lane, front bumper, in SUMO's lane length
+  double lane_pos_lat = 0.0;  ///< m left of the lane's centre line (GetVehicle only)
 };
 
 /// A link from a lane's end into a junction, with its state now (SUMO's link state letter: G/g/y/r/u/M/m/s/...).
@@ -50,6 +52,13 @@ struct LaneLink {
   bool has_prio = false;  ///< a major link
   bool is_open = false;   ///< SUMO's own verdict: a vehicle could enter now
   bool has_foe = false;   ///< a foe is approaching on a conflicting link
+};
+
+/// A lane as SUMO holds it: its centre line (x, y, z; the copy SUMO loaded, so thinned) and its length,
+/// the unit of lane positions.
+struct LaneGeometry {
+  std::vector<std::array<double, 3>> shape;
+  double length = 0.0;  ///< m
 };
 
 struct VehicleTypeSpec {
@@ -84,6 +93,8 @@ class Session {
   virtual std::vector<std::string> ArrivedThisStep() = 0;
   virtual std::vector<std::string> CollidingThisStep() = 0;
   virtual int RunningVehicles() = 0;
+  /// "SUMO X.Y.Z" as the running SUMO says (a TraCI server may be another release than the one linked);
+  /// known from the first Load on, also after Close.
   virtual std::string SumoVersion() = 0;
 
   virtual std::vector<std::string> FindRoute(const std::string& from, const std::string& to) = 0;
@@ -102,6 +113,15 @@ class Session {
   /// `match_threshold` (m) bounds SUMO's search for the lane; small is fast.
   virtual void MoveToXY(const std::string& id, const std::string& edge, int lane, double x, double y,
                         double angle_deg, int keep_route, double match_threshold) = 0;
+  /// Whether this SUMO can place a vehicle by lane (PlaceOnLane): Vehicle::setLateralLanePosition came
+  /// with SUMO 1.17. False for Debian's 1.15, where moveToXY is the only way.
+  virtual bool PlacesByLane() const = 0;
+  /// Puts the vehicle now (not at the next step) on `lane` at `pos` m along it, `pos_lat` m left of its
+  /// centre line: SUMO's moveTo then setLateralLanePosition, with no map search. The lane must be on the
+  /// vehicle's route (a junction lane: between two consecutive route edges).
+  /// @throws RuntimeFailure where !PlacesByLane(), or as SUMO refuses.
+  virtual void PlaceOnLane(const std::string& id, const std::string& lane, double pos, double pos_lat) = 0;
+  virtual LaneGeometry GetLaneGeometry(const std::string& lane) = 0;
   virtual void SetPreviousSpeed(const std::string& id, double speed, double accel) = 0;
   virtual void SetSpeed(const std::string& id, double speed) = 0;
   /// Position (front bumper), angle and speed of one vehicle.

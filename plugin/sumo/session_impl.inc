@@ -1,11 +1,16 @@
 // Included by session_libsumo.cpp and session_traci.cpp after `namespace api = libsumo|libtraci;` and
 // `kBackend` (and FT_SESSION_TRACI for libtraci): the two libraries share one API under different namespaces, so one implementation serves both.
 
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "plugin/sumo/session.h"
+#include "plugin/sumo/sumo_build.h"
 #include "plugin/sumo/sumo_log.h"
 #include "plugin/sumo/sumo_process.h"
 #include "policy/common/errors.h"
@@ -49,7 +54,7 @@ class SessionImpl final : public Session {
       if (options_.server.empty()) {
         std::vector<std::string> cmd = args;
         if (options_.gui) cmd.insert(cmd.end(), {"--start", "true", "--quit-on-end", "true"});
-        const std::string binary = !options_.binary.empty() ? options_.binary : options_.gui ? "sumo-gui" : "sumo";
+        const std::string binary = !options_.binary.empty() ? options_.binary : SumoBinary(options_.gui ? "sumo-gui" : "sumo");
         port = process_.Start(binary, cmd);
       } else {
         ParseServer(options_.server, &host, &port);
@@ -59,6 +64,7 @@ class SessionImpl final : public Session {
     }
 #endif
     loaded_ = true;
+    version_ = Guard("Simulation::getVersion", "", [] { return api::Simulation::getVersion().second; });
     SubscribeSimulation();
   }
   void SetWarningLimit(long limit) override { max_warnings_ = limit; }
@@ -68,6 +74,7 @@ class SessionImpl final : public Session {
     return log_.kinds();
   }
   void Step() override {
+    InjectedAbort();
     Guard("Simulation::step", "", [] { api::Simulation::step(); });
     ReadSimulation();
     if (++steps_since_poll_ >= 10 && options_.server.empty()) {
@@ -104,9 +111,7 @@ class SessionImpl final : public Session {
   int RunningVehicles() override {
     return Guard("Vehicle::getIDCount", "", [] { return api::Vehicle::getIDCount(); });
   }
-  std::string SumoVersion() override {
-    return Guard("Simulation::getVersion", "", [] { return api::Simulation::getVersion().second; });
-  }
+  std::string SumoVersion() override { return version_; }
 
   std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
     return Guard("Simulation::findRoute", "edges " + from + " -> " + to,
@@ -172,6 +177,28 @@ class SessionImpl final : public Session {
     Guard("Vehicle::moveToXY", "vehicle " + id + " near lane " + edge + "_" + std::to_string(lane),
           [&] { api::Vehicle::moveToXY(id, edge, lane, x, y, angle_deg, keep_route, match_threshold); });
   }
+  bool PlacesByLane() const override { return FT_SUMO_HAS_LATERAL_LANE_POSITION; }
+  void PlaceOnLane(const std::string& id, const std::string& lane, double pos, double pos_lat) override {
+#if FT_SUMO_HAS_LATERAL_LANE_POSITION
+    Guard("Vehicle::moveTo", "vehicle " + id + " onto lane " + lane + " at " + Fmt(pos) + " m",
+          [&] { api::Vehicle::moveTo(id, lane, pos, libsumo::MOVE_AUTOMATIC); });
+    Guard("Vehicle::setLateralLanePosition", "vehicle " + id + " on lane " + lane,
+          [&] { api::Vehicle::setLateralLanePosition(id, pos_lat); });
+#else
+    (void)pos;
+    (void)pos_lat;
+    throw RuntimeFailure("placing vehicle " + id + " on lane " + lane + " by lane needs SUMO 1.17 or later; this build links SUMO " +
+                         sumo_build::kVersion);
+#endif
+  }
+  LaneGeometry GetLaneGeometry(const std::string& lane) override {
+    return Guard("Lane::getShape", "lane " + lane, [&] {
+      LaneGeometry g;
+      for (const libsumo::TraCIPosition& p : api::Lane::getShape(lane).value) g.shape.push_back({p.x, p.y, p.z});
+      g.length = api::Lane::getLength(lane);
+      return g;
+    });
+  }
   void SetPreviousSpeed(const std::string& id, double speed, double accel) override {
     Guard("Vehicle::setPreviousSpeed", "vehicle " + id, [&] { api::Vehicle::setPreviousSpeed(id, speed, accel); });
   }
@@ -192,6 +219,7 @@ class SessionImpl final : public Session {
       v.lane = api::Vehicle::getLaneID(id);
       v.road = api::Vehicle::getRoadID(id);
       v.lane_pos = api::Vehicle::getLanePosition(id);
+      v.lane_pos_lat = api::Vehicle::getLateralLanePosition(id);
       return v;
     });
   }
@@ -402,6 +430,24 @@ class SessionImpl final : public Session {
     }
   }
 
+  // FRENETTRACK_TEST_SUMO_ABORT=N[:FILE] aborts the process at the N-th SUMO step it makes, as SUMO's own
+  // assertions do (SUMO 1.15 asserts on some real nets; later releases have no assertions to test with).
+  // With FILE, only while FILE does not exist, and FILE is made first: one abort across restarts.
+  static void InjectedAbort() {
+    static const char* spec = std::getenv("FRENETTRACK_TEST_SUMO_ABORT");
+    static long steps = 0;
+    if (spec == nullptr) return;
+    const long at = std::strtol(spec, nullptr, 10);
+    if (++steps != at) return;
+    const char* colon = std::strchr(spec, ':');
+    if (colon != nullptr) {
+      if (std::ifstream(colon + 1).good()) return;
+      std::ofstream(colon + 1) << "aborted\n";
+    }
+    std::fprintf(stderr, "frenettrack: FRENETTRACK_TEST_SUMO_ABORT: Assertion injected at SUMO step %ld\n", at);
+    std::abort();
+  }
+
   static std::string OneLine(std::string text) {
     for (char& c : text) {
       if (c == '\n' || c == '\r') c = ' ';
@@ -418,6 +464,7 @@ class SessionImpl final : public Session {
   std::vector<std::string> load_args_;
   SumoProcess process_;
   bool loaded_ = false;
+  std::string version_;  ///< SUMO's own "SUMO X.Y.Z", read at the first Load
   long calls_ = 0;
   double time_ = 0.0;
   int min_expected_ = 0, departed_ = 0;

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "plugin/sumo/sumo_build.h"
 #include "policy/common/errors.h"
 #include "policy/common/temp_files.h"
 
@@ -85,11 +86,14 @@ pid_t SpawnWithLog(std::vector<std::string> argv_s, int log_fd) {
 
 }  // namespace
 
+std::string SumoBinary(const std::string& name) { return std::string(sumo_build::kBinDir) + "/" + name; }
+std::string SumoHome() { return sumo_build::kHome; }
+
 std::string SumoLoadError(const std::vector<std::string>& args) {
   char log_template[] = "/tmp/frenettrack-sumo-check-XXXXXX";
   const int log_fd = ::mkstemp(log_template);
   if (log_fd < 0) return "";
-  std::vector<std::string> argv_s{"sumo"};
+  std::vector<std::string> argv_s{SumoBinary("sumo")};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool output = a.size() > 7 && (a.compare(a.size() - 7, 7, "-output") == 0 || a == "--error-log");

@@ -46,6 +46,12 @@ class SumoProcess {
 /// process after a failed load.
 std::string SumoLoadError(const std::vector<std::string>& args);
 
+/// The path of `name` (sumo, sumo-gui, ...) of the SUMO this build links, so a libtraci run starts the
+/// same SUMO release as libsumo runs in-process, whatever else is on PATH.
+std::string SumoBinary(const std::string& name);
+/// SUMO_HOME of the SUMO this build links (its data: XML schemas, emission tables, tools).
+std::string SumoHome();
+
 /// A TCP port on 127.0.0.1 that is free now.
 int FreeLoopbackPort();
 

@@ -5,9 +5,10 @@ Bad input raises ValueError and SUMO failures RuntimeError, with the command lin
 """
 import os
 
-os.environ.setdefault("SUMO_HOME", "/usr/share/sumo")
-
 from . import _core  # noqa: E402
+
+# SUMO's data must be the linked release's (the command line does the same).
+os.environ["SUMO_HOME"] = _core.sumo_home
 from ._core import Command, ReferenceLine, TrackingState, __version__, sumo_version  # noqa: E402
 from . import controllers  # noqa: E402
 from .env import Env  # noqa: E402

@@ -19,7 +19,7 @@ TEST(Cli, VersionNamesProjectSumoAndBuildType) {
   const CommandResult r = RunFrenettrack("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("frenettrack 0."), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("SUMO 1.15"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("built against SUMO " FT_BUILT_SUMO_VERSION "\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(std::string("build type ") + FT_BUILD_TYPE), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("parallel train (MPI): "), std::string::npos) << r.out;
 }

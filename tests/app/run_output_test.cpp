@@ -66,7 +66,9 @@ TEST(RunOutput, WarningsAreCountedByKindAndKeptInFullInTheLog) {
     EXPECT_NE(r.out.find(std::to_string(count.get<long>()) + " " + kind), std::string::npos) << kind << "\n" << r.out;
   }
   EXPECT_EQ(by_kind, n);
-  EXPECT_NE(r.out.find("sumo       " + std::to_string(n) + " warning"), std::string::npos) << r.out;
+  // The summary names the SUMO that ran (the one this build links) before its warnings.
+  EXPECT_NE(r.out.find("sumo       SUMO " FT_BUILT_SUMO_VERSION "; " + std::to_string(n) + " warning"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("the full text in " + log.string()), std::string::npos) << r.out;
   EXPECT_EQ(ReadFile(rec / "sumo.log"), full);  // the recording keeps a copy
   EXPECT_EQ(nlohmann::json::parse(ReadFile(rec / "metrics.json"))["sumo_warnings"].get<int>(), n);
@@ -107,8 +109,10 @@ TEST(RunOutput, ATd3PolicyIsRefusedAsDdpg) {
 
 // SUMO 1.15 aborts on one of its own assertions on the DRT net of sumo-tools (the README's Real road
 // networks): `run` then fails with an error naming it, exit 3, and leaves no recording, metrics or
-// temporary file (its TMPDIR is the test's, to count them).
+// temporary file (its TMPDIR is the test's, to count them). Later SUMO releases have no assertions: there
+// the session aborts the same way at a given step (FRENETTRACK_TEST_SUMO_ABORT).
 TEST(RunOutput, ASumoAbortIsAnErrorAndLeavesNothingBehind) {
+  const bool sumo_asserts = std::string(FT_BUILT_SUMO_VERSION).rfind("1.15.", 0) == 0;
   const std::filesystem::path net = "/usr/share/sumo/tools/game/DRT/osm.net.xml";
   ASSERT_TRUE(std::filesystem::exists(net)) << "sumo-tools is installed by scripts/setup.sh";
   TempDir dir;
@@ -117,7 +121,8 @@ TEST(RunOutput, ASumoAbortIsAnErrorAndLeavesNothingBehind) {
   const auto scenario = dir.Write("drt.yaml", "net: " + net.string() +
                                                   "\nego: {plant: dynamic, route: {random: {min_length: 500}}, speed: 10}\n"
                                                   "traffic: {density: 2}\nseed: 1\n");
-  const CommandResult r = RunCommand("TMPDIR=" + tmp.string() + " " + ::ft::test::FrenetTrackBinary() + " run " +
+  const std::string env = "TMPDIR=" + tmp.string() + (sumo_asserts ? "" : " FRENETTRACK_TEST_SUMO_ABORT=300");
+  const CommandResult r = RunCommand(env + " " + ::ft::test::FrenetTrackBinary() + " run " +
                                      scenario.string() + " --controller mpc --seed 7 --speed 20 --record " + rec.string() +
                                      " --json " + json.string());
   ASSERT_NE(r.err.find("Assertion"), std::string::npos) << "SUMO no longer aborts on this run: " << r.err;
@@ -128,7 +133,7 @@ TEST(RunOutput, ASumoAbortIsAnErrorAndLeavesNothingBehind) {
   EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "left in TMPDIR: " << std::filesystem::directory_iterator(tmp)->path();
   // Into a recording folder that was there already: the folder stays, without the partial files SUMO began.
   std::filesystem::create_directories(rec);
-  const CommandResult again = RunCommand("TMPDIR=" + tmp.string() + " " + ::ft::test::FrenetTrackBinary() + " run " +
+  const CommandResult again = RunCommand(env + " " + ::ft::test::FrenetTrackBinary() + " run " +
                                          scenario.string() + " --controller mpc --seed 7 --speed 20 --record " + rec.string());
   EXPECT_EQ(again.exit_code, 3) << again.err;
   EXPECT_TRUE(std::filesystem::is_directory(rec));

@@ -121,6 +121,50 @@ TEST(Train, OverlappedLearningWithSeveralEgosResumesExactly) {
   ExpectFourEgosMeetTheBudgetAndResumeExactly("overlap: true\n");
 }
 
+// SUMO dies mid-training (SIGABRT at SUMO's 1,500th step, once: FRENETTRACK_TEST_SUMO_ABORT, as SUMO's
+// assertions do): the training goes on and says so, the aborted episode is replaced by another, the same
+// seed gives the same bytes, a resume equals the uninterrupted run, and the result is not the training
+// without the abort (the replacement really is another episode).
+void ExpectAnAbortCostsOneEpisode(const std::string& extra, bool ppo, int abort_at = 1500) {
+  TempDir dir;
+  const auto config = [&](long steps) { return ppo ? PpoConfig(steps, extra) : Config(steps, extra); };
+  const auto train = [&](const std::string& name, long steps, const std::filesystem::path& out, const std::string& more) {
+    return RunCommand("FRENETTRACK_TEST_SUMO_ABORT=" + std::to_string(abort_at) + ":" + (dir.path() / (name + ".aborted")).string() + " " +
+                      FrenetTrackBinary() + " train " + dir.Write(name + ".yaml", config(steps)).string() + " --out " +
+                      out.string() + more);
+  };
+  const auto a = dir.path() / "a", again = dir.path() / "again", parts = dir.path() / "parts", clean = dir.path() / "clean";
+  const CommandResult r = train("a", 3000, a, "");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("Assertion injected"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SUMO abort (signal 6 (Aborted)) in the episode seeded"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SUMO aborts 1"), std::string::npos) << "the progress line counts it\n" << r.err;
+  const auto state = nlohmann::json::parse(ReadFile(a / "state.json"));
+  EXPECT_EQ(state.at("sumo_aborts").size(), 1u) << state.dump();
+  std::string last;
+  std::ifstream log(a / "log.csv");
+  for (std::string line; std::getline(log, line);) last = line;
+  EXPECT_EQ(last.substr(last.rfind(',') + 1), "1") << "the log's sumo_aborts column: " << last;
+  EXPECT_EQ(train("again", 3000, again, "").exit_code, 0);
+  const std::string ckpt = ReadFile(a / "checkpoint.ckpt");
+  ASSERT_FALSE(ckpt.empty());
+  EXPECT_TRUE(ckpt == ReadFile(again / "checkpoint.ckpt")) << "same seed, other bytes";
+  EXPECT_EQ(train("parts", 2000, parts, "").exit_code, 0);
+  const CommandResult resumed = train("parts", 3000, parts, " --resume");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("SUMO abort ("), std::string::npos) << "one abort only\n" << resumed.err;
+  EXPECT_TRUE(ckpt == ReadFile(parts / "checkpoint.ckpt")) << "the resume is another training";
+  EXPECT_EQ(RunFrenettrack("train " + dir.Write("clean.yaml", config(3000)).string() + " --out " + clean.string()).exit_code, 0);
+  EXPECT_FALSE(ckpt == ReadFile(clean / "checkpoint.ckpt")) << "the abort changed nothing: it was not in a training episode";
+}
+
+TEST(TrainAbort, ASumoAbortCostsOneEpisode) { ExpectAnAbortCostsOneEpisode("", false); }
+TEST(TrainAbort, ASumoAbortCostsOneEpisodeWithSeveralEgosAndOverlap) {
+  // Three egos take three transitions a SUMO step: the abort comes earlier, after the first checkpoint.
+  ExpectAnAbortCostsOneEpisode("egos: 3\noverlap: true\n", false, 600);
+}
+TEST(TrainAbort, ASumoAbortCostsOneEpisodeOfPpo) { ExpectAnAbortCostsOneEpisode("ppo: {rollout: 500}\n", true); }
+
 // The MPI tests need a build with MPI (it is optional; mpi_world_none_test covers the build without).
 class TrainMpi : public ::testing::Test {
  protected:
@@ -335,8 +379,14 @@ TEST(Train, RewardWeightsAndHyperParametersFromTheConfigAreUsed) {
 // driven one by one with `run` (seed 1000000 + 1000 per condition).
 TEST(Train, SelectionDrivesEveryConditionOfEvalAndCountsAFailedRunAsOneMetre) {
   TempDir dir;
+  // Two validation scenarios: the default road, which a policy trained this briefly leaves, and its first
+  // edge's last 7 m, which any policy completes before it could leave the lane (so both kinds of run are
+  // in the mean, whatever this machine's rounding makes of the training).
+  const auto short_route = dir.Write("short.yaml", "net: " + (SourceDir() / "networks/s_curve/s_curve.net.xml").string() +
+                                                       "\nego: {plant: dynamic, route: [e1], depart_pos: 170, speed: 8}\nduration: 20\n");
   const std::string base = "algorithm: ddpg\nscenarios: [" + (SourceDir() / "scenarios/ring.yaml").string() +
-                           "]\neval_scenarios: [" + (SourceDir() / "scenarios/default.yaml").string() +
+                           "]\neval_scenarios: [" + (SourceDir() / "scenarios/default.yaml").string() + ", " +
+                           short_route.string() +
                            "]\nsteps: 10000\nseed: 4\ncheckpoint_every: 1000\neval_every: 10000\n"
                            "randomize: {speed: [8, 16], lag: [0.1, 0.3], delay: [0.05, 0.2]}\n"
                            "ddpg: {hidden: [32, 32], batch: 64, buffer: 5000, learning_starts: 500}\n";
@@ -345,27 +395,42 @@ TEST(Train, SelectionDrivesEveryConditionOfEvalAndCountsAFailedRunAsOneMetre) {
     const CommandResult r = RunFrenettrack("train " + dir.Write(name + ".yaml", base + extra).string() + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     std::ifstream log(out / "log.csv");
-    std::string line, last;
+    std::string header, line, last;
+    std::getline(log, header);
     while (std::getline(log, line)) last = line;
-    return std::pair{std::stod(last.substr(last.rfind(',') + 1)), out / "best.ckpt"};
+    // The column named eval_lateral_rmse_m, wherever it is.
+    const auto column = std::count(header.begin(), header.begin() + static_cast<long>(header.find("eval_lateral_rmse_m")), ',');
+    std::stringstream cells(last);
+    std::string cell;
+    for (long i = 0; i <= column; ++i) std::getline(cells, cell, ',');
+    return std::pair{std::stod(cell), out / "best.ckpt"};
   };
   int completed = 0, failed = 0;
-  const auto driven = [&](const std::filesystem::path& policy, const std::string& args) {
+  const auto driven = [&](const std::filesystem::path& policy, const std::filesystem::path& scenario, const std::string& args) {
     const auto json = dir.path() / "m.json";
-    const CommandResult r = RunFrenettrack("run " + (SourceDir() / "scenarios/default.yaml").string() +
-                                           " --controller ddpg --policy " + policy.string() + " " + args + " --json " + json.string());
+    const CommandResult r = RunFrenettrack("run " + scenario.string() + " --controller ddpg --policy " + policy.string() +
+                                           " " + args + " --json " + json.string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json m = nlohmann::json::parse(ReadFile(json));
     (m.at("completed").get<bool>() ? completed : failed)++;
     return m.at("completed").get<bool>() ? m.at("lateral_rmse_m").get<double>() : 1.0;
   };
+  // Validation runs scenario i of condition k with seed 1000000 + i + 1000 k.
+  const std::vector<std::filesystem::path> scenarios{SourceDir() / "scenarios/default.yaml", short_route};
+  const auto mean_over = [&](const std::filesystem::path& policy, const std::vector<std::string>& conditions) {
+    double sum = 0.0;
+    for (size_t k = 0; k < conditions.size(); ++k) {
+      for (size_t i = 0; i < scenarios.size(); ++i) {
+        sum += driven(policy, scenarios[i], "--seed " + std::to_string(1000000 + i + 1000 * k) + " " + conditions[k]);
+      }
+    }
+    return sum / static_cast<double>(conditions.size() * scenarios.size());
+  };
   const auto [four, policy] = selected("four", "eval: {speeds: [8, 12], slowest_actuator: true}\n");
-  const double mean = (driven(policy, "--seed 1000000 --speed 8") + driven(policy, "--seed 1001000 --speed 8 --lag 0.3 --delay 0.2") +
-                       driven(policy, "--seed 1002000 --speed 12") + driven(policy, "--seed 1003000 --speed 12 --lag 0.3 --delay 0.2")) / 4;
-  EXPECT_NEAR(four, mean, 1e-5);
+  EXPECT_NEAR(four, mean_over(policy, {"--speed 8", "--speed 8 --lag 0.3 --delay 0.2", "--speed 12", "--speed 12 --lag 0.3 --delay 0.2"}), 1e-5);
   // Without the key: each scenario once, at its own speed and actuator.
   const auto [one, own] = selected("one", "");
-  EXPECT_NEAR(one, driven(own, "--seed 1000000"), 1e-5);
+  EXPECT_NEAR(one, mean_over(own, {""}), 1e-5);
   EXPECT_GT(completed, 0) << "the test needs a completed run";
   EXPECT_GT(failed, 0) << "the test needs a failed run";
 }

@@ -97,7 +97,9 @@ TEST(Episode, LeftTurnYieldsToOncomingTrafficAtTheInternalJunction) {
                                                 std::to_string(depart) + ", speed: " + std::to_string(speed) +
                                                 "}\nlateral_resolution: 0\nduration: 150\n");
       const Scenario s = Scenario::Load(file);
-      auto session = CreateSession(Backend::kLibsumo);
+      SessionOptions options;
+      options.log_file = (dir.path() / "sumo.log").string();
+      auto session = CreateSession(options);
       Episode episode(*session, s, EpisodeOptions{});
       auto controller = Classic("mpc", s);
       bool waited_inside = false;  // stood still on the turn's first junction lane, before the internal junction
@@ -108,7 +110,14 @@ TEST(Episode, LeftTurnYieldsToOncomingTrafficAtTheInternalJunction) {
       EXPECT_TRUE(r.metrics.completed) << at << ": " << r.reason;
       EXPECT_EQ(r.metrics.collisions, 0) << at;
       const std::map<std::string, long> warnings = session->WarningCounts();
-      EXPECT_EQ(warnings.count("performs emergency braking"), 0u) << at;
+      // No oncoming car brakes hard. (SUMO 1.28 also reports the ego's own stop at the internal junction,
+      // from the speeds FrenetTrack gives it, as emergency braking; 1.15 does not judge a moved ego.)
+      std::ifstream log(options.log_file);
+      long others_braking = 0;
+      for (std::string line; std::getline(log, line);) {
+        others_braking += line.find("performs emergency braking") != std::string::npos && line.find("Vehicle 'ego'") == std::string::npos;
+      }
+      EXPECT_EQ(others_braking, 0) << at;
       EXPECT_EQ(warnings.count("junction collision with vehicle"), 0u) << at;
       EXPECT_TRUE(waited_inside) << at;
     }

@@ -23,7 +23,7 @@ TEST(PlainRun, DefaultScenarioEgoDrivesItsRouteAmongTraffic) {
   EXPECT_EQ(r.steps, std::lround(r.sim_time_s / s.step_length));
   EXPECT_GT(r.vehicles_departed, 5);
   EXPECT_GT(r.max_running, 2);
-  EXPECT_EQ(r.sumo_version, "SUMO 1.15.0");
+  EXPECT_EQ(r.sumo_version, "SUMO " FT_BUILT_SUMO_VERSION);
 }
 
 TEST(PlainRun, SameSeedSameRunAfterReload) {

@@ -8,6 +8,7 @@
 #include <tuple>
 #include <cmath>
 
+#include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/route_reference.h"
 #include "policy/common/errors.h"
@@ -268,6 +269,83 @@ TEST(RealNetwork, PlacementErrorSeesTheOtherLevelAndAWrongLanePosition) {
   EXPECT_NEAR(PlacementError(ref, net, low.edge_id, low.lane_id, lane_pos(low, s_low) + 2.0, s_low, front), 2.0, 0.3);
   EXPECT_TRUE(std::isinf(PlacementError(ref, net, high.edge_id, high.lane_id, lane_pos(high, s_high), s_low, front)));
   EXPECT_TRUE(std::isinf(PlacementError(ref, net, "not_an_edge", "not_an_edge_0", 3.0, s_low, front)));
+}
+
+}  // namespace
+}  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+// SUMO's front bumper of the ego is the model's to 1 cm at every step, on the curves and through the
+// self-crossing of the overpass road (where, from SUMO 1.17 on, the ego is placed by lane), and through the
+// junction lanes of a city grid and of a real city (acosta) with traffic around it. SUMO 1.15 gets the ego
+// on its lane's centre line near a self-crossing (moveToXY would search the other level too): those
+// steps are exempt there.
+TEST(RealNetwork, SumoHasTheEgoWithinACentimetreOfTheModel) {
+  const bool by_lane = CreateSession(Backend::kLibsumo)->PlacesByLane();
+  const std::filesystem::path acosta = SourceDir() / "scenarios" / "corpus" / "acosta.yaml";
+  for (const auto& file : {SourceDir() / "scenarios" / "overpass.yaml", SourceDir() / "scenarios" / "city_b.yaml", acosta}) {
+    const Scenario s = Scenario::Load(file);
+    auto session = CreateSession(Backend::kLibsumo);
+    Episode episode(*session, s, EpisodeOptions{});
+    auto c = MakeController("pure_pursuit", ControllerConfig{s.ego.vehicle, s.ego.actuator});
+    EpisodeStep step = episode.Reset(3);
+    long on_junction = 0, checked = 0;
+    double worst = 0.0, max_offset = 0.0, formula = 0.0;
+    long seen = 0, cars_checked = 0;
+    const double front = s.ego.vehicle.rear_axle_to_front();
+    while (!step.terminated && !step.truncated) {
+      const long by_lane_before = episode.CurrentMetrics().lane_placements;
+      step = episode.Step(c->Act(step.state));
+      if (step.terminated || step.truncated) break;  // the ego may be gone from SUMO now
+      const bool placed_by_lane = episode.CurrentMetrics().lane_placements > by_lane_before;
+      const NearbyVehicle v = session->GetVehicle(episode.sumo_id());
+      on_junction += !v.road.empty() && v.road[0] == ':';
+      max_offset = std::max(max_offset, std::abs(step.state.front_l));
+      // Right after a placement by lane SUMO's cached x, y still predate it (setLateralLanePosition does
+      // not refresh them; its next step does): there its state (lane, position, lateral offset) is the
+      // truth, drawn by the formula LanePointAt copies. SUMO's own cars check that copy: their x, y come
+      // from their state by that formula.
+      const LaneGeometry lane = session->GetLaneGeometry(v.lane);
+      const Eigen::Vector2d drawn = LanePointAt(lane.shape, lane.length, v.lane_pos, v.lane_pos_lat);
+      if (++seen % 10 == 0) {
+        for (const NearbyVehicle& o : session->Nearby(episode.sumo_id())) {
+          const NearbyVehicle b = session->GetVehicle(o.id);
+          const LaneGeometry bl = session->GetLaneGeometry(b.lane);
+          formula = std::max(formula, (LanePointAt(bl.shape, bl.length, b.lane_pos, b.lane_pos_lat) - Eigen::Vector2d(b.x, b.y)).norm());
+          ++cars_checked;
+        }
+      }
+      if (!by_lane && placed_by_lane) continue;
+      const VehicleState& m = episode.vehicle();
+      const Eigen::Vector2d model(m.x + front * std::cos(m.theta), m.y + front * std::sin(m.theta));
+      worst = std::max(worst, ((placed_by_lane ? drawn : Eigen::Vector2d(v.x, v.y)) - model).norm());
+      ++checked;
+    }
+    const Metrics m = episode.CurrentMetrics();
+    session->Close();
+    EXPECT_TRUE(m.completed) << file;
+    EXPECT_GT(checked, 100) << file;
+    if (by_lane || file.filename() != "overpass.yaml") {
+      EXPECT_LT(worst, 0.01) << file;
+    }
+    EXPECT_LT(formula, 0.01) << file;
+    if (file.filename() != "overpass.yaml") {
+      EXPECT_GT(cars_checked, 10) << file;
+    }
+    if (file.filename() != "overpass.yaml") {
+      EXPECT_GT(on_junction, 0) << file << ": the route should cross junction lanes";
+    }
+    EXPECT_GT(max_offset, 0.01) << file << ": the ego should be off its line somewhere (a real offset to place)";
+    EXPECT_EQ(m.ego_jumps, 0) << file;
+    // By lane exactly where the road crosses itself, and only where SUMO has setLateralLanePosition.
+    if (file.filename() == "overpass.yaml" && by_lane) {
+      EXPECT_GT(m.lane_placements, 0);
+    } else {
+      EXPECT_EQ(m.lane_placements, 0) << file;
+    }
+  }
 }
 
 }  // namespace
