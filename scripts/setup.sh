@@ -51,13 +51,13 @@ test_packages=(
   ccache                          # CI's second build (the other SUMO) reuses the first's SUMO-free objects
 )
 debian_sumo=(sumo sumo-tools)     # SUMO 1.15: libsumo/libtraci C++, sumo, netconvert; SUMOConfig.cmake
-pip_sumo=(python3-venv python3-pip)  # the virtual environment that holds the eclipse-sumo wheel
+pip_venv=(python3-venv python3-pip)  # .venv/: the eclipse-sumo wheel, gymnasium for the Python tests
 packages=("${run_packages[@]}")
 [ "$mode" = test ] && packages+=("${test_packages[@]}")
 # The suite's real-world corpus (Bologna's acosta, pasubio, joined) ships only in Debian's sumo-tools, so
 # the test set-up has Debian's SUMO whichever SUMO it builds against.
 if [ "$sumo" = debian ] || [ "$mode" = test ]; then packages+=("${debian_sumo[@]}"); fi
-[ "$sumo" = pip ] && packages+=("${pip_sumo[@]}")
+if [ "$sumo" = pip ] || [ "$mode" = test ]; then packages+=("${pip_venv[@]}"); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -71,10 +71,16 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "${missing[@]}"
 fi
 
+# The virtual environment for what Debian has not (the SUMO wheel, gymnasium for the Python tests).
+# --system-site-packages: Debian's numpy, pytest and torch stay in use (a torch from pip is a CUDA build).
+if [ "$sumo" = pip ] || [ "$mode" = test ]; then
+  [ -x .venv/bin/python ] || /usr/bin/python3 -m venv --system-site-packages .venv
+fi
+if [ "$mode" = test ]; then
+  .venv/bin/python -m pip install -q --disable-pip-version-check -r scripts/requirements-test.txt
+fi
 sumo_args=()
 if [ "$sumo" = pip ]; then
-  # --system-site-packages: Debian's numpy, pytest and torch stay in use (a torch from pip is a CUDA build).
-  [ -x .venv/bin/python ] || /usr/bin/python3 -m venv --system-site-packages .venv
   .venv/bin/python -m pip install -q --disable-pip-version-check "eclipse-sumo==$SUMO_PIP_VERSION" \
     "sumo-data==$SUMO_PIP_VERSION" "libsumo==$SUMO_PIP_VERSION" "traci==$SUMO_PIP_VERSION" "sumolib==$SUMO_PIP_VERSION"
   sumo_home="$(.venv/bin/python -c 'import os, sumo; print(os.path.dirname(sumo.__file__))')"

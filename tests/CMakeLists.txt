@@ -93,13 +93,23 @@ add_custom_target(unit_tests DEPENDS ${_unit_tests} frenettrack)
 
 # The Python module's tests (pytest, real SUMO), one ctest entry per file.
 if(FRENETTRACK_PYTHON)
+  # The Python tests run in the test set-up's virtual environment (the same /usr/bin/python3, with
+  # gymnasium from scripts/requirements-test.txt), so they check the real gymnasium; without one, Debian's
+  # Python and gymnasium's stand-in.
+  if(EXISTS "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+    set(FT_TEST_PYTHON "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+    set(FT_REQUIRE_GYMNASIUM 1)
+  else()
+    set(FT_TEST_PYTHON "${Python_EXECUTABLE}")
+    set(FT_REQUIRE_GYMNASIUM 0)
+  endif()
   file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(_t IN LISTS _py_tests)
     get_filename_component(_n ${_t} NAME_WE)
-    add_test(NAME Python.${_n} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_t}
+    add_test(NAME Python.${_n} COMMAND ${FT_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${_t}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.${_n} PROPERTIES LABELS "python;sumo" ENVIRONMENT
-                         "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FT_BINARY=$<TARGET_FILE:frenettrack>")
+                         "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FT_BINARY=$<TARGET_FILE:frenettrack>;FT_REQUIRE_GYMNASIUM=${FT_REQUIRE_GYMNASIUM}")
   endforeach()
 endif()
 if(FRENETTRACK_PYTHON)

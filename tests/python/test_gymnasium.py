@@ -87,6 +87,25 @@ def test_gymnasium_path(tmp_path):
     assert run.returncode == 0 and run.stdout.strip() == "ok", run.stderr
 
 
+def test_real_gymnasium_check_env_passes():
+    """gymnasium's own checker on FrenetTrack-v0: spaces, reset and step signatures, seeding (the same seed
+    gives the same first observation), dtypes. The test set-up's environment has the real gymnasium
+    (FT_REQUIRE_GYMNASIUM=1); elsewhere there is nothing to check against."""
+    if os.environ.get("FT_REQUIRE_GYMNASIUM") != "1" and importlib.util.find_spec("gymnasium") is None:
+        import pytest
+        pytest.skip("no gymnasium here (bash scripts/setup.sh test installs it into .venv/)")
+    import gymnasium
+    from gymnasium.utils.env_checker import check_env
+    import frenettrack
+    assert gymnasium.__version__ == "0.29.1", gymnasium.__version__
+    # Over TraCI: the checker makes a second environment from the spec beside the first, and libsumo
+    # holds one simulation per process.
+    env = gymnasium.make("FrenetTrack-v0", scenario=DEFAULT, backend="traci")
+    assert isinstance(env.unwrapped, frenettrack.Env)
+    check_env(env.unwrapped, skip_render_check=True)
+    env.close()
+
+
 def test_without_gymnasium_the_same_api(make_env):
     import frenettrack
     from frenettrack import spaces
