@@ -263,6 +263,18 @@ struct SavedState {
   std::set<std::uint64_t> sumo_aborts;  ///< seeds of the episodes SUMO died in
 };
 
+// state.json's `sumo_aborts`: the seeds of the episodes SUMO died in.
+std::set<std::uint64_t> AbortedSeeds(const nlohmann::json& state) {
+  std::set<std::uint64_t> seeds;
+  const auto a = state.find("sumo_aborts");
+  if (a != state.end() && a->is_array()) {
+    for (const auto& seed : *a) {
+      if (seed.is_number_unsigned()) seeds.insert(seed.get<std::uint64_t>());
+    }
+  }
+  return seeds;
+}
+
 SavedState ReadState(const std::filesystem::path& state) {
   std::ifstream in(state);
   if (!in) return {};
@@ -275,12 +287,7 @@ SavedState ReadState(const std::filesystem::path& state) {
     if (p != j.end() && p->is_string()) out.plant = p->get<std::string>();
     const auto e = j.find("selection");
     if (e != j.end() && e->is_string()) out.selection = e->get<std::string>();
-    const auto a = j.find("sumo_aborts");
-    if (a != j.end() && a->is_array()) {
-      for (const auto& seed : *a) {
-        if (seed.is_number_unsigned()) out.sumo_aborts.insert(seed.get<std::uint64_t>());
-      }
-    }
+    out.sumo_aborts = AbortedSeeds(j);
     return out;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(state.string() + ": not a training state file (" + e.what() + ")");
@@ -784,7 +791,7 @@ void RecordAbortInState(const std::filesystem::path& state, std::uint64_t seed) 
   std::ifstream in(state);
   nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) return;  // the child's next save writes it whole
-  std::set<std::uint64_t> seeds = ReadState(state).sumo_aborts;
+  std::set<std::uint64_t> seeds = AbortedSeeds(j);
   seeds.insert(seed);
   j["sumo_aborts"] = seeds;
   WriteFileAtomic(state, j.dump(2) + "\n");

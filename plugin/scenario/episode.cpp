@@ -292,6 +292,7 @@ EpisodeStep Episode::Start() {
   xy_placements_ = 0;
   pending_placement_.reset();
   placed_.reset();
+  speed_set_ = false;
   min_ttc_ = 1e300;
   completed_ = false;
   done_ = false;
@@ -366,6 +367,7 @@ void Episode::PlaceEgo() {
   if (crossing && session_.PlacesByLane()) {
     if (const auto placement = LanePlacementFor(Eigen::Vector2d(fx, fy), s_front)) {
       session_.SetSpeed(vid_, s.v);
+      speed_set_ = true;
       pending_placement_ = placement;
       ++lane_placements_;
       return;
@@ -377,7 +379,10 @@ void Episode::PlaceEgo() {
   // only): the ego follows its route, and SUMO's lane search over the route alone costs a third less.
   double px = fx, py = fy;
   if (crossing) SnapToLane(span, &px, &py);
-  if (lane_placements_ > 0) session_.SetSpeed(vid_, -1.0);  // moveToXY's implied speed rules again
+  if (speed_set_) {
+    session_.SetSpeed(vid_, -1.0);  // moveToXY's implied speed rules again
+    speed_set_ = false;
+  }
   session_.MoveToXY(vid_, span.internal ? "" : span.edge_id, span.lane_index, px, py, SumoAngle(s.theta),
                     crossing ? kKeepRouteAtCrossing : kKeepRoute, kMoveMatchThreshold);
   session_.SetPreviousSpeed(vid_, s.v, s.a);
@@ -414,11 +419,14 @@ void Episode::FinishPlacement() {
   const LanePlacement p = *pending_placement_;
   pending_placement_.reset();
   // SUMO may have taken the ego out in its step (the route's end): nothing to place then.
-  const std::vector<std::string> arrived = session_.ArrivedThisStep();
-  if (std::count(arrived.begin(), arrived.end(), vid_) > 0) return;
+  if (EgoLeftSumoThisStep()) return;
   session_.PlaceOnLane(vid_, p.span->lane_id, p.pos, p.pos_lat);
-  lane_placement_max_error_ = std::max(lane_placement_max_error_, p.error);
   placed_ = p;
+}
+
+bool Episode::EgoLeftSumoThisStep() {
+  const std::vector<std::string> arrived = session_.ArrivedThisStep();
+  return std::count(arrived.begin(), arrived.end(), vid_) > 0;
 }
 
 EpisodeStep Episode::Step(const ControlAction& action) {
@@ -674,10 +682,6 @@ double Episode::AccountStep(const TrackingState& s, bool off_lane, bool off_road
 
 void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool off_road, EpisodeStep* out) {
   const double front = scenario_.ego.vehicle.rear_axle_to_front();
-  const auto removed = [&] {
-    const std::vector<std::string> arrived = session_.ArrivedThisStep();
-    return std::count(arrived.begin(), arrived.end(), vid_) > 0;
-  };
   if (collision && steps_ == 1) {
     // SUMO inserted the ego where it judged there was room; a crash in the very next step is the spawn's.
     ++insertion_collisions_;
@@ -696,7 +700,7 @@ void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool
     out->truncated = true;
     out->reason = "route end";
     completed_ = true;
-  } else if (!first && removed()) {
+  } else if (!first && EgoLeftSumoThisStep()) {
     out->terminated = true;
     out->reason = "ego removed";
   } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {

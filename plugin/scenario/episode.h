@@ -131,6 +131,8 @@ class Episode {
   /// SUMO's step, FinishPlacement), else by moveToXY (applied during the step).
   void PlaceEgo();
   void FinishPlacement();
+  /// SUMO took the ego out in the last step (it arrived, or was removed).
+  bool EgoLeftSumoThisStep();
   struct LanePlacement {
     const LaneSpan* span = nullptr;
     double pos = 0.0, pos_lat = 0.0, error = 0.0;
@@ -183,7 +185,7 @@ class Episode {
   std::optional<LanePlacement> pending_placement_;              // to be done after SUMO's step
   std::optional<LanePlacement> placed_;                         // done after this step, for CheckEgoInSumo
   long lane_placements_ = 0, xy_placements_ = 0;
-  double lane_placement_max_error_ = 0.0;
+  bool speed_set_ = false;  // SUMO holds the speed a placement by lane gave (setSpeed) until released
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes  // background vehicle -> last matched s
   MetricsAccumulator acc_;
   ControlAction prev_action_;
