@@ -186,6 +186,16 @@ endif()
 # (find_package(FrenetTrack CONFIG) -> FrenetTrack::policy, ::geometry, ::vehicle, ::tracking, ::sumo,
 # ::cosim, ::parallel, ::app).
 get_property(_ft_exported GLOBAL PROPERTY FT_EXPORTED_TARGETS)
+if(SKBUILD)
+  # `pip install .` (pyproject.toml): the Python package (python/CMakeLists.txt), the command into the
+  # environment's bin/ and the data into its share/frenettrack, where the command looks beside itself and
+  # the package looks under sys.prefix. No libraries, headers or CMake package: that is `cmake --install`.
+  install(TARGETS frenettrack RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+  install(DIRECTORY policy/models DESTINATION ${SKBUILD_DATA_DIR}/share/frenettrack/policy)
+  install(DIRECTORY networks scenarios DESTINATION ${SKBUILD_DATA_DIR}/share/frenettrack PATTERN "__pycache__" EXCLUDE)
+  install(DIRECTORY scripts/bench DESTINATION ${SKBUILD_DATA_DIR}/share/frenettrack/scripts PATTERN "__pycache__" EXCLUDE)
+  return()
+endif()
 install(TARGETS frenettrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${_ft_exported} EXPORT FrenetTrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY policy plugin DESTINATION ${FT_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

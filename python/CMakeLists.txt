@@ -18,7 +18,11 @@ foreach(_src IN LISTS _py_sources)
 endforeach()
 
 # `cmake --install` puts the package where Debian's Python looks under the prefix (/usr for the .deb);
-# under another prefix P, add P/lib/python3/dist-packages to PYTHONPATH.
+# under another prefix P, add P/lib/python3/dist-packages to PYTHONPATH. Under `pip install .`
+# (scikit-build-core) the prefix is the wheel's site-packages.
+if(SKBUILD)
+  set(FT_PYTHON_SITE ".")
+endif()
 set(FT_PYTHON_SITE "lib/python3/dist-packages" CACHE STRING "Install folder of the Python package, under the prefix")
 install(TARGETS ft_python LIBRARY DESTINATION ${FT_PYTHON_SITE}/frenettrack)
 install(FILES ${_py_sources} DESTINATION ${FT_PYTHON_SITE}/frenettrack)

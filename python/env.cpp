@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "plugin/app/bundled.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/sumo_env.h"
@@ -102,6 +103,8 @@ class CoreEnv {
       throw RuntimeFailure("backend 'libsumo': libsumo runs one simulation per process and another Env holds it; "
                            "close() that one, or use backend='traci' or VectorEnv");
     }
+    so_ = so;
+    eo_ = eo;
     session_ = CreateSession(so);
     episode_ = std::make_unique<Episode>(*session_, scenario_, eo);
     if (so.backend == Backend::kLibsumo) {
@@ -125,18 +128,27 @@ class CoreEnv {
     if (holds_libsumo_) --g_libsumo_envs;
     std::unique_ptr<Session> session = std::move(session_);
     episode_.reset();
-    if (session) session->Close();
+    if (!session) return;
+    if (!failed_) {
+      session->Close();
+      return;
+    }
+    try {
+      session->Close();
+    } catch (const RuntimeFailure&) {  // the SUMO that failed (or died) has nothing left to close
+    }
   }
 
   py::tuple Reset(std::optional<long long> seed) {
     Open();
     if (seed) next_seed_ = Seed(*seed);
     seed_ = next_seed_++;
+    if (failed_) Restart();
     EpisodeStep st;
     {
       py::gil_scoped_release release;
       const WorkTimer timer;
-      st = episode_->Reset(seed_);
+      Guarded([&] { st = episode_->Reset(seed_); });
     }
     return Took(st, true);
   }
@@ -159,7 +171,7 @@ class CoreEnv {
     {
       py::gil_scoped_release release;
       const WorkTimer timer;
-      st = episode_->Step(command);
+      Guarded([&] { st = episode_->Step(command); });
     }
     return Took(st, false);
   }
@@ -170,14 +182,17 @@ class CoreEnv {
     Open();
     const std::uint64_t s = Seed(seed);
     Controller& c = ControllerOf(controller);
+    if (failed_) Restart();
     RunOutcome r;
     std::chrono::steady_clock::time_point first, last;
     long n = 0;
     {
       py::gil_scoped_release release;
-      r = RunEpisode(*episode_, c, s, [&](const EpisodeStep&, const ControlAction&) {
-        last = std::chrono::steady_clock::now();
-        if (n++ == 0) first = last;
+      Guarded([&] {
+        r = RunEpisode(*episode_, c, s, [&](const EpisodeStep&, const ControlAction&) {
+          last = std::chrono::steady_clock::now();
+          if (n++ == 0) first = last;
+        });
       });
     }
     running_ = false;
@@ -198,6 +213,7 @@ class CoreEnv {
   }
   py::array_t<float> Bound(bool high) const { return Float32(high ? high_ : low_); }
   std::uint64_t seed() const { return seed_; }
+  int restarts() const { return restarts_; }
   double target_speed() const { return Open(), episode_->target_speed(); }
   std::vector<std::pair<double, double>> ReferencePolyline() const {
     Open();
@@ -209,6 +225,33 @@ class CoreEnv {
  private:
   void Open() const {
     if (closed_) throw RuntimeFailure("the Env is closed");
+  }
+
+  // A SUMO failure (an error of SUMO's, or its process gone: killed, or aborted by an assertion over
+  // TraCI) ends the episode; the next reset() starts SUMO again instead of the Env being lost.
+  template <typename F>
+  void Guarded(F&& work) {
+    try {
+      work();
+    } catch (const RuntimeFailure& e) {
+      failed_ = true;
+      running_ = false;
+      throw RuntimeFailure(std::string(e.what()) + " (the episode is lost; reset() starts SUMO again)");
+    }
+  }
+
+  void Restart() {
+    std::unique_ptr<Session> old = std::move(session_);
+    episode_.reset();
+    try {
+      old->Close();
+    } catch (const RuntimeFailure&) {  // it already failed
+    }
+    old.reset();
+    session_ = CreateSession(so_);
+    episode_ = std::make_unique<Episode>(*session_, scenario_, eo_);
+    failed_ = false;
+    ++restarts_;
   }
 
   static float ActionValue(const py::handle& action) {
@@ -256,13 +299,16 @@ class CoreEnv {
   ObservationKind kind_ = ObservationKind::kFrenet;
   std::unique_ptr<Session> session_;
   std::unique_ptr<Episode> episode_;
-  bool holds_libsumo_ = false, closed_ = false, running_ = false;
+  SessionOptions so_;
+  EpisodeOptions eo_;
+  bool holds_libsumo_ = false, closed_ = false, running_ = false, failed_ = false;
+  int restarts_ = 0;  ///< SUMO starts after failures
   std::uint64_t next_seed_ = 1, seed_ = 0;
   TrackingState state_;
   Eigen::VectorXd obs_, low_, high_;
 };
 
-// Several egos in one SUMO (libsumo), stepped together from Python: the SumoFleetEnvironment that `train`
+// Several egos in one SUMO (libsumo, or SUMO over TraCI), stepped together from Python: the SumoFleetEnvironment that `train`
 // explores with. Rows of the arrays are egos; masks say which ego acts on its row next and which row's
 // reward and flags are real (the ego acted in that step). An ego whose episode ended waits to be
 // re-inserted on a new route while the others drive on.
@@ -270,8 +316,9 @@ class CoreFleetEnv {
  public:
   CoreFleetEnv(const std::string& scenario, int egos, std::optional<long long> seed, const std::string& observation,
                const std::optional<std::string>& plant, std::optional<double> speed, std::optional<double> lag,
-               std::optional<double> delay) {
+               std::optional<double> delay, const std::string& backend) {
     kind_ = ParseObservation(observation);
+    const Backend b = ParseBackend(backend);
     if (egos < 1 || egos > 256) throw InputError("num_egos: expected 1 to 256, got " + std::to_string(egos));
     const std::optional<VehicleModel::Kind> kind = PlantArg(plant);
     CheckConditions(speed, lag, delay);
@@ -282,13 +329,19 @@ class CoreFleetEnv {
     if (seed) next_seed_ = Seed(*seed);
     scenario_ = Scenario::Load(scenario);
     if (!seed) next_seed_ = scenario_.seed;
-    if (g_libsumo_envs > 0) {
-      throw RuntimeFailure("libsumo runs one simulation per process and another Env holds it; close() that one");
+    if (b == Backend::kLibsumo && g_libsumo_envs > 0) {
+      throw RuntimeFailure("libsumo runs one simulation per process and another Env holds it; close() that one, "
+                           "or use backend='traci'");
     }
-    session_ = CreateSession(Backend::kLibsumo);
-    env_ = std::make_unique<SumoFleetEnvironment>(*session_, std::vector<Scenario>{scenario_}, kind_, fixed,
-                                                  RewardWeights{}, kind, egos);
-    ++g_libsumo_envs;
+    backend_ = b;
+    fixed_ = fixed;
+    plant_ = kind;
+    egos_ = egos;
+    Start();
+    if (b == Backend::kLibsumo) {
+      holds_libsumo_ = true;
+      ++g_libsumo_envs;
+    }
     ObservationBounds(kind_, &low_, &high_);
   }
   ~CoreFleetEnv() {
@@ -299,19 +352,36 @@ class CoreFleetEnv {
   }
   void Close() {
     if (!env_) return;
-    --g_libsumo_envs;
+    if (holds_libsumo_) --g_libsumo_envs;
+    holds_libsumo_ = false;
     env_.reset();
     std::unique_ptr<Session> session = std::move(session_);
-    if (session) session->Close();
+    if (!session) return;
+    try {
+      session->Close();
+    } catch (const RuntimeFailure&) {
+      if (!failed_) throw;  // else the SUMO that failed has nothing left to close
+    }
   }
 
   py::tuple Reset(std::optional<long long> seed) {
     Open();
     if (seed) next_seed_ = Seed(*seed);
     const std::uint64_t s = next_seed_++;
+    if (failed_) {
+      env_.reset();
+      std::unique_ptr<Session> old = std::move(session_);
+      try {
+        old->Close();
+      } catch (const RuntimeFailure&) {  // it already failed
+      }
+      old.reset();
+      Start();
+      failed_ = false;
+    }
     {
       py::gil_scoped_release release;
-      env_->Reset(s);
+      Guarded([&] { env_->Reset(s); });
     }
     (void)env_->current().TakeFinished();
     py::dict info;
@@ -326,6 +396,7 @@ class CoreFleetEnv {
       throw InputError("actions: expected " + std::to_string(n) + " values (one per ego, shape (n,) or (n, 1)), got " +
                        std::to_string(actions.size()));
     }
+    if (failed_) throw RuntimeFailure("step(): SUMO failed in an earlier step: call reset()");
     if (env_->expired()) throw RuntimeFailure("step(): the simulation has run its scenario's duration: call reset()");
     actions_.resize(n);
     for (size_t i = 0; i < n; ++i) {
@@ -335,7 +406,7 @@ class CoreFleetEnv {
     }
     {
       py::gil_scoped_release release;
-      env_->Step(actions_);
+      Guarded([&] { env_->Step(actions_); });
     }
     const std::vector<VecSlot>& slots = env_->slots();
     py::array_t<float> rewards(static_cast<py::ssize_t>(n));
@@ -364,6 +435,21 @@ class CoreFleetEnv {
   void Open() const {
     if (!env_) throw RuntimeFailure("the FleetEnv is closed");
   }
+  void Start() {
+    session_ = CreateSession(backend_);
+    env_ = std::make_unique<SumoFleetEnvironment>(*session_, std::vector<Scenario>{scenario_}, kind_, fixed_,
+                                                  RewardWeights{}, plant_, egos_);
+  }
+  // As Env's: a SUMO failure ends every ego's episode, and the next reset() starts SUMO again.
+  template <typename F>
+  void Guarded(F&& work) {
+    try {
+      work();
+    } catch (const RuntimeFailure& e) {
+      failed_ = true;
+      throw RuntimeFailure(std::string(e.what()) + " (the episodes are lost; reset() starts SUMO again)");
+    }
+  }
   py::array_t<bool> Mask(bool stepped) const {
     const std::vector<VecSlot>& slots = env_->slots();
     py::array_t<bool> m(static_cast<py::ssize_t>(slots.size()));
@@ -388,6 +474,11 @@ class CoreFleetEnv {
 
   Scenario scenario_;
   ObservationKind kind_ = ObservationKind::kFrenet;
+  Backend backend_ = Backend::kLibsumo;
+  Randomisation fixed_;
+  std::optional<VehicleModel::Kind> plant_;
+  int egos_ = 1;
+  bool holds_libsumo_ = false, failed_ = false;
   std::unique_ptr<Session> session_;
   std::unique_ptr<SumoFleetEnvironment> env_;
   std::uint64_t next_seed_ = 1;
@@ -399,6 +490,8 @@ class CoreFleetEnv {
 
 void BindEnv(py::module_& m) {
   m.def("libsumo_in_use", [] { return g_libsumo_envs > 0; }, "Whether an Env of this process holds libsumo");
+  m.def("set_data_dir", [](const std::string& dir) { SetBundledRoot(dir); }, py::arg("dir"),
+        "Where the bundled policies and scenarios are looked for first (an installed package's share/frenettrack)");
   py::class_<CoreEnv>(m, "CoreEnv", "One ego's episode over SUMO (wrapped by frenettrack.Env)")
       .def(py::init<const std::string&, const std::string&, std::optional<long long>, const std::string&,
                     const std::optional<std::string>&, std::optional<double>, std::optional<double>,
@@ -416,14 +509,15 @@ void BindEnv(py::module_& m) {
       .def("reference_polyline", &CoreEnv::ReferencePolyline)
       .def_property_readonly("state", [](const CoreEnv& e) { return e.state(); })  // a copy
       .def_property_readonly("seed", &CoreEnv::seed)
-      .def_property_readonly("target_speed", &CoreEnv::target_speed);
+      .def_property_readonly("target_speed", &CoreEnv::target_speed)
+      .def_property_readonly("sumo_restarts", &CoreEnv::restarts);
   py::class_<CoreFleetEnv>(m, "CoreFleetEnv", "Several egos in one SUMO (wrapped by frenettrack.FleetEnv)")
       .def(py::init<const std::string&, int, std::optional<long long>, const std::string&,
                     const std::optional<std::string>&, std::optional<double>, std::optional<double>,
-                    std::optional<double>>(),
+                    std::optional<double>, const std::string&>(),
            py::arg("scenario"), py::arg("num_egos"), py::arg("seed") = py::none(), py::arg("observation") = "frenet",
            py::arg("plant") = py::none(), py::arg("speed") = py::none(), py::arg("lag") = py::none(),
-           py::arg("delay") = py::none())
+           py::arg("delay") = py::none(), py::arg("backend") = "libsumo")
       .def("reset", &CoreFleetEnv::Reset, py::arg("seed") = py::none())
       .def("step", &CoreFleetEnv::Step, py::arg("actions"))
       .def("close", &CoreFleetEnv::Close)

@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=run
-sumo=debian  # the default SUMO; docs/speed.md says why
+sumo=debian  # the default SUMO; docs/sumo.md says why
 while (($#)); do
   case "$1" in
     run|test) mode="$1" ;;
@@ -43,6 +43,8 @@ test_packages=(
   libgtest-dev libgmock-dev       # the test suite
   python3-dev pybind11-dev        # the Python module (frenettrack._core)
   python3-numpy python3-pytest    # its arrays; its tests
+  python3-torch python3-pandas python3-matplotlib  # Stable-Baselines3's dependencies (bench train --sb3, its example)
+  libopenblas0-pthread            # torch's BLAS: with the reference BLAS, Stable-Baselines3 trains 15x slower
   libopenmpi-dev openmpi-bin      # parallel training rollouts (mpirun -np N frenettrack train ...)
   gnuplot-nox                     # eval --plots (pngcairo)
   xvfb xauth                      # sumo-gui replays and screenshots in headless tests
@@ -77,7 +79,9 @@ if [ "$sumo" = pip ] || [ "$mode" = test ]; then
   [ -x .venv/bin/python ] || /usr/bin/python3 -m venv --system-site-packages .venv
 fi
 if [ "$mode" = test ]; then
-  .venv/bin/python -m pip install -q --disable-pip-version-check -r scripts/requirements-test.txt
+  # --no-deps: every package is pinned in the file, and pip would replace Debian's torch (which calls
+  # itself 1.13.0a0, below Stable-Baselines3's torch>=1.13) with a CUDA build of several GB.
+  .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps -r scripts/requirements-test.txt
 fi
 sumo_args=()
 if [ "$sumo" = pip ]; then

@@ -79,7 +79,7 @@ ft_add_test(sumo_failure_test sumo SOURCES scenario/sumo_failure_test.cpp LIBS f
 target_compile_definitions(sumo_failure_test PRIVATE FT_BINARY="$<TARGET_FILE:frenettrack>")
 add_dependencies(sumo_failure_test frenettrack)
 
-# Memory stays flat over episode resets (the benchmark exits 1 past the budget); the README quotes the
+# Memory stays flat over episode resets (the benchmark exits 1 past the budget); docs/reliability.md quotes the
 # 1,000-episode figures of the same command.
 foreach(backend libsumo traci)
   add_test(NAME Soak.FlatMemoryOverResets_${backend}
@@ -90,6 +90,12 @@ endforeach()
 # `cmake --build B --target unit_tests` builds just what `ctest -L unit` runs (the sanitized CI job).
 get_property(_unit_tests GLOBAL PROPERTY FT_TESTS_unit)
 add_custom_target(unit_tests DEPENDS ${_unit_tests} frenettrack)
+
+# The README's C++ block compiles against the source tree as written.
+add_test(NAME Readme.CppExampleCompiles
+         COMMAND bash -c "sed -n '/^```cpp$/,/^```$/p' README.md | sed '1d;$d' | '${CMAKE_CXX_COMPILER}' -std=c++17 -fsyntax-only -I'${PROJECT_SOURCE_DIR}' -I'$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,' -I'>' -x c++ -"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Readme.CppExampleCompiles PROPERTIES LABELS "unit")
 
 # The Python module's tests (pytest, real SUMO), one ctest entry per file.
 if(FRENETTRACK_PYTHON)
@@ -113,11 +119,34 @@ if(FRENETTRACK_PYTHON)
   endforeach()
 endif()
 if(FRENETTRACK_PYTHON)
-  # The README's Python example runs as written.
+  # python/examples/quickstart.py runs as written.
   add_test(NAME Python.QuickstartExample COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/quickstart.py)
   set_tests_properties(Python.QuickstartExample PROPERTIES LABELS "python;sumo"
                        ENVIRONMENT "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1"
                        PASS_REGULAR_EXPRESSION "mpc: [0-9]+ steps, ended by route end, lateral rmse 0\\.0[0-9]+ m, 0 collisions")
+  # python/examples/train_sb3_ddpg.py, with a short budget, in the test set-up's venv (which has it).
+  if(FT_REQUIRE_GYMNASIUM)
+    set(_sb3_dir ${PROJECT_BINARY_DIR}/sb3_example)
+    add_test(NAME Python.Sb3Example
+             COMMAND bash -c "rm -rf '${_sb3_dir}' && mkdir -p '${_sb3_dir}' && cd '${_sb3_dir}' && '${FT_TEST_PYTHON}' '${PROJECT_SOURCE_DIR}/python/examples/train_sb3_ddpg.py' '${PROJECT_SOURCE_DIR}/scenarios/default.yaml' 1000 && test -s ddpg_frenettrack_sb3.zip && echo 'model saved'")
+    set_tests_properties(Python.Sb3Example PROPERTIES LABELS "python;sumo"
+                         ENVIRONMENT "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1"
+                         PASS_REGULAR_EXPRESSION "stable-baselines3 DDPG, 1000 steps: [0-9]+ steps driven, ended by [a-z ]+, lateral rmse [0-9.]+ m\nmodel saved")
+  endif()
+  # The README's Python block, as written, from the repository root (it trains Stable-Baselines3's DDPG).
+  if(FT_REQUIRE_GYMNASIUM)
+    add_test(NAME Python.ReadmeExample
+             COMMAND bash -c "sed -n '/^```python$/,/^```$/p' README.md | sed '1d;$d' | '${FT_TEST_PYTHON}' -"
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Python.ReadmeExample PROPERTIES LABELS "python;sumo"
+                         ENVIRONMENT "${FT_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1"
+                         PASS_REGULAR_EXPRESSION "route end 0\\.0[0-9]+\nlearned 1000 steps")
+  endif()
+  # `pip install .` into a fresh venv (pyproject.toml, scikit-build-core): the package, its data and the
+  # command work from another folder with no PYTHONPATH. A second build of the tree, mostly from ccache.
+  add_test(NAME Python.PipInstall COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_pip_install.sh)
+  set_tests_properties(Python.PipInstall PROPERTIES LABELS "python;sumo;slow" RUN_SERIAL TRUE
+                       PASS_REGULAR_EXPRESSION "installed 0\\.1\\.0 SUMO [0-9.]+\n.*mpc: [0-9]+ steps, ended by route end.*\nended      route end")
   # `cmake --install` puts an importable package under the prefix (and the build's copy is not the one used).
   set(_prefix ${PROJECT_BINARY_DIR}/install_test)
   add_test(NAME Python.InstalledModuleImports

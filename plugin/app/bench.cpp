@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "plugin/app/bench.h"
@@ -22,6 +23,7 @@ struct BenchArgs {
   BenchSoakOptions soak;
   BenchTrainOptions train;
   std::string python;
+  bool sb3 = false;
   std::vector<long> traffic;
   std::vector<int> egos;
 };
@@ -35,7 +37,7 @@ void CheckOwnOptions(const CLI::App& cmd, const std::string& kind) {
       {"cosim", {"--controllers", "--python", "--traffic", "--egos"}},
       {"ddpg", {"--hidden", "--batch", "--obs", "--act", "--torch"}},
       {"soak", {"--episodes", "--backend", "--egos", "--max-growth-mb"}},
-      {"train", {"--egos", "--steps", "--speed", "--train-every", "--overlap", "--torch"}}};
+      {"train", {"--egos", "--steps", "--speed", "--train-every", "--overlap", "--torch", "--sb3", "--python", "--seeds"}}};
   const auto& mine = own.at(kind);
   for (const CLI::Option* opt : cmd.get_options()) {
     const std::string name = opt->get_name();
@@ -87,6 +89,16 @@ int RunBench(BenchArgs* a) {
     if (a->track.speeds.size() > 1) throw InputError("bench train: --speed: expected one speed");
     if (!a->track.speeds.empty()) t.speed = a->track.speeds[0];
     t.torch = a->ddpg.torch;
+    if (a->sb3) {
+      t.sb3 = a->python.empty() ? DefaultSb3Python() : a->python;
+      if (t.sb3.empty() || !std::filesystem::exists(t.sb3)) {
+        throw InputError("bench train --sb3: no Python with stable-baselines3" +
+                         (t.sb3.empty() ? std::string() : " at " + t.sb3) +
+                         ": pass --python PATH (bash scripts/setup.sh test makes .venv/bin/python with it)");
+      }
+    } else if (!a->python.empty()) {
+      throw InputError("bench train: --python names the interpreter of --sb3; add --sb3");
+    }
     result = BenchTrain(t);
   } else if (a->kind == "track") {
     if (!a->args.empty()) throw InputError("bench track: takes no positional arguments");
@@ -142,10 +154,15 @@ void AddBenchCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(2500LL, 100000000LL));
   cmd->add_option("--train-every", a->train.train_every, "train: one update per this many transitions (default 1)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_flag("--sb3", a->sb3, "train: also train Stable-Baselines3's DDPG on the same task (with --python, "
+                                 "default the source tree's .venv/bin/python)");
+  cmd->add_option("--seeds", a->train.seeds, "train: each learner trained with seeds 1..N (default 1)")
+      ->check(CLI::Range(1, 100));
   cmd->add_flag("--overlap", a->train.overlap,
                 "train: each number of egos also with the learning on a second thread (train --overlap)");
   cmd->add_option("--python", a->python,
-                        "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3)");
+                        "cosim: also time the peers' Python loop with this interpreter (e.g. /usr/bin/python3); train: the "
+                        "interpreter of --sb3");
   cmd->add_option("--traffic", a->traffic,
                         "cosim: background vehicles per row, comma-separated (e.g. 0,100,1000,5000), replacing the scenario's")
       ->delimiter(',')->check(CLI::Range(0L, 100000L));

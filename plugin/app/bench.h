@@ -1,5 +1,5 @@
 #pragma once
-// `frenettrack bench ...`: benchmarks whose figures the README quotes. Each prints a human summary and,
+// `frenettrack bench ...`: benchmarks whose figures README.md and docs/ quote. Each prints a human summary and,
 // with --json, writes the fields named in the interface.
 
 #include <string>
@@ -25,7 +25,7 @@ namespace ft {
 struct BenchTrackOptions {
   std::vector<std::string> controllers;  ///< default: the classic ones
   std::vector<double> speeds;            ///< default: 10, 20
-  std::vector<double> lags, delays;      ///< plant actuator; default: the README set (ideal, nominal, mismatched)
+  std::vector<double> lags, delays;      ///< plant actuator; default: ideal, nominal, mismatched
   double model_lag = -1, model_delay = -1;  ///< controllers' assumed actuator; default: the plant's
   std::string path = "clothoid_road";
   std::string vehicle_model = "kinematic";
@@ -74,7 +74,12 @@ struct BenchTrainOptions {
   int train_every = 1;  ///< one update per this many transitions
   bool overlap = false; ///< each entry of egos also with the learning on a second thread
   std::string torch;    ///< a python3 with torch: also train with scripts/bench/train_ddpg_torch.py
+  std::string sb3;      ///< a python3 with stable-baselines3: also train its DDPG on the same task
+  int seeds = 1;        ///< each learner trained with seeds 1..seeds
 };
+
+/// The test set-up's .venv/bin/python (which has stable-baselines3), or "" when there is no source tree.
+std::string DefaultSb3Python();
 
 /// Training throughput (steps/s) and the RMSE after it, per number of egos: `rows`, one each (and the Python one).
 nlohmann::json BenchTrain(const BenchTrainOptions& options);

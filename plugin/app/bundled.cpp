@@ -16,12 +16,20 @@ std::filesystem::path ExecutableDir() {
 
 namespace {
 
-// Where bundled data is looked for: an installed binary's share/frenettrack, then the source tree the
-// binary sits in (build/ inside the repository), then the one it was built from.
+std::filesystem::path& BundledRoot() {
+  static std::filesystem::path root;
+  return root;
+}
+
+// Where bundled data is looked for: the root set by SetBundledRoot, an installed binary's
+// share/frenettrack, then the source tree the binary sits in (build/ inside the repository), then the
+// one it was built from.
 std::optional<std::filesystem::path> FindBundled(const std::string& relative) {
   std::error_code ec;
   const std::filesystem::path exe = ExecutableDir();
-  for (const std::filesystem::path& root : {exe / ".." / "share" / "frenettrack", exe / "..", std::filesystem::path(kSourceDir)}) {
+  for (const std::filesystem::path& root : {BundledRoot(), exe / ".." / "share" / "frenettrack", exe / "..",
+                                            std::filesystem::path(kSourceDir)}) {
+    if (root.empty()) continue;
     const auto candidate = (root / relative).lexically_normal();
     if (std::filesystem::exists(candidate, ec)) return candidate;
   }
@@ -36,6 +44,8 @@ std::filesystem::path Shown(const std::filesystem::path& found) {
 }
 
 }  // namespace
+
+void SetBundledRoot(const std::filesystem::path& root) { BundledRoot() = root; }
 
 std::filesystem::path BundledFile(const std::string& relative) {
   const auto found = FindBundled(relative);

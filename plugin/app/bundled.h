@@ -10,6 +10,10 @@ namespace ft {
 /// The folder of the running program (the build folder for build/frenettrack).
 std::filesystem::path ExecutableDir();
 
+/// Where bundled data is looked for first (the Python package sets its installation's share/frenettrack,
+/// as the interpreter is not beside it); "" = none.
+void SetBundledRoot(const std::filesystem::path& root);
+
 /// A bundled file (e.g. "scenarios/default.yaml"), shown relative to the working directory when below it.
 /// @throws RuntimeFailure when it is nowhere.
 std::filesystem::path BundledFile(const std::string& relative);

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file (YAML, see README "Scenario format"): which net, which background traffic, the ego's
+// A scenario file (YAML, see docs/scenarios.md): which net, which background traffic, the ego's
 // route, vehicle and actuator, and the simulation settings. Load() validates everything it can before
 // SUMO starts; paths inside the file are relative to the file.
 

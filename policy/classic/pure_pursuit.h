@@ -8,7 +8,7 @@
 
 namespace ft {
 
-// Defaults from `frenettrack bench track --tune` (see README); the textbook start was 0.8 s, 1 m, 1.
+// Defaults from `frenettrack bench track --tune` (see docs/design.md); the textbook start was 0.8 s, 1 m, 1.
 struct PurePursuitGains {
   double k_lookahead = 0.2;      ///< s
   double min_lookahead = 0.621;  ///< m

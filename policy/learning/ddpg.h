@@ -19,7 +19,7 @@
 
 namespace ft {
 
-/// Every hyper-parameter, with the defaults documented in the README. Validate() names a bad one.
+/// Every hyper-parameter, with the defaults documented in docs/training.md. Validate() names a bad one.
 struct DdpgConfig {
   std::vector<int> hidden = {64, 64};
   std::string activation = "relu";  ///< hidden layers: relu, tanh or linear

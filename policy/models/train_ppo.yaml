@@ -3,7 +3,7 @@ algorithm: ppo
 scenarios: [../../scenarios/default.yaml, ../../scenarios/hairpin.yaml, ../../scenarios/ring.yaml, ../../scenarios/highway.yaml,
             ../../scenarios/city_a.yaml, ../../scenarios/city_b.yaml]
 eval_scenarios: [../../scenarios/urban.yaml, ../../scenarios/geo_road.yaml, ../../scenarios/city_c.yaml]
-# Never trained, tuned or selected on (train refuses a net shared between the splits): the README's results.
+# Never trained, tuned or selected on (train refuses a net shared between the splits): the results in docs/benchmark.md.
 test_scenarios: [../../scenarios/mountain.yaml, ../../scenarios/overpass.yaml, ../../scenarios/corpus/acosta.yaml,
                  ../../scenarios/corpus/pasubio.yaml, ../../scenarios/corpus/joined.yaml, ../../scenarios/corpus/osm_town.yaml]
 plant: dynamic
@@ -13,5 +13,5 @@ checkpoint_every: 20000
 eval_every: 20000
 randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}
 ppo: {rollout: 2048, lr: 0.0003, gamma: 0.98}
-eval: {speeds: [10, 20], slowest_actuator: true}  # the validation that chooses best.ckpt (README, Training and results)
-# reward: the default weights; with lateral: 6 (DDPG's) PPO learnt nothing in 160,000 steps (README, What was tried)
+eval: {speeds: [10, 20], slowest_actuator: true}  # the validation that chooses best.ckpt (docs/training.md)
+# reward: the default weights; with lateral: 6 (DDPG's) PPO learnt nothing in 160,000 steps (docs/benchmark.md, What was tried)

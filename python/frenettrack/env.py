@@ -5,6 +5,11 @@ curvature feed-forward of the road ahead plus a * 0.15 rad; speed follows the sh
 frenettrack.Command (steer, accel), e.g. from controllers.make("mpc").act(env.state), drives the ego
 directly instead. The observation is the Frenet (21 values) or Cartesian (28) one of the learned
 controllers, float32, within observation_space's bounds.
+
+A SUMO failure in step() or reset() (an error of SUMO's, or its process killed or aborted) raises
+RuntimeError and loses the episode; the next reset() starts SUMO again. Over libsumo SUMO runs in this
+process, so what kills SUMO (an assertion of SUMO 1.15's) kills the process too: backend="traci", or
+VectorEnv(..., in_process=False), whose dead workers reset() starts again, survive it.
 """
 import numpy as np
 
@@ -54,6 +59,12 @@ class Env(EnvBase):
     def seed(self):
         """The seed of the current episode."""
         return self._core.seed
+
+    @property
+    def sumo_restarts(self):
+        """How often reset() has started SUMO again after a SUMO failure (its process killed or aborted,
+        or an error of SUMO's) raised RuntimeError in step() or reset()."""
+        return self._core.sumo_restarts
 
     def metrics(self):
         """The episode's metrics so far (as `run --json`)."""

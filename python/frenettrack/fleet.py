@@ -1,6 +1,6 @@
-"""frenettrack.FleetEnv: several egos in one SUMO (libsumo, in this process), stepped together, as
-`frenettrack train` explores with `egos: N`. One SUMO step serves every ego, so n egos cost far less
-than n environments.
+"""frenettrack.FleetEnv: several egos in one SUMO (libsumo, in this process, or with backend="traci" a
+SUMO process of its own), stepped together, as `frenettrack train` explores with `egos: N`. One SUMO
+step serves every ego, so n egos cost far less than n environments.
 
 Not Gymnasium's vector API, because an ego whose episode ended does not come back at once: it waits
 until SUMO has room to re-insert it on a new route while the others drive on. Arrays have one row per
@@ -13,6 +13,8 @@ ego and `infos` say which rows are real:
   episodes that ended in this step. The obs row of an ego whose episode ended holds its last
   observation; rows of egos waiting to enter are zeros.
 - `expired`: the simulation has run the scenario's duration (its generated traffic ends there); reset().
+A SUMO failure in step() raises RuntimeError and loses every ego's episode; reset() starts SUMO again.
+Over libsumo, what kills SUMO (an assertion of SUMO 1.15's) kills this process: backend="traci" survives it.
 """
 import numpy as np
 
@@ -22,8 +24,9 @@ from .spaces import Box
 
 class FleetEnv:
     def __init__(self, scenario, num_egos, *, seed=None, observation="frenet", plant=None, speed=None, lag=None,
-                 delay=None):
-        self._core = _core.CoreFleetEnv(str(scenario), int(num_egos), seed, observation, plant, speed, lag, delay)
+                 delay=None, backend="libsumo"):
+        self._core = _core.CoreFleetEnv(str(scenario), int(num_egos), seed, observation, plant, speed, lag, delay,
+                                        backend)
         self.num_egos = self._core.num_egos
         self.single_observation_space = Box(self._core.low(), self._core.high(), dtype=np.float32)
         self.single_action_space = Box(-1.0, 1.0, shape=(1,), dtype=np.float32)

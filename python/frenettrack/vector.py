@@ -238,8 +238,12 @@ class VectorEnv:
             raise ValueError("render_mode: a VectorEnv is headless (render one Env instead)")
         self.num_envs = n
         self.closed = False
-        ctx = multiprocessing.get_context("spawn")  # a fresh interpreter: no SUMO state inherited
+        self._ctx = multiprocessing.get_context("spawn")  # a fresh interpreter: no SUMO state inherited
+        self._scenarios, self._env_kwargs = scenarios, env_kwargs
         self._pipes, self._procs = [], []
+        self._dead = set()  # workers that died (SUMO aborted in them): reset() starts them again
+        self._failed = False  # a step or reset lost its replies: the next call must be reset()
+        self.worker_restarts = 0
         local = None
         libsumo_taken = env_kwargs.get("backend", "libsumo") == "libsumo" and _core.libsumo_in_use()
         if in_process and not libsumo_taken:
@@ -250,31 +254,26 @@ class VectorEnv:
         else:
             shared = transport == "shared"
         self.transport = "shared" if shared else "pipe"
-        channels = []
+        unlinks = []
         try:
+            channels = []
             for i in range(workers):
-                parent, child = ctx.Pipe()
-                path = None
-                if shared:
-                    path = os.path.join("/dev/shm" if os.path.isdir("/dev/shm") else tempfile.gettempdir(),
-                                        f"frenettrack-{os.getpid()}-{id(self)}-{i}")
-                    channels.append(_Channel(path, parent, _SPIN_S, create=True))
-                proc = ctx.Process(target=_worker, args=(child, scenarios[i % len(scenarios)], env_kwargs, path, _SPIN_S),
-                                   daemon=True)
-                proc.start()
-                child.close()
-                self._pipes.append(parent)
+                pipe, channel, proc, unlink = self._start(i)
+                unlinks.append(unlink)
+                self._pipes.append(pipe)
                 self._procs.append(proc)
+                channels.append(channel)
             if local is not None:
                 self._pipes.append(local)  # last: the workers get their requests before it works on its own
-            ready = self._gather()
+            ready = self._gather()  # each worker says it is ready on its pipe; the channel carries the rest
+            for i, channel in enumerate(channels):
+                self._pipes[i] = channel or self._pipes[i]
         except BaseException:
             self.close()
             raise
         finally:
-            for c in channels:  # opened by every worker that got going: the name can go
-                os.unlink(c.path)
-        self._pipes[:len(channels)] = channels
+            for unlink in unlinks:  # opened by every worker that got going: the name can go
+                unlink()
         low, high, _ = ready[0]
         self.worker_pids = [r[2] for r in ready]
         self.single_observation_space = Box(low, high, dtype=np.float32)
@@ -283,13 +282,75 @@ class VectorEnv:
         self.action_space = Box(-1.0, 1.0, shape=(n, 1), dtype=np.float32)
         self._autoreset = np.zeros(n, dtype=bool)
 
-    def _gather(self):
-        replies = [p.recv() for p in self._pipes]
+    def _start(self, i):
+        """Worker i's process -> (its pipe, its shared channel or None, the process, a call that unlinks the
+        channel's name once the worker has opened it)."""
+        parent, child = self._ctx.Pipe()
+        path = channel = None
+        if self.transport == "shared":
+            path = os.path.join("/dev/shm" if os.path.isdir("/dev/shm") else tempfile.gettempdir(),
+                                f"frenettrack-{os.getpid()}-{id(self)}-{i}-{self.worker_restarts}")
+            channel = _Channel(path, parent, _SPIN_S, create=True)
+        proc = self._ctx.Process(target=_worker, daemon=True,
+                                 args=(child, self._scenarios[i % len(self._scenarios)], self._env_kwargs, path, _SPIN_S))
+        try:
+            proc.start()
+        except BaseException:
+            if path:
+                os.unlink(path)
+            raise
+        child.close()
+        return parent, channel, proc, (lambda: os.unlink(path)) if path else (lambda: None)
+
+    def _gather(self, indices=None):
+        """The replies of the environments in `indices` (default all), every one read even when one failed,
+        so the others stay in step with their requests."""
+        indices = range(len(self._pipes)) if indices is None else indices
+        replies, dead = [], []
+        for i in indices:
+            try:
+                replies.append(self._pipes[i].recv())
+            except (EOFError, OSError, RuntimeError):
+                dead.append(i)
+                replies.append(None)
+        if dead:
+            self._dead.update(dead)
+            self._failed = True
+            for i in dead:
+                self._procs[i].join(5)
+            what = ", ".join(f"worker {i} (exit code {self._procs[i].exitcode})" for i in dead)
+            raise RuntimeError(f"VectorEnv: {what} ended unexpectedly (SUMO aborted or was killed); this call's "
+                               "results are lost: reset() starts it again")
         for status, payload in replies:
             if status == "error":
                 kind, message = payload
+                if kind == "RuntimeError":  # SUMO failed in that environment: the step is not whole
+                    self._failed = True
                 raise _ERRORS.get(kind, RuntimeError)(message)
         return [payload for _, payload in replies]
+
+    def _restart_dead(self):
+        starting, unlinks = [], []
+        try:
+            for i in sorted(self._dead):
+                try:
+                    self._pipes[i].close()
+                except (OSError, RuntimeError):
+                    pass
+                pipe, channel, proc, unlink = self._start(i)
+                starting.append((i, channel))
+                unlinks.append(unlink)
+                self._pipes[i], self._procs[i] = pipe, proc
+            restarted = sorted(self._dead)
+            self._dead.clear()
+            for i, r in zip(restarted, self._gather(restarted)):
+                self.worker_pids[i] = r[2]
+            for i, channel in starting:
+                self._pipes[i] = channel or self._pipes[i]
+            self.worker_restarts += len(restarted)
+        finally:
+            for unlink in unlinks:
+                unlink()
 
     def reset(self, *, seed=None, options=None):
         if options:
@@ -302,6 +363,9 @@ class VectorEnv:
             seeds = list(seed)
             if len(seeds) != self.num_envs:
                 raise ValueError(f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
+        if self._dead:
+            self._restart_dead()
+        self._failed = False
         for p, s in zip(self._pipes, seeds):
             p.send(("reset", s))
         replies = self._gather()
@@ -309,6 +373,8 @@ class VectorEnv:
         return np.stack([r[0] for r in replies]), _merge_infos([r[1] for r in replies])
 
     def step(self, actions):
+        if self._failed:
+            raise RuntimeError("VectorEnv: an earlier call failed and its results are lost: call reset()")
         if isinstance(actions, (list, tuple)) and len(actions) == self.num_envs:
             per_env = list(actions)  # may hold Commands
         else:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's benchmark: every controller on every test net in five conditions, 10 seeds, 10 and 20 m/s,
+# The benchmark (docs/benchmark.md): every controller on every test net in five conditions, 10 seeds, 10 and 20 m/s,
 # one `frenettrack eval` per net and condition, two at a time; then the tables (results_tables.py, which
 # also holds the list of nets, conditions and controllers: `--plan`).
 # Usage: scripts/bench/benchmark.sh OUT_DIR [FRENETTRACK]      (from the repository's root)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The README's benchmark tables from the CSVs scripts/bench/benchmark.sh writes, and the counts the
-README's paragraph on the goals quotes (failures per controller and condition, who is lower where).
+"""The benchmark tables (docs/benchmark.md) from the CSVs scripts/bench/benchmark.sh writes, and the counts the
+paragraph on the goals quotes (failures per controller and condition, who is lower where).
 The nets, conditions and controllers are defined here only: `--plan` prints them for benchmark.sh.
 Usage: python3 scripts/bench/results_tables.py OUT_DIR | --plan"""
 import csv

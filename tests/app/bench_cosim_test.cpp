@@ -118,5 +118,47 @@ TEST(BenchTrain, OneTrainingPerEgoCountOnTheSameTask) {
   EXPECT_NE(bad.err.find("--traffic is not an option of bench train"), std::string::npos) << bad.err;
 }
 
+// bench train --sb3: Stable-Baselines3's DDPG on the same task beside ours, each seed's own figures kept
+// and the row the means of them; our rows get vs_sb3. Needs the test set-up's .venv (it has SB3).
+TEST(BenchTrain, Sb3OnTheSameTaskWithEachSeed) {
+  if (!std::filesystem::exists(SourceDir() / ".venv" / "bin" / "python")) GTEST_SKIP() << "no .venv (bash scripts/setup.sh test)";
+  TempDir dir;
+  const auto json = dir.path() / "train.json";
+  const CommandResult r = RunFrenettrack("bench train " + (SourceDir() / "scenarios/default.yaml").string() +
+                                         " --steps 2500 --egos 1 --speed 12 --seeds 2 --sb3 --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = ReadJson(json);
+  EXPECT_EQ(j["seeds"].get<int>(), 2);
+  const nlohmann::json& rows = j["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["learner"], "frenettrack");
+  EXPECT_EQ(rows[1]["learner"], "stable-baselines3");
+  for (const auto& row : rows) {
+    ASSERT_EQ(row["seeds"].size(), 2u) << row.dump();
+    double rmse = 0.0, rate = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const auto& run = row["seeds"][k];
+      EXPECT_EQ(run["seed"].get<int>(), k + 1);
+      EXPECT_GE(run["steps"].get<long>(), 2500);
+      EXPECT_GT(run["steps_per_s"].get<double>(), 0.0);
+      EXPECT_GT(run["lateral_rmse_m"].get<double>(), 0.0);
+      EXPECT_LE(run["lateral_rmse_m"].get<double>(), 1.0);  // a failed run counts 1 m on both sides
+      rmse += run["lateral_rmse_m"].get<double>() / 2;
+      rate += run["steps_per_s"].get<double>() / 2;
+    }
+    EXPECT_NEAR(row["lateral_rmse_m"].get<double>(), rmse, 1e-12);
+    EXPECT_NEAR(row["steps_per_s"].get<double>(), rate, 1e-9);
+  }
+  EXPECT_NEAR(rows[0]["vs_sb3"].get<double>(), rows[0]["steps_per_s"].get<double>() / rows[1]["steps_per_s"].get<double>(), 1e-9);
+  EXPECT_NE(r.out.find("| stable-baselines3 (Python, frenettrack.Env) | 1 | in turn |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the steps/s of Stable-Baselines3"), std::string::npos) << r.out;
+  const CommandResult lone = RunFrenettrack("bench train --python /usr/bin/python3");
+  EXPECT_EQ(lone.exit_code, 2);
+  EXPECT_NE(lone.err.find("--python names the interpreter of --sb3"), std::string::npos) << lone.err;
+  const CommandResult missing = RunFrenettrack("bench train --sb3 --python " + (dir.path() / "none").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no Python with stable-baselines3 at"), std::string::npos) << missing.err;
+}
+
 }  // namespace
 }  // namespace ft::test

@@ -107,7 +107,7 @@ TEST(RunOutput, ATd3PolicyIsRefusedAsDdpg) {
   EXPECT_NE(r.err.find("a td3 policy, expected a ddpg one"), std::string::npos) << r.err;
 }
 
-// SUMO 1.15 aborts on one of its own assertions on the DRT net of sumo-tools (the README's Real road
+// SUMO 1.15 aborts on one of its own assertions on the DRT net of sumo-tools (docs/real-networks.md, Real road
 // networks): `run` then fails with an error naming it, exit 3, and leaves no recording, metrics or
 // temporary file (its TMPDIR is the test's, to count them). Later SUMO releases have no assertions: there
 // the session aborts the same way at a given step (FRENETTRACK_TEST_SUMO_ABORT).

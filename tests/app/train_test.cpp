@@ -175,7 +175,7 @@ class TrainMpi : public ::testing::Test {
 
 // Two ranks under mpirun: rank 1 explores with its own libsumo, rank 0 learns from both.
 CommandResult Mpirun(int ranks, const std::string& args) {
-  // Shared memory between the ranks: they open no TCP ports (see the README's network exposure).
+  // Shared memory between the ranks: they open no TCP ports (see docs/reliability.md, network exposure).
   // Open MPI keeps its runtime's memory until exit, in components LeakSanitizer cannot name (a
   // sanitized build would report it as ours): leak checks are off for these runs only.
   return RunCommand("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" " + std::string(FT_MPIEXEC) + " --allow-run-as-root --oversubscribe --mca btl self,vader -np " +

@@ -47,3 +47,21 @@ def write_scenario(tmp_path, name="s.yaml", **changes):
     path = tmp_path / name
     path.write_text("\n".join(lines) + "\n")
     return str(path)
+
+
+def sumo_children():
+    """SUMO processes whose parent is this process."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            with open(f"/proc/{pid}/comm") as f:
+                comm = f.read().strip()
+        except OSError:
+            continue
+        if int(fields[1]) == os.getpid() and comm.startswith("sumo"):
+            found.append(int(pid))
+    return found

@@ -2,6 +2,7 @@
 import gc
 import math
 import os
+import signal
 import threading
 import time
 
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 import frenettrack
-from conftest import DEFAULT, ROOT, run_cli, write_scenario
+from conftest import DEFAULT, ROOT, run_cli, sumo_children, write_scenario
 
 INFO_KEYS = {"t", "s", "l", "heading_error", "v", "collisions", "leader_gap", "off_lane"}
 
@@ -135,24 +136,6 @@ def test_close_frees_the_simulation():
     third.close()
 
 
-def sumo_children():
-    """SUMO processes whose parent is this process."""
-    found = []
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit():
-            continue
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-            with open(f"/proc/{pid}/comm") as f:
-                comm = f.read().strip()
-        except OSError:
-            continue
-        if int(fields[1]) == os.getpid() and comm.startswith("sumo"):
-            found.append(int(pid))
-    return found
-
-
 def test_traci_backend_leaves_no_process(make_env):
     env = make_env(backend="traci")
     obs, _ = env.reset(seed=2)
@@ -164,6 +147,33 @@ def test_traci_backend_leaves_no_process(make_env):
     while sumo_children() and time.time() < deadline:
         time.sleep(0.05)
     assert sumo_children() == []
+
+
+def test_a_dead_sumo_raises_and_reset_starts_it_again(make_env):
+    """SUMO aborting under TraCI (as its assertions do) costs the episode, not the Env: step() raises
+    RuntimeError, and reset() starts a new SUMO that drives the same seed as a fresh Env does."""
+    fresh = make_env(backend="traci")
+    first, _ = fresh.reset(seed=7)
+    fresh.close()
+    env = make_env(backend="traci")
+    env.reset(seed=3)
+    for _ in range(10):
+        env.step(np.zeros(1, dtype=np.float32))
+    (pid,) = sumo_children()
+    os.kill(pid, signal.SIGABRT)
+    with pytest.raises(RuntimeError, match=r"killed by signal 6.*reset\(\) starts SUMO again"):
+        for _ in range(5):
+            env.step(np.zeros(1, dtype=np.float32))
+    with pytest.raises(RuntimeError, match="call reset"):
+        env.step(np.zeros(1, dtype=np.float32))
+    assert env.sumo_restarts == 0
+    obs, _ = env.reset(seed=7)
+    assert env.sumo_restarts == 1
+    assert np.array_equal(obs, first)
+    assert sumo_children() != [pid]
+    for _ in range(10):
+        obs, reward, terminated, truncated, _ = env.step(np.zeros(1, dtype=np.float32))
+    assert math.isfinite(reward) and not terminated
 
 
 def test_gil_is_released_while_sumo_steps(make_env):

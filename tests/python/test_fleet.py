@@ -1,9 +1,13 @@
 """frenettrack.FleetEnv: several egos in one SUMO, masks for who acted and who acts next, re-insertion."""
+import os
+import signal
+import time
+
 import numpy as np
 import pytest
 
 import frenettrack
-from conftest import DEFAULT
+from conftest import DEFAULT, sumo_children
 
 ACOSTA = "/usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml"
 
@@ -61,3 +65,28 @@ def test_bad_arguments_and_libsumo_held(make_env):
     make_env()
     with pytest.raises(RuntimeError, match="one simulation per process"):
         frenettrack.FleetEnv(DEFAULT, 2)
+
+
+def test_over_traci_a_dead_sumo_raises_and_reset_starts_it_again(tmp_path):
+    scenario = short_routes(tmp_path)
+    with frenettrack.FleetEnv(scenario, 3, speed=9.0, backend="traci") as env:
+        first, _ = env.reset(seed=5)
+        for _ in range(20):
+            env.step(np.zeros(3))
+        (pid,) = sumo_children()
+        os.kill(pid, signal.SIGABRT)
+        with pytest.raises(RuntimeError, match=r"reset\(\) starts SUMO again"):
+            for _ in range(5):
+                env.step(np.zeros(3))
+        with pytest.raises(RuntimeError, match="call reset"):
+            env.step(np.zeros(3))
+        obs, _ = env.reset(seed=5)
+        assert np.array_equal(obs, first)
+        assert sumo_children() != [pid]
+        for _ in range(20):
+            obs, rewards, *_ = env.step(np.zeros(3))
+        assert np.isfinite(rewards).all()
+    deadline = time.time() + 10
+    while sumo_children() and time.time() < deadline:
+        time.sleep(0.05)
+    assert sumo_children() == []

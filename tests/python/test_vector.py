@@ -1,5 +1,6 @@
 """frenettrack.VectorEnv: worker processes, batched arrays, next-step autoreset."""
 import os
+import signal
 
 import numpy as np
 import pytest
@@ -49,6 +50,35 @@ def test_a_dead_worker_is_reported_not_waited_for(transport):
     finally:
         venv.close()
     assert all(not p.is_alive() for p in venv._procs)
+
+
+@pytest.mark.parametrize("transport", ["shared", "pipe"])
+def test_a_worker_whose_sumo_aborted_is_started_again_by_reset(transport):
+    """A SIGABRT in a worker (as a SUMO assertion under libsumo) raises RuntimeError naming it; the other
+    worker's reply is read, so after reset() both step on as a new VectorEnv with the same seeds would."""
+    venv = frenettrack.VectorEnv(DEFAULT, 2, in_process=False, transport=transport)
+    try:
+        first, _ = venv.reset(seed=11)
+        for _ in range(5):
+            venv.step(np.zeros((2, 1), dtype=np.float32))
+        old = list(venv.worker_pids)
+        os.kill(old[0], signal.SIGABRT)
+        with pytest.raises(RuntimeError, match=r"worker 0 \(exit code -6\) ended unexpectedly.*reset\(\) starts"):
+            for _ in range(5):
+                venv.step(np.zeros((2, 1), dtype=np.float32))
+        with pytest.raises(RuntimeError, match="call reset"):
+            venv.step(np.zeros((2, 1), dtype=np.float32))
+        obs, _ = venv.reset(seed=11)
+        assert venv.worker_restarts == 1
+        assert venv.worker_pids[0] != old[0] and venv.worker_pids[1] == old[1]
+        assert np.array_equal(obs, first)
+        for _ in range(5):
+            obs, rewards, *_ = venv.step(np.zeros((2, 1), dtype=np.float32))
+        assert np.isfinite(rewards).all()
+    finally:
+        venv.close()
+    assert all(not p.is_alive() for p in venv._procs)
+    assert not [f for f in os.listdir("/dev/shm") if f.startswith(f"frenettrack-{os.getpid()}-")]
 
 
 def test_the_last_env_in_this_process_unless_libsumo_is_taken(tmp_path):
