@@ -72,6 +72,28 @@ void CheckConditions(std::optional<double> speed, std::optional<double> lag, std
   if (delay && !(std::isfinite(*delay) && *delay >= 0)) throw InputError("delay: expected s >= 0, got " + Num(*delay));
 }
 
+// A SUMO failure (an error of SUMO's, or its process gone: killed, or aborted by one of its assertions
+// over TraCI) loses what was driving; the owner's next reset() starts SUMO again instead of being lost.
+template <typename F>
+void GuardSumo(F&& work, bool* failed, const char* lost) {
+  try {
+    work();
+  } catch (const RuntimeFailure& e) {
+    *failed = true;
+    throw RuntimeFailure(std::string(e.what()) + " (" + lost + "; reset() starts SUMO again)");
+  }
+}
+
+// Ends a session whose SUMO failed: there is nothing left to close.
+void DropFailedSession(std::unique_ptr<Session>* session) {
+  if (!*session) return;
+  try {
+    (*session)->Close();
+  } catch (const RuntimeFailure&) {
+  }
+  session->reset();
+}
+
 py::dict MetricsDict(const Metrics& m) {
   return py::module_::import("json").attr("loads")(MetricsToJson(m).dump()).cast<py::dict>();
 }
@@ -126,17 +148,10 @@ class CoreEnv {
     if (closed_) return;
     closed_ = true;
     if (holds_libsumo_) --g_libsumo_envs;
-    std::unique_ptr<Session> session = std::move(session_);
     episode_.reset();
-    if (!session) return;
-    if (!failed_) {
-      session->Close();
-      return;
-    }
-    try {
-      session->Close();
-    } catch (const RuntimeFailure&) {  // the SUMO that failed (or died) has nothing left to close
-    }
+    if (failed_) return DropFailedSession(&session_);
+    std::unique_ptr<Session> session = std::move(session_);
+    if (session) session->Close();
   }
 
   py::tuple Reset(std::optional<long long> seed) {
@@ -227,27 +242,15 @@ class CoreEnv {
     if (closed_) throw RuntimeFailure("the Env is closed");
   }
 
-  // A SUMO failure (an error of SUMO's, or its process gone: killed, or aborted by an assertion over
-  // TraCI) ends the episode; the next reset() starts SUMO again instead of the Env being lost.
   template <typename F>
   void Guarded(F&& work) {
-    try {
-      work();
-    } catch (const RuntimeFailure& e) {
-      failed_ = true;
-      running_ = false;
-      throw RuntimeFailure(std::string(e.what()) + " (the episode is lost; reset() starts SUMO again)");
-    }
+    running_ = false;  // until the work is done: a failure ends the episode
+    GuardSumo(work, &failed_, "the episode is lost");
   }
 
   void Restart() {
-    std::unique_ptr<Session> old = std::move(session_);
     episode_.reset();
-    try {
-      old->Close();
-    } catch (const RuntimeFailure&) {  // it already failed
-    }
-    old.reset();
+    DropFailedSession(&session_);
     session_ = CreateSession(so_);
     episode_ = std::make_unique<Episode>(*session_, scenario_, eo_);
     failed_ = false;
@@ -355,13 +358,9 @@ class CoreFleetEnv {
     if (holds_libsumo_) --g_libsumo_envs;
     holds_libsumo_ = false;
     env_.reset();
+    if (failed_) return DropFailedSession(&session_);
     std::unique_ptr<Session> session = std::move(session_);
-    if (!session) return;
-    try {
-      session->Close();
-    } catch (const RuntimeFailure&) {
-      if (!failed_) throw;  // else the SUMO that failed has nothing left to close
-    }
+    if (session) session->Close();
   }
 
   py::tuple Reset(std::optional<long long> seed) {
@@ -370,12 +369,7 @@ class CoreFleetEnv {
     const std::uint64_t s = next_seed_++;
     if (failed_) {
       env_.reset();
-      std::unique_ptr<Session> old = std::move(session_);
-      try {
-        old->Close();
-      } catch (const RuntimeFailure&) {  // it already failed
-      }
-      old.reset();
+      DropFailedSession(&session_);
       Start();
       failed_ = false;
     }
@@ -440,15 +434,9 @@ class CoreFleetEnv {
     env_ = std::make_unique<SumoFleetEnvironment>(*session_, std::vector<Scenario>{scenario_}, kind_, fixed_,
                                                   RewardWeights{}, plant_, egos_);
   }
-  // As Env's: a SUMO failure ends every ego's episode, and the next reset() starts SUMO again.
   template <typename F>
   void Guarded(F&& work) {
-    try {
-      work();
-    } catch (const RuntimeFailure& e) {
-      failed_ = true;
-      throw RuntimeFailure(std::string(e.what()) + " (the episodes are lost; reset() starts SUMO again)");
-    }
+    GuardSumo(work, &failed_, "the episodes are lost");
   }
   py::array_t<bool> Mask(bool stepped) const {
     const std::vector<VecSlot>& slots = env_->slots();
