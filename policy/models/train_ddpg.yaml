@@ -8,11 +8,11 @@ test_scenarios: [../../scenarios/mountain.yaml, ../../scenarios/overpass.yaml, .
                  ../../scenarios/corpus/pasubio.yaml, ../../scenarios/corpus/joined.yaml, ../../scenarios/corpus/osm_town.yaml]
 plant: dynamic
 steps: 600000
-seed: 3  # chosen on validation by the rule in docs/benchmark.md (What was tried)
+seed: 3  # chosen on validation by the rule in docs/benchmark.md (how the bundled DDPG config was chosen)
 checkpoint_every: 20000
 eval_every: 20000
-randomize: {speed: [2, 20], lag: [0.1, 0.3], delay: [0.05, 0.2], slow_share: 0.5}  # desired speeds from 2 m/s; half the episodes at the slowest actuator (docs/benchmark.md, What was tried)
+randomize: {speed: [2, 20], lag: [0.1, 0.3], delay: [0.05, 0.2], slow_share: 0.5}  # desired speeds from 2 m/s; half the episodes at the slowest actuator (docs/benchmark.md, how the bundled DDPG config was chosen)
 ddpg: {hidden: [64, 64], batch: 128, buffer: 200000, learning_starts: 2000, gamma: 0.98, noise_sigma: 0.1, reward_scale: 0.1,
        mirror: true}  # the mirror-symmetric actor (docs/training.md)
 eval: {speeds: [10, 20], slowest_actuator: true}  # the validation that chooses best.ckpt (docs/training.md)
-reward: {lateral: 6, steer_rate: 1.0}  # 6x the default weight on |l|, 10x on the steering rate (docs/benchmark.md, What was tried)
+reward: {lateral: 6, steer_rate: 1.0}  # 6x the default weight on |l|, 10x on the steering rate (docs/benchmark.md, how the bundled DDPG config was chosen)

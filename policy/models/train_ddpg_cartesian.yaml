@@ -14,4 +14,4 @@ eval_every: 20000
 randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}
 ddpg: {hidden: [64, 64], batch: 128, buffer: 200000, learning_starts: 2000, gamma: 0.98, noise_sigma: 0.1, reward_scale: 0.1}
 eval: {speeds: [10, 20], slowest_actuator: true}  # the validation that chooses best.ckpt (docs/training.md)
-reward: {lateral: 6}  # as DDPG's (docs/benchmark.md, What was tried)
+reward: {lateral: 6}  # as DDPG's (docs/benchmark.md, how the bundled DDPG config was chosen)

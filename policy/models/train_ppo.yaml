@@ -14,4 +14,4 @@ eval_every: 20000
 randomize: {speed: [8, 20], lag: [0.1, 0.3], delay: [0.05, 0.2]}
 ppo: {rollout: 2048, lr: 0.0003, gamma: 0.98}
 eval: {speeds: [10, 20], slowest_actuator: true}  # the validation that chooses best.ckpt (docs/training.md)
-# reward: the default weights; with lateral: 6 (DDPG's) PPO learnt nothing in 160,000 steps (docs/benchmark.md, What was tried)
+# reward: the default weights; with lateral: 6 (DDPG's) PPO learnt nothing in 160,000 steps (docs/training.md)
