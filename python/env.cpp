@@ -221,25 +221,29 @@ class CoreEnv {
 
   const TrackingState& state() const { return state_; }
   py::dict EpisodeMetrics() const {
-    Open();
-    Metrics m = episode_->CurrentMetrics();
+    Metrics m = Current().CurrentMetrics();
     m.controller = "python";
     return MetricsDict(m);
   }
   py::array_t<float> Bound(bool high) const { return Float32(high ? high_ : low_); }
   std::uint64_t seed() const { return seed_; }
   int restarts() const { return restarts_; }
-  double target_speed() const { return Open(), episode_->target_speed(); }
+  double target_speed() const { return Current().target_speed(); }
   std::vector<std::pair<double, double>> ReferencePolyline() const {
-    Open();
     std::vector<std::pair<double, double>> out;
-    for (const auto& p : episode_->reference().line.sample_points()) out.emplace_back(p.x(), p.y());
+    for (const auto& p : Current().reference().line.sample_points()) out.emplace_back(p.x(), p.y());
     return out;
   }
 
  private:
   void Open() const {
     if (closed_) throw RuntimeFailure("the Env is closed");
+  }
+  // The episode, which a restart of SUMO that failed leaves unset until a reset() succeeds.
+  const Episode& Current() const {
+    Open();
+    if (!episode_) throw RuntimeFailure("SUMO failed and did not start again: call reset()");
+    return *episode_;
   }
 
   template <typename F>
@@ -354,7 +358,8 @@ class CoreFleetEnv {
     }
   }
   void Close() {
-    if (!env_) return;
+    if (closed_) return;
+    closed_ = true;
     if (holds_libsumo_) --g_libsumo_envs;
     holds_libsumo_ = false;
     env_.reset();
@@ -385,12 +390,13 @@ class CoreFleetEnv {
 
   py::tuple Step(const py::array_t<double, py::array::forcecast>& actions) {
     Open();
+    // Before env_ is read: a restart that failed leaves none.
+    if (failed_) throw RuntimeFailure("step(): SUMO failed in an earlier step: call reset()");
     const auto n = static_cast<size_t>(env_->size());
     if (actions.size() != static_cast<py::ssize_t>(n)) {
       throw InputError("actions: expected " + std::to_string(n) + " values (one per ego, shape (n,) or (n, 1)), got " +
                        std::to_string(actions.size()));
     }
-    if (failed_) throw RuntimeFailure("step(): SUMO failed in an earlier step: call reset()");
     if (env_->expired()) throw RuntimeFailure("step(): the simulation has run its scenario's duration: call reset()");
     actions_.resize(n);
     for (size_t i = 0; i < n; ++i) {
@@ -422,12 +428,16 @@ class CoreFleetEnv {
   }
 
   int size() const { return env_ ? env_->size() : 0; }
-  bool expired() const { return Open(), env_->expired(); }
+  bool expired() const {
+    Open();
+    if (!env_) throw RuntimeFailure("expired: SUMO failed and did not start again: call reset()");
+    return env_->expired();
+  }
   py::array_t<float> Bound(bool high) const { return Float32(high ? high_ : low_); }
 
  private:
   void Open() const {
-    if (!env_) throw RuntimeFailure("the FleetEnv is closed");
+    if (closed_) throw RuntimeFailure("the FleetEnv is closed");
   }
   void Start() {
     session_ = CreateSession(backend_);
@@ -466,7 +476,7 @@ class CoreFleetEnv {
   Randomisation fixed_;
   std::optional<VehicleModel::Kind> plant_;
   int egos_ = 1;
-  bool holds_libsumo_ = false, failed_ = false;
+  bool holds_libsumo_ = false, failed_ = false, closed_ = false;
   std::unique_ptr<Session> session_;
   std::unique_ptr<SumoFleetEnvironment> env_;
   std::uint64_t next_seed_ = 1;
