@@ -63,7 +63,7 @@ ft_target_defaults(ft_parallel)
 
 # The command line on top.
 configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp app/tune.cpp app/bench_train.cpp app/isolated.cpp app/sumo_aborts.cpp)
+add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp app/tune.cpp app/bench_train.cpp app/isolated.cpp app/sumo_aborts.cpp app/worker_child.cpp)
 ft_library(ft_app app)
 target_include_directories(ft_app PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)

@@ -19,6 +19,7 @@ std::uint64_t SumoAbortLedger::Admit(std::uint64_t seed) {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
     seed = 1000000000ULL + (z ^ (z >> 31)) % 1000000000ULL;
   }
+  current_ = seed;
   if (board_ != nullptr) {
     board_->seed = seed;
     board_->driving = 1;

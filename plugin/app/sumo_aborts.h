@@ -5,7 +5,9 @@
 // that seed as aborted and starts the child again from the last checkpoint; the learner then drives
 // another episode wherever it would have driven that one (SumoAbortLedger::Admit). The same seed gives
 // the same bytes (the crash repeats at the same place, and so does its replacement), and the aborted
-// seeds are kept in state.json, so a --resume skips them as the uninterrupted run did.
+// seeds are kept in state.json, so a --resume skips them as the uninterrupted run did. Under mpirun each
+// rank's SUMO is a TraCI server of its own instead: a rank whose SUMO died starts another and collects its
+// round's share again, the episode SUMO died in replaced the same way (plugin/app/train.cpp).
 
 #include <cstdint>
 #include <set>
@@ -26,10 +28,13 @@ class SumoAbortLedger {
   std::uint64_t Admit(std::uint64_t seed);
   void set_board(AbortBoard* board) { board_ = board; }
   const std::set<std::uint64_t>& aborted() const { return aborted_; }
+  /// The seed last admitted: the episode being driven (0 before the first).
+  std::uint64_t current() const { return current_; }
   void Add(std::uint64_t seed) { aborted_.insert(seed); }
 
  private:
   AbortBoard* board_ = nullptr;
+  std::uint64_t current_ = 0;
   std::set<std::uint64_t> aborted_;
 };
 

@@ -8,7 +8,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <functional>
+#include <optional>
 #include <fstream>
 #include <map>
 #include <set>
@@ -21,6 +24,7 @@
 #include "plugin/app/commands.h"
 #include "plugin/app/isolated.h"
 #include "plugin/app/sumo_aborts.h"
+#include "plugin/app/worker_child.h"
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/yaml_reader.h"
@@ -261,6 +265,7 @@ struct SavedState {
   double best_rmse = INFINITY;
   std::string plant, selection;
   std::set<std::uint64_t> sumo_aborts;  ///< seeds of the episodes SUMO died in
+  long long rank_aborts = 0;             ///< under mpirun, the SUMO aborts of the ranks > 0
 };
 
 // state.json's `sumo_aborts`: the seeds of the episodes SUMO died in.
@@ -288,6 +293,8 @@ SavedState ReadState(const std::filesystem::path& state) {
     const auto e = j.find("selection");
     if (e != j.end() && e->is_string()) out.selection = e->get<std::string>();
     out.sumo_aborts = AbortedSeeds(j);
+    const auto r = j.find("rank_sumo_aborts");
+    if (r != j.end() && r->is_number_integer()) out.rank_aborts = r->get<long long>();
     return out;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(state.string() + ": not a training state file (" + e.what() + ")");
@@ -363,22 +370,66 @@ DdpgConfig ActingConfig(DdpgConfig c) {
   return c;
 }
 
+// More SUMO aborts than this in one training mean something other than SUMO's bad luck on a few episodes.
+constexpr int kMaxAborts = 100;
+
+// Where SUMO is a TraCI server (rank 0 under mpirun, or `--backend traci`), SUMO dying (an assertion, a
+// crash) fails a call instead of ending the process. When `failure` is that: records the episode SUMO died in (the ledger
+// replaces it from now on), says so, leaves `session` ready to start a new SUMO and returns true.
+bool AbsorbSumoAbort(Session& session, const MpiWorld& world, const RuntimeFailure& failure, long long* aborts) {
+  if (!RecoverFromDeadSumo(session)) return false;
+  const std::uint64_t seed = g_aborts.current();
+  if (g_aborts.aborted().size() + 1 >= kMaxAborts) {
+    throw RuntimeFailure(std::string(failure.what()) + "; stopped after " + std::to_string(kMaxAborts) + " SUMO aborts");
+  }
+  g_aborts.Add(seed);
+  ++*aborts;
+  std::fprintf(stderr, "\ntrain      SUMO abort on rank %d in the episode seeded %llu: counted as failed; SUMO started again (%s)\n",
+               world.rank(), static_cast<unsigned long long>(seed), failure.what());
+  return true;
+}
+
+// `work()` again until no SUMO dies in it, `retry()` before each new try: the same inputs and the same
+// replaced episodes give the same result, so the training stays deterministic.
+template <class Work, class Retry>
+auto SurvivingSumo(Session& session, const MpiWorld& world, long long* aborts, Work work, Retry retry) {
+  for (;;) {
+    try {
+      return work();
+    } catch (const RuntimeFailure& e) {
+      if (!AbsorbSumoAbort(session, world, e, aborts)) throw;
+      retry();
+    }
+  }
+}
+
 // A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done, cut} (0 steps = stop) and the
-// behaviour state; `share(seed, steps, cursor)` explores this rank's part (`part(round steps)`) from the
-// episode in progress (cut first when rank 0 cut its own) and returns it packed for rank 0.
-template <class Cursor, class Agent, class Part, class Share>
-void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, Agent& agent, Part part, Share share) {
+// behaviour state; `collect(seed, round steps, cut, behaviour, &aborts)` explores this rank's part from the
+// episode in progress (a fresh one when cut) and returns it packed for rank 0, which gets the SUMO aborts
+// the rank survived appended last.
+using RoundCollect = std::function<std::vector<double>(std::uint64_t seed, long long total, bool cut,
+                                                       const std::vector<double>& behaviour, long long* aborts)>;
+void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, const RoundCollect& collect) {
   std::vector<long long> control;
   std::vector<double> behaviour;
-  Cursor cursor;
   for (;;) {
     world.Broadcast(&control);
     if (control.at(0) == 0) break;
-    if (control.at(2) != 0) cursor.Cut();
     world.Broadcast(&behaviour);
-    agent.SetBehaviourState(Eigen::Map<const Eigen::VectorXd>(behaviour.data(), static_cast<Eigen::Index>(behaviour.size())));
-    world.Send(share(RankSeed(base_seed, world.rank(), control[1]), part(control[0]), &cursor), 0);
+    long long aborts = 0;
+    std::vector<double> reply =
+        collect(RankSeed(base_seed, world.rank(), control[1]), control[0], control.at(2) != 0, behaviour, &aborts);
+    reply.push_back(static_cast<double>(aborts));
+    world.Send(reply, 0);
   }
+}
+
+// Rank 0's side of the above: takes the abort count off a rank's reply.
+long long TakeAborts(std::vector<double>* reply, int rank) {
+  if (reply->empty()) throw RuntimeFailure("rank " + std::to_string(rank) + " sent no round");
+  const auto aborts = static_cast<long long>(reply->back());
+  reply->pop_back();
+  return aborts;
 }
 
 // A rank's packed transitions with, last, its episodes ended and the last one's return (for the log).
@@ -404,49 +455,142 @@ void StartRound(const MpiWorld& world, long long steps, long long steps_done, bo
   world.Broadcast(&state);
 }
 
+// The backend rank 0 (or the only process) drives its SUMO with: under mpirun always TraCI, so that rank 0,
+// which holds the training, survives its SUMO dying (it drives only the validation, and PPO's share).
+Backend LearnerBackend(const TrainOptions& o, const MpiWorld& world) {
+  if (world.parallel()) return Backend::kTraci;
+  return o.backend.empty() ? Backend::kLibsumo : ParseBackend(o.backend);
+}
+
+// A rank > 0's collection: its SUMO, environment and acting agent, and the episode in progress from one
+// round to the next. Built where that SUMO runs: in the rank (TraCI) or in the rank's worker child.
+class RankCollector {
+ public:
+  RankCollector(const TrainConfig& cfg, Backend backend, int rank, int ranks)
+      : rank_(rank), ranks_(ranks), session_(CreateSession(backend)) {
+    const ObservationKind kind = ObservationFor(cfg.algorithm);
+    // The one-ego environment only where it drives (with several egos the fleet does: no net loaded twice).
+    if (IsPpo(cfg.algorithm) || cfg.egos == 1) {
+      env_ = std::make_unique<SumoEnvironment>(*session_, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant);
+      env_->set_seed_filter(AdmitSeed);
+    }
+    if (IsPpo(cfg.algorithm)) {
+      ppo_ = std::make_unique<Ppo>(ObservationSize(kind), 1, cfg.ppo);
+      return;
+    }
+    ddpg_ = std::make_unique<Ddpg>(ObservationSize(kind), 1, ActingConfig(cfg.ddpg));
+    if (cfg.egos > 1) {
+      fleet_ = std::make_unique<SumoFleetEnvironment>(*session_, cfg.scenarios, kind, cfg.randomisation, cfg.reward,
+                                                      cfg.plant, cfg.egos);
+      fleet_->set_seed_filter(AdmitSeed);
+    }
+  }
+  ~RankCollector() {
+    try {
+      session_->Close();
+    } catch (const RuntimeFailure&) {  // a SUMO that died has nothing to close
+    }
+  }
+
+  /// This rank's part of a round of `total` steps (one PPO iteration's share, or the off-policy collectors'
+  /// share), acting with `behaviour` from the episode in progress (a fresh one when `cut`).
+  std::vector<double> Collect(std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour) {
+    const Eigen::Map<const Eigen::VectorXd> b(behaviour.data(), static_cast<Eigen::Index>(behaviour.size()));
+    if (cut) {
+      cursor_.Cut();
+      vec_cursor_.Cut();
+    }
+    if (ppo_) {
+      // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
+      ppo_->SetBehaviourState(b);
+      ppo_->Reseed(seed ^ kNoiseSeedMix);
+      std::uint64_t episodes = 0;
+      return PackRollout(ppo_->Collect(*env_, seed, static_cast<int>(total / ranks_), &episodes, &cursor_));
+    }
+    ddpg_->SetBehaviourState(b);
+    ddpg_->ReseedNoise(seed ^ kNoiseSeedMix);
+    const long long steps = CollectorShare(total, rank_, ranks_);
+    std::vector<double> packed;
+    const LoopStats stats = fleet_ ? CollectOffPolicyVec(*ddpg_, *fleet_, steps, seed, &packed, &vec_cursor_)
+                                   : CollectOffPolicy(*ddpg_, *env_, steps, seed, &packed, &cursor_);
+    return WithReturn(stats, std::move(packed));
+  }
+  Session& session() { return *session_; }
+
+ private:
+  const int rank_, ranks_;
+  std::unique_ptr<Session> session_;
+  std::unique_ptr<SumoEnvironment> env_;
+  std::unique_ptr<SumoFleetEnvironment> fleet_;
+  std::unique_ptr<Ppo> ppo_;
+  std::unique_ptr<Ddpg> ddpg_;
+  EpisodeCursor cursor_;
+  VecCursor vec_cursor_;
+};
+
+// A round's request to a rank's worker child, and its reply: doubles as bytes (both ends are this binary).
+std::string Bytes(const std::vector<double>& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+std::vector<double> Doubles(const std::string& bytes) {
+  std::vector<double> v(bytes.size() / sizeof(double));
+  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+  return v;
+}
+
+// A rank > 0 over libsumo: its SUMO runs in a worker child of the rank, which SUMO dying ends instead of
+// the rank; the rank records the episode it died in (posted on a shared page, as in SuperviseLearner),
+// starts a new child, which replaces that episode, and asks for the round's share again.
+void ServeRoundsInWorker(const MpiWorld& world, const TrainConfig& cfg) {
+  AbortBoard* board = NewSharedAbortBoard();
+  WorkerChild worker([&] {
+    g_aborts.set_board(board);
+    auto collector = std::make_shared<RankCollector>(cfg, Backend::kLibsumo, world.rank(), world.size());
+    return [collector](const std::string& request) {
+      const std::vector<double> r = Doubles(request);  // seed, total, cut, behaviour...
+      return Bytes(collector->Collect(static_cast<std::uint64_t>(r.at(0)), static_cast<long long>(r.at(1)), r.at(2) != 0,
+                                      std::vector<double>(r.begin() + 3, r.end())));
+    };
+  });
+  ServeRounds(world, cfg.seed, [&](std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour,
+                                   long long* aborts) {
+    for (bool fresh = cut;; fresh = true) {
+      std::vector<double> request{static_cast<double>(seed), static_cast<double>(total), fresh ? 1.0 : 0.0};
+      request.insert(request.end(), behaviour.begin(), behaviour.end());
+      if (const std::optional<std::string> reply = worker.Call(Bytes(request))) return Doubles(*reply);
+      const IsolatedOutcome& how = worker.ended();
+      const std::string rank = "rank " + std::to_string(world.rank());
+      if (!how.crashed()) throw RuntimeFailure(rank + ": its SUMO process ended (" + how.Describe() + ")");
+      if (board->driving == 0) throw RuntimeFailure(rank + ": its SUMO process crashed (" + how.Describe() + ") before it drove an episode");
+      const std::uint64_t died_in = board->seed;
+      if (g_aborts.aborted().count(died_in) > 0 || g_aborts.aborted().size() + 1 >= kMaxAborts) {
+        throw RuntimeFailure(rank + ": its SUMO process crashed (" + how.Describe() + ") again in the episode seeded " +
+                             std::to_string(died_in) + " after " + std::to_string(g_aborts.aborted().size()) + " SUMO aborts");
+      }
+      g_aborts.Add(died_in);  // the next child, forked from here, replaces it
+      board->driving = 0;     // until that child admits its first episode
+      ++*aborts;
+      std::fprintf(stderr, "\ntrain      SUMO abort on %s in the episode seeded %llu: counted as failed; SUMO started again (%s)\n",
+                   rank.c_str(), static_cast<unsigned long long>(died_in), how.Describe().c_str());
+    }
+  });
+}
+
 // A rank > 0: acts with the broadcast policy and sends what it drove until rank 0 says stop.
-void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
+void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg, const TrainOptions& o) {
   // mpirun passes SIGINT/SIGTERM to every rank; the learner decides when to stop and says so.
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  auto session = CreateSession(Backend::kLibsumo);
-  const ObservationKind kind = ObservationFor(cfg.algorithm);
-  // The one-ego environment only where it drives (with several egos the fleet does: no net loaded twice).
-  const auto one_ego = [&] {
-    return std::make_unique<SumoEnvironment>(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant);
-  };
-  if (IsPpo(cfg.algorithm)) {
-    // On-policy: each round is one PPO iteration, collected with the policy the learner just broadcast.
-    const auto env = one_ego();
-    Ppo agent(ObservationSize(kind), 1, cfg.ppo);
-    const auto part = [&](long long total) { return total / world.size(); };
-    ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
-      agent.Reseed(seed ^ kNoiseSeedMix);
-      std::uint64_t episodes = 0;
-      return PackRollout(agent.Collect(*env, seed, static_cast<int>(steps), &episodes, cursor));
-    });
-  } else {
-    Ddpg agent(ObservationSize(kind), 1, ActingConfig(cfg.ddpg));
-    const auto part = [&](long long total) { return CollectorShare(total, world.rank(), world.size()); };
-    if (cfg.egos > 1) {
-      SumoFleetEnvironment fleet(*session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant, cfg.egos);
-      ServeRounds<VecCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, VecCursor* cursor) {
-        agent.ReseedNoise(seed ^ kNoiseSeedMix);
-        std::vector<double> packed;
-        const LoopStats stats = CollectOffPolicyVec(agent, fleet, steps, seed, &packed, cursor);
-        return WithReturn(stats, std::move(packed));
-      });
-    } else {
-      const auto env = one_ego();
-      ServeRounds<EpisodeCursor>(world, cfg.seed, agent, part, [&](std::uint64_t seed, long long steps, EpisodeCursor* cursor) {
-        agent.ReseedNoise(seed ^ kNoiseSeedMix);
-        std::vector<double> packed;
-        const LoopStats stats = CollectOffPolicy(agent, *env, steps, seed, &packed, cursor);
-        return WithReturn(stats, std::move(packed));
-      });
-    }
-  }
-  session->Close();
+  if (o.backend.empty() || ParseBackend(o.backend) == Backend::kLibsumo) return ServeRoundsInWorker(world, cfg);
+  // Over TraCI SUMO is a process already: its death is a failed call, survived in the rank.
+  RankCollector collector(cfg, Backend::kTraci, world.rank(), world.size());
+  ServeRounds(world, cfg.seed, [&](std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour,
+                                   long long* aborts) {
+    bool fresh = cut;
+    return SurvivingSumo(
+        collector.session(), world, aborts, [&] { return collector.Collect(seed, total, fresh, behaviour); },
+        [&] { fresh = true; });
+  });
 }
 
 // Rank 0 (or the only process): the agent, its environment and its output folder (checkpoint, best policy,
@@ -454,7 +598,7 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg) {
 class Learner {
  public:
   Learner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world)
-      : cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(Backend::kLibsumo)),
+      : cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(LearnerBackend(o, world))),
         kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward, cfg.plant) {
     if (IsPpo(cfg.algorithm)) {
       ppo_ = std::make_unique<Ppo>(env_.obs_dim(), 1, cfg.ppo);
@@ -490,6 +634,7 @@ class Learner {
     // resumed run will write again, and a killed write may have left a temporary file.
     for (const auto& f : {Ckpt(), Best(), State(), Log()}) RemoveAtomicLeftovers(f);
     for (const std::uint64_t seed : saved.sumo_aborts) g_aborts.Add(seed);
+    rank_aborts_ = saved.rank_aborts;
     if (ppo_) ppo_->Load(Ckpt());
     else ddpg_->Load(Ckpt());
     best_rmse_ = saved.best_rmse;
@@ -523,9 +668,13 @@ class Learner {
       StartRound(world_, rollout, steps(), cut_, ppo_->BehaviourState());
       cut_ = false;
       std::vector<PpoRollout> parts;
-      parts.push_back(ppo_->Collect(env_, cfg_.seed, static_cast<int>(rollout - (ranks - 1) * (rollout / ranks)), nullptr, &cursor_));
+      const int own = static_cast<int>(rollout - (ranks - 1) * (rollout / ranks));
+      parts.push_back(SurvivingSumo(
+          *session_, world_, &own_aborts_, [&] { return ppo_->Collect(env_, cfg_.seed, own, nullptr, &cursor_); },
+          [&] { cursor_.Cut(); }));
       for (int r = 1; r < ranks; ++r) {
         world_.Receive(&packed_, r);
+        rank_aborts_ += TakeAborts(&packed_, r);
         parts.push_back(UnpackRollout(packed_, env_.obs_dim(), env_.act_dim()));
       }
       last_return_ = ppo_->Learn(parts);
@@ -539,6 +688,7 @@ class Learner {
       for (int r = 1; r < ranks; ++r) {
         std::vector<double>& part = parts[static_cast<size_t>(r)];
         world_.Receive(&part, r);
+        rank_aborts_ += TakeAborts(&part, r);
         if (part.size() < 2) throw RuntimeFailure("rank " + std::to_string(r) + " sent no round");
         if (part[part.size() - 2] > 0) last_return_ = part.back();
         part.resize(part.size() - 2);
@@ -583,14 +733,19 @@ class Learner {
     for (size_t k = 0; k < validation_.size(); ++k) {
       SumoEnvironment& eval = *validation_[k];
       for (size_t i = 0; i < list.size(); ++i) {
-        Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i + 1000 * k);  // each scenario once per condition
         bool failed = false;
-        for (;;) {
-          const EnvStep st = eval.Step(ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false));
-          total += st.reward;
-          obs = st.obs;
-          failed = st.terminated;
-          if (st.terminated || st.truncated) break;
+        try {
+          Eigen::VectorXd obs = eval.ResetScenario(i, 1000000 + i + 1000 * k);  // each scenario once per condition
+          for (;;) {
+            const EnvStep st = eval.Step(ppo_ ? ppo_->Act(obs) : ddpg_->Act(obs, false));
+            total += st.reward;
+            obs = st.obs;
+            failed = st.terminated;
+            if (st.terminated || st.truncated) break;
+          }
+        } catch (const RuntimeFailure& e) {
+          if (!AbsorbSumoAbort(*session_, world_, e, &own_aborts_)) throw;
+          failed = true;  // the run SUMO died in counts as failed; the next one starts a new SUMO
         }
         rmse += failed ? kFailedRunRmse : eval.current().CurrentMetrics().lateral_rmse_m;
       }
@@ -608,14 +763,14 @@ class Learner {
 
   void LogRow(double wall, double rate, double eval_return, double eval_rmse, bool progress) {
     char row[256];
-    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f,%zu\n", steps(), wall, rate, last_return_, eval_return,
-                  eval_rmse, g_aborts.aborted().size());
+    std::snprintf(row, sizeof row, "%lld,%.1f,%.0f,%.3f,%.3f,%.5f,%lld\n", steps(), wall, rate, last_return_, eval_return,
+                  eval_rmse, Aborts());
     csv_ += row;
     if (!progress) return;
     // PPO learns whole rollouts, so its last one may end past cfg.steps: the bar stays full.
     const int filled = std::clamp(static_cast<int>(30.0 * static_cast<double>(steps()) / static_cast<double>(cfg_.steps)), 0, 30);
     const double left = static_cast<double>(std::max(0LL, cfg_.steps - steps()));
-    const size_t aborts = g_aborts.aborted().size();
+    const long long aborts = Aborts();
     std::fprintf(stderr, "\r[%s%s] %lld/%lld steps  %.0f steps/s  ETA %s  return %.1f  best eval rmse %.3f m%s ",
                  std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(30 - filled), ' ').c_str(),
                  steps(), cfg_.steps, rate, Duration(left / std::max(rate, 1e-9)).c_str(),
@@ -627,6 +782,9 @@ class Learner {
   std::filesystem::path Best() const { return out_ / "best.ckpt"; }
   std::filesystem::path State() const { return out_ / "state.json"; }
   std::filesystem::path Log() const { return out_ / "log.csv"; }
+
+  // SUMO aborts so far: this process's (the seeds it replaces) and, under mpirun, the other ranks'.
+  long long Aborts() const { return static_cast<long long>(g_aborts.aborted().size()) + rank_aborts_; }
 
   void CutEpisodes() {
     cursor_.Cut();
@@ -640,8 +798,14 @@ class Learner {
     inflight_ = steps;
   }
 
-  // Rank 0's off-policy share of a round, with one ego or several.
+  // Rank 0's off-policy share of a round, with one ego or several. Where SUMO's death is a failed call
+  // (TraCI), what was learnt before it stays and the rest of the share is collected from a fresh episode.
   LoopStats OwnShare(long long steps) {
+    const long long target = this->steps() + steps;
+    return SurvivingSumo(
+        *session_, world_, &own_aborts_, [&] { return OwnShareOnce(target - this->steps()); }, [&] { CutEpisodes(); });
+  }
+  LoopStats OwnShareOnce(long long steps) {
     if (behaviour_ && fleet_) return TrainOffPolicyVecOverlapped(*ddpg_, *behaviour_, *fleet_, steps, cfg_.seed, &vec_cursor_);
     if (behaviour_) return TrainOffPolicyOverlapped(*ddpg_, *behaviour_, env_, steps, cfg_.seed, &cursor_);
     if (fleet_) return TrainOffPolicyVec(*ddpg_, *fleet_, steps, cfg_.seed, &vec_cursor_);
@@ -654,7 +818,8 @@ class Learner {
                                              std::isfinite(best_rmse_) ? nlohmann::json(best_rmse_) : nlohmann::json()},
                                             {"plant", PlantKey(cfg_.plant)},
                                             {"selection", SelectionKey(cfg_)},
-                                            {"sumo_aborts", g_aborts.aborted()}}
+                                            {"sumo_aborts", g_aborts.aborted()},
+                                            {"rank_sumo_aborts", rank_aborts_}}
                                  .dump(2) + "\n");
   }
 
@@ -677,6 +842,8 @@ class Learner {
   double last_return_ = NAN;
   std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m,sumo_aborts\n";
   std::vector<double> packed_;
+  long long own_aborts_ = 0;   // this rank's under mpirun (also in g_aborts, which Aborts() counts)
+  long long rank_aborts_ = 0;  // the other ranks' (they keep no state.json of their own)
 };
 
 int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world) {
@@ -800,7 +967,6 @@ void RecordAbortInState(const std::filesystem::path& state, std::uint64_t seed) 
 // One process's training (no mpirun), its learner in a forked child so that SUMO dying costs an episode
 // (sumo_aborts.h): after a crash the child starts again from the last checkpoint.
 int SuperviseLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world) {
-  constexpr int kMaxAborts = 100;  // more means something other than SUMO's bad luck on a few episodes
   AbortBoard* board = NewSharedAbortBoard();
   const pid_t parent = ::getpid();
   const std::filesystem::path out = o.out;
@@ -881,7 +1047,7 @@ int RunTrain(const TrainOptions& o) {
   }
   try {
     if (world.rank() == 0) return RunLearner(o, cfg, world);
-    RunRolloutRank(world, cfg);
+    RunRolloutRank(world, cfg, o);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "frenettrack: failure on rank %d of %d: %s\n", world.rank(), world.size(), e.what());
@@ -901,6 +1067,10 @@ void AddTrainCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--steps", train->steps, "Step budget (default: the config's steps)")->check(CLI::Range(1LL, 100000000LL));
   cmd->add_option("--egos", train->egos, "Egos exploring at once in one SUMO (default: the config's egos, else 1)")
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--backend", train->backend,
+                  "How the rollouts drive SUMO: libsumo (default; under mpirun in a worker child per rank) or traci "
+                  "(a SUMO server); under mpirun rank 0 always uses traci, so every rank survives its SUMO dying")
+      ->check(CLI::IsMember({"libsumo", "traci"}));
   cmd->add_flag("--overlap", train->overlap,
                 "Learn on a second thread while the next step is collected (default: the config's overlap)");
   cmd->callback([train, &action] { action = [train] { return RunTrain(*train); }; });

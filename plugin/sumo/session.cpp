@@ -17,6 +17,15 @@ Backend ParseBackend(const std::string& name) {
 
 const char* BackendName(Backend backend) { return backend == Backend::kLibsumo ? "libsumo" : "traci"; }
 
+bool RecoverFromDeadSumo(Session& session) {
+  if (!session.SumoDied()) return false;
+  try {
+    session.Close();
+  } catch (const RuntimeFailure&) {  // the socket's other end is gone: nothing to close cleanly
+  }
+  return true;
+}
+
 std::unique_ptr<Session> CreateSession(const SessionOptions& options) {
   if (options.backend == Backend::kLibsumo) {
     if (options.gui) throw InputError("--gui needs --backend traci (sumo-gui runs as its own process)");

@@ -86,6 +86,10 @@ class Session {
   /// Ends the simulation (and the spawned process, waited for). Safe to call twice.
   virtual void Close() = 0;
   virtual Backend backend() const = 0;
+  /// True once the SUMO process this session spawned (libtraci) has ended on its own, as an assertion or
+  /// a crash ends it: what failed was SUMO, not the call. Always false for libsumo, whose SUMO is this
+  /// process, and for a server started by someone else.
+  virtual bool SumoDied() = 0;
 
   virtual double Time() = 0;  ///< s
   virtual int MinExpectedVehicles() = 0;
@@ -150,6 +154,10 @@ class Session {
   /// SUMO's own network -> lon/lat conversion (for checking ours).
   virtual std::pair<double, double> ConvertGeo(double x, double y) = 0;
 };
+
+/// After a failed call: when SumoDied(), closes what is left of the session (the next Load starts a new
+/// SUMO) and returns true; otherwise false, and the failure is the caller's to report.
+bool RecoverFromDeadSumo(Session& session);
 
 /// @throws InputError for a bad option combination (e.g. --gui with libsumo).
 std::unique_ptr<Session> CreateSession(const SessionOptions& options);

@@ -1,6 +1,9 @@
 // Included by session_libsumo.cpp and session_traci.cpp after `namespace api = libsumo|libtraci;` and
 // `kBackend` (and FT_SESSION_TRACI for libtraci): the two libraries share one API under different namespaces, so one implementation serves both.
 
+#include <signal.h>
+
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +32,13 @@ class SessionImpl final : public Session {
   }
 
   Backend backend() const override { return kBackend; }
+  bool SumoDied() override {
+#ifdef FT_SESSION_TRACI
+    return loaded_ && options_.server.empty() && !process_.Alive();
+#else
+    return false;
+#endif
+  }
 
   void Load(const std::vector<std::string>& given) override {
     std::vector<std::string> args = given;
@@ -430,10 +440,11 @@ class SessionImpl final : public Session {
     }
   }
 
-  // FRENETTRACK_TEST_SUMO_ABORT=N[:FILE] aborts the process at the N-th SUMO step it makes, as SUMO's own
-  // assertions do (SUMO 1.15 asserts on some real nets; later releases have no assertions to test with).
+  // FRENETTRACK_TEST_SUMO_ABORT=N[:FILE] aborts SUMO at the N-th step this process makes, as SUMO's own
+  // assertions do (SUMO 1.15 asserts on some real nets; later releases have no assertions to test with):
+  // libsumo's SUMO is this process; a spawned TraCI server is sent SIGABRT and this call fails after it.
   // With FILE, only while FILE does not exist, and FILE is made first: one abort across restarts.
-  static void InjectedAbort() {
+  void InjectedAbort() {
     static const char* spec = std::getenv("FRENETTRACK_TEST_SUMO_ABORT");
     static long steps = 0;
     if (spec == nullptr) return;
@@ -445,6 +456,13 @@ class SessionImpl final : public Session {
       std::ofstream(colon + 1) << "aborted\n";
     }
     std::fprintf(stderr, "frenettrack: FRENETTRACK_TEST_SUMO_ABORT: Assertion injected at SUMO step %ld\n", at);
+#ifdef FT_SESSION_TRACI
+    if (options_.server.empty() && process_.pid() > 0) {
+      ::kill(process_.pid(), SIGABRT);
+      process_.WaitForExit(std::chrono::seconds(5));
+      return;
+    }
+#endif
     std::abort();
   }
 

@@ -125,19 +125,22 @@ TEST(Train, OverlappedLearningWithSeveralEgosResumesExactly) {
 // assertions do): the training goes on and says so, the aborted episode is replaced by another, the same
 // seed gives the same bytes, a resume equals the uninterrupted run, and the result is not the training
 // without the abort (the replacement really is another episode).
-void ExpectAnAbortCostsOneEpisode(const std::string& extra, bool ppo, int abort_at = 1500) {
+// With `--backend traci` SUMO is a process of its own: the training survives its death in place, and
+// collects the rest of the round from a fresh episode instead of starting again from the checkpoint.
+void ExpectAnAbortCostsOneEpisode(const std::string& extra, bool ppo, int abort_at = 1500, const std::string& backend = "") {
   TempDir dir;
   const auto config = [&](long steps) { return ppo ? PpoConfig(steps, extra) : Config(steps, extra); };
   const auto train = [&](const std::string& name, long steps, const std::filesystem::path& out, const std::string& more) {
     return RunCommand("FRENETTRACK_TEST_SUMO_ABORT=" + std::to_string(abort_at) + ":" + (dir.path() / (name + ".aborted")).string() + " " +
                       FrenetTrackBinary() + " train " + dir.Write(name + ".yaml", config(steps)).string() + " --out " +
-                      out.string() + more);
+                      out.string() + (backend.empty() ? "" : " --backend " + backend) + more);
   };
   const auto a = dir.path() / "a", again = dir.path() / "again", parts = dir.path() / "parts", clean = dir.path() / "clean";
   const CommandResult r = train("a", 3000, a, "");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.err.find("Assertion injected"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("SUMO abort (signal 6 (Aborted)) in the episode seeded"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(backend == "traci" ? "SUMO abort on rank 0 in the episode seeded" : "SUMO abort (signal 6 (Aborted)) in the episode seeded"),
+            std::string::npos) << r.err;
   EXPECT_NE(r.err.find("SUMO aborts 1"), std::string::npos) << "the progress line counts it\n" << r.err;
   const auto state = nlohmann::json::parse(ReadFile(a / "state.json"));
   EXPECT_EQ(state.at("sumo_aborts").size(), 1u) << state.dump();
@@ -152,7 +155,7 @@ void ExpectAnAbortCostsOneEpisode(const std::string& extra, bool ppo, int abort_
   EXPECT_EQ(train("parts", 2000, parts, "").exit_code, 0);
   const CommandResult resumed = train("parts", 3000, parts, " --resume");
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_EQ(resumed.err.find("SUMO abort ("), std::string::npos) << "one abort only\n" << resumed.err;
+  EXPECT_EQ(resumed.err.find("SUMO abort "), std::string::npos) << "one abort only\n" << resumed.err;
   EXPECT_TRUE(ckpt == ReadFile(parts / "checkpoint.ckpt")) << "the resume is another training";
   EXPECT_EQ(RunFrenettrack("train " + dir.Write("clean.yaml", config(3000)).string() + " --out " + clean.string()).exit_code, 0);
   EXPECT_FALSE(ckpt == ReadFile(clean / "checkpoint.ckpt")) << "the abort changed nothing: it was not in a training episode";
@@ -164,6 +167,10 @@ TEST(TrainAbort, ASumoAbortCostsOneEpisodeWithSeveralEgosAndOverlap) {
   ExpectAnAbortCostsOneEpisode("egos: 3\noverlap: true\n", false, 600);
 }
 TEST(TrainAbort, ASumoAbortCostsOneEpisodeOfPpo) { ExpectAnAbortCostsOneEpisode("ppo: {rollout: 500}\n", true); }
+TEST(TrainAbort, OverTraciASumoAbortCostsOneEpisodeInPlace) { ExpectAnAbortCostsOneEpisode("", false, 1500, "traci"); }
+TEST(TrainAbort, OverTraciASumoAbortCostsOneSimulationOfSeveralOverlappedEgos) {
+  ExpectAnAbortCostsOneEpisode("egos: 3\noverlap: true\n", false, 600, "traci");
+}
 
 // The MPI tests need a build with MPI (it is optional; mpi_world_none_test covers the build without).
 class TrainMpi : public ::testing::Test {
@@ -211,6 +218,67 @@ TEST_F(TrainMpi, TwoRanksAreDeterministicResumeExactlyAndDifferFromOne) { Expect
 // Each rank explores with several egos in its own SUMO.
 TEST_F(TrainMpi, TwoRanksWithSeveralEgosEachAreDeterministicAndResumeExactly) {
   ExpectTwoRanksDeterministicAndResumable("ddpg", "egos: 3\n", 4);
+}
+
+// Under mpirun each rank drives its SUMO over TraCI, so SUMO dying on one rank (SIGABRT into the server at
+// that rank's `abort_at`-th step, once: FRENETTRACK_TEST_SUMO_ABORT given to that rank only) costs that
+// rank its round's share, collected again from another episode: the job goes on and says so, the same seed
+// gives the same bytes, a resume equals the uninterrupted run, and the abort did change the training.
+// By default a rank > 0 runs its SUMO (libsumo) in a worker child, which SUMO's abort ends instead of the rank;
+// with `--backend traci` it is a server, whose death a rank survives in place; rank 0 always uses TraCI.
+void ExpectAnAbortOnARankCostsOneEpisode(const std::string& algorithm, const std::string& extra, int rank, int abort_at,
+                                         const std::string& backend = "") {
+  TempDir dir;
+  const auto config = [&](long steps) {
+    return algorithm == "ppo" ? PpoConfig(steps, extra) : "algorithm: " + algorithm + "\n" + Config(steps, extra).substr(16);
+  };
+  const auto full = dir.Write("full.yaml", config(3000)), part = dir.Write("part.yaml", config(2000));
+  const auto train = [&](const std::string& name, const std::filesystem::path& cfg, const std::string& more) {
+    const std::string args = " train " + cfg.string() + " --out " + (dir.path() / name).string() + more +
+                             (backend.empty() ? "" : " --backend " + backend);
+    const std::string aborting = "-x FRENETTRACK_TEST_SUMO_ABORT=" + std::to_string(abort_at) + ":" +
+                                 (dir.path() / (name + ".aborted")).string() + " " + FrenetTrackBinary() + args;
+    const std::string plain = FrenetTrackBinary() + args;
+    return RunCommand("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" " + std::string(FT_MPIEXEC) +
+                      " --allow-run-as-root --oversubscribe --mca btl self,vader -np 1 " + (rank == 0 ? aborting : plain) +
+                      " : -np 1 " + (rank == 0 ? plain : aborting));
+  };
+  const CommandResult r = train("a", full, "");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("Assertion injected"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SUMO abort on rank " + std::to_string(rank) + " in the episode seeded"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SUMO aborts 1"), std::string::npos) << "the progress line counts it\n" << r.err;
+  const auto state = nlohmann::json::parse(ReadFile(dir.path() / "a" / "state.json"));
+  EXPECT_EQ(state.at("sumo_aborts").size(), rank == 0 ? 1u : 0u) << state.dump();
+  EXPECT_EQ(state.at("rank_sumo_aborts").get<int>(), rank == 0 ? 0 : 1) << state.dump();
+  std::string last;
+  std::ifstream log(dir.path() / "a" / "log.csv");
+  for (std::string line; std::getline(log, line);) last = line;
+  EXPECT_EQ(last.substr(last.rfind(',') + 1), "1") << "the log's sumo_aborts column: " << last;
+  const std::string ckpt = ReadFile(dir.path() / "a" / "checkpoint.ckpt");
+  ASSERT_FALSE(ckpt.empty());
+  ASSERT_EQ(train("again", full, "").exit_code, 0);
+  EXPECT_TRUE(ckpt == ReadFile(dir.path() / "again" / "checkpoint.ckpt")) << "same seed, other bytes";
+  ASSERT_EQ(train("parts", part, "").exit_code, 0);
+  const CommandResult resumed = train("parts", full, " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("SUMO abort on rank"), std::string::npos) << "one abort only\n" << resumed.err;
+  EXPECT_NE(resumed.err.find("SUMO aborts 1"), std::string::npos) << "the resume keeps the count\n" << resumed.err;
+  EXPECT_TRUE(ckpt == ReadFile(dir.path() / "parts" / "checkpoint.ckpt")) << "the resume is another training";
+  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + (dir.path() / "clean").string()).exit_code, 0);
+  EXPECT_FALSE(ckpt == ReadFile(dir.path() / "clean" / "checkpoint.ckpt")) << "the abort changed nothing";
+}
+
+TEST_F(TrainMpi, ASumoAbortOnARolloutRankCostsOneEpisode) { ExpectAnAbortOnARankCostsOneEpisode("ddpg", "", 1, 1500); }
+TEST_F(TrainMpi, ASumoAbortOnARolloutRankOverTraciCostsOneEpisode) {
+  ExpectAnAbortOnARankCostsOneEpisode("ddpg", "", 1, 1500, "traci");
+}
+TEST_F(TrainMpi, ASumoAbortOnARankWithSeveralEgosCostsOneSimulation) {
+  ExpectAnAbortOnARankCostsOneEpisode("ddpg", "egos: 3\n", 1, 600);
+}
+// PPO: rank 0 collects a share of each rollout too, and its SUMO dies there.
+TEST_F(TrainMpi, ASumoAbortOnTheLearnersRankCostsOneEpisodeOfPpo) {
+  ExpectAnAbortOnARankCostsOneEpisode("ppo", "ppo: {rollout: 500}\n", 0, 600);
 }
 
 TEST_F(TrainMpi, BadConfigIsOneErrorAndExitTwo) {
