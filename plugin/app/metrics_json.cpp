@@ -31,6 +31,7 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           {"ego_jumps", m.ego_jumps},
           {"sumo_s_max_error_m", m.sumo_s_max_error_m},
           {"lane_placements", m.lane_placements},
+          {"lane_drives", m.lane_drives},
           {"xy_placements", m.xy_placements},
           {"reference_repairs", m.reference_repairs},
           {"reference_max_ease_m", m.reference_max_ease_m}};

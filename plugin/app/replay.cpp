@@ -11,6 +11,7 @@
 
 #include "plugin/app/commands.h"
 #include "plugin/app/recording.h"
+#include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
 #include "policy/common/errors.h"
 
@@ -70,8 +71,17 @@ int RunReplay(const ReplayOptions& o) {
   size_t k = 0;
   for (; k < rec.steps.size(); ++k) {
     const RecordedStep& r = rec.steps[k];
+    const long moved_before = episode.CurrentMetrics().lane_placements;
     const EpisodeStep step = episode.StepTo(r.state);
-    const NearbyVehicle ego = session->GetVehicle("ego");
+    NearbyVehicle ego = session->GetVehicle("ego");
+    if (episode.CurrentMetrics().lane_placements > moved_before) {
+      // Put on its lane after SUMO's step: SUMO's x, y predate that until its next step, its lane state is
+      // the truth (drawn as SUMO draws it).
+      const LaneGeometry lane = session->GetLaneGeometry(ego.lane);
+      const Eigen::Vector2d p = LanePointAt(lane.shape, lane.length, ego.lane_pos, ego.lane_pos_lat);
+      ego.x = p.x();
+      ego.y = p.y();
+    }
     const double fx = r.state.x + front * std::cos(r.state.theta), fy = r.state.y + front * std::sin(r.state.theta);
     ego_dev = std::max(ego_dev, std::hypot(ego.x - fx, ego.y - fy));
     if (o.gui) {
@@ -114,7 +124,9 @@ int RunReplay(const ReplayOptions& o) {
   std::printf("traffic    %ld vehicle positions compared with the recorded FCD, max deviation %.2e m%s\n", compared,
               worst, missing > 0 ? (", " + std::to_string(missing) + " missing").c_str() : "");
   if (shots > 0) std::printf("screenshots %d written to %s\n", shots, o.screenshots.c_str());
-  std::printf("%s\n", reproduced ? "reproduced" : ("DIVERGED: " + (first_bad.empty() ? std::string("FCD sizes differ") : first_bad)).c_str());
+  if (first_bad.empty() && ego_dev > 1e-3) first_bad = "the ego is " + std::to_string(ego_dev) + " m from its recorded position";
+  if (first_bad.empty()) first_bad = "FCD sizes differ";
+  std::printf("%s\n", reproduced ? "reproduced" : ("DIVERGED: " + first_bad).c_str());
   return reproduced ? 0 : 1;
 }
 

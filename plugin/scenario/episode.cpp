@@ -290,6 +290,8 @@ EpisodeStep Episode::Start() {
   sumo_s_err_ = 0.0;
   lane_placements_ = 0;
   xy_placements_ = 0;
+  lane_drives_ = 0;
+  drive_.reset();
   pending_placement_.reset();
   placed_.reset();
   speed_set_ = false;
@@ -358,16 +360,23 @@ void Episode::PlaceEgo() {
   const double fx = s.x + front * std::cos(s.theta), fy = s.y + front * std::sin(s.theta);
   const double s_front = builder_->rear_frenet().s + front;
   const bool crossing = NearSelfCrossing(s_front);
-  // Near a self-crossing moveToXY's map search can put the ego on the other level (SUMO 1.28 does, with the
-  // route's passed edges in reach); where SUMO can place by lane, the ego goes there by lane: SUMO drives
-  // it through its step at the ego's speed (followers see that speed) and FinishPlacement then puts it
-  // exactly where the model is, with no search. Not everywhere: moveTo takes the ego off its lane and back
-  // every step, which drops its approach at the links ahead, so junction foes stop yielding to it
-  // (measured: junction collisions on acosta with the ego placed by lane at every step).
-  if (crossing && session_.PlacesByLane()) {
+  if (session_.PlacesByLane()) {
     if (const auto placement = LanePlacementFor(Eigen::Vector2d(fx, fy), s_front)) {
-      session_.SetSpeed(vid_, s.v);
       speed_set_ = true;
+      // SUMO drives the ego itself, along its lanes, exactly as far as the model moved (setSpeed with every
+      // check off: the step moves it speed x dt), at the model's offset from the lane's centre: no map
+      // search, and no re-insertion, so its approach at the links ahead stays registered for the foes
+      // that must yield to it. FinishPlacement checks where the step left it.
+      if (const auto d = DriveDistance(*placement)) {
+        session_.SetSpeed(vid_, *d / scenario_.step_length);
+        session_.SetLateralLanePosition(vid_, placement->pos_lat);
+        drive_ = Drive{*placement, Eigen::Vector2d(fx, fy)};
+        ++lane_drives_;
+        return;
+      }
+      // Elsewhere on the route's lanes (a lane change within an edge): SUMO drives it through the step at
+      // its speed, then FinishPlacement puts it exactly where the model is (moveTo: a re-insertion).
+      session_.SetSpeed(vid_, s.v);
       pending_placement_ = placement;
       ++lane_placements_;
       return;
@@ -398,6 +407,7 @@ std::optional<Episode::LanePlacement> Episode::LanePlacementFor(const Eigen::Vec
   // 1 cm: SUMO's position of the ego must agree with the model's; the pieces of a route overlap at their
   // joints, so a point just past one lane's end is exact on the next.
   constexpr double kTolerance = 0.01;
+  constexpr double kHair = 1e-4;  // m along the lane
   const auto& spans = reference_.spans;
   if (spans.empty()) return std::nullopt;
   const size_t k = static_cast<size_t>(&reference_.SpanAt(s_front) - spans.data());
@@ -406,7 +416,12 @@ std::optional<Episode::LanePlacement> Episode::LanePlacementFor(const Eigen::Vec
     if (j >= spans.size()) continue;
     const LaneGeometry& lane = SumoLane(spans[j].lane_id);
     if (lane.shape.size() < 2 || !(lane.length > 0.0)) continue;
-    const LanePose pose = LanePoseOf(lane.shape, lane.length, front);
+    LanePose pose = LanePoseOf(lane.shape, lane.length, front);
+    // At a vertex of the lane's shape SUMO draws an offset point on one segment or the next, so a position
+    // a hair away (SUMO's own arithmetic) can be drawn centimetres off: not a pose to hand over by lane.
+    for (const double hair : {-kHair, kHair}) {
+      pose.error = std::max(pose.error, (LanePointAt(lane.shape, lane.length, pose.pos + hair, pose.pos_lat) - front).norm());
+    }
     if (!best || pose.error < best->error) best = LanePlacement{&spans[j], pose.pos, pose.pos_lat, pose.error};
     if (best->error <= kTolerance) break;
   }
@@ -414,7 +429,41 @@ std::optional<Episode::LanePlacement> Episode::LanePlacementFor(const Eigen::Vec
   return best;
 }
 
+std::optional<double> Episode::DriveDistance(const LanePlacement& p) {
+  const NearbyVehicle& now = sumo_ego_;
+  if (now.lane.empty()) return std::nullopt;
+  const auto& spans = reference_.spans;
+  size_t i = static_cast<size_t>(p.span - spans.data());
+  double ahead = p.pos;  // along the lanes, from the start of lane spans[i] on
+  // The target's lane, or up to two lanes behind it (a short junction lane can be passed in one step).
+  for (int lanes_back = 0;;) {
+    if (spans[i].lane_id == now.lane) {
+      const double d = ahead - now.lane_pos;
+      return d >= 0.0 ? std::optional<double>(d) : std::nullopt;
+    }
+    if (i == 0 || lanes_back == 2) return std::nullopt;
+    const LaneSpan& later = spans[i--];
+    if (spans[i].lane_id == later.lane_id) continue;  // one lane in several pieces
+    if (spans[i].edge_id == later.edge_id) return std::nullopt;  // a lane change, which SUMO would not make
+    ahead += spans[i].lane_length;
+    ++lanes_back;
+  }
+}
+
 void Episode::FinishPlacement() {
+  if (drive_) {
+    const Drive d = *drive_;
+    drive_.reset();
+    if (EgoLeftSumoThisStep()) return;
+    NearbyVehicle self;
+    session_.Nearby(vid_, &self);
+    constexpr double kTolerance = 0.01;  // m, as LanePlacementFor
+    if (self.lane == d.target.span->lane_id && (Eigen::Vector2d(self.x, self.y) - d.front).norm() <= kTolerance) return;
+    // SUMO's step went elsewhere (another lane at a junction, a lateral offset it reset): by lane now.
+    --lane_drives_;
+    ++lane_placements_;
+    pending_placement_ = d.target;
+  }
   if (!pending_placement_) return;
   const LanePlacement p = *pending_placement_;
   pending_placement_.reset();
@@ -640,6 +689,7 @@ void Episode::SenseTraffic(bool first, TrackingState* s, EpisodeStep* out) {
     self.lane_pos = placed_->pos;
     placed_.reset();
   }
+  sumo_ego_ = self;
   if (!first) CheckEgoInSumo(self, s->s + front);
   out->traffic = Traffic(*s, nearby);
   if (!first) {
@@ -756,6 +806,7 @@ Metrics Episode::CurrentMetrics() const {
   m.sumo_s_max_error_m = sumo_s_err_;
   m.lane_placements = lane_placements_;
   m.xy_placements = xy_placements_;
+  m.lane_drives = lane_drives_;
   m.reference_repairs = static_cast<long>(reference_.repairs.size());
   for (const ReferenceRepair& r : reference_.repairs) m.reference_max_ease_m = std::max(m.reference_max_ease_m, r.distance);
   m.wall_time_s = Now() - wall0_;

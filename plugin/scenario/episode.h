@@ -140,6 +140,9 @@ class Episode {
   /// The lane, lane position and lateral offset SUMO needs to draw the front bumper at `front`, on the
   /// reference's lane at s_front (or a neighbouring piece where that one cannot express it).
   std::optional<LanePlacement> LanePlacementFor(const Eigen::Vector2d& front, double s_front);
+  /// How far SUMO moves the ego along its lanes in the step to reach `p` from where it is now (its lane
+  /// and the next ones of the reference); nullopt when `p` is not ahead on those (a lane change, a jump).
+  std::optional<double> DriveDistance(const LanePlacement& p);
   const LaneGeometry& SumoLane(const std::string& lane_id);
   TrafficContext Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
   /// The SUMO route the ego carries from route edge k: a short window ahead, so that moveToXY, which maps
@@ -184,7 +187,13 @@ class Episode {
   std::unordered_map<std::string, LaneGeometry> sumo_lanes_;  // lane id -> SUMO's shape and length, fetched once
   std::optional<LanePlacement> pending_placement_;              // to be done after SUMO's step
   std::optional<LanePlacement> placed_;                         // done after this step, for CheckEgoInSumo
-  long lane_placements_ = 0, xy_placements_ = 0;
+  struct Drive {
+    LanePlacement target;
+    Eigen::Vector2d front;
+  };
+  std::optional<Drive> drive_;  // the pose SUMO's own step is to bring the ego to, checked after it
+  NearbyVehicle sumo_ego_;      // SUMO's ego after the last step (lane, lane position, x, y)
+  long lane_placements_ = 0, xy_placements_ = 0, lane_drives_ = 0;
   bool speed_set_ = false;  // SUMO holds the speed a placement by lane gave (setSpeed) until released
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes  // background vehicle -> last matched s
   MetricsAccumulator acc_;

@@ -125,6 +125,10 @@ class Session {
   /// vehicle's route (a junction lane: between two consecutive route edges).
   /// @throws RuntimeFailure where !PlacesByLane(), or as SUMO refuses.
   virtual void PlaceOnLane(const std::string& id, const std::string& lane, double pos, double pos_lat) = 0;
+  /// Sets the vehicle's offset from its lane's centre line now (m, left positive), where it is: no
+  /// re-insertion, so its approach at the links ahead stays registered. SUMO's x, y follow at its next step.
+  /// @throws RuntimeFailure where !PlacesByLane(), or as SUMO refuses.
+  virtual void SetLateralLanePosition(const std::string& id, double pos_lat) = 0;
   virtual LaneGeometry GetLaneGeometry(const std::string& lane) = 0;
   virtual void SetPreviousSpeed(const std::string& id, double speed, double accel) = 0;
   virtual void SetSpeed(const std::string& id, double speed) = 0;

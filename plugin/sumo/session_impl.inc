@@ -201,6 +201,15 @@ class SessionImpl final : public Session {
                          sumo_build::kVersion);
 #endif
   }
+  void SetLateralLanePosition(const std::string& id, double pos_lat) override {
+#if FT_SUMO_HAS_LATERAL_LANE_POSITION
+    Guard("Vehicle::setLateralLanePosition", "vehicle " + id, [&] { api::Vehicle::setLateralLanePosition(id, pos_lat); });
+#else
+    (void)pos_lat;
+    throw RuntimeFailure("setting vehicle " + id + "'s lateral lane position needs SUMO 1.17 or later; this build links SUMO " +
+                         sumo_build::kVersion);
+#endif
+  }
   LaneGeometry GetLaneGeometry(const std::string& lane) override {
     return Guard("Lane::getShape", "lane " + lane, [&] {
       LaneGeometry g;

@@ -31,8 +31,9 @@ struct Metrics {
   long insertion_collisions = 0;   ///< collisions in the first step after insertion (not the controller's)
   long ego_jumps = 0;              ///< steps where SUMO's lane position of the ego disagreed with our s by > 1 m
   double sumo_s_max_error_m = 0.0; ///< m, the largest such disagreement
-  long lane_placements = 0;        ///< steps the ego was handed to SUMO by lane (near self-crossings, SUMO >= 1.17)
+  long lane_placements = 0;        ///< steps the ego was put on its lane after SUMO's step (moveTo; SUMO >= 1.17)
   long xy_placements = 0;          ///< steps it was handed over by moveToXY
+  long lane_drives = 0;            ///< steps SUMO drove it by lane to the model's pose (SUMO >= 1.17)
   long reference_repairs = 0;      ///< spots where the lanes' geometry was repaired to build the reference
   double reference_max_ease_m = 0.0;  ///< m, the farthest the reference passes from a lane point it eased
 };

@@ -339,11 +339,15 @@ TEST(RealNetwork, SumoHasTheEgoWithinACentimetreOfTheModel) {
     }
     EXPECT_GT(max_offset, 0.01) << file << ": the ego should be off its line somewhere (a real offset to place)";
     EXPECT_EQ(m.ego_jumps, 0) << file;
-    // By lane exactly where the road crosses itself, and only where SUMO has setLateralLanePosition.
-    if (file.filename() == "overpass.yaml" && by_lane) {
-      EXPECT_GT(m.lane_placements, 0);
+    // Where SUMO has setLateralLanePosition, SUMO's own step drives the ego by lane to the model's pose at
+    // (nearly) every step: moveToXY only where no lane within reach holds the pose within 1 cm (a point
+    // past one lane's end and short of the next one's start), moveTo where SUMO's step went elsewhere.
+    const long placements = m.lane_drives + m.lane_placements + m.xy_placements;
+    if (by_lane) {
+      EXPECT_GE(static_cast<double>(m.lane_drives), 0.98 * static_cast<double>(placements)) << file << ": " << m.lane_drives
+          << " drives, " << m.lane_placements << " moveTo, " << m.xy_placements << " moveToXY";
     } else {
-      EXPECT_EQ(m.lane_placements, 0) << file;
+      EXPECT_EQ(m.lane_drives + m.lane_placements, 0) << file;
     }
   }
 }
