@@ -417,6 +417,9 @@ std::optional<Episode::LanePlacement> Episode::LanePlacementFor(const Eigen::Vec
     const LaneGeometry& lane = SumoLane(spans[j].lane_id);
     if (lane.shape.size() < 2 || !(lane.length > 0.0)) continue;
     LanePose pose = LanePoseOf(lane.shape, lane.length, front);
+    // Outside the lane (where the reference moves over to another lane of its edge, the ego is still on
+    // the first): SUMO would hold it on a lane it is not on, and insert cars into the one it is on.
+    if (std::abs(pose.pos_lat) > 0.5 * spans[j].width) continue;
     // At a vertex of the lane's shape SUMO draws an offset point on one segment or the next, so a position
     // a hair away (SUMO's own arithmetic) can be drawn centimetres off: not a pose to hand over by lane.
     for (const double hair : {-kHair, kHair}) {

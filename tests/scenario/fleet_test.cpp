@@ -84,6 +84,19 @@ TEST(Fleet, EgosDriveTheirOwnRoutesAndComeBackOnNewOnes) {
   }
 }
 
+// Sixteen egos on osm_town, several starting where the reference moves over to the on-ramp's added lane
+// while the ego is still on the first: SUMO must hold each ego on the lane it is on, or it inserts the next
+// ego into it (on SUMO 1.28, with a lane placement outside the lane: 2 insertion collisions in 60 s).
+TEST(Fleet, NoEgoIsInsertedIntoAnother) {
+  const Scenario s = Scenario::Load(SourceDir() / "scenarios" / "corpus" / "osm_town.yaml");
+  const FleetRun run = Drive(s, 16, 600, 1);
+  ASSERT_GE(run.finished.size(), 3u);
+  for (const Metrics& m : run.finished) {
+    EXPECT_EQ(m.insertion_collisions, 0) << "seed " << m.seed;
+    EXPECT_EQ(m.collisions, 0) << "seed " << m.seed;
+  }
+}
+
 TEST(Fleet, TheSameSeedRepeatsTheRun) {
   TempDir dir;
   const Scenario s = ShortRoutes(dir);
