@@ -376,14 +376,13 @@ constexpr int kMaxAborts = 100;
 // Where SUMO is a TraCI server (rank 0 under mpirun, or `--backend traci`), SUMO dying (an assertion, a
 // crash) fails a call instead of ending the process. When `failure` is that: records the episode SUMO died in (the ledger
 // replaces it from now on), says so, leaves `session` ready to start a new SUMO and returns true.
-bool AbsorbSumoAbort(Session& session, const MpiWorld& world, const RuntimeFailure& failure, long long* aborts) {
+bool AbsorbSumoAbort(Session& session, const MpiWorld& world, const RuntimeFailure& failure) {
   if (!RecoverFromDeadSumo(session)) return false;
   const std::uint64_t seed = g_aborts.current();
   if (g_aborts.aborted().size() + 1 >= kMaxAborts) {
     throw RuntimeFailure(std::string(failure.what()) + "; stopped after " + std::to_string(kMaxAborts) + " SUMO aborts");
   }
   g_aborts.Add(seed);
-  ++*aborts;
   std::fprintf(stderr, "\ntrain      SUMO abort on rank %d in the episode seeded %llu: counted as failed; SUMO started again (%s)\n",
                world.rank(), static_cast<unsigned long long>(seed), failure.what());
   return true;
@@ -392,23 +391,23 @@ bool AbsorbSumoAbort(Session& session, const MpiWorld& world, const RuntimeFailu
 // `work()` again until no SUMO dies in it, `retry()` before each new try: the same inputs and the same
 // replaced episodes give the same result, so the training stays deterministic.
 template <class Work, class Retry>
-auto SurvivingSumo(Session& session, const MpiWorld& world, long long* aborts, Work work, Retry retry) {
+auto SurvivingSumo(Session& session, const MpiWorld& world, Work work, Retry retry) {
   for (;;) {
     try {
       return work();
     } catch (const RuntimeFailure& e) {
-      if (!AbsorbSumoAbort(session, world, e, aborts)) throw;
+      if (!AbsorbSumoAbort(session, world, e)) throw;
       retry();
     }
   }
 }
 
 // A rank > 0's rounds: rank 0 broadcasts {steps in the round, steps done, cut} (0 steps = stop) and the
-// behaviour state; `collect(seed, round steps, cut, behaviour, &aborts)` explores this rank's part from the
+// behaviour state; `collect(seed, round steps, cut, behaviour)` explores this rank's part from the
 // episode in progress (a fresh one when cut) and returns it packed for rank 0, which gets the SUMO aborts
-// the rank survived appended last.
+// the rank survived in it (the seeds its ledger gained) appended last.
 using RoundCollect = std::function<std::vector<double>(std::uint64_t seed, long long total, bool cut,
-                                                       const std::vector<double>& behaviour, long long* aborts)>;
+                                                       const std::vector<double>& behaviour)>;
 void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, const RoundCollect& collect) {
   std::vector<long long> control;
   std::vector<double> behaviour;
@@ -416,10 +415,9 @@ void ServeRounds(const MpiWorld& world, std::uint64_t base_seed, const RoundColl
     world.Broadcast(&control);
     if (control.at(0) == 0) break;
     world.Broadcast(&behaviour);
-    long long aborts = 0;
-    std::vector<double> reply =
-        collect(RankSeed(base_seed, world.rank(), control[1]), control[0], control.at(2) != 0, behaviour, &aborts);
-    reply.push_back(static_cast<double>(aborts));
+    const size_t aborted = g_aborts.aborted().size();
+    std::vector<double> reply = collect(RankSeed(base_seed, world.rank(), control[1]), control[0], control.at(2) != 0, behaviour);
+    reply.push_back(static_cast<double>(g_aborts.aborted().size() - aborted));
     world.Send(reply, 0);
   }
 }
@@ -552,8 +550,7 @@ void ServeRoundsInWorker(const MpiWorld& world, const TrainConfig& cfg) {
                                       std::vector<double>(r.begin() + 3, r.end())));
     };
   });
-  ServeRounds(world, cfg.seed, [&](std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour,
-                                   long long* aborts) {
+  ServeRounds(world, cfg.seed, [&](std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour) {
     for (bool fresh = cut;; fresh = true) {
       std::vector<double> request{static_cast<double>(seed), static_cast<double>(total), fresh ? 1.0 : 0.0};
       request.insert(request.end(), behaviour.begin(), behaviour.end());
@@ -569,7 +566,6 @@ void ServeRoundsInWorker(const MpiWorld& world, const TrainConfig& cfg) {
       }
       g_aborts.Add(died_in);  // the next child, forked from here, replaces it
       board->driving = 0;     // until that child admits its first episode
-      ++*aborts;
       std::fprintf(stderr, "\ntrain      SUMO abort on %s in the episode seeded %llu: counted as failed; SUMO started again (%s)\n",
                    rank.c_str(), static_cast<unsigned long long>(died_in), how.Describe().c_str());
     }
@@ -584,11 +580,10 @@ void RunRolloutRank(const MpiWorld& world, const TrainConfig& cfg, const TrainOp
   if (o.backend.empty() || ParseBackend(o.backend) == Backend::kLibsumo) return ServeRoundsInWorker(world, cfg);
   // Over TraCI SUMO is a process already: its death is a failed call, survived in the rank.
   RankCollector collector(cfg, Backend::kTraci, world.rank(), world.size());
-  ServeRounds(world, cfg.seed, [&](std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour,
-                                   long long* aborts) {
+  ServeRounds(world, cfg.seed, [&](std::uint64_t seed, long long total, bool cut, const std::vector<double>& behaviour) {
     bool fresh = cut;
     return SurvivingSumo(
-        collector.session(), world, aborts, [&] { return collector.Collect(seed, total, fresh, behaviour); },
+        collector.session(), world, [&] { return collector.Collect(seed, total, fresh, behaviour); },
         [&] { fresh = true; });
   });
 }
@@ -670,7 +665,7 @@ class Learner {
       std::vector<PpoRollout> parts;
       const int own = static_cast<int>(rollout - (ranks - 1) * (rollout / ranks));
       parts.push_back(SurvivingSumo(
-          *session_, world_, &own_aborts_, [&] { return ppo_->Collect(env_, cfg_.seed, own, nullptr, &cursor_); },
+          *session_, world_, [&] { return ppo_->Collect(env_, cfg_.seed, own, nullptr, &cursor_); },
           [&] { cursor_.Cut(); }));
       for (int r = 1; r < ranks; ++r) {
         world_.Receive(&packed_, r);
@@ -744,7 +739,7 @@ class Learner {
             if (st.terminated || st.truncated) break;
           }
         } catch (const RuntimeFailure& e) {
-          if (!AbsorbSumoAbort(*session_, world_, e, &own_aborts_)) throw;
+          if (!AbsorbSumoAbort(*session_, world_, e)) throw;
           failed = true;  // the run SUMO died in counts as failed; the next one starts a new SUMO
         }
         rmse += failed ? kFailedRunRmse : eval.current().CurrentMetrics().lateral_rmse_m;
@@ -803,7 +798,7 @@ class Learner {
   LoopStats OwnShare(long long steps) {
     const long long target = this->steps() + steps;
     return SurvivingSumo(
-        *session_, world_, &own_aborts_, [&] { return OwnShareOnce(target - this->steps()); }, [&] { CutEpisodes(); });
+        *session_, world_, [&] { return OwnShareOnce(target - this->steps()); }, [&] { CutEpisodes(); });
   }
   LoopStats OwnShareOnce(long long steps) {
     if (behaviour_ && fleet_) return TrainOffPolicyVecOverlapped(*ddpg_, *behaviour_, *fleet_, steps, cfg_.seed, &vec_cursor_);
@@ -842,7 +837,6 @@ class Learner {
   double last_return_ = NAN;
   std::string csv_ = "steps,wall_s,steps_per_s,train_return,eval_return,eval_lateral_rmse_m,sumo_aborts\n";
   std::vector<double> packed_;
-  long long own_aborts_ = 0;   // this rank's under mpirun (also in g_aborts, which Aborts() counts)
   long long rank_aborts_ = 0;  // the other ranks' (they keep no state.json of their own)
 };
 
