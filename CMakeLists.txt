@@ -157,8 +157,20 @@ function(ft_policy_target target)
   target_include_directories(${target} BEFORE PRIVATE "${FT_POLICY_GUARD_DIR}")
 endfunction()
 
+# common/ is the ground floor: its include path starts with a shadow of every other header of ours.
+set(FT_COMMON_GUARD_DIR "${CMAKE_BINARY_DIR}/common_guard")
+file(GLOB_RECURSE _upper_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugin/*.h
+     ${PROJECT_SOURCE_DIR}/policy/*.h)
+foreach(_h IN LISTS _upper_headers ITEMS plugin/app/version.h)
+  file(CONFIGURE OUTPUT "${FT_COMMON_GUARD_DIR}/${_h}"
+       CONTENT "#error \"${_h}: common/ code may include only common/ headers (it is the ground floor)\"\n")
+endforeach()
+function(ft_common_target target)
+  target_include_directories(${target} BEFORE PRIVATE "${FT_COMMON_GUARD_DIR}")
+endfunction()
+
 include(GNUInstallDirs)
-# The installed layout: headers under include/frenettrack (included as "policy/...", "plugin/..."), the
+# The installed layout: headers under include/frenettrack (included as "common/...", "policy/...", "plugin/..."), the
 # bundled data under share/frenettrack, the CMake package under lib/cmake/FrenetTrack.
 set(FT_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/frenettrack)
 set(FT_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/frenettrack)
@@ -176,15 +188,32 @@ function(ft_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(policy)
 add_subdirectory(plugin)
 if(FRENETTRACK_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The link graph, for the layering check (tests/layering/check_layers.py): target, folder, sources, links.
+get_property(_ft_exported GLOBAL PROPERTY FT_EXPORTED_TARGETS)
+set(_ft_layers "")
+set(_ft_layer_targets ${_ft_exported})
+if(FRENETTRACK_PYTHON)
+  list(APPEND _ft_layer_targets ft_python)
+endif()
+foreach(_t IN LISTS _ft_layer_targets ITEMS frenettrack)
+  set(_n ${_t})
+  if(_t STREQUAL "frenettrack")
+    set(_n "exe:frenettrack")
+  endif()
+  string(APPEND _ft_layers "${_n}\t$<TARGET_PROPERTY:${_t},SOURCE_DIR>\t$<JOIN:$<TARGET_PROPERTY:${_t},SOURCES>,;>\t$<JOIN:$<TARGET_PROPERTY:${_t},LINK_LIBRARIES>,;>\n")
+endforeach()
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/layers.tsv CONTENT "${_ft_layers}")
+
 # Install: the binary, the libraries and their headers, the bundled data and a CMake package
-# (find_package(FrenetTrack CONFIG) -> FrenetTrack::policy, ::geometry, ::vehicle, ::tracking, ::sumo,
-# ::cosim, ::parallel, ::app).
+# (find_package(FrenetTrack CONFIG) -> FrenetTrack::common, ::control, ::controllers, ::learning, ::policy,
+# ::geometry, ::vehicle, ::tracking, ::sumo, ::cosim, ::parallel, ::app).
 get_property(_ft_exported GLOBAL PROPERTY FT_EXPORTED_TARGETS)
 if(SKBUILD)
   # `pip install .` (pyproject.toml): the Python package (python/CMakeLists.txt), the command into the
@@ -198,7 +227,7 @@ if(SKBUILD)
 endif()
 install(TARGETS frenettrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${_ft_exported} EXPORT FrenetTrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY policy plugin DESTINATION ${FT_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY common policy plugin DESTINATION ${FT_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h DESTINATION ${FT_INSTALL_INCLUDEDIR}/plugin/app)
 install(DIRECTORY policy/models DESTINATION ${FT_INSTALL_DATADIR}/policy)
 install(DIRECTORY networks scenarios DESTINATION ${FT_INSTALL_DATADIR} PATTERN "__pycache__" EXCLUDE)

@@ -4,13 +4,13 @@
 add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/path_matcher.cpp
                                geometry/frenet.cpp geometry/curves.cpp geometry/polyline_clean.cpp geometry/lane_pose.cpp)
 ft_library(ft_geometry geometry)
-target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_policy)
+target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_common)
 ft_pure_target(ft_geometry)
 ft_target_defaults(ft_geometry)
 
 add_library(ft_vehicle STATIC vehicle/vehicle_model.cpp)
 ft_library(ft_vehicle vehicle)
-target_link_libraries(ft_vehicle PUBLIC Eigen3::Eigen ft_policy)
+target_link_libraries(ft_vehicle PUBLIC Eigen3::Eigen ft_control)
 ft_pure_target(ft_vehicle)
 ft_target_defaults(ft_vehicle)
 
@@ -18,7 +18,7 @@ ft_target_defaults(ft_vehicle)
 add_library(ft_tracking STATIC tracking/speed_profile.cpp tracking/state_builder.cpp tracking/metrics.cpp tracking/reward.cpp
                                tracking/offline_run.cpp)
 ft_library(ft_tracking tracking)
-target_link_libraries(ft_tracking PUBLIC ft_geometry ft_vehicle ft_policy)
+target_link_libraries(ft_tracking PUBLIC ft_geometry ft_vehicle ft_control)
 ft_pure_target(ft_tracking)
 ft_target_defaults(ft_tracking)
 
@@ -33,7 +33,7 @@ add_library(ft_sumo STATIC sumo/session.cpp sumo/session_libsumo.cpp sumo/sessio
 ft_library(ft_sumo sumo)
 # libsumo.h and libtraci.h declare the same names: never in one unity source.
 set_source_files_properties(sumo/session_libsumo.cpp sumo/session_traci.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-target_link_libraries(ft_sumo PUBLIC ft_policy PRIVATE SUMO::libsumocpp SUMO::libtracicpp ${FT_SUMO_PROJ})
+target_link_libraries(ft_sumo PUBLIC ft_common PRIVATE SUMO::libsumocpp SUMO::libtracicpp ${FT_SUMO_PROJ})
 if(FT_SUMO_BUNDLED_PROJ)
   target_compile_definitions(ft_sumo PRIVATE FT_PROJ_BEFORE_8=1)  # the wheel's PROJ 6.3
 endif()
@@ -46,17 +46,18 @@ add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp sc
                                scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
                                scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp scenario/route_prefetch.cpp)
 ft_library(ft_scenario cosim)
-target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_policy yaml-cpp PRIVATE pugixml::pugixml
+target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_geometry ft_vehicle ft_policy ft_learning ft_control
+                      ft_common yaml-cpp PRIVATE pugixml::pugixml
                       nlohmann_json::nlohmann_json)
 ft_target_defaults(ft_scenario)
 
 # Open MPI for parallel training rollouts (used only when the process is started by mpirun); optional.
 if(FRENETTRACK_WITH_MPI)
   add_library(ft_parallel STATIC parallel/mpi_world.cpp)
-  target_link_libraries(ft_parallel PUBLIC ft_policy PRIVATE MPI::MPI_CXX)
+  target_link_libraries(ft_parallel PUBLIC ft_common PRIVATE MPI::MPI_CXX)
 else()
   add_library(ft_parallel STATIC parallel/mpi_world_none.cpp)
-  target_link_libraries(ft_parallel PUBLIC ft_policy)
+  target_link_libraries(ft_parallel PUBLIC ft_common)
 endif()
 ft_library(ft_parallel parallel)
 ft_target_defaults(ft_parallel)
@@ -66,7 +67,8 @@ configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/versi
 add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp app/tune.cpp app/bench_train.cpp app/isolated.cpp app/sumo_aborts.cpp app/worker_child.cpp)
 ft_library(ft_app app)
 target_include_directories(ft_app PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
-target_link_libraries(ft_app PUBLIC ft_scenario ft_geometry ft_tracking nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)
+target_link_libraries(ft_app PUBLIC ft_scenario ft_sumo ft_geometry ft_tracking ft_policy ft_controllers ft_learning ft_control
+                      ft_common nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)
 ft_target_defaults(ft_app)
 
 add_executable(frenettrack app/main.cpp)

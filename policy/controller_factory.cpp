@@ -2,7 +2,7 @@
 
 #include <functional>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_registry.h"
 
 namespace ft {
@@ -20,10 +20,6 @@ std::vector<std::string> NamesWhere(const std::function<bool(const ControllerInf
 }
 
 }  // namespace
-
-std::vector<std::string> ClassicControllerNames() {
-  return NamesWhere([](const ControllerInfo& c) { return !c.learned(); });
-}
 
 std::vector<std::string> LearnedControllerNames() {
   return NamesWhere([](const ControllerInfo& c) { return c.learned(); });

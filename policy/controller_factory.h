@@ -12,7 +12,6 @@
 namespace ft {
 
 std::vector<std::string> ControllerNames();
-std::vector<std::string> ClassicControllerNames();
 /// The learned ones (what `train` can make).
 std::vector<std::string> LearnedControllerNames();
 

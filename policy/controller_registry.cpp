@@ -6,8 +6,8 @@
 #include "policy/classic/mpc.h"
 #include "policy/classic/pure_pursuit.h"
 #include "policy/classic/stanley.h"
-#include "policy/common/errors.h"
-#include "policy/learning/learned_controller.h"
+#include "common/errors.h"
+#include "policy/learned/learned_controller.h"
 
 namespace ft {
 namespace {

@@ -8,7 +8,7 @@
 //         return std::make_unique<MyPid>(c.vehicle);
 //       }});
 //
-// A controller implements ft::Controller (policy/tracking_state.h): Reset() before each episode, then
+// A controller implements ft::Controller (policy/control/tracking_state.h): Reset() before each episode, then
 // Act(state) once per step, returning the steering angle and acceleration commands.
 
 #include <functional>
@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "policy/classic/classic_controller.h"
-#include "policy/learning/observation.h"
-#include "policy/tracking_state.h"
+#include "policy/learned/observation.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

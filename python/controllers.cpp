@@ -12,9 +12,9 @@
 #include "plugin/app/controller_choice.h"
 #include "plugin/scenario/scenario.h"
 #include "python/bindings.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
-#include "policy/learning/learned_controller.h"
+#include "policy/learned/learned_controller.h"
 
 namespace py = pybind11;
 

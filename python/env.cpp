@@ -18,9 +18,9 @@
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
 #include "python/bindings.h"
-#include "policy/common/errors.h"
-#include "policy/learning/learned_controller.h"
-#include "policy/learning/observation.h"
+#include "common/errors.h"
+#include "policy/learned/learned_controller.h"
+#include "policy/learned/observation.h"
 
 namespace py = pybind11;
 

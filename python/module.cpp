@@ -6,7 +6,7 @@
 #include "plugin/app/version.h"
 #include "plugin/sumo/sumo_process.h"
 #include "python/bindings.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace py = pybind11;
 

@@ -18,7 +18,7 @@
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "python/bindings.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace py = pybind11;
 

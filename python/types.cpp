@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "python/bindings.h"
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace py = pybind11;
 
@@ -14,7 +14,7 @@ namespace ft::py_bind {
 
 void BindTypes(py::module_& m) {
   py::class_<TrackingState>(m, "TrackingState",
-                            "The ego's tracking state (SI units, rear axle; see policy/tracking_state.h)")
+                            "The ego's tracking state (SI units, rear axle; see policy/control/tracking_state.h)")
       .def_readonly("t", &TrackingState::t)
       .def_readonly("dt", &TrackingState::dt)
       .def_readonly("x", &TrackingState::x)

@@ -45,9 +45,24 @@ add_test(NAME Layering.PolicyCannotIncludePlugin
 set_tests_properties(Layering.PolicyCannotIncludePlugin PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "plugin/geometry/frenet.h: policy/ code may not include plugin/ headers")
 
+# common/ may include nothing of ours.
+add_library(ft_common_guard_probe STATIC EXCLUDE_FROM_ALL layering/common_probe.cpp)
+target_include_directories(ft_common_guard_probe PRIVATE ${PROJECT_SOURCE_DIR})
+ft_common_target(ft_common_guard_probe)
+add_test(NAME Layering.CommonCannotIncludeOurs
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ft_common_guard_probe)
+set_tests_properties(Layering.CommonCannotIncludeOurs PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "policy/control/tracking_state.h: common/ code may include only common/ headers")
+# Each library links exactly the libraries whose headers it includes (the link graph, not just includes).
+add_test(NAME Layering.EachLibraryLinksWhatItIncludes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/layers.tsv)
+add_test(NAME Layering.LinkCheckFailsOnABrokenGraph
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
+set_tests_properties(Layering.EachLibraryLinksWhatItIncludes Layering.LinkCheckFailsOnABrokenGraph PROPERTIES LABELS unit)
+
 ft_add_test(vehicle_test unit SOURCES vehicle/vehicle_model_test.cpp LIBS ft_vehicle)
-ft_add_test(controllers_test unit SOURCES policy/controllers_test.cpp LIBS ft_tracking)
-ft_add_test(observation_test unit SOURCES policy/observation_test.cpp LIBS ft_tracking)
+ft_add_test(controllers_test unit SOURCES policy/controllers_test.cpp LIBS ft_tracking ft_policy)
+ft_add_test(observation_test unit SOURCES policy/observation_test.cpp LIBS ft_tracking ft_policy)
 ft_add_test(learning_test unit SOURCES policy/learning_test.cpp LIBS ft_policy)
 ft_add_test(tracking_test unit SOURCES tracking/tracking_test.cpp LIBS ft_tracking)
 ft_add_test(episode_test sumo SOURCES scenario/episode_test.cpp LIBS ft_scenario)

@@ -8,8 +8,8 @@
 #include "plugin/app/bench.h"
 #include "plugin/app/bundled.h"
 #include "plugin/app/commands.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

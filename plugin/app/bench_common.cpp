@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "plugin/app/bench.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

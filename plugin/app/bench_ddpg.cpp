@@ -4,7 +4,7 @@
 
 #include "plugin/app/bench.h"
 #include "plugin/app/cli.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/learning/ddpg.h"
 
 namespace ft {

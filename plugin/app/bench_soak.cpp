@@ -10,7 +10,7 @@
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
 #include "plugin/scenario/scenario.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 
 namespace ft {

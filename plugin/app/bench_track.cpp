@@ -6,7 +6,7 @@
 #include "plugin/app/gain_search.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/offline_run.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 
 namespace ft {

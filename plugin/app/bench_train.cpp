@@ -10,7 +10,7 @@
 #include "plugin/app/bundled.h"
 #include "plugin/app/cli.h"
 #include "plugin/app/train.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "plugin/app/version.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_registry.h"
 
 namespace ft {

@@ -10,8 +10,8 @@
 #include "plugin/app/version.h"
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/sumo/sumo_process.h"
-#include "policy/common/errors.h"
-#include "policy/common/temp_files.h"
+#include "common/errors.h"
+#include "common/temp_files.h"
 
 namespace ft {
 namespace {

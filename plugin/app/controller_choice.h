@@ -6,7 +6,7 @@
 #include <string>
 
 #include "policy/classic/classic_controller.h"
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

@@ -22,10 +22,10 @@
 #include "plugin/app/tune.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/tracking/metrics.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "policy/controller_registry.h"
-#include "policy/learning/learned_controller.h"
+#include "policy/learned/learned_controller.h"
 
 namespace ft {
 namespace {

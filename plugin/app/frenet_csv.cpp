@@ -15,9 +15,9 @@
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
-#include "policy/common/parse.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/parse.h"
 
 namespace ft {
 namespace {

@@ -8,8 +8,8 @@
 #include "plugin/app/commands.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/scenario.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

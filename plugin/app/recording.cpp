@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "plugin/sumo/geo.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
-#include "policy/common/parse.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/parse.h"
 
 namespace ft {
 namespace {

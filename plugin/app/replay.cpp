@@ -13,7 +13,7 @@
 #include "plugin/app/recording.h"
 #include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

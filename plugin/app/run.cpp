@@ -19,8 +19,8 @@
 #include "plugin/scenario/fleet.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

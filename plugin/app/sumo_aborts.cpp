@@ -6,7 +6,7 @@
 #include <cstring>
 #include <new>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

@@ -28,13 +28,13 @@
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/yaml_reader.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
-#include "policy/common/temp_files.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/temp_files.h"
 #include "policy/controller_factory.h"
 #include "policy/controller_registry.h"
-#include "policy/common/parse.h"
-#include "policy/learning/learned_controller.h"
+#include "common/parse.h"
+#include "policy/learned/learned_controller.h"
 #include "policy/learning/train_loop.h"
 
 namespace ft {

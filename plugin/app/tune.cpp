@@ -15,8 +15,8 @@
 #include "plugin/app/gain_search.h"
 #include "plugin/app/isolated.h"
 #include "plugin/scenario/episode.h"
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "policy/controller_registry.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

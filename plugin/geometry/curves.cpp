@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "policy/common/errors.h"
-#include "policy/common/math.h"
+#include "common/errors.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

@@ -1,7 +1,7 @@
 #include "plugin/geometry/frenet.h"
 
 #include <cmath>
-#include "policy/common/math.h"
+#include "common/math.h"
 
 namespace ft {
 

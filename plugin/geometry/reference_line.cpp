@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "plugin/geometry/bspline_fit.h"
-#include "policy/common/errors.h"
-#include "policy/common/math.h"
+#include "common/errors.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {
@@ -191,7 +191,6 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
   ReferenceLine line;
   line.closed_ = closed;
   line.length_ = knot_s.back();
-  line.fit_deviation_ = fit.max_deviation;
   line.eased_ = std::move(eased);
   const int n = std::max(1, static_cast<int>(std::ceil(line.length_ / options.span)));
   line.h_ = line.length_ / n;

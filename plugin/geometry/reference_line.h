@@ -18,7 +18,7 @@
 #include <array>
 #include <vector>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 
@@ -78,8 +78,6 @@ class ReferenceLine {
   bool closed() const { return closed_; }
   double span_length() const { return h_; }
   int span_count() const { return static_cast<int>(coef_.size()); }
-  /// Max deviation of the smoothed line from the input data points (m), as measured at construction.
-  double fit_deviation() const { return fit_deviation_; }
   /// Vertices eased to respect Options::max_curvature (empty when none was needed).
   const std::vector<EasedVertex>& eased() const { return eased_; }
 
@@ -104,7 +102,6 @@ class ReferenceLine {
   double h_ = 1.0;
   double length_ = 0.0;
   bool closed_ = false;
-  double fit_deviation_ = 0.0;
   std::vector<EasedVertex> eased_;
 };
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "plugin/parallel/launcher.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

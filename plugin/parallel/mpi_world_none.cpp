@@ -2,7 +2,7 @@
 // would train alone and write the same output folder, so that start is refused with the reason.
 #include "plugin/parallel/launcher.h"
 #include "plugin/parallel/mpi_world.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

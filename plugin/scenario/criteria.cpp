@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "plugin/scenario/yaml_reader.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

@@ -8,8 +8,8 @@
 #include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_prefetch.h"
-#include "policy/common/errors.h"
-#include "policy/common/math.h"
+#include "common/errors.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "policy/common/errors.h"
-#include "policy/common/parse.h"
+#include "common/errors.h"
+#include "common/parse.h"
 
 namespace ft {
 namespace {

@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
-#include "policy/common/parse.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/parse.h"
 
 namespace ft {
 namespace {

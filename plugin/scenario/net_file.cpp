@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

@@ -1,5 +1,5 @@
 #include "plugin/scenario/plain_run.h"
-#include "policy/common/temp_files.h"
+#include "common/temp_files.h"
 
 #include <unistd.h>
 

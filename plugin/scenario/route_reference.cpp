@@ -9,8 +9,8 @@
 
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/geometry/polyline_clean.h"
-#include "policy/common/errors.h"
-#include "policy/common/parse.h"
+#include "common/errors.h"
+#include "common/parse.h"
 
 namespace ft {
 namespace {

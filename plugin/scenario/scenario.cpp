@@ -10,9 +10,9 @@
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/yaml_reader.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
-#include "policy/common/math.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

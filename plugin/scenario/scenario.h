@@ -13,7 +13,7 @@
 #include "plugin/scenario/net_draw.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/vehicle/vehicle_model.h"
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

@@ -11,7 +11,7 @@
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
 #include "policy/learning/environment.h"
-#include "policy/learning/observation.h"
+#include "policy/learned/observation.h"
 
 namespace ft {
 

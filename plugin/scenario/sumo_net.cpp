@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "policy/common/errors.h"
-#include "policy/common/temp_files.h"
+#include "common/errors.h"
+#include "common/temp_files.h"
 
 namespace ft {
 namespace {

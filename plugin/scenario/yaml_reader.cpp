@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

@@ -3,7 +3,7 @@
 #include <proj.h>
 
 #include "plugin/sumo/sumo_build.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

@@ -16,7 +16,7 @@
 #include "plugin/sumo/sumo_build.h"
 #include "plugin/sumo/sumo_log.h"
 #include "plugin/sumo/sumo_process.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

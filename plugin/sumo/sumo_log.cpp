@@ -1,5 +1,5 @@
 #include "plugin/sumo/sumo_log.h"
-#include "policy/common/temp_files.h"
+#include "common/temp_files.h"
 
 #include <unistd.h>
 

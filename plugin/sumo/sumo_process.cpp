@@ -17,8 +17,8 @@
 #include <thread>
 
 #include "plugin/sumo/sumo_build.h"
-#include "policy/common/errors.h"
-#include "policy/common/temp_files.h"
+#include "common/errors.h"
+#include "common/temp_files.h"
 
 namespace ft {
 namespace {

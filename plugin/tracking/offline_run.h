@@ -9,7 +9,7 @@
 #include "plugin/geometry/reference_line.h"
 #include "plugin/tracking/metrics.h"
 #include "plugin/vehicle/vehicle_model.h"
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

@@ -7,7 +7,7 @@
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/tracking/speed_profile.h"
 #include "plugin/vehicle/vehicle_model.h"
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

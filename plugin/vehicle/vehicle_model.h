@@ -11,8 +11,8 @@
 #include <optional>
 #include <string>
 
-#include "policy/common/steering_actuator.h"
-#include "policy/tracking_state.h"
+#include "policy/control/steering_actuator.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

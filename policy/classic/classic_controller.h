@@ -1,14 +1,15 @@
 #pragma once
 // What the classic controllers share: the vehicle and actuator they assume, a copy of the steering actuator
-// fed with their own commands (so they can predict the pose at which a new command takes effect), and one
-// longitudinal law: speed tracking towards TrackingState::v_ref with IDM-style gap keeping to a leader.
+// fed with their own commands (so they can predict the pose at which a new command takes effect), and the
+// shared longitudinal law (policy/control/longitudinal.h).
 
 #include <string>
 #include <vector>
 
-#include "policy/common/steering_actuator.h"
 #include "policy/classic/local_reference.h"
-#include "policy/tracking_state.h"
+#include "policy/control/longitudinal.h"
+#include "policy/control/steering_actuator.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 
@@ -16,16 +17,6 @@ struct ControllerConfig {
   VehicleParams vehicle;
   ActuatorParams actuator;  ///< the actuator the controller assumes (its model), not necessarily the plant's
 };
-
-/// Longitudinal gains. Speed: a = k_speed (v_ref - v); gap: IDM interaction term.
-struct LongitudinalGains {
-  double k_speed = 1.0;        ///< 1/s
-  double min_gap = 2.0;        ///< m, standstill gap
-  double time_headway = 1.5;   ///< s
-  double comfort_decel = 2.0;  ///< m/s^2
-};
-
-double LongitudinalAccel(const TrackingState& s, const VehicleParams& vehicle, const LongitudinalGains& gains);
 
 /// A tunable gain: its name and where it lives.
 struct GainRef {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

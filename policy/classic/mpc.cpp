@@ -99,7 +99,6 @@ double Mpc::Steer(const TrackingState& state) {
   }
   const QpResult r = SolveQpAdmm(2.0 * H, 2.0 * g, A, lo, hi, warm);
   warm_ = r.z;
-  last_iterations_ = r.iterations;
   return std::clamp(r.z(0), state.prev_steer_cmd - step, state.prev_steer_cmd + step);
 }
 

@@ -34,7 +34,6 @@ class Mpc final : public ClassicController {
             {"q_steer", &gains_.q_steer}, {"r_rate", &gains_.r_rate}, {"r_ff", &gains_.r_ff}};
   }
   void Reset() override;
-  int last_iterations() const { return last_iterations_; }
 
  protected:
   double Steer(const TrackingState& state) override;
@@ -42,7 +41,6 @@ class Mpc final : public ClassicController {
  private:
   MpcGains gains_;
   Eigen::VectorXd warm_;
-  int last_iterations_ = 0;
 };
 
 }  // namespace ft

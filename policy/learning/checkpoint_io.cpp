@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "policy/common/atomic_file.h"
-#include "policy/common/errors.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "policy/learning/components.h"
 #include "policy/learning/mlp.h"
 #include "policy/learning/optim.h"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "policy/common/errors.h"
-#include "policy/common/math.h"
+#include "common/errors.h"
+#include "common/math.h"
 
 namespace ft {
 

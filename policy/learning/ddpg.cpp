@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "policy/learning/checkpoint_io.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {
@@ -286,7 +286,6 @@ void Ddpg::CriticStep(Mlp<float>& critic, Optimizer& opt, const Eigen::MatrixXf&
   const Eigen::MatrixXf& q = critic.Forward(sa_);
   const float inv_b = 1.0f / static_cast<float>(config_.batch);
   dq_ = 2.0f * inv_b * (q - target_q);
-  last_critic_loss_ = static_cast<double>((q - target_q).squaredNorm() * inv_b);
   grad_critic_.setZero(critic.params().size());
   critic.Backward(dq_, &grad_critic_);
   opt.Step(critic.params(), grad_critic_);

@@ -92,7 +92,6 @@ class Ddpg {
   const DdpgConfig& config() const { return config_; }
   const Mlp<float>& actor() const { return actor_; }
   const Mlp<float>& critic() const { return critic1_; }
-  double last_critic_loss() const { return last_critic_loss_; }
   const ReplayBuffer& replay() const { return replay_; }
   /// θ' = τ θ + (1 - τ) θ' (exposed for its arithmetic test).
   static void SoftUpdate(const Eigen::VectorXf& source, Eigen::VectorXf& target, double tau);
@@ -118,7 +117,6 @@ class Ddpg {
   ActionNoise noise_;
   Normalizer norm_;
   long long updates_ = 0, steps_ = 0;
-  double last_critic_loss_ = 0.0;
   // Preallocated batch workspaces.
   Eigen::MatrixXf obs_b_, next_b_, act_b_, sa_, target_q_, dq_, grad_scratch_;
   Eigen::VectorXf reward_b_, done_b_, grad_actor_, grad_critic_;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

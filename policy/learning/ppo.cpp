@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/learning/checkpoint_io.h"
 
 namespace ft {

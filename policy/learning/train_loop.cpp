@@ -7,7 +7,7 @@
 #include <thread>
 #include <utility>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

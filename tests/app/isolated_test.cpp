@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "plugin/app/isolated.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

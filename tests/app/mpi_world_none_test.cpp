@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "plugin/parallel/mpi_world.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 namespace {

@@ -10,7 +10,7 @@
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
-#include "policy/classic/classic_controller.h"
+#include "policy/control/longitudinal.h"
 #include "policy/controller_registry.h"
 
 namespace {

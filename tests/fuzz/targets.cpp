@@ -9,7 +9,7 @@
 #include "plugin/app/recording.h"
 #include "plugin/app/train.h"
 #include "plugin/scenario/scenario.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/learning/checkpoint_io.h"
 #include "policy/learning/ddpg.h"
 #include "policy/learning/ppo.h"

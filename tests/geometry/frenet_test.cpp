@@ -9,7 +9,7 @@
 
 #include "plugin/geometry/curves.h"
 #include "plugin/geometry/path_matcher.h"
-#include "policy/common/math.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

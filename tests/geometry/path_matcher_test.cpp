@@ -7,7 +7,7 @@
 #include <random>
 
 #include "plugin/geometry/curves.h"
-#include "policy/common/math.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "plugin/geometry/curves.h"
-#include "policy/common/errors.h"
-#include "policy/common/math.h"
+#include "common/errors.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

@@ -9,7 +9,7 @@
 #include "plugin/tracking/offline_run.h"
 #include "policy/classic/linear_model.h"
 #include "policy/classic/qp_admm.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 
 namespace ft {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/learning/checkpoint_io.h"
 #include "policy/learning/train_loop.h"
 #include "tests/common/test_util.h"

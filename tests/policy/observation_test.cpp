@@ -1,5 +1,5 @@
 // The two observation variants carry the same information in different frames.
-#include "policy/learning/observation.h"
+#include "policy/learned/observation.h"
 
 #include <gtest/gtest.h>
 
@@ -108,7 +108,7 @@ TEST(Observation, FrenetIsInvariantToRotationAndShiftCartesianIsNot) {
 }  // namespace
 }  // namespace ft
 
-#include "policy/learning/learned_controller.h"
+#include "policy/learned/learned_controller.h"
 
 namespace ft {
 namespace {

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "plugin/scenario/sumo_env.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
 

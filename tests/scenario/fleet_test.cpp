@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "plugin/scenario/scenario.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {

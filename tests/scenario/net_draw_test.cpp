@@ -14,7 +14,7 @@
 
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 #include "tests/common/test_util.h"
 

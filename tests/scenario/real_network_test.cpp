@@ -11,7 +11,7 @@
 #include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/route_reference.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
 

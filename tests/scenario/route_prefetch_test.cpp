@@ -8,7 +8,7 @@
 #include <set>
 #include <vector>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {

@@ -10,9 +10,9 @@
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_reference.h"
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "tests/common/test_util.h"
-#include "policy/common/math.h"
+#include "common/math.h"
 
 namespace ft::test {
 namespace {

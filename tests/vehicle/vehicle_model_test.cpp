@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "policy/common/math.h"
-#include "policy/common/steering_actuator.h"
+#include "common/math.h"
+#include "policy/control/steering_actuator.h"
 
 namespace ft {
 namespace {

@@ -1,9 +1,9 @@
-#include "policy/learning/observation.h"
+#include "policy/learned/observation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
-#include "policy/common/math.h"
+#include "common/math.h"
 
 namespace ft {
 namespace {

@@ -1,9 +1,9 @@
-#include "policy/learning/learned_controller.h"
+#include "policy/learned/learned_controller.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 #include "policy/controller_registry.h"
 
 namespace ft {

@@ -8,7 +8,7 @@
 #include <deque>
 #include <utility>
 
-#include "policy/tracking_state.h"
+#include "policy/control/tracking_state.h"
 
 namespace ft {
 

@@ -9,9 +9,10 @@
 #include <memory>
 #include <string>
 
-#include "policy/classic/classic_controller.h"
+#include "policy/control/longitudinal.h"
+#include "policy/control/tracking_state.h"
 #include "policy/learning/ddpg.h"
-#include "policy/learning/observation.h"
+#include "policy/learned/observation.h"
 #include "policy/learning/ppo.h"
 
 namespace ft {

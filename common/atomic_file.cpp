@@ -1,4 +1,4 @@
-#include "policy/common/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "policy/common/errors.h"
+#include "common/errors.h"
 
 namespace ft {
 

@@ -1,4 +1,4 @@
-#include "policy/common/steering_actuator.h"
+#include "policy/control/steering_actuator.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "policy/common/temp_files.h"
+#include "common/temp_files.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
