@@ -1,9 +1,8 @@
 #pragma once
-// Number <-> text: strict parsing for input files (the whole string must be a finite number), and the
-// fixed-point form used in messages and the XML we write.
+// Text -> number: strict parsing for input files (the whole string must be a finite number). The other
+// way is common/format.h.
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace ft {
@@ -16,12 +15,6 @@ inline bool ParseFinite(const std::string& text, double* out) {
   } catch (const std::exception&) {
     return false;
   }
-}
-
-inline std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 }  // namespace ft

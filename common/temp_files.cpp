@@ -1,5 +1,6 @@
 #include "common/temp_files.h"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include <csignal>
 #include <cstring>
 #include <string>
+
+#include "common/errors.h"
 
 namespace ft {
 namespace {
@@ -64,6 +67,30 @@ void OnSignal(int sig) {
 }
 
 }  // namespace
+
+std::filesystem::path NewTempPath(const std::string& what, const std::string& suffix) {
+  static std::atomic<long> counter{0};
+  return std::filesystem::temp_directory_path() /
+         ("frenettrack-" + what + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + suffix);
+}
+
+TempDir::TempDir(const std::string& what) {
+  for (int attempt = 0;; ++attempt) {
+    path_ = NewTempPath(what, "");
+    if (::mkdir(path_.c_str(), 0700) == 0) break;
+    // A name left by an earlier process with this pid is taken: the next number.
+    if (errno != EEXIST || attempt > 1000) {
+      throw RuntimeFailure("cannot create the temporary folder " + path_.string() + ": " + std::strerror(errno));
+    }
+  }
+  RegisterTempDir(path_);
+}
+
+TempDir::~TempDir() {
+  UnregisterTempFile(path_);
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
 
 void RegisterTempFile(const std::filesystem::path& path) { Register(kFile, path.native(), 0); }
 void RegisterTempDir(const std::filesystem::path& path) { Register(kDir, path.native(), 0); }

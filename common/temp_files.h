@@ -9,8 +9,30 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <string>
 
 namespace ft {
+
+/// The one way this program names its temporary files: "frenettrack-<what>-<pid>-<n><suffix>" in the
+/// temporary-file folder (TMPDIR, else /tmp), unique within the process. Not created: its owner creates
+/// it, registers it (RegisterTempFile) and removes it (RemoveTempFile).
+std::filesystem::path NewTempPath(const std::string& what, const std::string& suffix);
+
+/// A new empty folder of that name, registered for removal on a signal and removed with everything in it
+/// by the destructor (a forked child that ends by _exit leaves it to its parent).
+/// @throws RuntimeFailure naming the folder and the reason when it cannot be made.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& what);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 /// Remembers `path` for removal on an interrupting signal (256 entries at once; more are not remembered).
 void RegisterTempFile(const std::filesystem::path& path);

@@ -2,11 +2,11 @@
 
 #include <utility>
 
+#include "common/errors.h"
 #include "policy/classic/lqr.h"
 #include "policy/classic/mpc.h"
 #include "policy/classic/pure_pursuit.h"
 #include "policy/classic/stanley.h"
-#include "common/errors.h"
 #include "policy/learned/learned_controller.h"
 
 namespace ft {

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "policy/classic/classic_controller.h"
-#include "policy/learned/observation.h"
 #include "policy/control/tracking_state.h"
+#include "policy/learned/observation.h"
 
 namespace ft {
 

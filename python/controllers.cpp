@@ -9,12 +9,12 @@
 #include <optional>
 #include <string>
 
+#include "common/errors.h"
 #include "plugin/app/controller_choice.h"
 #include "plugin/scenario/scenario.h"
-#include "python/bindings.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "policy/learned/learned_controller.h"
+#include "python/bindings.h"
 
 namespace py = pybind11;
 

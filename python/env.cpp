@@ -11,16 +11,17 @@
 #include <optional>
 #include <string>
 
+#include "common/errors.h"
+#include "common/format.h"
 #include "plugin/app/bundled.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/scenario/episode.h"
-#include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/scenario.h"
+#include "plugin/scenario/sumo_env.h"
 #include "plugin/sumo/session.h"
-#include "python/bindings.h"
-#include "common/errors.h"
 #include "policy/learned/learned_controller.h"
 #include "policy/learned/observation.h"
+#include "python/bindings.h"
 
 namespace py = pybind11;
 
@@ -42,12 +43,6 @@ py::array_t<float> Float32(const Eigen::VectorXd& v) {
 std::uint64_t Seed(long long seed) {
   if (seed < 0) throw InputError("seed: expected a non-negative integer, got " + std::to_string(seed));
   return static_cast<std::uint64_t>(seed);
-}
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 ObservationKind ParseObservation(const std::string& observation) {

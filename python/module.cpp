@@ -3,10 +3,10 @@
 
 #include <pybind11/pybind11.h>
 
+#include "common/errors.h"
 #include "plugin/app/version.h"
 #include "plugin/sumo/sumo_process.h"
 #include "python/bindings.h"
-#include "common/errors.h"
 
 namespace py = pybind11;
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/errors.h"
 #include "plugin/geometry/frenet.h"
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/geometry/reference_line.h"
@@ -18,7 +19,6 @@
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "python/bindings.h"
-#include "common/errors.h"
 
 namespace py = pybind11;
 

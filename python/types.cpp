@@ -5,8 +5,8 @@
 
 #include <cstdio>
 
-#include "python/bindings.h"
 #include "policy/control/tracking_state.h"
+#include "python/bindings.h"
 
 namespace py = pybind11;
 

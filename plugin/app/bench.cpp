@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <map>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "plugin/app/bench.h"
 #include "plugin/app/bundled.h"
 #include "plugin/app/commands.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
 
 namespace ft {
 namespace {

@@ -1,7 +1,7 @@
 #include <cstdio>
 
-#include "plugin/app/bench.h"
 #include "common/errors.h"
+#include "plugin/app/bench.h"
 
 namespace ft {
 

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/errors.h"
 #include "plugin/app/bench.h"
 #include "plugin/app/cli.h"
-#include "common/errors.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
 #include "plugin/scenario/plain_run.h"

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "common/errors.h"
 #include "plugin/app/bench.h"
 #include "plugin/app/cli.h"
-#include "common/errors.h"
 #include "policy/learning/ddpg.h"
 
 namespace ft {

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/errors.h"
 #include "plugin/app/bench.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
 #include "plugin/scenario/scenario.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
 
 namespace ft {

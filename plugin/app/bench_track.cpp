@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <map>
 
+#include "common/errors.h"
 #include "plugin/app/bench.h"
 #include "plugin/app/gain_search.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/offline_run.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
 
 namespace ft {

@@ -6,11 +6,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/errors.h"
+#include "common/temp_files.h"
 #include "plugin/app/bench.h"
 #include "plugin/app/bundled.h"
 #include "plugin/app/cli.h"
 #include "plugin/app/train.h"
-#include "common/errors.h"
 
 namespace ft {
 namespace {
@@ -89,10 +90,8 @@ std::string DefaultSb3Python() {
 }
 
 nlohmann::json BenchTrain(const BenchTrainOptions& o) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("frenettrack-bench-train-" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const TempDir tmp("bench-train");
+  const std::filesystem::path& dir = tmp.path();
   nlohmann::json rows = nlohmann::json::array();
   std::printf("bench train: %s, DDPG 64x64, batch 128, one update per %d transition%s, %.1f m/s, %lld steps, %d seed%s each\n",
               o.scenario.c_str(), o.train_every, o.train_every == 1 ? "" : "s", o.speed, o.steps, o.seeds,
@@ -101,57 +100,51 @@ nlohmann::json BenchTrain(const BenchTrainOptions& o) {
               o.seeds > 1 ? ": mean (each seed)" : "");
   std::fflush(stdout);
   double one = 0.0;  // one ego, learning in turn: what vs_one_ego divides by
-  try {
-    for (int egos : o.egos) {
-      for (const bool overlap : o.overlap ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-        nlohmann::json runs = nlohmann::json::array();
-        for (int seed = 1; seed <= o.seeds; ++seed) {
-          const std::string name = "egos" + std::to_string(egos) + (overlap ? "_overlap" : "") + "_seed" + std::to_string(seed);
-          const auto cfg = dir / (name + ".yaml");
-          std::ofstream(cfg) << TaskConfig(o, egos, overlap, seed);
-          TrainStats st;
-          TrainOptions t;
-          t.config = cfg.string();
-          t.out = (dir / ("out_" + name)).string();
-          t.quiet = true;
-          t.stats = &st;
-          RunTrain(t);
-          if (st.stopped) throw RuntimeFailure("bench train: stopped by a signal during the training with " + std::to_string(egos) + " egos");
-          runs.push_back({{"seed", seed}, {"steps", st.steps}, {"wall_s", st.wall_s}, {"steps_per_s", st.steps_per_s},
-                          {"lateral_rmse_m", st.best_rmse}});
-        }
-        nlohmann::json row = LearnerRow("frenettrack", egos, overlap, runs);
-        if (egos == 1 && !overlap) one = row["steps_per_s"].get<double>();
-        if (one > 0) row["vs_one_ego"] = row["steps_per_s"].get<double>() / one;
-        PrintRow(row, "");
-        rows.push_back(row);
-      }
-    }
-    // The Python peers: a lean PyTorch loop (--torch) and Stable-Baselines3 (--sb3), one ego each.
-    for (const bool sb3 : {false, true}) {
-      const std::string& python = sb3 ? o.sb3 : o.torch;
-      if (python.empty()) continue;
+  for (int egos : o.egos) {
+    for (const bool overlap : o.overlap ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
       nlohmann::json runs = nlohmann::json::array();
-      std::string learner;
       for (int seed = 1; seed <= o.seeds; ++seed) {
-        nlohmann::json py = PythonRun(o, python, sb3, seed);
-        learner = py.value("learner", sb3 ? "stable-baselines3" : "pytorch");
-        runs.push_back({{"seed", seed}, {"steps", py["steps"]}, {"wall_s", py["wall_s"]}, {"steps_per_s", py["steps_per_s"]},
-                        {"lateral_rmse_m", py["lateral_rmse_m"]}});
+        const std::string name = "egos" + std::to_string(egos) + (overlap ? "_overlap" : "") + "_seed" + std::to_string(seed);
+        const auto cfg = dir / (name + ".yaml");
+        std::ofstream(cfg) << TaskConfig(o, egos, overlap, seed);
+        TrainStats st;
+        TrainOptions t;
+        t.config = cfg.string();
+        t.out = (dir / ("out_" + name)).string();
+        t.quiet = true;
+        t.stats = &st;
+        RunTrain(t);
+        if (st.stopped) throw RuntimeFailure("bench train: stopped by a signal during the training with " + std::to_string(egos) + " egos");
+        runs.push_back({{"seed", seed}, {"steps", st.steps}, {"wall_s", st.wall_s}, {"steps_per_s", st.steps_per_s},
+                        {"lateral_rmse_m", st.best_rmse}});
       }
-      nlohmann::json row = LearnerRow(learner, 1, false, runs);
-      PrintRow(row, " (Python, frenettrack.Env)");
-      const double rate = row["steps_per_s"].get<double>();
-      for (auto& r : rows) {
-        if (r["learner"] == "frenettrack") r[sb3 ? "vs_sb3" : "vs_python"] = r["steps_per_s"].get<double>() / rate;
-      }
+      nlohmann::json row = LearnerRow("frenettrack", egos, overlap, runs);
+      if (egos == 1 && !overlap) one = row["steps_per_s"].get<double>();
+      if (one > 0) row["vs_one_ego"] = row["steps_per_s"].get<double>() / one;
+      PrintRow(row, "");
       rows.push_back(row);
     }
-  } catch (...) {
-    std::filesystem::remove_all(dir);
-    throw;
   }
-  std::filesystem::remove_all(dir);
+  // The Python peers: a lean PyTorch loop (--torch) and Stable-Baselines3 (--sb3), one ego each.
+  for (const bool sb3 : {false, true}) {
+    const std::string& python = sb3 ? o.sb3 : o.torch;
+    if (python.empty()) continue;
+    nlohmann::json runs = nlohmann::json::array();
+    std::string learner;
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      nlohmann::json py = PythonRun(o, python, sb3, seed);
+      learner = py.value("learner", sb3 ? "stable-baselines3" : "pytorch");
+      runs.push_back({{"seed", seed}, {"steps", py["steps"]}, {"wall_s", py["wall_s"]}, {"steps_per_s", py["steps_per_s"]},
+                      {"lateral_rmse_m", py["lateral_rmse_m"]}});
+    }
+    nlohmann::json row = LearnerRow(learner, 1, false, runs);
+    PrintRow(row, " (Python, frenettrack.Env)");
+    const double rate = row["steps_per_s"].get<double>();
+    for (auto& r : rows) {
+      if (r["learner"] == "frenettrack") r[sb3 ? "vs_sb3" : "vs_python"] = r["steps_per_s"].get<double>() / rate;
+    }
+    rows.push_back(row);
+  }
   for (const auto& r : rows) {
     if (r["learner"] != "frenettrack") continue;
     for (const char* peer : {"vs_sb3", "vs_python"}) {

@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "plugin/app/version.h"
 #include "common/errors.h"
+#include "plugin/app/version.h"
 #include "policy/controller_registry.h"
 
 namespace ft {

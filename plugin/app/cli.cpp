@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "common/errors.h"
+#include "common/temp_files.h"
 #include "plugin/app/commands.h"
 #include "plugin/app/version.h"
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/sumo/sumo_process.h"
-#include "common/errors.h"
-#include "common/temp_files.h"
 
 namespace ft {
 namespace {

@@ -1,7 +1,7 @@
 #include "plugin/app/controller_choice.h"
 
-#include "plugin/app/cli.h"
 #include "common/errors.h"
+#include "plugin/app/cli.h"
 #include "policy/controller_registry.h"
 
 namespace ft {

@@ -13,6 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/format.h"
 #include "plugin/app/cli.h"
 #include "plugin/app/commands.h"
 #include "plugin/app/controller_choice.h"
@@ -22,8 +25,6 @@
 #include "plugin/app/tune.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/tracking/metrics.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
 #include "policy/controller_registry.h"
 #include "policy/learned/learned_controller.h"
 
@@ -259,12 +260,7 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
     out += ",failed_" + key;
   }
   out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3\n";
-  const auto num = [](double x) {
-    if (!std::isfinite(x)) return std::string();
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", x);
-    return std::string(b);
-  };
+  const auto num = [](double x) { return std::isfinite(x) ? Num(x) : std::string(); };
   for (const Row& k : r.rows) {
     for (const std::string& name : o.controllers) {
       const Cell& cell = k.cells.at(name);

@@ -9,15 +9,16 @@
 #include <string>
 #include <vector>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/format.h"
+#include "common/parse.h"
 #include "plugin/app/commands.h"
 #include "plugin/geometry/frenet.h"
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
-#include "common/parse.h"
 
 namespace ft {
 namespace {
@@ -35,12 +36,7 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return out;
 }
 
-std::string Num(double v) {
-  if (!std::isfinite(v)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string Cell(double v) { return std::isfinite(v) ? Num(v, 9) : "nan"; }
 
 }  // namespace
 
@@ -96,7 +92,7 @@ std::string ConvertFrenetRows(const FrenetCsvReference& reference, std::istream&
       f.l = v[1];
       f.l_prime = std::isnan(v[2]) ? 0.0 : v[2];
       const CartesianState c = ToCartesian(r, f);
-      out << Num(c.x) << ',' << Num(c.y) << ',' << Num(c.theta) << '\n';
+      out << Cell(c.x) << ',' << Cell(c.y) << ',' << Cell(c.theta) << '\n';
     } else {
       const double heading = v[2];
       const MatchResult m = matcher.Match({v[0], v[1]}, heading, hint);
@@ -109,9 +105,9 @@ std::string ConvertFrenetRows(const FrenetCsvReference& reference, std::istream&
       c.a = std::isnan(v[4]) ? 0.0 : v[4];
       const FrenetState f = ToFrenet(m.ref, c);
       const bool known_heading = !std::isnan(heading), known_v = !std::isnan(v[3]);
-      out << Num(f.s) << ',' << Num(m.l) << ',' << Num(known_heading && known_v ? f.s_dot : NAN) << ','
-          << Num(known_heading && known_v ? f.l_dot : NAN) << ',' << Num(known_heading ? f.l_prime : NAN) << ','
-          << Num(known_heading ? f.dtheta : NAN) << ',' << Num(m.ref.kappa) << '\n';
+      out << Cell(f.s) << ',' << Cell(m.l) << ',' << Cell(known_heading && known_v ? f.s_dot : NAN) << ','
+          << Cell(known_heading && known_v ? f.l_dot : NAN) << ',' << Cell(known_heading ? f.l_prime : NAN) << ','
+          << Cell(known_heading ? f.dtheta : NAN) << ',' << Cell(m.ref.kappa) << '\n';
     }
     ++rows;
   }

@@ -44,20 +44,7 @@ bool IsolatedOutcome::crashed() const {
 IsolatedOutcome RunIsolated(const std::function<std::string()>& work, const std::function<void(pid_t)>& started) {
   // The child's own temporary folder (its TMPDIR): a child ends by _exit or a crash and never runs the
   // destructors that remove its temporary files, so the parent removes the folder.
-  std::string tmp = (std::filesystem::temp_directory_path() / "frenettrack-run-XXXXXX").string();
-  if (::mkdtemp(tmp.data()) == nullptr) {
-    throw RuntimeFailure("cannot create a temporary folder in " + std::filesystem::temp_directory_path().string() +
-                         ": " + std::strerror(errno));
-  }
-  RegisterTempDir(tmp);
-  struct RemoveTmp {
-    std::string dir;
-    ~RemoveTmp() {
-      UnregisterTempFile(dir);
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-    }
-  } remove_tmp{tmp};
+  const TempDir tmp("run");
   int fds[2];
   if (::pipe(fds) != 0) throw RuntimeFailure(std::string("pipe failed: ") + std::strerror(errno));
   std::fflush(nullptr);  // or buffered output would be written twice, once by each process
@@ -69,7 +56,7 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work, const std:
   }
   if (pid == 0) {
     ::close(fds[0]);
-    ::setenv("TMPDIR", tmp.c_str(), 1);
+    ::setenv("TMPDIR", tmp.path().c_str(), 1);
     // The first byte says what follows: 'R' the result, 'I'/'F' an InputError/RuntimeFailure's message.
     std::string message;
     try {

@@ -5,11 +5,12 @@
 #include <filesystem>
 #include <sstream>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/format.h"
 #include "plugin/app/commands.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/scenario.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
 
 namespace ft {
 namespace {
@@ -22,12 +23,6 @@ std::string Quote(const std::string& s) {
     out += c;
   }
   return out + "\"";
-}
-
-std::string Number(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
 }
 
 }  // namespace
@@ -44,12 +39,12 @@ std::string MakeScenario(const MakeScenarioOptions& o) {
   fs::path rel = net.lexically_relative(out.parent_path());
   if (rel.empty() || *rel.begin() == "..") rel = net;  // outside the scenario's folder: absolute is clearer
   const std::string head = "net: " + Quote(rel.string()) + "\n";
-  const std::string tail = "traffic: {density: " + Number(o.density) + "}\nseed: " + std::to_string(o.seed) + "\n";
-  const std::string ego_rest = "  speed: " + Number(o.speed) + "\n";
+  const std::string tail = "traffic: {density: " + Num(o.density) + "}\nseed: " + std::to_string(o.seed) + "\n";
+  const std::string ego_rest = "  speed: " + Num(o.speed) + "\n";
 
   // Drawn by the scenario loader itself, so the route is exactly what `ego.route: {random: ...}` would give.
   const fs::path probe = out.parent_path() / ("." + out.filename().string() + ".draft");
-  WriteFileAtomic(probe, head + "ego:\n  route: {random: {min_length: " + Number(o.min_length) +
+  WriteFileAtomic(probe, head + "ego:\n  route: {random: {min_length: " + Num(o.min_length) +
                              ", prefer_curved: " + (o.prefer_curved ? "true" : "false") + "}}\n" + ego_rest + tail);
   Scenario drawn;
   try {
@@ -71,7 +66,7 @@ std::string MakeScenario(const MakeScenarioOptions& o) {
   for (const std::string& id : drawn.ego.route) route += (route.empty() ? "" : ", ") + Quote(id);
   std::ostringstream text;
   text << "# Written by `frenettrack scenario " << o.net << " --out " << o.out << " --seed " << o.seed
-       << "`: a random\n# drivable route of at least " << Number(o.min_length)
+       << "`: a random\n# drivable route of at least " << Num(o.min_length)
        << " m for the ego among generated traffic. Edit freely.\n"
        << head << "ego:\n  route: [" << route << "]\n" << ego_rest << tail;
   WriteFileAtomic(out, text.str());
@@ -86,7 +81,7 @@ std::string MakeScenario(const MakeScenarioOptions& o) {
   for (const std::string& id : drawn.ego.route) length += n.FindEdge(id)->lanes[static_cast<size_t>(drawn.ego.lane)].length;
   return "scenario: wrote " + o.out + ": ego route of " + std::to_string(drawn.ego.route.size()) + " edges (" +
          std::to_string(static_cast<long>(length)) + " m) from '" + drawn.ego.route.front() + "' to '" +
-         drawn.ego.route.back() + "', traffic " + Number(o.density) + " vehicles per lane-km, seed " +
+         drawn.ego.route.back() + "', traffic " + Num(o.density) + " vehicles per lane-km, seed " +
          std::to_string(o.seed);
 }
 

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "common/errors.h"
+#include "common/temp_files.h"
 
 namespace ft {
 
@@ -13,9 +14,8 @@ namespace {
 // goes to a temporary name first, so a failed plot leaves nothing half-written.
 template <class Script>
 void Gnuplot(const std::filesystem::path& file, Script script) {
-  char dir_template[] = "/tmp/frenettrack-plot-XXXXXX";
-  if (::mkdtemp(dir_template) == nullptr) throw RuntimeFailure("plots: could not create a temporary folder");
-  const std::filesystem::path dir = dir_template;
+  const TempDir tmp("plot");
+  const std::filesystem::path& dir = tmp.path();
   const std::filesystem::path partial = file.string() + ".partial.png";
   std::ofstream gp(dir / "plot.gp");
   gp << "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\n"
@@ -26,11 +26,9 @@ void Gnuplot(const std::filesystem::path& file, Script script) {
   std::error_code ec;
   if (status != 0) {
     std::filesystem::remove(partial, ec);
-    std::filesystem::remove_all(dir, ec);
     throw RuntimeFailure(file.string() + ": gnuplot failed (is gnuplot-nox installed?)");
   }
   std::filesystem::rename(partial, file, ec);
-  std::filesystem::remove_all(dir, ec);
   if (ec) throw RuntimeFailure(file.string() + ": could not write the plot: " + ec.message());
 }
 

@@ -5,21 +5,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "plugin/sumo/geo.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/format.h"
 #include "common/parse.h"
+#include "plugin/sumo/geo.h"
 
 namespace ft {
 namespace {
 
 const char* const kColumns = "t,x,y,heading,v,accel,steering,s,l,l_dot,heading_error,action_steer,action_accel";
-
-std::string Full(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -61,7 +56,7 @@ RecordingWriter::RecordingWriter(const std::filesystem::path& dir) : dir_(dir) {
 void RecordingWriter::AddStep(const EpisodeStep& step, const VehicleState& v, const ControlAction& a) {
   const TrackingState& s = step.state;
   for (double value : {v.t, v.x, v.y, v.theta, v.v, v.a, v.steer, s.s, s.l, s.l_dot, s.dtheta, a.steer, a.accel}) {
-    csv_ += Full(value);
+    csv_ += Num(value, 17);
     csv_ += ',';
   }
   csv_.back() = '\n';

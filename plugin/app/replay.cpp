@@ -9,11 +9,12 @@
 #include <cstdio>
 #include <map>
 
+#include "common/errors.h"
+#include "common/temp_files.h"
 #include "plugin/app/commands.h"
 #include "plugin/app/recording.h"
 #include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
-#include "common/errors.h"
 
 namespace ft {
 namespace {
@@ -49,9 +50,8 @@ int RunReplay(const ReplayOptions& o) {
   }
   if (o.screenshot_every < 1) throw InputError("--screenshot-every: expected at least 1, got " + std::to_string(o.screenshot_every));
 
-  char tmp_template[] = "/tmp/frenettrack-replay-XXXXXX";
-  if (::mkdtemp(tmp_template) == nullptr) throw RuntimeFailure("replay: could not create a temporary folder");
-  const std::filesystem::path tmp = tmp_template;
+  const TempDir tmp_dir("replay");
+  const std::filesystem::path& tmp = tmp_dir.path();
   EpisodeOptions eo;
   eo.speed = rec.info.speed;
   eo.lag = rec.info.lag;
@@ -99,8 +99,6 @@ int RunReplay(const ReplayOptions& o) {
   }
   session->Close();
   const Positions replayed = ReadFcd(tmp / "fcd.xml", tmp.string());
-  std::error_code ec;
-  std::filesystem::remove_all(tmp, ec);
 
   long compared = 0, missing = 0;
   double worst = 0.0;

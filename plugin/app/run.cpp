@@ -8,19 +8,19 @@
 #include <fstream>
 #include <map>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "plugin/app/bundled.h"
 #include "plugin/app/commands.h"
-#include "plugin/app/tune.h"
 #include "plugin/app/controller_choice.h"
 #include "plugin/app/isolated.h"
 #include "plugin/app/metrics_json.h"
 #include "plugin/app/recording.h"
+#include "plugin/app/tune.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/sumo/session.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
 
 namespace ft {
 namespace {

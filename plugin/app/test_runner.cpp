@@ -15,10 +15,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plugin/app/commands.h"
-#include "plugin/scenario/scenario.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/format.h"
+#include "common/temp_files.h"
+#include "plugin/app/commands.h"
+#include "plugin/scenario/scenario.h"
 
 namespace ft {
 namespace {
@@ -88,9 +90,7 @@ std::string XmlEscape(const std::string& s) {
 std::string Value(const Criterion& c, double v) {
   if (c.boolean) return v != 0.0 ? "true" : "false";
   if (std::isinf(v)) return "none";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return Num(v);
 }
 
 void Start(Case& c, const std::string& exe) {
@@ -126,9 +126,8 @@ int RunScenarioTests(const TestOptions& o) {
     }
     cases.push_back(std::move(c));
   }
-  char dir_template[] = "/tmp/frenettrack-test-XXXXXX";
-  if (::mkdtemp(dir_template) == nullptr) throw RuntimeFailure("test: could not create a temporary folder");
-  const std::filesystem::path tmp = dir_template;
+  const TempDir tmp_dir("test");
+  const std::filesystem::path& tmp = tmp_dir.path();
   for (size_t i = 0; i < cases.size(); ++i) {
     cases[i].json = tmp / (std::to_string(i) + ".json");
     cases[i].log = tmp / (std::to_string(i) + ".log");
@@ -227,7 +226,6 @@ int RunScenarioTests(const TestOptions& o) {
     x << "</testsuites>\n";
     WriteFileAtomic(o.junit, x.str());
   }
-  std::filesystem::remove_all(tmp, ec);
   if (errors > 0) return 3;
   return failed > 0 ? 1 : 0;
 }

@@ -21,6 +21,10 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/parse.h"
+#include "common/temp_files.h"
 #include "plugin/app/commands.h"
 #include "plugin/app/isolated.h"
 #include "plugin/app/sumo_aborts.h"
@@ -28,12 +32,8 @@
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/scenario/yaml_reader.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
-#include "common/temp_files.h"
 #include "policy/controller_factory.h"
 #include "policy/controller_registry.h"
-#include "common/parse.h"
 #include "policy/learned/learned_controller.h"
 #include "policy/learning/train_loop.h"
 

@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "plugin/app/commands.h"
 #include "plugin/app/controller_choice.h"
 #include "plugin/app/gain_search.h"
 #include "plugin/app/isolated.h"
 #include "plugin/scenario/episode.h"
-#include "common/atomic_file.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "policy/controller_registry.h"
 

@@ -80,12 +80,7 @@ std::optional<std::string> ReadMessage(int fd) {
 }  // namespace
 
 void WorkerChild::Start() {
-  tmp_ = (std::filesystem::temp_directory_path() / "frenettrack-worker-XXXXXX").string();
-  if (::mkdtemp(tmp_.data()) == nullptr) {
-    throw RuntimeFailure("cannot create a temporary folder in " + std::filesystem::temp_directory_path().string() +
-                         ": " + std::strerror(errno));
-  }
-  RegisterTempDir(tmp_);
+  tmp_.emplace("worker");
   int down[2], up[2];
   if (::pipe(down) != 0) throw RuntimeFailure(std::string("pipe failed: ") + std::strerror(errno));
   if (::pipe(up) != 0) {
@@ -103,7 +98,7 @@ void WorkerChild::Start() {
   if (pid == 0) {
     ::close(down[1]);
     ::close(up[0]);
-    ::setenv("TMPDIR", tmp_.c_str(), 1);
+    ::setenv("TMPDIR", tmp_->path().c_str(), 1);
     ServeInChild(make_, down[0], up[1]);
   }
   ::close(down[0]);
@@ -127,9 +122,7 @@ void WorkerChild::Stop() {
   if (WIFEXITED(status)) ended_.exit_code = WEXITSTATUS(status);
   pid_ = -1;
   to_child_ = from_child_ = -1;
-  UnregisterTempFile(tmp_);
-  std::error_code ec;
-  std::filesystem::remove_all(tmp_, ec);
+  tmp_.reset();
 }
 
 std::optional<std::string> WorkerChild::Call(const std::string& request) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "common/temp_files.h"
 #include "plugin/app/isolated.h"
 
 namespace ft {
@@ -36,7 +37,7 @@ class WorkerChild {
   std::function<Serve()> make_;
   pid_t pid_ = -1;
   int to_child_ = -1, from_child_ = -1;
-  std::string tmp_;  // the child's TMPDIR, removed when it has ended
+  std::optional<TempDir> tmp_;  // the child's TMPDIR, removed when it has ended
   IsolatedOutcome ended_;
 };
 

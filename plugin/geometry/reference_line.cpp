@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 
-#include "plugin/geometry/bspline_fit.h"
 #include "common/errors.h"
+#include "common/format.h"
 #include "common/math.h"
+#include "plugin/geometry/bspline_fit.h"
 
 namespace ft {
 namespace {
@@ -40,12 +40,6 @@ constexpr double kMaxVertexTurn = 3.0 * kPi / 4.0;
 // Easing aims at max_curvature; a corner it brings within 10% of that is accepted (the aim has a margin
 // over what the car can steer).
 constexpr double kCurvatureSlack = 1.1;
-
-std::string Num(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 }  // namespace
 

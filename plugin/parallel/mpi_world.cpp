@@ -4,8 +4,8 @@
 
 #include <cstdlib>
 
-#include "plugin/parallel/launcher.h"
 #include "common/errors.h"
+#include "plugin/parallel/launcher.h"
 
 namespace ft {
 namespace {

@@ -1,8 +1,8 @@
 // MpiWorld for a build without MPI: always a world of one. Started by mpirun with several ranks, each
 // would train alone and write the same output folder, so that start is refused with the reason.
+#include "common/errors.h"
 #include "plugin/parallel/launcher.h"
 #include "plugin/parallel/mpi_world.h"
-#include "common/errors.h"
 
 namespace ft {
 

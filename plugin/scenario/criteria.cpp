@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "plugin/scenario/yaml_reader.h"
 #include "common/errors.h"
+#include "plugin/scenario/yaml_reader.h"
 
 namespace ft {
 

@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "plugin/scenario/net_file.h"
-#include "plugin/scenario/sumo_net.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
+#include "plugin/scenario/sumo_net.h"
 #include "plugin/sumo/session.h"
 #include "plugin/tracking/metrics.h"
 #include "plugin/tracking/reward.h"

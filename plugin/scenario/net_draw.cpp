@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/format.h"
 #include "common/parse.h"
 
 namespace ft {

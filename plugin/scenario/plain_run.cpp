@@ -38,9 +38,7 @@ GeneratedTraffic::~GeneratedTraffic() {
 void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::uint64_t seed, double horizon) {
   if (!scenario.traffic) return;
   if (path_.empty()) {
-    static std::atomic<long> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("frenettrack-traffic-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".rou.xml");
+    path_ = NewTempPath("traffic", ".rou.xml");
     RegisterTempFile(path_);
   }
   TrafficSpec spec = *scenario.traffic;

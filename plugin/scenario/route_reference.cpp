@@ -7,10 +7,11 @@
 #include <cstdio>
 #include <map>
 
+#include "common/errors.h"
+#include "common/format.h"
+#include "common/parse.h"
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/geometry/polyline_clean.h"
-#include "common/errors.h"
-#include "common/parse.h"
 
 namespace ft {
 namespace {

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <limits>
 
+#include "common/errors.h"
+#include "common/math.h"
 #include "plugin/scenario/gps_track.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/yaml_reader.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
-#include "common/math.h"
 
 namespace ft {
 namespace {

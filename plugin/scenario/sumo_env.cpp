@@ -1,8 +1,8 @@
 #include "plugin/scenario/sumo_env.h"
 
 #include "common/errors.h"
-#include "policy/learning/components.h"
 #include "policy/learned/learned_controller.h"
+#include "policy/learning/components.h"
 
 namespace ft {
 namespace {

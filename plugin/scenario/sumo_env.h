@@ -10,8 +10,8 @@
 
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
-#include "policy/learning/environment.h"
 #include "policy/learned/observation.h"
+#include "policy/learning/environment.h"
 
 namespace ft {
 

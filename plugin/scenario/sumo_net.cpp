@@ -114,9 +114,7 @@ const std::filesystem::path& SumoNet::For(const std::filesystem::path& net, doub
   }
   if (after_ == before_) return result_;
   if (copy_.empty()) {
-    static std::atomic<long> counter{0};
-    copy_ = std::filesystem::temp_directory_path() /
-            ("frenettrack-net-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".net.xml");
+    copy_ = NewTempPath("net", ".net.xml");
     RegisterTempFile(copy_);
   }
   const std::filesystem::path part = copy_.string() + ".part";

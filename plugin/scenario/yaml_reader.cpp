@@ -1,9 +1,9 @@
 #include "plugin/scenario/yaml_reader.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "common/errors.h"
+#include "common/format.h"
 
 namespace ft {
 namespace {
@@ -36,12 +36,6 @@ bool ParseDouble(const std::string& text, double* out) {
   } catch (const std::exception&) {
     return false;
   }
-}
-
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
 }
 
 }  // namespace
@@ -109,7 +103,7 @@ void YamlMap::Fail(const std::string& key, const std::string& expected, const YA
 std::optional<double> YamlMap::Number(const std::string& key, double min, double max) {
   const YAML::Node value = Get(key);
   if (!value.IsDefined()) return std::nullopt;
-  const std::string expected = "a number in [" + FormatNumber(min) + ", " + FormatNumber(max) + "]";
+  const std::string expected = "a number in [" + Num(min) + ", " + Num(max) + "]";
   double number = 0.0;
   if (!value.IsScalar() || !ParseDouble(value.Scalar(), &number) || !std::isfinite(number) || number < min ||
       number > max) {

@@ -2,8 +2,8 @@
 
 #include <proj.h>
 
-#include "plugin/sumo/sumo_build.h"
 #include "common/errors.h"
+#include "plugin/sumo/sumo_build.h"
 
 namespace ft {
 

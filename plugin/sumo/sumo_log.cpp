@@ -9,12 +9,6 @@
 namespace ft {
 namespace {
 
-std::filesystem::path OwnLogPath() {
-  static std::atomic<int> counter{0};
-  return std::filesystem::temp_directory_path() /
-         ("frenettrack-sumo-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + ".log");
-}
-
 bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
 }  // namespace
@@ -53,7 +47,7 @@ std::string WarningKind(const std::string& warning) {
 
 SumoLog::SumoLog(std::filesystem::path path) : path_(std::move(path)), owned_(path_.empty()) {
   if (owned_) {
-    path_ = OwnLogPath();
+    path_ = NewTempPath("sumo", ".log");
     RegisterTempFile(path_);
   }
 }

@@ -16,9 +16,9 @@
 #include <sstream>
 #include <thread>
 
-#include "plugin/sumo/sumo_build.h"
 #include "common/errors.h"
 #include "common/temp_files.h"
+#include "plugin/sumo/sumo_build.h"
 
 namespace ft {
 namespace {
@@ -90,9 +90,10 @@ std::string SumoBinary(const std::string& name) { return std::string(sumo_build:
 std::string SumoHome() { return sumo_build::kHome; }
 
 std::string SumoLoadError(const std::vector<std::string>& args) {
-  char log_template[] = "/tmp/frenettrack-sumo-check-XXXXXX";
-  const int log_fd = ::mkstemp(log_template);
+  const std::filesystem::path log_path = NewTempPath("sumo-check", ".log");
+  const int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
   if (log_fd < 0) return "";
+  RegisterTempFile(log_path);
   std::vector<std::string> argv_s{SumoBinary("sumo")};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -110,7 +111,7 @@ std::string SumoLoadError(const std::vector<std::string>& args) {
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    std::ifstream in(log_template);
+    std::ifstream in(log_path);
     for (std::string line; std::getline(in, line);) {
       if (line.rfind("Error: ", 0) == 0) {
         error = line.substr(7);
@@ -118,7 +119,7 @@ std::string SumoLoadError(const std::vector<std::string>& args) {
       }
     }
   }
-  ::unlink(log_template);
+  RemoveTempFile(log_path);
   return error;
 }
 
@@ -126,10 +127,11 @@ int SumoProcess::Start(const std::string& binary, const std::vector<std::string>
   Stop();
   binary_ = binary;
   const int port = FreeLoopbackPort();
-  char log_template[] = "/tmp/frenettrack-sumo-XXXXXX";
-  const int log_fd = ::mkstemp(log_template);
-  if (log_fd < 0) throw RuntimeFailure(std::string("could not create a log file for sumo: ") + std::strerror(errno));
-  log_path_ = log_template;
+  log_path_ = NewTempPath("sumo", ".log");
+  const int log_fd = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (log_fd < 0) {
+    throw RuntimeFailure("could not create a log file for sumo, " + log_path_ + ": " + std::strerror(errno));
+  }
   RegisterTempFile(log_path_);
 
   std::vector<std::string> argv_s{binary};

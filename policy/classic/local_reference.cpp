@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "policy/control/steering_actuator.h"
 #include "common/math.h"
+#include "policy/control/steering_actuator.h"
 
 namespace ft {
 namespace {

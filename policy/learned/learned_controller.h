@@ -11,8 +11,8 @@
 
 #include "policy/control/longitudinal.h"
 #include "policy/control/tracking_state.h"
-#include "policy/learning/ddpg.h"
 #include "policy/learned/observation.h"
+#include "policy/learning/ddpg.h"
 #include "policy/learning/ppo.h"
 
 namespace ft {

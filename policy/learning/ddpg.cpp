@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "policy/learning/checkpoint_io.h"
 #include "common/errors.h"
+#include "policy/learning/checkpoint_io.h"
 
 namespace ft {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <unistd.h>
 
-#include "plugin/app/isolated.h"
 #include "common/errors.h"
+#include "plugin/app/isolated.h"
 
 namespace ft {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cstdlib>
 
-#include "plugin/parallel/mpi_world.h"
 #include "common/errors.h"
+#include "plugin/parallel/mpi_world.h"
 
 namespace ft {
 namespace {

@@ -7,8 +7,8 @@
 #include <functional>
 #include <map>
 
-#include "tests/fuzz/targets.h"
 #include "tests/common/test_util.h"
+#include "tests/fuzz/targets.h"
 
 namespace ft::test {
 namespace {

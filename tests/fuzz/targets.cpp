@@ -4,15 +4,15 @@
 #include <sstream>
 #include <string>
 
-#include "tests/fuzz/fuzz_util.h"
+#include "common/errors.h"
 #include "plugin/app/frenet_csv.h"
 #include "plugin/app/recording.h"
 #include "plugin/app/train.h"
 #include "plugin/scenario/scenario.h"
-#include "common/errors.h"
 #include "policy/learning/checkpoint_io.h"
 #include "policy/learning/ddpg.h"
 #include "policy/learning/ppo.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace ft::fuzz {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
+#include "common/math.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/geometry/path_matcher.h"
-#include "common/math.h"
 
 namespace ft {
 namespace {

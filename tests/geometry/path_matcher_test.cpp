@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "plugin/geometry/curves.h"
 #include "common/math.h"
+#include "plugin/geometry/curves.h"
 
 namespace ft {
 namespace {

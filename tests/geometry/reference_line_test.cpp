@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "plugin/geometry/curves.h"
 #include "common/errors.h"
 #include "common/math.h"
+#include "plugin/geometry/curves.h"
 
 namespace ft {
 namespace {

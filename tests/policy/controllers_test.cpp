@@ -5,11 +5,11 @@
 
 #include <cmath>
 
+#include "common/errors.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/offline_run.h"
 #include "policy/classic/linear_model.h"
 #include "policy/classic/qp_admm.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
 
 namespace ft {

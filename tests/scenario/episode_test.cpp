@@ -12,8 +12,8 @@
 #include <set>
 #include <sstream>
 
-#include "plugin/scenario/sumo_env.h"
 #include "common/errors.h"
+#include "plugin/scenario/sumo_env.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
 

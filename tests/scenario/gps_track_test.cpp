@@ -6,8 +6,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "plugin/scenario/scenario.h"
 #include "common/errors.h"
+#include "plugin/scenario/scenario.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {

@@ -12,9 +12,9 @@
 #include <set>
 #include <string>
 
+#include "common/errors.h"
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
-#include "common/errors.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {

@@ -8,10 +8,10 @@
 #include <tuple>
 #include <cmath>
 
+#include "common/errors.h"
 #include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/route_reference.h"
-#include "common/errors.h"
 #include "policy/controller_factory.h"
 #include "tests/common/test_util.h"
 

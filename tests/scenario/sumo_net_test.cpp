@@ -7,12 +7,12 @@
 #include <sstream>
 #include <vector>
 
+#include "common/errors.h"
+#include "common/math.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_reference.h"
-#include "common/errors.h"
 #include "tests/common/test_util.h"
-#include "common/math.h"
 
 namespace ft::test {
 namespace {
