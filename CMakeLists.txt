@@ -149,7 +149,7 @@ endfunction()
 # policy/ is the layer below plugin/: its include path also starts with a shadow of every plugin/ header.
 set(FT_POLICY_GUARD_DIR "${CMAKE_BINARY_DIR}/policy_guard")
 file(GLOB_RECURSE _plugin_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugin/*.h)
-foreach(_h IN LISTS _plugin_headers ITEMS plugin/app/version.h)
+foreach(_h IN LISTS _plugin_headers)
   file(CONFIGURE OUTPUT "${FT_POLICY_GUARD_DIR}/${_h}"
        CONTENT "#error \"${_h}: policy/ code may not include plugin/ headers (policy is the layer below plugin)\"\n")
 endforeach()
@@ -161,7 +161,7 @@ endfunction()
 set(FT_COMMON_GUARD_DIR "${CMAKE_BINARY_DIR}/common_guard")
 file(GLOB_RECURSE _upper_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugin/*.h
      ${PROJECT_SOURCE_DIR}/policy/*.h)
-foreach(_h IN LISTS _upper_headers ITEMS plugin/app/version.h)
+foreach(_h IN LISTS _upper_headers)
   file(CONFIGURE OUTPUT "${FT_COMMON_GUARD_DIR}/${_h}"
        CONTENT "#error \"${_h}: common/ code may include only common/ headers (it is the ground floor)\"\n")
 endforeach()
@@ -213,7 +213,7 @@ file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/layers.tsv CONTENT "${_ft_layers}")
 
 # Install: the binary, the libraries and their headers, the bundled data and a CMake package
 # (find_package(FrenetTrack CONFIG) -> FrenetTrack::common, ::control, ::controllers, ::learning, ::policy,
-# ::geometry, ::vehicle, ::tracking, ::sumo, ::cosim, ::parallel, ::app).
+# ::geometry, ::vehicle, ::tracking, ::sumo, ::cosim, ::parallel, ::isolation, ::training, ::evaluation, ::app).
 get_property(_ft_exported GLOBAL PROPERTY FT_EXPORTED_TARGETS)
 if(SKBUILD)
   # `pip install .` (pyproject.toml): the Python package (python/CMakeLists.txt), the command into the
@@ -228,7 +228,7 @@ endif()
 install(TARGETS frenettrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${_ft_exported} EXPORT FrenetTrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY common policy plugin DESTINATION ${FT_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(FILES ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h DESTINATION ${FT_INSTALL_INCLUDEDIR}/plugin/app)
+install(FILES ${PROJECT_BINARY_DIR}/generated/common/version.h DESTINATION ${FT_INSTALL_INCLUDEDIR}/common)
 install(DIRECTORY policy/models DESTINATION ${FT_INSTALL_DATADIR}/policy)
 install(DIRECTORY networks scenarios DESTINATION ${FT_INSTALL_DATADIR} PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY scripts/bench DESTINATION ${FT_INSTALL_DATADIR}/scripts PATTERN "__pycache__" EXCLUDE)

@@ -44,11 +44,12 @@ ft_target_defaults(ft_sumo)
 # Scenarios and episodes: files in, SUMO through ft_sumo.
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/net_draw.cpp scenario/scenario.cpp
                                scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
-                               scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp scenario/route_prefetch.cpp)
+                               scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp scenario/route_prefetch.cpp
+                               scenario/bundled.cpp scenario/controller_choice.cpp scenario/metrics_json.cpp
+                               scenario/traffic_sensor.cpp scenario/episode_placement.cpp scenario/lane_choice.cpp)
 ft_library(ft_scenario cosim)
 target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_geometry ft_vehicle ft_policy ft_learning ft_control
-                      ft_common yaml-cpp PRIVATE pugixml::pugixml
-                      nlohmann_json::nlohmann_json)
+                      ft_common yaml-cpp nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)
 ft_target_defaults(ft_scenario)
 
 # Open MPI for parallel training rollouts (used only when the process is started by mpirun); optional.
@@ -62,12 +63,33 @@ endif()
 ft_library(ft_parallel parallel)
 ft_target_defaults(ft_parallel)
 
+# A child process that does one piece of work (a run, a training) or serves requests, so that SUMO dying
+# ends it and not its parent.
+add_library(ft_isolation STATIC isolation/isolated.cpp isolation/worker_child.cpp)
+ft_library(ft_isolation isolation)
+target_link_libraries(ft_isolation PUBLIC ft_common)
+ft_target_defaults(ft_isolation)
+
+# Training: the config, the learner, the rollout ranks, surviving SUMO's aborts.
+add_library(ft_training STATIC training/config.cpp training/state.cpp training/rollouts.cpp training/learner.cpp
+                               training/train.cpp training/sumo_aborts.cpp training/agents.cpp)
+ft_library(ft_training training)
+target_link_libraries(ft_training PUBLIC ft_scenario ft_sumo ft_tracking ft_vehicle ft_policy ft_learning ft_parallel
+                      ft_isolation ft_common nlohmann_json::nlohmann_json Eigen3::Eigen)
+ft_target_defaults(ft_training)
+
+# Evaluation: eval's grid of runs, tuning, recordings and their replay, plots.
+add_library(ft_evaluation STATIC evaluation/eval.cpp evaluation/tune.cpp evaluation/recording.cpp evaluation/replay.cpp
+                                 evaluation/plots.cpp)
+ft_library(ft_evaluation evaluation)
+target_link_libraries(ft_evaluation PUBLIC ft_scenario ft_sumo ft_tracking ft_geometry ft_policy ft_control ft_isolation ft_common
+                      nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)
+ft_target_defaults(ft_evaluation)
+
 # The command line on top.
-configure_file(app/version.h.in ${PROJECT_BINARY_DIR}/generated/plugin/app/version.h @ONLY)
-add_library(ft_app STATIC app/cli.cpp app/bundled.cpp app/run.cpp app/bench.cpp app/controller_choice.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/metrics_json.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/recording.cpp app/replay.cpp app/train.cpp app/eval.cpp app/plots.cpp app/bench_soak.cpp app/tune.cpp app/bench_train.cpp app/isolated.cpp app/sumo_aborts.cpp app/worker_child.cpp)
+add_library(ft_app STATIC app/cli.cpp app/run.cpp app/bench.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/train_command.cpp app/bench_soak.cpp app/bench_train.cpp app/eval_command.cpp app/tune_command.cpp app/replay_command.cpp)
 ft_library(ft_app app)
-target_include_directories(ft_app PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
-target_link_libraries(ft_app PUBLIC ft_scenario ft_sumo ft_geometry ft_tracking ft_policy ft_controllers ft_learning ft_control
+target_link_libraries(ft_app PUBLIC ft_evaluation ft_training ft_isolation ft_scenario ft_sumo ft_geometry ft_tracking ft_policy ft_learning
                       ft_common nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)
 ft_target_defaults(ft_app)
 

@@ -14,7 +14,8 @@ target_link_libraries(ft_controllers PUBLIC ft_control ft_common Eigen3::Eigen)
 # Learning: networks, optimisers, DDPG/TD3, PPO and their training loops; no tracking state.
 add_library(ft_learning STATIC
   learning/mlp.cpp learning/optim.cpp learning/components.cpp learning/environment.cpp learning/checkpoint_io.cpp
-  learning/ddpg.cpp learning/train_loop.cpp learning/ppo.cpp)
+  learning/ddpg.cpp learning/ddpg_checkpoint.cpp learning/train_loop.cpp learning/ppo.cpp
+  learning/ppo_checkpoint.cpp)
 ft_library(ft_learning learning)
 target_link_libraries(ft_learning PUBLIC ft_common Eigen3::Eigen Threads::Threads)  # the overlapped training loop
 

@@ -4,10 +4,11 @@
 
 set(FT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 # NO_EXTRAS: no link-time optimisation (GCC runs it serially; the time goes into the C++ libraries anyway).
-pybind11_add_module(ft_python MODULE NO_EXTRAS module.cpp types.cpp reference.cpp controllers.cpp env.cpp)
+pybind11_add_module(ft_python MODULE NO_EXTRAS module.cpp types.cpp reference.cpp controllers.cpp env.cpp env_util.cpp
+                    fleet_env.cpp)
 set_target_properties(ft_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${FT_PYTHON_DIR}/frenettrack)
-target_include_directories(ft_python PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(ft_python PRIVATE ft_app ft_scenario ft_sumo ft_geometry ft_policy ft_control ft_common)
+target_include_directories(ft_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(ft_python PRIVATE ft_scenario ft_sumo ft_geometry ft_tracking ft_vehicle ft_policy ft_control ft_common)
 ft_target_defaults(ft_python)
 
 # The pure-Python part, copied beside the extension (re-copied when a file changes).

@@ -15,6 +15,7 @@ void BindTypes(pybind11::module_& m);        // TrackingState, Command
 void BindReference(pybind11::module_& m);    // ReferenceLine
 void BindControllers(pybind11::module_& m);  // Controller, make_controller
 void BindEnv(pybind11::module_& m);          // CoreEnv
+void BindFleetEnv(pybind11::module_& m);     // CoreFleetEnv
 
 /// Wall time spent in C++ work (Env steps and resets, controllers' act), ns: a benchmark subtracts it from
 /// its Python loop's time to get the cost of crossing into Python.

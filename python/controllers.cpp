@@ -10,7 +10,7 @@
 #include <string>
 
 #include "common/errors.h"
-#include "plugin/app/controller_choice.h"
+#include "plugin/scenario/controller_choice.h"
 #include "plugin/scenario/scenario.h"
 #include "policy/controller_factory.h"
 #include "policy/learned/learned_controller.h"

@@ -4,7 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "common/errors.h"
-#include "plugin/app/version.h"
+#include "common/version.h"
 #include "plugin/sumo/sumo_process.h"
 #include "python/bindings.h"
 
@@ -32,4 +32,5 @@ PYBIND11_MODULE(_core, m) {
   ft::py_bind::BindReference(m);
   ft::py_bind::BindControllers(m);
   ft::py_bind::BindEnv(m);
+  ft::py_bind::BindFleetEnv(m);
 }

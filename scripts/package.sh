@@ -13,7 +13,7 @@ rm -f build-package/frenettrack_*.deb
 deb="$(ls build-package/frenettrack_*.deb)"
 contents="$(dpkg-deb -c "$deb")"
 for f in ./usr/bin/frenettrack ./usr/lib/libft_scenario.a ./usr/lib/cmake/FrenetTrack/FrenetTrackConfig.cmake \
-         ./usr/include/frenettrack/policy/controller_registry.h ./usr/include/frenettrack/plugin/app/version.h \
+         ./usr/include/frenettrack/policy/controller_registry.h ./usr/include/frenettrack/common/version.h \
          ./usr/share/frenettrack/policy/models/ddpg_frenet.policy ./usr/share/frenettrack/scenarios/default.yaml \
          ./usr/share/frenettrack/networks/s_curve/s_curve.net.xml ./usr/lib/python3/dist-packages/frenettrack/__init__.py; do
   grep -q " $f\$" <<<"$contents" || { echo "package.sh: $deb lacks $f" >&2; exit 1; }

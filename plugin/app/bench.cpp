@@ -8,8 +8,8 @@
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "plugin/app/bench.h"
-#include "plugin/app/bundled.h"
 #include "plugin/app/commands.h"
+#include "plugin/scenario/bundled.h"
 
 namespace ft {
 namespace {

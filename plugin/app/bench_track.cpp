@@ -4,7 +4,7 @@
 
 #include "common/errors.h"
 #include "plugin/app/bench.h"
-#include "plugin/app/gain_search.h"
+#include "plugin/evaluation/gain_search.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/offline_run.h"
 #include "policy/controller_factory.h"

@@ -9,9 +9,9 @@
 #include "common/errors.h"
 #include "common/temp_files.h"
 #include "plugin/app/bench.h"
-#include "plugin/app/bundled.h"
 #include "plugin/app/cli.h"
-#include "plugin/app/train.h"
+#include "plugin/scenario/bundled.h"
+#include "plugin/training/train.h"
 
 namespace ft {
 namespace {

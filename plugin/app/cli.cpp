@@ -8,8 +8,8 @@
 
 #include "common/errors.h"
 #include "common/temp_files.h"
+#include "common/version.h"
 #include "plugin/app/commands.h"
-#include "plugin/app/version.h"
 #include "plugin/parallel/mpi_world.h"
 #include "plugin/sumo/sumo_process.h"
 

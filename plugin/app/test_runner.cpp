@@ -112,34 +112,12 @@ void Start(Case& c, const std::string& exe) {
   c.pid = pid;
 }
 
-}  // namespace
-
-int RunScenarioTests(const TestOptions& o) {
-  if (o.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(o.jobs));
-  std::vector<Case> cases;
-  for (const auto& file : Collect(o.paths)) {
-    Case c;
-    c.file = file;
-    c.scenario = Scenario::Load(file);
-    if (c.scenario.criteria.empty()) {
-      throw InputError(file.string() + ": criteria: required for `frenettrack test` (without them it tests nothing)");
-    }
-    cases.push_back(std::move(c));
-  }
-  const TempDir tmp_dir("test");
-  const std::filesystem::path& tmp = tmp_dir.path();
-  for (size_t i = 0; i < cases.size(); ++i) {
-    cases[i].json = tmp / (std::to_string(i) + ".json");
-    cases[i].log = tmp / (std::to_string(i) + ".log");
-  }
-  std::error_code ec;
-  const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-
-  // Keep up to `jobs` runs going; collect them as they end.
+// Runs every case, up to `jobs` at once, collecting them as they end.
+void RunAll(std::vector<Case>& cases, int jobs, const std::string& exe) {
   size_t next = 0, running = 0, done = 0;
   std::map<pid_t, size_t> by_pid;
   while (done < cases.size()) {
-    while (running < static_cast<size_t>(o.jobs) && next < cases.size()) {
+    while (running < static_cast<size_t>(jobs) && next < cases.size()) {
       Start(cases[next], exe);
       by_pid[cases[next].pid] = next;
       ++next;
@@ -157,7 +135,18 @@ int RunScenarioTests(const TestOptions& o) {
     ++done;
   }
 
+}
+
+struct Tally {
   long passed = 0, failed = 0, errors = 0;
+};
+
+// Reads each case's metrics, checks its criteria and prints the outcome.
+Tally Judge(std::vector<Case>& cases) {
+  Tally t;
+  long& passed = t.passed;
+  long& failed = t.failed;
+  long& errors = t.errors;
   for (Case& c : cases) {
     if (c.exit_code == 0) {
       try {
@@ -189,45 +178,74 @@ int RunScenarioTests(const TestOptions& o) {
       c.results.push_back(r);
     }
   }
-  std::printf("%zu scenarios, %ld criteria checked%s\n", cases.size(), passed + failed,
-              errors > 0 ? (", " + std::to_string(errors) + " runs failed").c_str() : "");
-  std::printf("%ld passed, %ld failed\n", passed, failed + errors);
+  return t;
+}
 
-  if (!o.junit.empty()) {
-    std::ostringstream x;
-    double total = 0.0;
-    for (const Case& c : cases) total += c.seconds;
-    x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    x << "<testsuites name=\"frenettrack\" tests=\"" << passed + failed + errors << "\" failures=\"" << failed
-      << "\" errors=\"" << errors << "\" time=\"" << total << "\">\n";
-    for (const Case& c : cases) {
-      long f = 0;
-      for (const auto& r : c.results) f += r.pass ? 0 : 1;
-      const long n = c.error.empty() ? static_cast<long>(c.results.size()) : 1;
-      x << "  <testsuite name=\"" << XmlEscape(c.file.string()) << "\" tests=\"" << n << "\" failures=\"" << f
-        << "\" errors=\"" << (c.error.empty() ? 0 : 1) << "\" time=\"" << c.seconds << "\">\n";
-      if (!c.error.empty()) {
-        x << "    <testcase classname=\"" << XmlEscape(c.file.stem().string()) << "\" name=\"run\" time=\""
-          << c.seconds << "\">\n      <error message=\"" << XmlEscape(c.error) << "\"/>\n    </testcase>\n";
-      }
-      for (const auto& r : c.results) {
-        const std::string name = r.criterion.metric + " " + r.criterion.Describe();
-        x << "    <testcase classname=\"" << XmlEscape(c.file.stem().string()) << "\" name=\"" << XmlEscape(name)
-          << "\" time=\"" << c.seconds / static_cast<double>(c.results.size()) << "\">";
-        if (!r.pass) {
-          x << "\n      <failure message=\"" << XmlEscape(r.criterion.metric + " = " + Value(r.criterion, r.value) +
-                                                           ", expected " + r.criterion.Describe())
-            << "\"/>\n    ";
-        }
-        x << "</testcase>\n";
-      }
-      x << "  </testsuite>\n";
+std::string JUnitXml(const std::vector<Case>& cases, const Tally& t) {
+  const long passed = t.passed, failed = t.failed, errors = t.errors;
+  std::ostringstream x;
+  double total = 0.0;
+  for (const Case& c : cases) total += c.seconds;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x << "<testsuites name=\"frenettrack\" tests=\"" << passed + failed + errors << "\" failures=\"" << failed
+    << "\" errors=\"" << errors << "\" time=\"" << total << "\">\n";
+  for (const Case& c : cases) {
+    long f = 0;
+    for (const auto& r : c.results) f += r.pass ? 0 : 1;
+    const long n = c.error.empty() ? static_cast<long>(c.results.size()) : 1;
+    x << "  <testsuite name=\"" << XmlEscape(c.file.string()) << "\" tests=\"" << n << "\" failures=\"" << f
+      << "\" errors=\"" << (c.error.empty() ? 0 : 1) << "\" time=\"" << c.seconds << "\">\n";
+    if (!c.error.empty()) {
+      x << "    <testcase classname=\"" << XmlEscape(c.file.stem().string()) << "\" name=\"run\" time=\""
+        << c.seconds << "\">\n      <error message=\"" << XmlEscape(c.error) << "\"/>\n    </testcase>\n";
     }
-    x << "</testsuites>\n";
-    WriteFileAtomic(o.junit, x.str());
+    for (const auto& r : c.results) {
+      const std::string name = r.criterion.metric + " " + r.criterion.Describe();
+      x << "    <testcase classname=\"" << XmlEscape(c.file.stem().string()) << "\" name=\"" << XmlEscape(name)
+        << "\" time=\"" << c.seconds / static_cast<double>(c.results.size()) << "\">";
+      if (!r.pass) {
+        x << "\n      <failure message=\"" << XmlEscape(r.criterion.metric + " = " + Value(r.criterion, r.value) +
+                                                         ", expected " + r.criterion.Describe())
+          << "\"/>\n    ";
+      }
+      x << "</testcase>\n";
+    }
+    x << "  </testsuite>\n";
   }
-  if (errors > 0) return 3;
-  return failed > 0 ? 1 : 0;
+  x << "</testsuites>\n";
+  return x.str();
+}
+
+}  // namespace
+
+int RunScenarioTests(const TestOptions& o) {
+  if (o.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(o.jobs));
+  std::vector<Case> cases;
+  for (const auto& file : Collect(o.paths)) {
+    Case c;
+    c.file = file;
+    c.scenario = Scenario::Load(file);
+    if (c.scenario.criteria.empty()) {
+      throw InputError(file.string() + ": criteria: required for `frenettrack test` (without them it tests nothing)");
+    }
+    cases.push_back(std::move(c));
+  }
+  const TempDir tmp_dir("test");
+  const std::filesystem::path& tmp = tmp_dir.path();
+  for (size_t i = 0; i < cases.size(); ++i) {
+    cases[i].json = tmp / (std::to_string(i) + ".json");
+    cases[i].log = tmp / (std::to_string(i) + ".log");
+  }
+  std::error_code ec;
+  const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  RunAll(cases, o.jobs, exe);
+  const Tally t = Judge(cases);
+  std::printf("%zu scenarios, %ld criteria checked%s\n", cases.size(), t.passed + t.failed,
+              t.errors > 0 ? (", " + std::to_string(t.errors) + " runs failed").c_str() : "");
+  std::printf("%ld passed, %ld failed\n", t.passed, t.failed + t.errors);
+  if (!o.junit.empty()) WriteFileAtomic(o.junit, JUnitXml(cases, t));
+  if (t.errors > 0) return 3;
+  return t.failed > 0 ? 1 : 0;
 }
 
 void AddTestCommand(CLI::App& app, CommandAction& action) {

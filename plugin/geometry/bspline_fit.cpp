@@ -70,10 +70,24 @@ void CubicBSpline2d::Eval(double u, Eigen::Vector2d* r, Eigen::Vector2d* d1, Eig
   if (d2 != nullptr) *d2 = a / (du_ * du_);
 }
 
-SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, bool closed, double target,
-                                   double knot_spacing, const std::vector<double>& u_weight, double u_step) {
-  // Data: the vertices (on the true curve, weight 1) plus fill points every du/4 along each chord, weighted
-  // lightly: they keep the spline near long chords without pulling it onto the chords of a curve.
+namespace {
+
+// The data the spline is fitted to: the vertices (on the true curve, weight 1) plus fill points every du/4
+// along each chord, weighted lightly: they keep the spline near long chords without pulling it onto the
+// chords of a curve.
+constexpr double kFillWeight = 0.01;
+
+struct FitData {
+  std::vector<Eigen::Vector2d> data;
+  std::vector<double> data_u, weight;
+  std::vector<char> is_vertex;
+  int spans = 0;
+  double du = 0.0;
+};
+
+FitData SampleData(const std::vector<Eigen::Vector2d>& points, bool closed, double knot_spacing,
+                   const std::vector<double>& u_weight, double u_step) {
+  FitData f;
   std::vector<double> seg_len;
   const size_t nseg = closed ? points.size() : points.size() - 1;
   double total = 0.0;
@@ -82,14 +96,13 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
     total += seg_len.back();
   }
   const int min_spans = closed ? 6 : 4;
-  const int spans = std::max(min_spans, static_cast<int>(std::ceil(total / knot_spacing)));
-  const double du = total / spans;
+  const int spans = f.spans = std::max(min_spans, static_cast<int>(std::ceil(total / knot_spacing)));
+  const double du = f.du = total / spans;
   const double step = du / 4.0;
-  constexpr double kFillWeight = 0.01;
-
-  std::vector<Eigen::Vector2d> data;
-  std::vector<double> data_u, weight;
-  std::vector<char> is_vertex;
+  std::vector<Eigen::Vector2d>& data = f.data;
+  std::vector<double>& data_u = f.data_u;
+  std::vector<double>& weight = f.weight;
+  std::vector<char>& is_vertex = f.is_vertex;
   const auto weight_at = [&](double u) {
     if (u_weight.empty()) return 1.0;
     const long j = std::lround(u / u_step);
@@ -115,17 +128,34 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
     weight.push_back(weight_at(total));
     is_vertex.push_back(1);
   }
+  return f;
+}
 
-  const int n = closed ? spans : spans + 3;
+// Normal equations pieces: B^T B (banded) and B^T P, and each datum's span and basis values.
+struct NormalEquations {
+  Eigen::SparseMatrix<double> btb;
+  Eigen::MatrixXd btp;
+  std::vector<int> rows_span;
+  std::vector<std::array<double, 4>> rows_b;
+};
+
+NormalEquations BuildNormalEquations(const FitData& f, int n, bool closed) {
+  const std::vector<Eigen::Vector2d>& data = f.data;
+  const std::vector<double>& data_u = f.data_u;
+  const std::vector<double>& weight = f.weight;
+  const double du = f.du;
+  const int spans = f.spans;
   const auto index = [&](int j) { return closed ? ((j % n) + n) % n : j; };
-
-  // Normal equations pieces: B^T B (banded) and B^T P.
+  NormalEquations ne;
   using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> btb;
   btb.reserve(data.size() * 16);
-  Eigen::MatrixXd btp = Eigen::MatrixXd::Zero(n, 2);
-  std::vector<int> rows_span(data.size());
-  std::vector<std::array<double, 4>> rows_b(data.size());
+  Eigen::MatrixXd& btp = ne.btp;
+  btp = Eigen::MatrixXd::Zero(n, 2);
+  std::vector<int>& rows_span = ne.rows_span;
+  std::vector<std::array<double, 4>>& rows_b = ne.rows_b;
+  rows_span.resize(data.size());
+  rows_b.resize(data.size());
   for (size_t m = 0; m < data.size(); ++m) {
     int j = 0;
     double t = 0.0;
@@ -139,7 +169,15 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
       for (int k = 0; k < 4; ++k) btb.emplace_back(index(j + i), index(j + k), weight[m] * b[i] * b[k]);
     }
   }
-  // Third-difference penalty D^T D.
+  ne.btb.resize(n, n);
+  ne.btb.setFromTriplets(btb.begin(), btb.end());
+  return ne;
+}
+
+// The third-difference penalty D^T D on n control points.
+Eigen::SparseMatrix<double> PenaltyMatrix(int n, bool closed) {
+  const auto index = [&](int j) { return closed ? ((j % n) + n) % n : j; };
+  using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> dtd;
   const double coeff[4] = {-1.0, 3.0, -3.0, 1.0};
   const int ndiff = closed ? n : n - 3;
@@ -149,9 +187,29 @@ SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, b
       for (int k = 0; k < 4; ++k) dtd.emplace_back(index(r + i), index(r + k), coeff[i] * coeff[k]);
     }
   }
-  Eigen::SparseMatrix<double> BtB(n, n), DtD(n, n);
-  BtB.setFromTriplets(btb.begin(), btb.end());
+  Eigen::SparseMatrix<double> DtD(n, n);
   DtD.setFromTriplets(dtd.begin(), dtd.end());
+  return DtD;
+}
+
+}  // namespace
+
+SplineFitResult FitSmoothingSpline(const std::vector<Eigen::Vector2d>& points, bool closed, double target,
+                                   double knot_spacing, const std::vector<double>& u_weight, double u_step) {
+  const FitData f = SampleData(points, closed, knot_spacing, u_weight, u_step);
+  const std::vector<Eigen::Vector2d>& data = f.data;
+  const std::vector<double>& weight = f.weight;
+  const std::vector<char>& is_vertex = f.is_vertex;
+  const int spans = f.spans;
+  const double du = f.du;
+  const int n = closed ? spans : spans + 3;
+  const auto index = [&](int j) { return closed ? ((j % n) + n) % n : j; };
+  const NormalEquations ne = BuildNormalEquations(f, n, closed);
+  const Eigen::SparseMatrix<double>& BtB = ne.btb;
+  const Eigen::MatrixXd& btp = ne.btp;
+  const std::vector<int>& rows_span = ne.rows_span;
+  const std::vector<std::array<double, 4>>& rows_b = ne.rows_b;
+  const Eigen::SparseMatrix<double> DtD = PenaltyMatrix(n, closed);
 
   // Scale the penalty with the data weight per span so the ladder means the same on any line.
   double total_weight = 0.0;  // as if no vertex were eased, so easing one corner leaves the rest alone

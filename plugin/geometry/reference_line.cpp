@@ -41,15 +41,18 @@ constexpr double kMaxVertexTurn = 3.0 * kPi / 4.0;
 // over what the car can steer).
 constexpr double kCurvatureSlack = 1.1;
 
-}  // namespace
-
-ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& input, const Options& options) {
-  if (!(options.tolerance > 0) || !(options.fit_target > 0) || !(options.knot_spacing > 0) || !(options.span > 0) ||
-      !(options.merge_distance >= 0)) {
-    throw InputError("reference line: options must be positive (tolerance, knot_spacing, span)");
-  }
+// The input as the fit takes it: finite, near-duplicates merged, a closing duplicate dropped, no reversal.
+struct Vertices {
   std::vector<Eigen::Vector2d> pts;
-  std::vector<size_t> input_index;
+  std::vector<size_t> input_index;  // of each kept point
+  bool closed = false;
+  double length = 0.0;  // of the polyline, closing segment included
+};
+
+Vertices PrepareVertices(const std::vector<Eigen::Vector2d>& input, const ReferenceLine::Options& options) {
+  Vertices v;
+  std::vector<Eigen::Vector2d>& pts = v.pts;
+  std::vector<size_t>& input_index = v.input_index;
   for (size_t i = 0; i < input.size(); ++i) {
     if (!input[i].allFinite()) {
       throw InputError("reference line: point " + std::to_string(i) + " is not finite (" + Num(input[i].x()) +
@@ -60,11 +63,11 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
       input_index.push_back(i);
     }
   }
-  bool closed = options.closure == Closure::kClosed;
+  bool closed = options.closure == ReferenceLine::Closure::kClosed;
   if (pts.size() >= 3 && (pts.back() - pts.front()).norm() <= options.merge_distance) {
     pts.pop_back();  // the closing point duplicates the first
     input_index.pop_back();
-    closed = options.closure != Closure::kOpen;
+    closed = options.closure != ReferenceLine::Closure::kOpen;
   }
   if (pts.size() < 2 || (closed && pts.size() < 3)) {
     throw InputError("reference line: expected at least " + std::string(closed ? "3" : "2") +
@@ -88,112 +91,119 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
     throw InputError("reference line: expected a polyline at least 1 cm long, got " + Num(poly_length) + " m");
   }
 
-  const double knot = std::min(options.knot_spacing, poly_length / (closed ? 6.0 : 4.0));
-  const double target = std::min(options.fit_target, options.tolerance);
-  SplineFitResult fit = FitSmoothingSpline(pts, closed, target, knot);
-  std::vector<EasedVertex> eased;
-  // Easing: the data's weight per kStep of chord length u (the spline's parameter), lowered around corners.
-  constexpr double kStep = 0.25;
-  std::vector<double> u_weight;
+  v.closed = closed;
+  v.length = poly_length;
+  return v;
+}
+
+// Easing: the data's weight per kStep of chord length u (the spline's parameter), lowered around corners.
+constexpr double kStep = 0.25;
+
+// Eases the corners `fit` bends more sharply than options.max_curvature: lightens the data near each such
+// spot (`u_weight`) and refits. Each round lightens a growing window (m of chord length) round every sharp
+// spot: a tight corner needs room on both sides to become a wider one.
+void EaseCorners(const Vertices& v, const ReferenceLine::Options& options, double target, double knot,
+                 std::vector<double>* weights, SplineFitResult* result) {
+  const std::vector<Eigen::Vector2d>& pts = v.pts;
+  const bool closed = v.closed;
+  std::vector<double>& u_weight = *weights;
+  SplineFitResult& fit = *result;
+  constexpr int kRounds = 24;
+  u_weight.assign(static_cast<size_t>(std::ceil(v.length / kStep)) + 2, 1.0);
+  double worst = 0.0, worst_u = 0.0;
+  for (int round = 0; round <= kRounds; ++round) {
+    const CubicBSpline2d& sp = fit.spline;
+    std::vector<char> lighten(u_weight.size(), 0);
+    bool any = false;
+    worst = 0.0;
+    const double window = std::min(20.0, 2.0 + 1.0 * round);  // m each side of a sharp spot
+    const int samples = 4 * sp.spans();
+    for (int k = 0; k <= samples; ++k) {
+      const double u = sp.u_max() * k / samples;
+      Eigen::Vector2d d1, d2;
+      sp.Eval(u, nullptr, &d1, &d2);
+      const double kappa = std::abs(Curvature(d1, d2));
+      if (kappa > worst) {
+        worst = kappa;
+        worst_u = u;
+      }
+      if (kappa <= options.max_curvature) continue;
+      any = true;
+      const long lo = std::max(0L, std::lround((u - window) / kStep));
+      const long hi = std::min(static_cast<long>(u_weight.size()) - 1, std::lround((u + window) / kStep));
+      for (long j = lo; j <= hi; ++j) lighten[static_cast<size_t>(j)] = 1;
+    }
+    if (!any || round == kRounds) break;
+    for (size_t j = 0; j < u_weight.size(); ++j) {
+      if (lighten[j]) u_weight[j] = std::max(1e-10, u_weight[j] * 0.2);
+    }
+    fit = FitSmoothingSpline(pts, closed, target, knot, u_weight, kStep);
+  }
+  if (worst > options.max_curvature * kCurvatureSlack) {
+    Eigen::Vector2d at;
+    fit.spline.Eval(worst_u, &at, nullptr, nullptr);
+    throw ReferenceLineError("reference line: a corner near (" + Num(at.x()) + ", " + Num(at.y()) +
+                                 ") stays sharper than radius " + Num(1.0 / options.max_curvature) + " m (radius " +
+                                 Num(1.0 / worst) + " m) after easing", at);
+  }
+}
+
+// The eased vertices, each with how far the line now passes from it (Newton on the spline from its chord
+// u). @throws ReferenceLineError when one leaves its lane by more than the options allow.
+std::vector<ReferenceLine::EasedVertex> MeasureEased(const Vertices& v, const CubicBSpline2d& spline,
+                                                     const std::vector<double>& u_weight,
+                                                     const ReferenceLine::Options& options, double target) {
+  const std::vector<Eigen::Vector2d>& pts = v.pts;
+  const std::vector<size_t>& input_index = v.input_index;
+  std::vector<ReferenceLine::EasedVertex> eased;
   std::vector<double> vertex_u(pts.size(), 0.0);
   for (size_t i = 1; i < pts.size(); ++i) vertex_u[i] = vertex_u[i - 1] + (pts[i] - pts[i - 1]).norm();
   const auto vertex_weight = [&](size_t i) { return u_weight[static_cast<size_t>(std::lround(vertex_u[i] / kStep))]; };
-  if (options.max_curvature > 0) {
-    // Ease the corners the fit bends too sharply: lighten the data near each such spot and refit. Each
-    // round lightens a growing window (m of chord length) round every sharp spot: a tight corner needs room
-    // on both sides to become a wider one.
-    constexpr int kRounds = 24;
-    u_weight.assign(static_cast<size_t>(std::ceil(poly_length / kStep)) + 2, 1.0);
-    double worst = 0.0, worst_u = 0.0;
-    for (int round = 0; round <= kRounds; ++round) {
-      const CubicBSpline2d& sp = fit.spline;
-      std::vector<char> lighten(u_weight.size(), 0);
-      bool any = false;
-      worst = 0.0;
-      const double window = std::min(20.0, 2.0 + 1.0 * round);  // m each side of a sharp spot
-      const int samples = 4 * sp.spans();
-      for (int k = 0; k <= samples; ++k) {
-        const double u = sp.u_max() * k / samples;
-        Eigen::Vector2d d1, d2;
-        sp.Eval(u, nullptr, &d1, &d2);
-        const double kappa = std::abs(Curvature(d1, d2));
-        if (kappa > worst) {
-          worst = kappa;
-          worst_u = u;
-        }
-        if (kappa <= options.max_curvature) continue;
-        any = true;
-        const long lo = std::max(0L, std::lround((u - window) / kStep));
-        const long hi = std::min(static_cast<long>(u_weight.size()) - 1, std::lround((u + window) / kStep));
-        for (long j = lo; j <= hi; ++j) lighten[static_cast<size_t>(j)] = 1;
-      }
-      if (!any || round == kRounds) break;
-      for (size_t j = 0; j < u_weight.size(); ++j) {
-        if (lighten[j]) u_weight[j] = std::max(1e-10, u_weight[j] * 0.2);
-      }
-      fit = FitSmoothingSpline(pts, closed, target, knot, u_weight, kStep);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (vertex_weight(i) == 1.0) continue;
+    double u = std::clamp(vertex_u[i], 0.0, spline.u_max());
+    for (int it = 0; it < 30; ++it) {
+      Eigen::Vector2d r, d1, d2;
+      spline.Eval(u, &r, &d1, &d2);
+      const Eigen::Vector2d e = pts[i] - r;
+      const double den = d1.squaredNorm() - e.dot(d2);
+      const double step = den > 1e-9 ? e.dot(d1) / den : e.dot(d1) / d1.squaredNorm();
+      u = std::clamp(u + std::clamp(step, -2.0, 2.0), 0.0, spline.u_max());
+      if (std::abs(step) < 1e-9) break;
     }
-    if (worst > options.max_curvature * kCurvatureSlack) {
-      Eigen::Vector2d at;
-      fit.spline.Eval(worst_u, &at, nullptr, nullptr);
-      throw ReferenceLineError("reference line: a corner near (" + Num(at.x()) + ", " + Num(at.y()) +
-                                   ") stays sharper than radius " + Num(1.0 / options.max_curvature) + " m (radius " +
-                                   Num(1.0 / worst) + " m) after easing", at);
+    Eigen::Vector2d r;
+    spline.Eval(u, &r, nullptr, nullptr);
+    const double dev = (pts[i] - r).norm();
+    if (dev > target) eased.push_back(ReferenceLine::EasedVertex{input_index[i], dev});
+    const double allowed = options.ease_tolerances.empty() ? options.ease_tolerance
+                                                           : options.ease_tolerances.at(input_index[i]);
+    if (dev > allowed) {
+      throw ReferenceLineError("reference line: easing the corner at point " + std::to_string(input_index[i]) +
+                                   " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) + ") to radius " +
+                                   Num(1.0 / options.max_curvature) + " m leaves the lane by " + Num(dev) +
+                                   " m (at most " + Num(allowed) + " m allowed)", pts[i]);
     }
   }
-  const CubicBSpline2d& spline = fit.spline;
-  if (!u_weight.empty()) {
-    // Eased vertices: measure how far the line now passes from each (Newton on the spline from its chord u).
-    for (size_t i = 0; i < pts.size(); ++i) {
-      if (vertex_weight(i) == 1.0) continue;
-      double u = std::clamp(vertex_u[i], 0.0, spline.u_max());
-      for (int it = 0; it < 30; ++it) {
-        Eigen::Vector2d r, d1, d2;
-        spline.Eval(u, &r, &d1, &d2);
-        const Eigen::Vector2d e = pts[i] - r;
-        const double den = d1.squaredNorm() - e.dot(d2);
-        const double step = den > 1e-9 ? e.dot(d1) / den : e.dot(d1) / d1.squaredNorm();
-        u = std::clamp(u + std::clamp(step, -2.0, 2.0), 0.0, spline.u_max());
-        if (std::abs(step) < 1e-9) break;
-      }
-      Eigen::Vector2d r;
-      spline.Eval(u, &r, nullptr, nullptr);
-      const double dev = (pts[i] - r).norm();
-      if (dev > target) eased.push_back(EasedVertex{input_index[i], dev});
-      const double allowed = options.ease_tolerances.empty() ? options.ease_tolerance
-                                                             : options.ease_tolerances.at(input_index[i]);
-      if (dev > allowed) {
-        throw ReferenceLineError("reference line: easing the corner at point " + std::to_string(input_index[i]) +
-                                     " (" + Num(pts[i].x()) + ", " + Num(pts[i].y()) + ") to radius " +
-                                     Num(1.0 / options.max_curvature) + " m leaves the lane by " + Num(dev) +
-                                     " m (at most " + Num(allowed) + " m allowed)", pts[i]);
-      }
-    }
-  }
-  if (fit.max_deviation > options.tolerance) {
-    throw InputError("reference line: the polyline cannot be smoothed within " + Num(options.tolerance) +
-                     " m (best fit deviates " + Num(fit.max_deviation) + " m); it has too sharp a corner");
-  }
+  return eased;
+}
 
-  // Cumulative arc length at the knots.
+// Samples at s_k = k h (h = length / n): position, unit tangent and second derivative kappa * normal.
+struct Samples {
+  std::vector<Eigen::Vector2d> pos, tan, acc;
+};
+
+Samples ResampleByArcLength(const CubicBSpline2d& spline, const std::vector<double>& knot_s, int n, double h, bool closed) {
   const int nspans = spline.spans();
-  std::vector<double> knot_s(static_cast<size_t>(nspans) + 1, 0.0);
-  for (int j = 0; j < nspans; ++j) {
-    knot_s[static_cast<size_t>(j) + 1] = knot_s[static_cast<size_t>(j)] +
-                                         ArcLength(spline, j * spline.du(), (j + 1) * spline.du());
-  }
-  ReferenceLine line;
-  line.closed_ = closed;
-  line.length_ = knot_s.back();
-  line.eased_ = std::move(eased);
-  const int n = std::max(1, static_cast<int>(std::ceil(line.length_ / options.span)));
-  line.h_ = line.length_ / n;
-
-  // Resample at s_k = k h: position, unit tangent and second derivative kappa * normal.
-  std::vector<Eigen::Vector2d> pos(static_cast<size_t>(n) + 1), tan(pos.size()), acc(pos.size());
+  Samples out;
+  std::vector<Eigen::Vector2d>& pos = out.pos;
+  std::vector<Eigen::Vector2d>& tan = out.tan;
+  std::vector<Eigen::Vector2d>& acc = out.acc;
+  pos.resize(static_cast<size_t>(n) + 1);
+  tan.resize(pos.size());
+  acc.resize(pos.size());
   int j = 0;
   for (int k = 0; k <= n; ++k) {
-    const double s_target = k * line.h_;
+    const double s_target = k * h;
     while (j + 1 < nspans && knot_s[static_cast<size_t>(j) + 1] < s_target) ++j;
     // Newton on the arc length from the knot: F(u) = knot_s[j] + L(u_j, u) - s_target.
     const double uj = j * spline.du();
@@ -221,8 +231,16 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
     acc[static_cast<size_t>(n)] = acc[0];
   }
 
-  const double h = line.h_, h2 = h * h;
-  line.coef_.resize(static_cast<size_t>(n));
+  return out;
+}
+
+// Per span: the quintic Hermite matching position, tangent and curvature at both ends, in powers of d.
+std::vector<std::array<Eigen::Vector2d, 6>> HermiteSpans(const Samples& samples, int n, double h) {
+  const std::vector<Eigen::Vector2d>& pos = samples.pos;
+  const std::vector<Eigen::Vector2d>& tan = samples.tan;
+  const std::vector<Eigen::Vector2d>& acc = samples.acc;
+  const double h2 = h * h;
+  std::vector<std::array<Eigen::Vector2d, 6>> coef(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector2d& p0 = pos[static_cast<size_t>(k)];
     const Eigen::Vector2d& p1 = pos[static_cast<size_t>(k) + 1];
@@ -238,12 +256,54 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
         -6.0 * p0 - 3.0 * v0 - 0.5 * a0 + 0.5 * a1 - 3.0 * v1 + 6.0 * p1};
     double scale = 1.0;
     for (size_t i = 0; i < 6; ++i) {
-      line.coef_[static_cast<size_t>(k)][i] = c[i] / scale;
+      coef[static_cast<size_t>(k)][i] = c[i] / scale;
       scale *= h;
     }
   }
-  line.sample_xy_ = std::move(pos);
-  line.sample_t_ = std::move(tan);
+  return coef;
+}
+
+}  // namespace
+
+
+ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& input, const Options& options) {
+  if (!(options.tolerance > 0) || !(options.fit_target > 0) || !(options.knot_spacing > 0) || !(options.span > 0) ||
+      !(options.merge_distance >= 0)) {
+    throw InputError("reference line: options must be positive (tolerance, knot_spacing, span)");
+  }
+  const Vertices v = PrepareVertices(input, options);
+  const bool closed = v.closed;
+  const double knot = std::min(options.knot_spacing, v.length / (closed ? 6.0 : 4.0));
+  const double target = std::min(options.fit_target, options.tolerance);
+  SplineFitResult fit = FitSmoothingSpline(v.pts, closed, target, knot);
+  std::vector<double> u_weight;
+  if (options.max_curvature > 0) EaseCorners(v, options, target, knot, &u_weight, &fit);
+  const CubicBSpline2d& spline = fit.spline;
+  std::vector<EasedVertex> eased;
+  if (!u_weight.empty()) eased = MeasureEased(v, spline, u_weight, options, target);
+  if (fit.max_deviation > options.tolerance) {
+    throw InputError("reference line: the polyline cannot be smoothed within " + Num(options.tolerance) +
+                     " m (best fit deviates " + Num(fit.max_deviation) + " m); it has too sharp a corner");
+  }
+
+  // Cumulative arc length at the knots.
+  const int nspans = spline.spans();
+  std::vector<double> knot_s(static_cast<size_t>(nspans) + 1, 0.0);
+  for (int j = 0; j < nspans; ++j) {
+    knot_s[static_cast<size_t>(j) + 1] = knot_s[static_cast<size_t>(j)] +
+                                         ArcLength(spline, j * spline.du(), (j + 1) * spline.du());
+  }
+  ReferenceLine line;
+  line.closed_ = closed;
+  line.length_ = knot_s.back();
+  line.eased_ = std::move(eased);
+  const int n = std::max(1, static_cast<int>(std::ceil(line.length_ / options.span)));
+  line.h_ = line.length_ / n;
+
+  Samples samples = ResampleByArcLength(spline, knot_s, n, line.h_, closed);
+  line.coef_ = HermiteSpans(samples, n, line.h_);
+  line.sample_xy_ = std::move(samples.pos);
+  line.sample_t_ = std::move(samples.tan);
   return line;
 }
 

@@ -21,6 +21,7 @@
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/scenario.h"
 #include "plugin/scenario/sumo_net.h"
+#include "plugin/scenario/traffic_sensor.h"
 #include "plugin/sumo/session.h"
 #include "plugin/tracking/metrics.h"
 #include "plugin/tracking/reward.h"
@@ -44,15 +45,6 @@ struct EpisodeOptions {
   bool shared = false;
   /// The scenario's net already parsed (a Fleet's egos share one); loaded from scenario.net when null.
   std::shared_ptr<const NetFile> net;
-};
-
-/// Background traffic seen from the ego, in its reference's Frenet frame.
-struct TrafficContext {
-  double leader_gap = INFINITY, leader_speed = 0.0;      ///< same lane ahead; gap bumper to bumper
-  double follower_gap = INFINITY, follower_speed = 0.0;  ///< same lane behind
-  double left_gap = INFINITY, right_gap = INFINITY;      ///< nearest in the adjacent lanes, |ds| bumper to bumper
-  double ttc = INFINITY;                                 ///< s to contact with the leader at current speeds
-  int neighbours = 0;
 };
 
 struct EpisodeStep {
@@ -144,17 +136,11 @@ class Episode {
   /// and the next ones of the reference); nullopt when `p` is not ahead on those (a lane change, a jump).
   std::optional<double> DriveDistance(const LanePlacement& p);
   const LaneGeometry& SumoLane(const std::string& lane_id);
-  TrafficContext Traffic(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
   /// The SUMO route the ego carries from route edge k: a short window ahead, so that moveToXY, which maps
   /// onto the route's edges, can never pick another lap or the other branch of an overpass.
   std::vector<std::string> RouteWindow(int k) const;
   /// Compares SUMO's idea of the ego with our s and moves the route window along.
   void CheckEgoInSumo(const NearbyVehicle& self, double s_front);
-  /// Right of way: the gap (m, front bumper) to the stop line when the ego must wait there (SUMO's link says
-  /// red or yellow, or a foe on a link it must yield to; a car in its path in the junction; no room past
-  /// it); inf to go on, and always once it is too close to stop comfortably.
-  double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
-                         const TrafficContext& traffic);
   /// Builds the reference and what depends on it for the scenario's current route.
   void BuildReference(std::optional<RouteReference> built = std::nullopt);
   void FindSelfCrossings();
@@ -172,18 +158,17 @@ class Episode {
   ActuatorParams actuator_;
   std::shared_ptr<const NetFile> net_;  // shared by a fleet's egos
   RouteReference reference_;
+  TrafficSensor sensor_;  // leaders, gaps and right of way along reference_
   GeneratedTraffic traffic_;
   SumoNet sumo_net_;
   std::unique_ptr<StateBuilder> builder_;
   std::unique_ptr<VehicleModel> vehicle_;
-  std::unique_ptr<PathMatcher> other_matcher_;
   std::shared_ptr<RouteDraw> next_route_;  // PrefetchRoute's draw, until an Insert takes it
   /// Stretches of the reference (s from, s to) that pass within a few metres of an edge the route drove
   /// earlier (an overpass over its own route): SUMO's route matching also searches the passed edges.
   std::vector<std::pair<double, double>> self_crossings_;
   bool NearSelfCrossing(double s) const;
   void SnapToLane(const LaneSpan& span, double* x, double* y) const;
-  std::unordered_map<std::string, double> other_hints_;
   std::unordered_map<std::string, LaneGeometry> sumo_lanes_;  // lane id -> SUMO's shape and length, fetched once
   std::optional<LanePlacement> pending_placement_;              // to be done after SUMO's step
   std::optional<LanePlacement> placed_;                         // done after this step, for CheckEgoInSumo
@@ -195,7 +180,6 @@ class Episode {
   NearbyVehicle sumo_ego_;      // SUMO's ego after the last step (lane, lane position, x, y)
   long lane_placements_ = 0, xy_placements_ = 0, lane_drives_ = 0;
   bool speed_set_ = false;  // SUMO holds the speed a placement by lane gave (setSpeed) until released
-  std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes  // background vehicle -> last matched s
   MetricsAccumulator acc_;
   ControlAction prev_action_;
   std::uint64_t seed_ = 0;

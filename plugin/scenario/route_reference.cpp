@@ -12,6 +12,7 @@
 #include "common/parse.h"
 #include "plugin/geometry/path_matcher.h"
 #include "plugin/geometry/polyline_clean.h"
+#include "plugin/scenario/lane_choice.h"
 
 namespace ft {
 namespace {
@@ -166,114 +167,34 @@ double PlacementError(const RouteReference& ref, const NetFile& net, const std::
   return pos ? std::abs(*pos - lane_pos) : INFINITY;
 }
 
-RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
-                                   double depart_pos, const std::string& where, double max_curvature) {
+namespace {
+
+// The route as pieces of lane shape: per edge the lane it is driven on (blended from the entry lane to the
+// exit lane where they differ), then the junction lanes to the next edge.
+struct Piece {
+  Points points;
+  LaneSpan span;
+};
+
+std::vector<Piece> StitchPieces(const NetFile& net, const std::vector<std::string>& route,
+                                const std::vector<const NetEdge*>& edges, const RouteLanes& lanes, const std::string& where) {
   const size_t n = route.size();
-  std::vector<const NetEdge*> edges;
-  for (const std::string& id : route) {
-    const NetEdge* e = net.FindEdge(id);
-    if (e == nullptr) throw InputError(where + ": edge '" + id + "' is not in the net " + net.path().string());
-    edges.push_back(e);
-  }
-
-  constexpr double kMinLaneChangeLength = 20.0;  // m of edge per lane changed
-  // The ego is a passenger car: a lane it may not use (bus lane, bike lane, sidewalk) is no lane for its line,
-  // since SUMO will not put it there (moveToXY finds no lane, and SUMO 1.15 then aborts at the route's end).
-  // An edge with no lane that says so keeps all its lanes, and so does the start lane a scenario names.
-  const auto usable = [&](size_t k, size_t j) {
-    const std::vector<NetLane>& ls = edges[k]->lanes;
-    if (ls[j].Allows("passenger") || (k == 0 && static_cast<int>(j) == start_lane)) return true;
-    return std::none_of(ls.begin(), ls.end(), [](const NetLane& l) { return l.Allows("passenger"); });
-  };
-  // Lane choice: exit lane per edge by dynamic programming. Changing lanes within an edge costs 10 per lane;
-  // straying from the start lane's index 0.1 per lane. Entry lanes follow the connections.
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> cost(n);
-  std::vector<std::vector<int>> entry_of(n);  // for each exit lane: the entry lane it came from
-  std::vector<std::vector<int>> prev_exit(n);  // for each entry lane of edge k: the exit lane on edge k-1
-  std::vector<double> entry_cost(edges[0]->lanes.size(), inf);
-  entry_cost[static_cast<size_t>(start_lane)] = 0.0;
-  std::vector<int> entry_prev(edges[0]->lanes.size(), -1);
-  for (size_t k = 0; k < n; ++k) {
-    const size_t lanes = edges[k]->lanes.size();
-    cost[k].assign(lanes, inf);
-    entry_of[k].assign(lanes, -1);
-    prev_exit[k] = entry_prev;
-    for (size_t j = 0; j < lanes; ++j) {
-      if (!usable(k, j)) continue;
-      for (size_t i = 0; i < lanes; ++i) {
-        if (entry_cost[i] == inf) continue;
-        // A lane change squeezed into a few metres (OSM imports cut edges 2 m long) is not drivable.
-        const double change = std::abs(static_cast<double>(i) - static_cast<double>(j));
-        if (change > 0 && edges[k]->lanes[j].length < kMinLaneChangeLength * change) continue;
-        const double c = entry_cost[i] + 10.0 * std::abs(static_cast<double>(i) - static_cast<double>(j)) +
-                         0.1 * std::abs(static_cast<double>(j) - start_lane);
-        if (c < cost[k][j]) {
-          cost[k][j] = c;
-          entry_of[k][j] = static_cast<int>(i);
-        }
-      }
-    }
-    if (std::all_of(cost[k].begin(), cost[k].end(), [&](double v) { return v == inf; })) {
-      throw InputError(where + ": edge '" + route[k] + "' (" + std::to_string(edges[k]->lanes.front().length) +
-                       " m) is too short for the lane change the route needs there; expected at least " +
-                       std::to_string(static_cast<int>(kMinLaneChangeLength)) + " m per lane changed");
-    }
-    if (k + 1 == n) break;
-    std::vector<double> next_cost(edges[k + 1]->lanes.size(), inf);
-    std::vector<int> next_prev(edges[k + 1]->lanes.size(), -1);
-    for (const NetConnection& c : net.connections()) {
-      if (c.from != route[k] || c.to != route[k + 1]) continue;
-      if (c.from_lane >= static_cast<int>(lanes) || c.to_lane >= static_cast<int>(next_cost.size())) continue;
-      if (!usable(k + 1, static_cast<size_t>(c.to_lane))) continue;
-      const double v = cost[k][static_cast<size_t>(c.from_lane)];
-      if (v < next_cost[static_cast<size_t>(c.to_lane)]) {
-        next_cost[static_cast<size_t>(c.to_lane)] = v;
-        next_prev[static_cast<size_t>(c.to_lane)] = c.from_lane;
-      }
-    }
-    if (std::all_of(next_cost.begin(), next_cost.end(), [&](double v) { return v == inf; })) {
-      if (net.Connected(route[k], route[k + 1])) {
-        throw InputError(where + ": edge '" + route[k] + "' (" + std::to_string(edges[k]->lanes.front().length) +
-                         " m) is too short for the lane change the route needs to reach edge '" + route[k + 1] +
-                         "'; expected at least " + std::to_string(static_cast<int>(kMinLaneChangeLength)) +
-                         " m per lane changed");
-      }
-      throw InputError(where + ": no lane of edge '" + route[k] + "' connects to edge '" + route[k + 1] +
-                       "' in the net " + net.path().string());
-    }
-    entry_cost = std::move(next_cost);
-    entry_prev = std::move(next_prev);
-  }
-  // Backtrack: exit lane of the last edge = cheapest.
-  std::vector<int> exit_lane(n), entry_lane(n);
-  exit_lane[n - 1] = static_cast<int>(std::min_element(cost[n - 1].begin(), cost[n - 1].end()) - cost[n - 1].begin());
-  for (size_t k = n; k-- > 0;) {
-    entry_lane[k] = entry_of[k][static_cast<size_t>(exit_lane[k])];
-    if (k > 0) exit_lane[k - 1] = prev_exit[k][static_cast<size_t>(entry_lane[k])];
-  }
-
-  // Stitch the pieces, remembering where each begins along the polyline.
-  struct Piece {
-    Points points;
-    LaneSpan span;
-  };
   std::vector<Piece> pieces;
   for (size_t k = 0; k < n; ++k) {
     const NetEdge& e = *edges[k];
-    const Points exit_shape = ToPoints(e.lanes[static_cast<size_t>(exit_lane[k])].shape);
+    const Points exit_shape = ToPoints(e.lanes[static_cast<size_t>(lanes.exit[k])].shape);
     Piece p;
-    p.points = entry_lane[k] == exit_lane[k] ? exit_shape
-                                             : Blend(ToPoints(e.lanes[static_cast<size_t>(entry_lane[k])].shape), exit_shape);
-    p.span.lane_id = e.lanes[static_cast<size_t>(exit_lane[k])].id;
+    p.points = lanes.entry[k] == lanes.exit[k] ? exit_shape
+                                               : Blend(ToPoints(e.lanes[static_cast<size_t>(lanes.entry[k])].shape), exit_shape);
+    p.span.lane_id = e.lanes[static_cast<size_t>(lanes.exit[k])].id;
     p.span.edge_id = e.id;
-    p.span.lane_index = exit_lane[k];
-    p.span.lane_length = e.lanes[static_cast<size_t>(exit_lane[k])].length;
+    p.span.lane_index = lanes.exit[k];
+    p.span.lane_length = e.lanes[static_cast<size_t>(lanes.exit[k])].length;
     p.span.route_index = static_cast<int>(k);
-    Extents(e, exit_lane[k], &p.span);
+    Extents(e, lanes.exit[k], &p.span);
     pieces.push_back(p);
     if (k + 1 == n) break;
-    const NetConnection* c = FindConnection(net, route[k], exit_lane[k], route[k + 1], entry_lane[k + 1]);
+    const NetConnection* c = FindConnection(net, route[k], lanes.exit[k], route[k + 1], lanes.entry[k + 1]);
     if (c == nullptr) throw InputError(where + ": internal error: lost the connection " + route[k] + " -> " + route[k + 1]);
     if (c->dir == "t") {
       throw InputError(where + ": edge '" + route[k] + "' -> '" + route[k + 1] +
@@ -292,9 +213,14 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
       pieces.push_back(q);
     }
   }
+  return pieces;
+}
 
-  RouteReference ref;
-  ref.lanes = exit_lane;
+// The reference line through the pieces: joined (a gap between lanes is an error), cleaned, smoothed.
+// Returns the cleaned polyline, whose points say which piece they came from.
+CleanedPolyline FitLine(const std::vector<Piece>& pieces, double max_curvature, const std::string& where,
+                        RouteReference* out) {
+  RouteReference& ref = *out;
   std::vector<Eigen::Vector2d> raw;
   std::vector<int> raw_piece;
   for (size_t i = 0; i < pieces.size(); ++i) {
@@ -347,10 +273,15 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
     ref.repairs.push_back(ReferenceRepair{"corner eased", pieces[static_cast<size_t>(clean.piece[v.index])].span.edge_id,
                                           clean.points[v.index], v.deviation});
   }
+  return clean;
+}
 
-  // Spans: each piece begins at the arc length of its first kept point, scaled from the polyline's chord
-  // length to the line's and refined by a local projection (a global match could land on another lap or
-  // on the other branch of an overpass).
+// Spans: each piece begins at the arc length of its first kept point, scaled from the polyline's chord
+// length to the line's and refined by a local projection (a global match could land on another lap or
+// on the other branch of an overpass). Then the departure point: depart_pos on `first_lane`.
+void PlaceSpans(const std::vector<Piece>& pieces, const CleanedPolyline& clean, const NetLane& first_lane,
+                double depart_pos, RouteReference* out) {
+  RouteReference& ref = *out;
   const PathMatcher matcher(ref.line);
   std::vector<double> chord(clean.points.size(), 0.0);
   for (size_t i = 1; i < chord.size(); ++i) chord[i] = chord[i - 1] + (clean.points[i] - clean.points[i - 1]).norm();
@@ -383,10 +314,27 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
   ref.spans.back().s1 = 1e9;
 
   // The departure point: depart_pos in SUMO's lane length, scaled to the shape's length, on the first edge.
-  const NetLane& first_lane = edges[0]->lanes[static_cast<size_t>(start_lane)];
   const Points first_shape = ToPoints(first_lane.shape);
   const double lane_scale = first_lane.length > 0 ? Length(first_shape) / first_lane.length : 1.0;
   ref.start_s = std::max(0.0, local_s(PointAt(first_shape, depart_pos * lane_scale), depart_pos * lane_scale * scale));
+}
+
+}  // namespace
+
+RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
+                                   double depart_pos, const std::string& where, double max_curvature) {
+  std::vector<const NetEdge*> edges;
+  for (const std::string& id : route) {
+    const NetEdge* e = net.FindEdge(id);
+    if (e == nullptr) throw InputError(where + ": edge '" + id + "' is not in the net " + net.path().string());
+    edges.push_back(e);
+  }
+  const RouteLanes lanes = ChooseRouteLanes(net, route, edges, start_lane, where);
+  const std::vector<Piece> pieces = StitchPieces(net, route, edges, lanes, where);
+  RouteReference ref;
+  ref.lanes = lanes.exit;
+  const CleanedPolyline clean = FitLine(pieces, max_curvature, where, &ref);
+  PlaceSpans(pieces, clean, edges[0]->lanes[static_cast<size_t>(start_lane)], depart_pos, &ref);
   return ref;
 }
 

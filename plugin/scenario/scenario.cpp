@@ -164,6 +164,67 @@ void ResolveEgo(Scenario* s, const NetFile& net_file, bool depart_pos_given, con
   CheckRouteAgainstNet(*s, net_file);
 }
 
+// The simulation's keys: step, duration, seed, SUMO's options, criteria and the controller to drive with.
+void ReadSimulation(YamlMap& top, const std::string& file, Scenario* out) {
+  Scenario& s = *out;
+  s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
+  s.duration = top.Number("duration", 0.001, 86400.0);
+  s.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
+  s.lateral_resolution = top.Number("lateral_resolution", 0.0, 10.0).value_or(s.lateral_resolution);
+  s.sumo_shape_tolerance = top.Number("sumo_shape_tolerance", 0.0, 1.0).value_or(s.sumo_shape_tolerance);
+  s.max_sumo_warnings = top.Integer("max_sumo_warnings", 0, 1000000000).value_or(s.max_sumo_warnings);
+  if (auto args = top.StringList("sumo_args")) {
+    for (const std::string& arg : *args) {
+      if (IsReservedSumoOption(arg)) {
+        throw InputError(file + ": sumo_args: '" + arg + "' is set by FrenetTrack itself; use the scenario key instead");
+      }
+    }
+    s.sumo_args = *args;
+  }
+  if (auto criteria = top.Map("criteria")) s.criteria = ReadCriteria(*criteria);
+  if (auto controller = top.String("controller")) {
+    const auto& names = ControllerNames();
+    if (std::find(names.begin(), names.end(), *controller) == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw InputError(top.Where("controller") + ": expected one of " + known + ", got '" + *controller + "'");
+    }
+    s.controller = *controller;
+  }
+  if (auto policy = top.String("policy")) {
+    s.policy = Resolve(s.file, *policy);
+    std::error_code pec;
+    if (!std::filesystem::is_regular_file(s.policy, pec)) {
+      throw InputError(file + ": policy: file not found: " + s.policy.string());
+    }
+  }
+}
+
+// Checks the ego (or every ego of `egos:`) against the net: routes drawn or checked, lanes, departure.
+void ResolveEgos(const std::string& file, bool ego_given, bool ego_depart_pos_given, const std::vector<bool>& depart_given,
+                 long long ego_count, Scenario* out) {
+  Scenario& s = *out;
+  const bool ego = ego_given;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.net, ec)) {
+    throw InputError(file + ": net: file not found: " + s.net.string());
+  }
+  const NetFile net_file = NetFile::Load(s.net);
+  if (ego) ResolveEgo(&s, net_file, ego_depart_pos_given, "ego");
+  for (size_t i = 0; i < s.egos.size(); ++i) {
+    Scenario one = s;  // each entry checked as the scenario's ego
+    one.ego = s.egos[i];
+    ResolveEgo(&one, net_file, depart_given[i], "egos[" + std::to_string(i) + "]");
+    s.egos[i] = one.ego;
+    if (i == 0 && !ego) {  // `ego` is the list's first entry
+      s.ego = one.ego;
+      s.route_seed = one.route_seed;
+    }
+  }
+  // A count: copies of `ego` as resolved (each copy would draw the same route again).
+  if (ego_count > 0) s.egos.assign(static_cast<size_t>(ego_count), s.ego);
+}
+
 }  // namespace
 
 std::optional<VehicleModel::Kind> ReadPlant(YamlMap& m) {
@@ -219,37 +280,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
   auto ego = top.Map("ego");
   const bool ego_depart_pos_given = ego && ego->Has("depart_pos");
   if (!ego && !ego_list) throw InputError(file + ": ego: required key missing (with ego.route or ego.from + ego.to)");
-  s.step_length = top.Number("step_length", 0.001, 1.0).value_or(s.step_length);
-  s.duration = top.Number("duration", 0.001, 86400.0);
-  s.seed = static_cast<std::uint64_t>(top.Integer("seed", 0, 2147483647).value_or(1));
-  s.lateral_resolution = top.Number("lateral_resolution", 0.0, 10.0).value_or(s.lateral_resolution);
-  s.sumo_shape_tolerance = top.Number("sumo_shape_tolerance", 0.0, 1.0).value_or(s.sumo_shape_tolerance);
-  s.max_sumo_warnings = top.Integer("max_sumo_warnings", 0, 1000000000).value_or(s.max_sumo_warnings);
-  if (auto args = top.StringList("sumo_args")) {
-    for (const std::string& arg : *args) {
-      if (IsReservedSumoOption(arg)) {
-        throw InputError(file + ": sumo_args: '" + arg + "' is set by FrenetTrack itself; use the scenario key instead");
-      }
-    }
-    s.sumo_args = *args;
-  }
-  if (auto criteria = top.Map("criteria")) s.criteria = ReadCriteria(*criteria);
-  if (auto controller = top.String("controller")) {
-    const auto& names = ControllerNames();
-    if (std::find(names.begin(), names.end(), *controller) == names.end()) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw InputError(top.Where("controller") + ": expected one of " + known + ", got '" + *controller + "'");
-    }
-    s.controller = *controller;
-  }
-  if (auto policy = top.String("policy")) {
-    s.policy = Resolve(s.file, *policy);
-    std::error_code pec;
-    if (!std::filesystem::is_regular_file(s.policy, pec)) {
-      throw InputError(file + ": policy: file not found: " + s.policy.string());
-    }
-  }
+  ReadSimulation(top, file, &s);
   if (ego) ReadEgo(*ego, s.file, &s.ego);
   std::vector<bool> depart_given;
   if (ego_list) {
@@ -262,24 +293,7 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
   }
   top.Finish();
 
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(s.net, ec)) {
-    throw InputError(file + ": net: file not found: " + s.net.string());
-  }
-  const NetFile net_file = NetFile::Load(s.net);
-  if (ego) ResolveEgo(&s, net_file, ego_depart_pos_given, "ego");
-  for (size_t i = 0; i < s.egos.size(); ++i) {
-    Scenario one = s;  // each entry checked as the scenario's ego
-    one.ego = s.egos[i];
-    ResolveEgo(&one, net_file, depart_given[i], "egos[" + std::to_string(i) + "]");
-    s.egos[i] = one.ego;
-    if (i == 0 && !ego) {  // `ego` is the list's first entry
-      s.ego = one.ego;
-      s.route_seed = one.route_seed;
-    }
-  }
-  // A count: copies of `ego` as resolved (each copy would draw the same route again).
-  if (ego_count > 0) s.egos.assign(static_cast<size_t>(ego_count), s.ego);
+  ResolveEgos(file, ego.has_value(), ego_depart_pos_given, depart_given, ego_count, &s);
   return s;
 }
 

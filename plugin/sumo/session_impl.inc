@@ -12,11 +12,12 @@
 #include <map>
 #include <sstream>
 
+#include "common/errors.h"
+#include "common/format.h"
 #include "plugin/sumo/session.h"
 #include "plugin/sumo/sumo_build.h"
 #include "plugin/sumo/sumo_log.h"
 #include "plugin/sumo/sumo_process.h"
-#include "common/errors.h"
 
 namespace ft {
 namespace {
@@ -152,7 +153,7 @@ class SessionImpl final : public Session {
   void AddVehicle(const std::string& id, const std::string& route, const std::string& type, int lane, double pos,
                   double speed) override {
     Guard("Vehicle::add", "vehicle " + id, [&] {
-      api::Vehicle::add(id, route, type, "now", std::to_string(lane), Fmt(pos), Fmt(speed));
+      api::Vehicle::add(id, route, type, "now", std::to_string(lane), Num(pos, 17), Num(speed, 17));
     });
   }
   bool HasVehicle(const std::string& id) override {
@@ -190,7 +191,7 @@ class SessionImpl final : public Session {
   bool PlacesByLane() const override { return FT_SUMO_HAS_LATERAL_LANE_POSITION; }
   void PlaceOnLane(const std::string& id, const std::string& lane, double pos, double pos_lat) override {
 #if FT_SUMO_HAS_LATERAL_LANE_POSITION
-    Guard("Vehicle::moveTo", "vehicle " + id + " onto lane " + lane + " at " + Fmt(pos) + " m",
+    Guard("Vehicle::moveTo", "vehicle " + id + " onto lane " + lane + " at " + Num(pos, 17) + " m",
           [&] { api::Vehicle::moveTo(id, lane, pos, libsumo::MOVE_AUTOMATIC); });
     Guard("Vehicle::setLateralLanePosition", "vehicle " + id + " on lane " + lane,
           [&] { api::Vehicle::setLateralLanePosition(id, pos_lat); });
@@ -365,12 +366,6 @@ class SessionImpl final : public Session {
   static double Double(const std::shared_ptr<libsumo::TraCIResult>& r) {
     const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(r.get());
     return d != nullptr ? d->value : 0.0;
-  }
-  static std::string Fmt(double v) {
-    std::ostringstream out;
-    out.precision(17);
-    out << v;
-    return out.str();
   }
   static void ParseServer(const std::string& server, std::string* host, int* port) {
     const auto colon = server.rfind(':');

@@ -9,6 +9,65 @@
 
 namespace ft {
 
+namespace {
+
+// Speed and position along the horizon: the shared longitudinal law towards the previewed speed cap
+// (leaders aside). Feed-forward ff[k] acts during step k.
+struct Horizon {
+  std::vector<double> ff, speed;
+};
+
+Horizon HorizonProfile(const LocalReference& ref, double s0, double v, const VehicleParams& veh, int N, double dt) {
+  Horizon hz;
+  std::vector<double>& ff = hz.ff;
+  std::vector<double>& speed = hz.speed;
+  ff.resize(static_cast<size_t>(N) + 1);
+  speed.resize(static_cast<size_t>(N) + 1);
+  double sk = s0, vk = v;
+  for (int k = 0; k <= N; ++k) {
+    const LocalPoint p = ref.At(sk + 0.5 * vk * dt);
+    ff[static_cast<size_t>(k)] = std::atan(veh.wheelbase * p.kappa);
+    speed[static_cast<size_t>(k)] = vk;
+    TrackingState ahead;
+    ahead.v = vk;
+    ahead.v_ref = ref.VRefAt(sk);
+    sk += vk * dt;
+    vk = std::max(0.5, vk + LongitudinalAccel(ahead, veh, LongitudinalGains()) * dt);
+  }
+  return hz;
+}
+
+// The QP's cost 0.5 U' H U + g' U from the tracking errors over the horizon, by the condensed prediction
+// x_k = M_k x0 + G_k U + h_k in deviation variables about ff[k].
+void TrackingCost(const Horizon& hz, const Eigen::VectorXd& x0, const Eigen::MatrixXd& Q, const VehicleParams& veh,
+                  double lag, double dt, bool steer_state, Eigen::MatrixXd* H_out, Eigen::VectorXd* g_out) {
+  const std::vector<double>& ff = hz.ff;
+  const std::vector<double>& speed = hz.speed;
+  const Eigen::Index nx = x0.size();
+  const int N = static_cast<int>(ff.size()) - 1;
+  Eigen::MatrixXd& H = *H_out;
+  Eigen::VectorXd& g = *g_out;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(nx, nx), G = Eigen::MatrixXd::Zero(nx, N);
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(nx);
+  for (int k = 0; k < N; ++k) {
+    const LateralModel m = DiscreteLateralModel(speed[static_cast<size_t>(k)], veh.wheelbase, lag,
+                                                ff[static_cast<size_t>(k)], dt);
+    // u~_k = u_k - ff[k]: the input column takes U, the constant goes into h.
+    Eigen::MatrixXd Gn = m.A * G;
+    Gn.col(k) += m.B.col(0);
+    Eigen::VectorXd hn = m.A * h - m.B.col(0) * ff[static_cast<size_t>(k)];
+    if (steer_state) hn(2) += ff[static_cast<size_t>(k)] - ff[static_cast<size_t>(k) + 1];  // re-centre delta~
+    M = m.A * M;
+    G = Gn;
+    h = hn;
+    const Eigen::VectorXd offset = M * x0 + h;
+    H += G.transpose() * Q * G;
+    g += G.transpose() * Q * offset;
+  }
+}
+
+}  // namespace
+
 Mpc::Mpc(const ControllerConfig& config, const MpcGains& gains) : ClassicController(config), gains_(gains) {}
 
 void Mpc::Reset() {
@@ -28,20 +87,8 @@ double Mpc::Steer(const TrackingState& state) {
   const LocalReference ref(state);
   const LocalErrors e0 = ref.Project(pose.x, pose.y, pose.theta, state.v * delay);
 
-  // Speed and position along the horizon: the shared longitudinal law towards the previewed speed cap
-  // (leaders aside). Feed-forward ff[k] acts during step k.
-  std::vector<double> ff(static_cast<size_t>(N) + 1), speed(static_cast<size_t>(N) + 1);
-  double sk = e0.ds, vk = v;
-  for (int k = 0; k <= N; ++k) {
-    const LocalPoint p = ref.At(sk + 0.5 * vk * dt);
-    ff[static_cast<size_t>(k)] = std::atan(veh.wheelbase * p.kappa);
-    speed[static_cast<size_t>(k)] = vk;
-    TrackingState ahead;
-    ahead.v = vk;
-    ahead.v_ref = ref.VRefAt(sk);
-    sk += vk * dt;
-    vk = std::max(0.5, vk + LongitudinalAccel(ahead, veh, LongitudinalGains()) * dt);
-  }
+  const Horizon hz = HorizonProfile(ref, e0.ds, v, veh, N, dt);
+  const std::vector<double>& ff = hz.ff;
 
   const bool steer_state = lag > 1e-6;
   const int nx = steer_state ? 3 : 2;
@@ -50,30 +97,13 @@ double Mpc::Steer(const TrackingState& state) {
   x0(1) = e0.dtheta;
   if (steer_state) x0(2) = pose.steer - ff[0];
 
-  // Condensed prediction: x_k = M_k x0 + G_k U + h_k, in deviation variables about ff[k].
-  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(nx, nx), G = Eigen::MatrixXd::Zero(nx, N);
-  Eigen::VectorXd h = Eigen::VectorXd::Zero(nx);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(N, N);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(N);
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(nx, nx);
   Q(0, 0) = gains_.q_l;
   Q(1, 1) = gains_.q_heading;
   if (steer_state) Q(2, 2) = gains_.q_steer;
-  for (int k = 0; k < N; ++k) {
-    const LateralModel m = DiscreteLateralModel(speed[static_cast<size_t>(k)], veh.wheelbase, lag,
-                                                ff[static_cast<size_t>(k)], dt);
-    // u~_k = u_k - ff[k]: the input column takes U, the constant goes into h.
-    Eigen::MatrixXd Gn = m.A * G;
-    Gn.col(k) += m.B.col(0);
-    Eigen::VectorXd hn = m.A * h - m.B.col(0) * ff[static_cast<size_t>(k)];
-    if (steer_state) hn(2) += ff[static_cast<size_t>(k)] - ff[static_cast<size_t>(k) + 1];  // re-centre delta~
-    M = m.A * M;
-    G = Gn;
-    h = hn;
-    const Eigen::VectorXd offset = M * x0 + h;
-    H += G.transpose() * Q * G;
-    g += G.transpose() * Q * offset;
-  }
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(N, N);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(N);
+  TrackingCost(hz, x0, Q, veh, lag, dt, steer_state, &H, &g);
   // Rate and feed-forward terms; D U - e gives the command steps, e(0) = previous command.
   Eigen::MatrixXd D = Eigen::MatrixXd::Identity(N, N);
   for (int k = 1; k < N; ++k) D(k, k - 1) = -1.0;

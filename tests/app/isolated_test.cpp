@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "common/errors.h"
-#include "plugin/app/isolated.h"
+#include "plugin/isolation/isolated.h"
 
 namespace ft {
 namespace {

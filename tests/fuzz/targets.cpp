@@ -6,9 +6,9 @@
 
 #include "common/errors.h"
 #include "plugin/app/frenet_csv.h"
-#include "plugin/app/recording.h"
-#include "plugin/app/train.h"
+#include "plugin/evaluation/recording.h"
 #include "plugin/scenario/scenario.h"
+#include "plugin/training/train.h"
 #include "policy/learning/checkpoint_io.h"
 #include "policy/learning/ddpg.h"
 #include "policy/learning/ppo.h"

@@ -1,6 +1,4 @@
-#include "plugin/app/replay.h"
-
-#include <CLI/CLI.hpp>
+#include "plugin/evaluation/replay.h"
 
 #include <pugixml.hpp>
 
@@ -11,8 +9,7 @@
 
 #include "common/errors.h"
 #include "common/temp_files.h"
-#include "plugin/app/commands.h"
-#include "plugin/app/recording.h"
+#include "plugin/evaluation/recording.h"
 #include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/episode.h"
 
@@ -34,6 +31,46 @@ Positions ReadFcd(const std::filesystem::path& file, const std::string& where) {
     }
   }
   return p;
+}
+
+// Where SUMO has the ego after a replayed step (front bumper, as SUMO draws it).
+Eigen::Vector2d SumoEgoPosition(Session& session, const Episode& episode, long moved_before) {
+  NearbyVehicle ego = session.GetVehicle("ego");
+  if (episode.CurrentMetrics().lane_placements > moved_before) {
+    // Put on its lane after SUMO's step: SUMO's x, y predate that until its next step, its lane state is
+    // the truth (drawn as SUMO draws it).
+    const LaneGeometry lane = session.GetLaneGeometry(ego.lane);
+    return LanePointAt(lane.shape, lane.length, ego.lane_pos, ego.lane_pos_lat);
+  }
+  return Eigen::Vector2d(ego.x, ego.y);
+}
+
+// The replayed FCD against the recorded one.
+struct FcdComparison {
+  long compared = 0, missing = 0;
+  double worst = 0.0;
+  std::string first_bad;  // the first difference, in words
+};
+
+FcdComparison CompareFcd(const Positions& recorded, const Positions& replayed) {
+  FcdComparison c;
+  long& compared = c.compared;
+  long& missing = c.missing;
+  double& worst = c.worst;
+  std::string& first_bad = c.first_bad;
+  for (const auto& [key, xy] : recorded) {
+    const auto it = replayed.find(key);
+    if (it == replayed.end()) {
+      ++missing;
+      if (first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is missing";
+      continue;
+    }
+    ++compared;
+    const double d = std::hypot(it->second.first - xy.first, it->second.second - xy.second);
+    if (d > worst) worst = d;
+    if (d > 1e-3 && first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is " + std::to_string(d) + " m off";
+  }
+  return c;
 }
 
 }  // namespace
@@ -73,17 +110,9 @@ int RunReplay(const ReplayOptions& o) {
     const RecordedStep& r = rec.steps[k];
     const long moved_before = episode.CurrentMetrics().lane_placements;
     const EpisodeStep step = episode.StepTo(r.state);
-    NearbyVehicle ego = session->GetVehicle("ego");
-    if (episode.CurrentMetrics().lane_placements > moved_before) {
-      // Put on its lane after SUMO's step: SUMO's x, y predate that until its next step, its lane state is
-      // the truth (drawn as SUMO draws it).
-      const LaneGeometry lane = session->GetLaneGeometry(ego.lane);
-      const Eigen::Vector2d p = LanePointAt(lane.shape, lane.length, ego.lane_pos, ego.lane_pos_lat);
-      ego.x = p.x();
-      ego.y = p.y();
-    }
+    const Eigen::Vector2d ego = SumoEgoPosition(*session, episode, moved_before);
     const double fx = r.state.x + front * std::cos(r.state.theta), fy = r.state.y + front * std::sin(r.state.theta);
-    ego_dev = std::max(ego_dev, std::hypot(ego.x - fx, ego.y - fy));
+    ego_dev = std::max(ego_dev, std::hypot(ego.x() - fx, ego.y() - fy));
     if (o.gui) {
       if (!o.screenshots.empty() && k % static_cast<size_t>(o.screenshot_every) == 0) {
         char name[64];
@@ -100,21 +129,10 @@ int RunReplay(const ReplayOptions& o) {
   session->Close();
   const Positions replayed = ReadFcd(tmp / "fcd.xml", tmp.string());
 
-  long compared = 0, missing = 0;
-  double worst = 0.0;
-  std::string first_bad;
-  for (const auto& [key, xy] : recorded) {
-    const auto it = replayed.find(key);
-    if (it == replayed.end()) {
-      ++missing;
-      if (first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is missing";
-      continue;
-    }
-    ++compared;
-    const double d = std::hypot(it->second.first - xy.first, it->second.second - xy.second);
-    if (d > worst) worst = d;
-    if (d > 1e-3 && first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is " + std::to_string(d) + " m off";
-  }
+  const FcdComparison fcd = CompareFcd(recorded, replayed);
+  const long compared = fcd.compared, missing = fcd.missing;
+  const double worst = fcd.worst;
+  std::string first_bad = fcd.first_bad;
   const bool reproduced = missing == 0 && worst <= 1e-3 && replayed.size() == recorded.size() && ego_dev <= 1e-3;
   std::printf("replay     %s: %zu of %zu recorded steps (%s, seed %llu)\n", o.dir.c_str(), k, rec.steps.size(),
               rec.info.scenario.c_str(), rec.info.seed);
@@ -126,17 +144,6 @@ int RunReplay(const ReplayOptions& o) {
   if (first_bad.empty()) first_bad = "FCD sizes differ";
   std::printf("%s\n", reproduced ? "reproduced" : ("DIVERGED: " + first_bad).c_str());
   return reproduced ? 0 : 1;
-}
-
-void AddReplayCommand(CLI::App& app, CommandAction& action) {
-  auto replay = std::make_shared<ReplayOptions>();
-  CLI::App* cmd = app.add_subcommand("replay", "Replay a recording, optionally in sumo-gui");
-  cmd->add_option("dir", replay->dir, "Recording folder (from run --record)")->required();
-  cmd->add_flag("--gui", replay->gui, "Show in sumo-gui");
-  cmd->add_option("--screenshots", replay->screenshots, "Write screenshots to this folder (with --gui)");
-  cmd->add_option("--screenshot-every", replay->screenshot_every, "Steps between screenshots")
-      ->check(CLI::Range(1, 1000000));
-  cmd->callback([replay, &action] { action = [replay] { return RunReplay(*replay); }; });
 }
 
 }  // namespace ft

@@ -1,7 +1,7 @@
-#include "plugin/app/controller_choice.h"
+#include "plugin/scenario/controller_choice.h"
 
 #include "common/errors.h"
-#include "plugin/app/cli.h"
+#include "plugin/scenario/bundled.h"
 #include "policy/controller_registry.h"
 
 namespace ft {

@@ -15,6 +15,16 @@
 
 namespace ft {
 
+struct TuneOptions {
+  std::vector<std::string> scenarios, validation, controllers;
+  std::string plant = "dynamic";
+  std::vector<double> speeds{10.0, 20.0};
+  std::string out;
+};
+/// Tunes and writes `o.out` (after each controller, so what is tuned survives an interruption);
+/// `command_line` is recorded in it. Returns the exit code.
+int RunTune(const TuneOptions& o, const std::string& command_line);
+
 using GainTable = std::map<std::string, std::map<std::string, double>>;  ///< controller -> gain -> value
 
 /// Reads a gains file written by `tune` ({"controllers": {name: {"gains": {...}}}}).

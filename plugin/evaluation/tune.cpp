@@ -1,6 +1,4 @@
-#include "plugin/app/tune.h"
-
-#include <CLI/CLI.hpp>
+#include "plugin/evaluation/tune.h"
 
 #include <cmath>
 #include <cstdio>
@@ -12,23 +10,15 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
-#include "plugin/app/commands.h"
-#include "plugin/app/controller_choice.h"
-#include "plugin/app/gain_search.h"
-#include "plugin/app/isolated.h"
+#include "plugin/evaluation/gain_search.h"
+#include "plugin/isolation/isolated.h"
+#include "plugin/scenario/controller_choice.h"
 #include "plugin/scenario/episode.h"
 #include "policy/controller_factory.h"
 #include "policy/controller_registry.h"
 
 namespace ft {
 namespace {
-
-struct TuneOptions {
-  std::vector<std::string> scenarios, validation, controllers;
-  std::string plant = "dynamic";
-  std::vector<double> speeds{10.0, 20.0};
-  std::string out;
-};
 
 // The scenarios of one split, each with its episode (the reference is built once).
 struct Split {
@@ -138,6 +128,8 @@ nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation,
 
 bool IsTunable(const std::string& name) { return static_cast<bool>(ControllerRegistry::Global().Get(name).make_tunable); }
 
+}  // namespace
+
 int RunTune(const TuneOptions& o, const std::string& command_line) {
   const std::vector<std::string> tunable = TunableControllerNames();
   const std::vector<std::string> names = o.controllers.empty() ? tunable : o.controllers;
@@ -163,10 +155,8 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
   }
   session->Close();
   std::printf("tune       gains in %s (eval --gains %s)\n", o.out.c_str(), o.out.c_str());
-  return kExitOk;
+  return 0;
 }
-
-}  // namespace
 
 GainTable LoadGainFile(const std::string& path) {
   std::ifstream in(path);
@@ -210,36 +200,6 @@ std::unique_ptr<Controller> MakeControllerWithGains(const std::string& name, con
   // With a policy too, MakeNamedController refuses it for a classic controller, as without gains.
   if (it == table.end() || !policy.empty()) return MakeNamedController(name, policy, fallback_policy, vehicle, actuator);
   return MakeClassicController(name, ControllerConfig{vehicle, actuator}, it->second);
-}
-
-void AddTuneCommand(CLI::App& app, CommandAction& action) {
-  auto o = std::make_shared<TuneOptions>();
-  CLI::App* cmd = app.add_subcommand("tune", "Tune the classic controllers' gains in SUMO (training scenarios), "
-                                             "chosen on validation ones");
-  cmd->add_option("--scenarios", o->scenarios, "Training scenarios (the search)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--validation", o->validation, "Validation scenarios (the choice)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--controllers", o->controllers, "Comma-separated (default: pure_pursuit,stanley,lqr,mpc)")
-      ->delimiter(',');
-  cmd->add_option("--plant", o->plant, "dynamic (default) or kinematic")->check(CLI::IsMember({"kinematic", "dynamic"}));
-  cmd->add_option("--speed", o->speeds, "Ego target speeds, m/s (default 10,20)")->delimiter(',')
-      ->check(CLI::Range(0.5, 70.0));
-  cmd->add_option("--out", o->out, "Gains file to write (JSON)")->required();
-  cmd->callback([o, &action] {
-    // Recorded in the file, so a gains file says how it was made.
-    const auto join = [](const auto& items, const char* sep) {
-      std::string s;
-      for (const auto& x : items) {
-        std::ostringstream v;
-        v << x;
-        s += (s.empty() ? "" : sep) + v.str();
-      }
-      return s;
-    };
-    std::string line = "frenettrack tune --scenarios " + join(o->scenarios, " ") + " --validation " + join(o->validation, " ");
-    if (!o->controllers.empty()) line += " --controllers " + join(o->controllers, ",");
-    line += " --plant " + o->plant + " --speed " + join(o->speeds, ",") + " --out " + o->out;
-    action = [o, line] { return RunTune(*o, line); };
-  });
 }
 
 }  // namespace ft

@@ -1,4 +1,4 @@
-#include "plugin/app/sumo_aborts.h"
+#include "plugin/training/sumo_aborts.h"
 
 #include <sys/mman.h>
 

@@ -5,7 +5,6 @@
 #include <memory>
 #include <string>
 
-#include "policy/classic/classic_controller.h"
 #include "policy/control/tracking_state.h"
 
 namespace ft {

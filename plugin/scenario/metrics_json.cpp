@@ -1,4 +1,4 @@
-#include "plugin/app/metrics_json.h"
+#include "plugin/scenario/metrics_json.h"
 
 namespace ft {
 

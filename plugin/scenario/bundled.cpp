@@ -1,9 +1,9 @@
-#include "plugin/app/bundled.h"
+#include "plugin/scenario/bundled.h"
 
 #include <optional>
 
 #include "common/errors.h"
-#include "plugin/app/version.h"
+#include "common/version.h"
 #include "policy/controller_registry.h"
 
 namespace ft {

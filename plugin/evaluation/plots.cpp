@@ -1,4 +1,4 @@
-#include "plugin/app/plots.h"
+#include "plugin/evaluation/plots.h"
 
 #include <cstdlib>
 #include <fstream>

@@ -7,7 +7,7 @@
 // the same bytes (the crash repeats at the same place, and so does its replacement), and the aborted
 // seeds are kept in state.json, so a --resume skips them as the uninterrupted run did. Under mpirun each
 // rank's SUMO is a TraCI server of its own instead: a rank whose SUMO died starts another and collects its
-// round's share again, the episode SUMO died in replaced the same way (plugin/app/train.cpp).
+// round's share again, the episode SUMO died in replaced the same way (plugin/training/rollouts.cpp).
 
 #include <cstdint>
 #include <set>

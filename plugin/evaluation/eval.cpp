@@ -1,6 +1,4 @@
-#include "plugin/app/eval.h"
-
-#include <CLI/CLI.hpp>
+#include "plugin/evaluation/eval.h"
 
 #include <algorithm>
 #include <cctype>
@@ -16,14 +14,13 @@
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "common/format.h"
-#include "plugin/app/cli.h"
-#include "plugin/app/commands.h"
-#include "plugin/app/controller_choice.h"
-#include "plugin/app/isolated.h"
-#include "plugin/app/metrics_json.h"
-#include "plugin/app/plots.h"
-#include "plugin/app/tune.h"
+#include "plugin/evaluation/plots.h"
+#include "plugin/evaluation/tune.h"
+#include "plugin/isolation/isolated.h"
+#include "plugin/scenario/bundled.h"
+#include "plugin/scenario/controller_choice.h"
 #include "plugin/scenario/episode.h"
+#include "plugin/scenario/metrics_json.h"
 #include "plugin/tracking/metrics.h"
 #include "policy/controller_registry.h"
 #include "policy/learned/learned_controller.h"
@@ -96,7 +93,6 @@ struct EvalResults {
   std::map<std::string, std::string> logs;  // learned controller -> its training log
 };
 
-
 // A learned controller's training curve: log.csv beside its policy (a train --out folder) or
 // <stem>_training_log.csv; "" when neither is there.
 std::string TrainingLogOf(const std::filesystem::path& policy) {
@@ -106,6 +102,94 @@ std::string TrainingLogOf(const std::filesystem::path& policy) {
     if (std::filesystem::exists(candidate)) found = candidate.string();
   }
   return found;
+}
+
+// One run, driven in a child process (a SUMO crash then costs this run only): what the child reports,
+// as JSON text. `keep`: with the path and error along s for the plots; `want_reference`: and the line.
+std::string DriveInChild(Episode& episode, Controller& controller, int seed, bool keep, bool want_reference) {
+  nlohmann::json child;
+  std::vector<std::pair<double, double>> path, error;
+  const RunOutcome r = RunEpisode(episode, controller, static_cast<std::uint64_t>(seed),
+                                  [&](const EpisodeStep& st, const ControlAction&) {
+                                    if (!keep) return;
+                                    path.emplace_back(st.state.x, st.state.y);
+                                    error.emplace_back(st.state.s, st.state.l);
+                                  });
+  child["metrics"] = MetricsToJson(r.metrics);
+  child["reason"] = r.reason;
+  child["path"] = path;
+  child["error"] = error;
+  if (want_reference) {
+    std::vector<std::pair<double, double>> ref;
+    const ReferenceLine& line = episode.reference().line;
+    for (double d = 0.0; d <= line.length(); d += 1.0) ref.emplace_back(line.At(d).x, line.At(d).y);
+    child["reference"] = ref;
+  }
+  return child.dump();
+}
+
+// Which run this is, for what it records.
+struct RunId {
+  const Scenario& scenario;
+  const std::string& controller;
+  int seed;
+  const Episode& episode;
+  bool keep, want_reference;
+};
+
+// The run's metrics JSON and outcome from its child; a child that crashed is a failed run (most likely
+// SUMO's crash). The plots' series go to `out`. @throws RuntimeFailure when the child ended otherwise.
+nlohmann::json RunRecord(const IsolatedOutcome& iso, const RunId& id, EvalResults* out, RunOutcome* outcome) {
+  RunOutcome& r = *outcome;
+  nlohmann::json j;
+  const std::string key = id.scenario.file.stem().string();
+  if (iso.ok) {
+    const nlohmann::json child = nlohmann::json::parse(iso.payload);
+    r.reason = child["reason"].get<std::string>();
+    j = child["metrics"];
+    r.metrics.completed = j["completed"].get<bool>();
+    r.metrics.lateral_rmse_m = j["lateral_rmse_m"].get<double>();
+    r.metrics.collisions = j["collisions"].get<long>();
+    if (id.keep) {
+      out->paths[key].push_back(PlotSeries{id.controller, child["path"].get<std::vector<std::pair<double, double>>>()});
+      out->errors[key].push_back(PlotSeries{id.controller, child["error"].get<std::vector<std::pair<double, double>>>()});
+      if (id.want_reference) out->references[key] = child["reference"].get<std::vector<std::pair<double, double>>>();
+    }
+  } else if (iso.crashed()) {
+    r.reason = kSumoAbort;
+    r.metrics.scenario = id.scenario.file.string();
+    r.metrics.controller = id.controller;
+    r.metrics.seed = static_cast<unsigned long long>(id.seed);
+    r.metrics.plant = PlantName(id.episode.plant());
+    j = MetricsToJson(r.metrics);
+    std::fprintf(stderr, "eval: the run of %s on %s, seed %d, ended in a crash (%s), most likely SUMO's; counted as "
+                 "a failure (%s)\n", id.controller.c_str(), id.scenario.file.c_str(), id.seed, iso.Describe().c_str(),
+                 kSumoAbort);
+  } else {
+    throw RuntimeFailure("eval: the run of " + id.controller + " on " + id.scenario.file.string() + ", seed " +
+                         std::to_string(id.seed) + " stopped: " + iso.Describe());
+  }
+  return j;
+}
+
+// Adds a run to its cell and to the runs of `eval --json`.
+void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& cell, EvalResults* out) {
+  j["speed"] = c.speed;
+  j["lag"] = c.lag;
+  j["delay"] = c.delay;
+  j["ended"] = r.reason;
+  const std::string cause = FailureCause(r);
+  j["failure"] = cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(cause);
+  ++cell.runs;
+  if (cause.empty()) {
+    cell.rmse.push_back(r.metrics.lateral_rmse_m);
+    cell.steer_rate.push_back(j["steer_rate_rms"].get<double>());
+    cell.lat_jerk.push_back(j["lat_jerk_rms"].get<double>());
+  } else {
+    ++cell.failures[cause];
+  }
+  cell.collisions += r.metrics.collisions;
+  out->runs.push_back(std::move(j));
 }
 
 // Every controller, every seed, on one scenario under one condition.
@@ -136,71 +220,11 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
     for (int seed = 1; seed <= o.seeds; ++seed) {
       const bool keep = !o.plots.empty() && seed == 1 && c.first;
       const bool want_reference = keep && out->references[key].empty();
-      // In a child process: a SUMO crash then costs this run only, counted as a failure.
-      const IsolatedOutcome iso = RunIsolated([&] {
-        nlohmann::json child;
-        std::vector<std::pair<double, double>> path, error;
-        const RunOutcome r = RunEpisode(episode, *controller, static_cast<std::uint64_t>(seed),
-                                        [&](const EpisodeStep& st, const ControlAction&) {
-                                          if (!keep) return;
-                                          path.emplace_back(st.state.x, st.state.y);
-                                          error.emplace_back(st.state.s, st.state.l);
-                                        });
-        child["metrics"] = MetricsToJson(r.metrics);
-        child["reason"] = r.reason;
-        child["path"] = path;
-        child["error"] = error;
-        if (want_reference) {
-          std::vector<std::pair<double, double>> ref;
-          const ReferenceLine& line = episode.reference().line;
-          for (double d = 0.0; d <= line.length(); d += 1.0) ref.emplace_back(line.At(d).x, line.At(d).y);
-          child["reference"] = ref;
-        }
-        return child.dump();
-      });
+      const IsolatedOutcome iso =
+          RunIsolated([&] { return DriveInChild(episode, *controller, seed, keep, want_reference); });
       RunOutcome r;
-      nlohmann::json j;
-      if (iso.ok) {
-        const nlohmann::json child = nlohmann::json::parse(iso.payload);
-        r.reason = child["reason"].get<std::string>();
-        j = child["metrics"];
-        r.metrics.completed = j["completed"].get<bool>();
-        r.metrics.lateral_rmse_m = j["lateral_rmse_m"].get<double>();
-        r.metrics.collisions = j["collisions"].get<long>();
-        if (keep) {
-          out->paths[key].push_back(PlotSeries{name, child["path"].get<std::vector<std::pair<double, double>>>()});
-          out->errors[key].push_back(PlotSeries{name, child["error"].get<std::vector<std::pair<double, double>>>()});
-          if (want_reference) out->references[key] = child["reference"].get<std::vector<std::pair<double, double>>>();
-        }
-      } else if (iso.crashed()) {
-        r.reason = kSumoAbort;
-        r.metrics.scenario = s.file.string();
-        r.metrics.controller = name;
-        r.metrics.seed = static_cast<unsigned long long>(seed);
-        r.metrics.plant = PlantName(episode.plant());
-        j = MetricsToJson(r.metrics);
-        std::fprintf(stderr, "eval: the run of %s on %s, seed %d, ended in a crash (%s), most likely SUMO's; counted as "
-                     "a failure (%s)\n", name.c_str(), s.file.c_str(), seed, iso.Describe().c_str(), kSumoAbort);
-      } else {
-        throw RuntimeFailure("eval: the run of " + name + " on " + s.file.string() + ", seed " + std::to_string(seed) +
-                             " stopped: " + iso.Describe());
-      }
-      j["speed"] = c.speed;
-      j["lag"] = c.lag;
-      j["delay"] = c.delay;
-      j["ended"] = r.reason;
-      const std::string cause = FailureCause(r);
-      j["failure"] = cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(cause);
-      out->runs.push_back(j);
-      ++cell.runs;
-      if (cause.empty()) {
-        cell.rmse.push_back(r.metrics.lateral_rmse_m);
-        cell.steer_rate.push_back(j["steer_rate_rms"].get<double>());
-        cell.lat_jerk.push_back(j["lat_jerk_rms"].get<double>());
-      } else {
-        ++cell.failures[cause];
-      }
-      cell.collisions += r.metrics.collisions;
+      const nlohmann::json j = RunRecord(iso, RunId{s, name, seed, episode, keep, want_reference}, out, &r);
+      CountRun(r, c, j, cell, out);
     }
   }
 }
@@ -373,28 +397,7 @@ int RunEval(const EvalOptions& o) {
   if (!o.json.empty()) WriteFileAtomic(o.json, results.runs.dump(2) + "\n");
   if (!o.csv.empty()) WriteFileAtomic(o.csv, SummaryCsv(o, results));
   if (!o.plots.empty()) WritePlots(o.plots, o, results);
-  return kExitOk;
-}
-
-void AddEvalCommand(CLI::App& app, CommandAction& action) {
-  auto ev = std::make_shared<EvalOptions>();
-  CLI::App* cmd = app.add_subcommand("eval", "Evaluate controllers over scenarios and seeds");
-  cmd->add_option("--scenarios", ev->scenarios, "Scenario files")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--controllers", ev->controllers, "Comma-separated controller names")->required()->delimiter(',');
-  cmd->add_option("--policy", ev->policies, "Policy file for the learned controllers, or name=FILE,...")
-      ->delimiter(',');
-  cmd->add_option("--seeds", ev->seeds, "Seeds 1..N per condition (default 10)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--speed", ev->speeds, "Ego target speeds, m/s (comma-separated)")->delimiter(',')
-      ->check(CLI::Range(0.5, 70.0));
-  cmd->add_option("--lag", ev->lags, "Steering lags, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
-  cmd->add_option("--delay", ev->delays, "Steering delays, s")->delimiter(',')->check(CLI::Range(0.0, 5.0));
-  cmd->add_option("--plant", ev->plant, "What moves the ego: dynamic (default), kinematic, or scenario (each one's ego.plant)")
-      ->check(CLI::IsMember({"kinematic", "dynamic", "scenario"}));
-  cmd->add_option("--gains", ev->gains, "Gains file from `tune` for the classic controllers")->check(CLI::ExistingFile);
-  cmd->add_option("--json", ev->json, "Write every run's metrics to this JSON file");
-  cmd->add_option("--csv", ev->csv, "Write the table (one row per scenario, condition and controller) to this CSV file");
-  cmd->add_option("--plots", ev->plots, "Write PNG figures to this folder (gnuplot)");
-  cmd->callback([ev, &action] { action = [ev] { return RunEval(*ev); }; });
+  return 0;
 }
 
 }  // namespace ft

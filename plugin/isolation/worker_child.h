@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/temp_files.h"
-#include "plugin/app/isolated.h"
+#include "plugin/isolation/isolated.h"
 
 namespace ft {
 

@@ -1,4 +1,4 @@
-#include "plugin/app/worker_child.h"
+#include "plugin/isolation/worker_child.h"
 
 #include <sys/prctl.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-#include "plugin/app/isolated.h"
+#include "plugin/isolation/isolated.h"
 
 #include <sys/wait.h>
 #include <unistd.h>

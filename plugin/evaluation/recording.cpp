@@ -1,4 +1,4 @@
-#include "plugin/app/recording.h"
+#include "plugin/evaluation/recording.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,0 +1,44 @@
+// `frenettrack tune`: its options; what it does is plugin/evaluation/tune.h.
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "plugin/app/commands.h"
+#include "plugin/evaluation/tune.h"
+
+namespace ft {
+
+void AddTuneCommand(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<TuneOptions>();
+  CLI::App* cmd = app.add_subcommand("tune", "Tune the classic controllers' gains in SUMO (training scenarios), "
+                                             "chosen on validation ones");
+  cmd->add_option("--scenarios", o->scenarios, "Training scenarios (the search)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--validation", o->validation, "Validation scenarios (the choice)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--controllers", o->controllers, "Comma-separated (default: pure_pursuit,stanley,lqr,mpc)")
+      ->delimiter(',');
+  cmd->add_option("--plant", o->plant, "dynamic (default) or kinematic")->check(CLI::IsMember({"kinematic", "dynamic"}));
+  cmd->add_option("--speed", o->speeds, "Ego target speeds, m/s (default 10,20)")->delimiter(',')
+      ->check(CLI::Range(0.5, 70.0));
+  cmd->add_option("--out", o->out, "Gains file to write (JSON)")->required();
+  cmd->callback([o, &action] {
+    // Recorded in the file, so a gains file says how it was made.
+    const auto join = [](const auto& items, const char* sep) {
+      std::string s;
+      for (const auto& x : items) {
+        std::ostringstream v;
+        v << x;
+        s += (s.empty() ? "" : sep) + v.str();
+      }
+      return s;
+    };
+    std::string line = "frenettrack tune --scenarios " + join(o->scenarios, " ") + " --validation " + join(o->validation, " ");
+    if (!o->controllers.empty()) line += " --controllers " + join(o->controllers, ",");
+    line += " --plant " + o->plant + " --speed " + join(o->speeds, ",") + " --out " + o->out;
+    action = [o, line] { return RunTune(*o, line); };
+  });
+}
+
+}  // namespace ft

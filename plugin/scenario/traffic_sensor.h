@@ -1,0 +1,65 @@
+#pragma once
+// What the ego senses of the traffic around it, along its reference: the leader and follower on its lane,
+// the nearest vehicles in the adjacent lanes, and where SUMO's link logic (lights, right of way, a foe on
+// the ego's path through a junction, no room beyond it) makes it wait at a junction's stop line.
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "plugin/geometry/path_matcher.h"
+#include "plugin/scenario/route_reference.h"
+#include "plugin/sumo/session.h"
+#include "policy/control/tracking_state.h"
+
+namespace ft {
+
+/// Background traffic seen from the ego, in its reference's Frenet frame.
+struct TrafficContext {
+  double leader_gap = INFINITY, leader_speed = 0.0;      ///< same lane ahead; gap bumper to bumper
+  double follower_gap = INFINITY, follower_speed = 0.0;  ///< same lane behind
+  double left_gap = INFINITY, right_gap = INFINITY;      ///< nearest in the adjacent lanes, |ds| bumper to bumper
+  double ttc = INFINITY;                                 ///< s to contact with the leader at current speeds
+  int neighbours = 0;
+};
+
+class TrafficSensor {
+ public:
+  /// `neighbour_range`: how far along the reference (m) a vehicle off the route still counts.
+  TrafficSensor(Session& session, const VehicleParams& vehicle, double neighbour_range);
+
+  /// The reference the ego follows (kept by reference: it must outlive its use here).
+  void SetReference(const RouteReference& reference);
+  /// A new episode: the matching hints of the background vehicles go.
+  void Reset() { hints_.clear(); }
+
+  /// The gaps around the ego (rear-axle state `s`) to the vehicles SUMO reports `nearby`.
+  TrafficContext Gaps(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
+  /// The distance from the ego's front at `s_front` (speed `v`) to where it must stop for the junction
+  /// ahead, INFINITY where it may go on. `waiting`: it stopped for this junction at the last step (so it
+  /// is not committed to driving through).
+  double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+                         const TrafficContext& traffic, bool waiting);
+
+ private:
+  const std::vector<std::string>& FoesOf(const std::string& lane);
+  /// A car standing (or still driving) on a junction lane that crosses the ego's path from span `from` on.
+  bool PathBlocked(size_t from, const std::vector<NearbyVehicle>& nearby);
+  /// SUMO's verdict on the link from span j into span j + 1.
+  bool LinkBlocks(size_t j);
+  /// The ego must wait at the entry of the junction span k leads into: no room beyond it, a foe on its
+  /// path through it, or the link says so.
+  bool EntryBlocked(size_t k, double s_front, const std::vector<NearbyVehicle>& nearby, const TrafficContext& traffic);
+
+  Session& session_;
+  const VehicleParams vehicle_;
+  const double neighbour_range_;
+  const RouteReference* reference_ = nullptr;
+  std::unique_ptr<PathMatcher> matcher_;                // of the background vehicles on the reference
+  std::unordered_map<std::string, double> hints_;        // background vehicle -> last matched s
+  std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes
+};
+
+}  // namespace ft

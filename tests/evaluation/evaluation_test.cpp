@@ -1,0 +1,68 @@
+// The evaluation library at its entry points, without the command line: eval's grid into its CSV and
+// JSON, and the gains files tune writes.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/errors.h"
+#include "plugin/evaluation/eval.h"
+#include "plugin/evaluation/tune.h"
+#include "tests/common/test_util.h"
+
+namespace ft {
+namespace {
+
+TEST(Evaluation, RunEvalWritesOneRowPerControllerAndConditionAndTheSameRunsTwice) {
+  test::TempDir dir;
+  std::string runs[2];
+  for (int k = 0; k < 2; ++k) {
+    EvalOptions o;
+    o.scenarios = {(test::SourceDir() / "scenarios/default.yaml").string()};
+    o.controllers = {"pure_pursuit", "ddpg"};
+    o.seeds = 2;
+    o.speeds = {10.0};
+    o.csv = (dir.path() / ("eval" + std::to_string(k) + ".csv")).string();
+    o.json = (dir.path() / ("eval" + std::to_string(k) + ".json")).string();
+    ASSERT_EQ(RunEval(o), 0);
+    runs[k] = test::ReadFile(o.json);
+  }
+  const std::string csv = test::ReadFile(dir.path() / "eval0.csv");
+  EXPECT_EQ(test::LineCount(csv), 3) << csv;  // header + one row per controller
+  EXPECT_NE(csv.find("pure_pursuit"), std::string::npos) << csv;
+  const nlohmann::json j = nlohmann::json::parse(runs[0]);
+  ASSERT_EQ(j.size(), 4u);  // 2 controllers x 2 seeds
+  for (const auto& r : j) {
+    EXPECT_TRUE(r.at("completed").get<bool>()) << r.dump();
+    EXPECT_LT(r.at("lateral_rmse_m").get<double>(), 0.5) << r.dump();
+  }
+  // The runs themselves, not their timings, repeat.
+  nlohmann::json a = j, b = nlohmann::json::parse(runs[1]);
+  for (auto* x : {&a, &b}) {
+    for (auto& r : *x) {
+      for (const char* timing : {"control_step_us", "sumo_step_us", "wall_time_s"}) r.erase(timing);
+    }
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST(Evaluation, AGainsFileIsReadAndABadGainIsOneErrorNamingFileAndKey) {
+  test::TempDir dir;
+  const auto f = dir.Write("gains.json", R"({"controllers": {"lqr": {"gains": {"q_l": 2.0}}}})");
+  const GainTable t = LoadGainFile(f.string());
+  EXPECT_EQ(t.at("lqr").at("q_l"), 2.0);
+  const auto bad = dir.Write("bad.json", R"({"controllers": {"lqr": {"gains": {"q_l": "two"}}}})");
+  try {
+    (void)LoadGainFile(bad.string());
+    FAIL() << "a gain that is not a number was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.string() + ": controllers.lqr.gains.q_l: expected a positive number"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ft
