@@ -36,12 +36,9 @@ class CoreEnv {
           std::optional<double> lag, std::optional<double> delay, bool gui) {
     kind_ = ParseObservation(observation);
     EpisodeOptions eo;
-    eo.plant = PlantArg(plant);
-    CheckConditions(speed, lag, delay);
+    eo.conditions = EgoConditions{speed, lag, delay, PlantArg(plant)};
+    eo.conditions.Check();
     if (seed) next_seed_ = Seed(*seed);  // checked before the scenario is loaded, as the other arguments
-    eo.speed = speed;
-    eo.lag = lag;
-    eo.delay = delay;
     eo.gui = gui;
     SessionOptions so;
     so.backend = ParseBackend(backend);

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "common/format.h"
 #include "plugin/scenario/metrics_json.h"
 
 namespace py = pybind11;
@@ -35,15 +34,6 @@ std::optional<VehicleModel::Kind> PlantArg(const std::optional<std::string>& pla
   const std::optional<VehicleModel::Kind> kind = ParsePlant(*plant);
   if (!kind) throw InputError("plant: expected 'kinematic' or 'dynamic', got '" + *plant + "'");
   return kind;
-}
-
-// The overrides of the scenario's ego speed and actuator, checked before anything is loaded.
-void CheckConditions(std::optional<double> speed, std::optional<double> lag, std::optional<double> delay) {
-  if (speed && !(std::isfinite(*speed) && *speed > 0)) {
-    throw InputError("speed: expected a positive number of m/s, got " + Num(*speed));
-  }
-  if (lag && !(std::isfinite(*lag) && *lag >= 0)) throw InputError("lag: expected s >= 0, got " + Num(*lag));
-  if (delay && !(std::isfinite(*delay) && *delay >= 0)) throw InputError("delay: expected s >= 0, got " + Num(*delay));
 }
 
 // Ends a session whose SUMO failed: there is nothing left to close.

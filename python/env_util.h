@@ -28,8 +28,6 @@ pybind11::array_t<float> Float32(const Eigen::VectorXd& v);
 std::uint64_t Seed(long long seed);
 ObservationKind ParseObservation(const std::string& observation);
 std::optional<VehicleModel::Kind> PlantArg(const std::optional<std::string>& plant);
-/// The overrides of the scenario's ego speed and actuator, checked before anything is loaded.
-void CheckConditions(std::optional<double> speed, std::optional<double> lag, std::optional<double> delay);
 
 /// A SUMO failure (an error of SUMO's, or its process gone: killed, or aborted by one of its assertions
 /// over TraCI) loses what was driving; the owner's next reset() starts SUMO again instead of being lost.

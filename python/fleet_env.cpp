@@ -41,11 +41,9 @@ class CoreFleetEnv {
     const Backend b = ParseBackend(backend);
     if (egos < 1 || egos > 256) throw InputError("num_egos: expected 1 to 256, got " + std::to_string(egos));
     const std::optional<VehicleModel::Kind> kind = PlantArg(plant);
-    CheckConditions(speed, lag, delay);
-    Randomisation fixed;  // the scenario's own conditions unless given
-    if (speed) fixed.speed = {*speed, *speed};
-    if (lag) fixed.lag = {*lag, *lag};
-    if (delay) fixed.delay = {*delay, *delay};
+    const EgoConditions given{speed, lag, delay, std::nullopt};
+    given.Check();
+    const EgoConditionRanges fixed = EgoConditionRanges::Fixed(given);  // the scenario's own unless given
     if (seed) next_seed_ = Seed(*seed);
     scenario_ = Scenario::Load(scenario);
     if (!seed) next_seed_ = scenario_.seed;
@@ -186,7 +184,7 @@ class CoreFleetEnv {
   Scenario scenario_;
   ObservationKind kind_ = ObservationKind::kFrenet;
   Backend backend_ = Backend::kLibsumo;
-  Randomisation fixed_;
+  EgoConditionRanges fixed_;
   std::optional<VehicleModel::Kind> plant_;
   int egos_ = 1;
   bool holds_libsumo_ = false, failed_ = false, closed_ = false;

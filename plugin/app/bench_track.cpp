@@ -13,7 +13,7 @@ namespace ft {
 namespace {
 
 struct ActuatorCase {
-  ActuatorParams plant, model;
+  ActuatorParams actuator, assumed;  ///< the vehicle's, and the one the controller assumes
   const char* label;
 };
 
@@ -49,7 +49,7 @@ std::map<std::string, std::map<std::string, double>> ParseGains(const std::vecto
 double Objective(const ReferenceLine& line, const std::string& name, const std::map<std::string, double>& gains,
                  VehicleModel::Kind kind, double dt) {
   struct Case {
-    ActuatorParams plant, model;
+    ActuatorParams actuator, assumed;
     bool robustness;
   };
   const Case cases[] = {{{0.0, 0.0}, {0.0, 0.0}, false},
@@ -61,11 +61,11 @@ double Objective(const ReferenceLine& line, const std::string& name, const std::
   for (const Case& c : cases) {
     for (double speed : {10.0, 20.0}) {
       OfflineConfig cfg;
-      cfg.plant = c.plant;
-      cfg.model = kind;
+      cfg.actuator = c.actuator;
+      cfg.plant = kind;
       cfg.speed = speed;
       cfg.dt = dt;
-      auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.model}, gains);
+      auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.assumed}, gains);
       const OfflineResult r = RunOffline(line, *controller, cfg);
       if (c.robustness) {
         if (r.diverged) {
@@ -126,9 +126,9 @@ nlohmann::json BenchTrack(const BenchTrackOptions& o) {
     const std::vector<double> delays = o.delays.empty() ? std::vector<double>{0.1} : o.delays;
     for (double lag : lags) {
       for (double delay : delays) {
-        ActuatorParams plant{lag, delay};
-        ActuatorParams model{o.model_lag >= 0 ? o.model_lag : lag, o.model_delay >= 0 ? o.model_delay : delay};
-        cases.push_back({plant, model, "custom"});
+        ActuatorParams actuator{lag, delay};
+        ActuatorParams assumed{o.model_lag >= 0 ? o.model_lag : lag, o.model_delay >= 0 ? o.model_delay : delay};
+        cases.push_back({actuator, assumed, "custom"});
       }
     }
   }
@@ -158,26 +158,26 @@ nlohmann::json BenchTrack(const BenchTrackOptions& o) {
     for (double speed : speeds) {
       for (const std::string& name : controllers) {
         OfflineConfig cfg;
-        cfg.plant = c.plant;
-        cfg.model = kind;
+        cfg.actuator = c.actuator;
+        cfg.plant = kind;
         cfg.speed = speed;
         cfg.dt = o.dt;
         const auto it = gains.find(name);
-        auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.model},
+        auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.assumed},
                                                 it == gains.end() ? std::map<std::string, double>{} : it->second);
         const OfflineResult r = RunOffline(line, *controller, cfg);
         char actuator[64];
-        std::snprintf(actuator, sizeof actuator, "%s %.1f/%.1f %.1f/%.1f", c.label, c.plant.lag, c.plant.delay,
-                      c.model.lag, c.model.delay);
+        std::snprintf(actuator, sizeof actuator, "%s %.1f/%.1f %.1f/%.1f", c.label, c.actuator.lag, c.actuator.delay,
+                      c.assumed.lag, c.assumed.delay);
         std::printf("%-13s %6.1f %-22s %10.4f %10.4f %9.2f%s\n", name.c_str(), speed, actuator,
                     r.metrics.lateral_rmse_m, r.metrics.lateral_max_m, r.metrics.mean_speed_mps,
                     r.diverged ? "  DIVERGED" : "");
         out.push_back({{"controller", name},
                        {"speed", speed},
-                       {"lag", c.plant.lag},
-                       {"delay", c.plant.delay},
-                       {"model_lag", c.model.lag},
-                       {"model_delay", c.model.delay},
+                       {"lag", c.actuator.lag},
+                       {"delay", c.actuator.delay},
+                       {"model_lag", c.assumed.lag},
+                       {"model_delay", c.assumed.delay},
                        {"path", o.path},
                        {"lateral_rmse_m", r.metrics.lateral_rmse_m},
                        {"lateral_max_m", r.metrics.lateral_max_m},

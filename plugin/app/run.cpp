@@ -35,8 +35,7 @@ struct RunOptions {
   std::string traci_server;
   long long seed = -1;
   std::string sumo_log;  ///< SUMO's warnings and errors, in full, to this file
-  double speed = -1, lag = -1, delay = -1;
-  std::string plant;  ///< "" = the scenario's ego.plant
+  EgoConditions ego;  ///< --speed, --lag, --delay, --plant: unset = the scenario's
   std::string gains;  ///< a gains file from `tune`
   bool gui = false;
   bool verbose = false;  ///< SUMO's warnings also stream to stderr
@@ -101,10 +100,7 @@ RunSetup Setup(const RunOptions& o) {
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
   RunSetup r{Scenario::Load(path), 0, "", {}, {}, o.gains.empty() ? GainTable{} : LoadGainFile(o.gains)};
   r.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : r.scenario.seed;
-  if (o.speed >= 0) r.episode.speed = o.speed;
-  if (o.lag >= 0) r.episode.lag = o.lag;
-  if (o.delay >= 0) r.episode.delay = o.delay;
-  if (!o.plant.empty()) r.episode.plant = ParsePlant(o.plant);
+  r.episode.conditions = o.ego;
   // --controller, else the scenario's `controller`, else the default.
   r.controller = !o.controller.empty() ? o.controller : !r.scenario.controller.empty() ? r.scenario.controller : kDefaultController;
   r.session.backend = ParseBackend(BackendOf(o));
@@ -233,8 +229,11 @@ int CmdRun(const RunOptions& o) {
   }
   Episode& episode = *episode_owner;
   const auto info = [&](const std::string& failure) {
-    return RecordingInfo{r.scenario.file, r.seed, r.controller, episode.target_speed(), episode.plant_actuator().lag,
-                         episode.plant_actuator().delay, failure};
+    EgoConditions used;
+    used.speed = episode.target_speed();
+    used.lag = episode.plant_actuator().lag;
+    used.delay = episode.plant_actuator().delay;
+    return RecordingInfo{r.scenario.file, r.seed, r.controller, used, failure};
   };
   RunOutcome outcome;
   try {
@@ -292,11 +291,16 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--backend", o->backend, "libsumo (in-process, the default) or traci (the default with --gui)")
       ->check(CLI::IsMember({"libsumo", "traci"}));
   cmd->add_option("--seed", o->seed, "SUMO seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--speed", o->speed, "Ego target speed, m/s")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--lag", o->lag, "Steering actuator lag, s")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--delay", o->delay, "Steering actuator delay, s")->check(CLI::NonNegativeNumber);
+  cmd->add_option_function<double>("--speed", [o](double v) { o->ego.speed = v; }, "Ego target speed, m/s")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option_function<double>("--lag", [o](double v) { o->ego.lag = v; }, "Steering actuator lag, s")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option_function<double>("--delay", [o](double v) { o->ego.delay = v; }, "Steering actuator delay, s")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--gains", o->gains, "Gains file from `tune` for a classic controller")->check(CLI::ExistingFile);
-  cmd->add_option("--plant", o->plant, "What moves the ego: kinematic or dynamic (default: the scenario's ego.plant)")
+  cmd->add_option_function<std::string>(
+         "--plant", [o](const std::string& v) { o->ego.plant = ParsePlant(v); },
+         "What moves the ego: kinematic or dynamic (default: the scenario's ego.plant)")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_flag("--gui", o->gui, "Drive live in sumo-gui (over libtraci)");
   cmd->add_option("--traci-server", o->traci_server, "Connect to a running SUMO server at HOST:PORT (traci)");

@@ -71,8 +71,11 @@ struct Cell {
 };
 
 struct Condition {
-  double speed = 0, lag = 0, delay = 0;
+  EgoConditions ego;   ///< speed, lag and delay all set; the plant is eval's --plant
   bool first = false;  ///< the scenario's first condition (its figures)
+  double speed() const { return *ego.speed; }
+  double lag() const { return *ego.lag; }
+  double delay() const { return *ego.delay; }
 };
 
 // One scenario under one condition: its label in the table and each controller's cell.
@@ -174,9 +177,9 @@ nlohmann::json RunRecord(const IsolatedOutcome& iso, const RunId& id, EvalResult
 
 // Adds a run to its cell and to the runs of `eval --json`.
 void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& cell, EvalResults* out) {
-  j["speed"] = c.speed;
-  j["lag"] = c.lag;
-  j["delay"] = c.delay;
+  j["speed"] = c.speed();
+  j["lag"] = c.lag();
+  j["delay"] = c.delay();
   j["ended"] = r.reason;
   const std::string cause = FailureCause(r);
   j["failure"] = cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(cause);
@@ -196,15 +199,13 @@ void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& c
 void EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o, const GainTable& gains,
                    EvalResults* out) {
   EpisodeOptions eo;
-  eo.speed = c.speed;
-  eo.lag = c.lag;
-  eo.delay = c.delay;
-  if (o.plant != "scenario") eo.plant = ParsePlant(o.plant);
+  eo.conditions = c.ego;
+  if (o.plant != "scenario") eo.conditions.plant = ParsePlant(o.plant);
   Episode episode(session, s, eo);
   episode.Prepare();  // once here, not in every run's child
   char label[256];
   std::snprintf(label, sizeof label, "%s | %s | %.1f | %.2f/%.2f", s.file.stem().c_str(), PlantName(episode.plant()),
-                c.speed, c.lag, c.delay);
+                c.speed(), c.lag(), c.delay());
   out->rows.push_back(Row{label, s.file.stem().string(), PlantName(episode.plant()), c, {}});
   Row& row = out->rows.back();
   const std::string key = s.file.stem().string();
@@ -292,7 +293,7 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
       const auto [lo, hi] = cell.rmse.empty() ? std::pair<double, double>{NAN, NAN}
                                                : std::pair<double, double>{*std::min_element(cell.rmse.begin(), cell.rmse.end()),
                                                                            *std::max_element(cell.rmse.begin(), cell.rmse.end())};
-      out += k.scenario + "," + k.plant + "," + num(k.c.speed) + "," + num(k.c.lag) + "," + num(k.c.delay) + "," + name +
+      out += k.scenario + "," + k.plant + "," + num(k.c.speed()) + "," + num(k.c.lag()) + "," + num(k.c.delay()) + "," + name +
              "," + std::to_string(cell.runs) + "," + std::to_string(s.n) + "," + num(s.mean) + "," + num(s.ci95) + "," +
              num(lo) + "," + num(hi) + "," + std::to_string(cell.collisions);
       int other = cell.failed();
@@ -334,10 +335,10 @@ void WritePlots(const std::filesystem::path& dir, const EvalOptions& o, EvalResu
       groups.push_back({name + (cell.failed() ? " (" + std::to_string(cell.failed()) + " failed)" : ""), cell.rmse});
     }
     char file[256], title[256];
-    std::snprintf(file, sizeof file, "rmse_%s_%s_v%g_lag%g_delay%g.png", k.scenario.c_str(), k.plant.c_str(), k.c.speed,
-                  k.c.lag, k.c.delay);
+    std::snprintf(file, sizeof file, "rmse_%s_%s_v%g_lag%g_delay%g.png", k.scenario.c_str(), k.plant.c_str(), k.c.speed(),
+                  k.c.lag(), k.c.delay());
     std::snprintf(title, sizeof title, "Lateral RMSE of the completed runs, %s, %s plant, %.1f m/s, lag %.2f s, delay %.2f s",
-                  k.scenario.c_str(), k.plant.c_str(), k.c.speed, k.c.lag, k.c.delay);
+                  k.scenario.c_str(), k.plant.c_str(), k.c.speed(), k.c.lag(), k.c.delay());
     PlotBoxes(dir / file, title, "lateral RMSE (m)", groups);
     ++written;
   }
@@ -387,7 +388,7 @@ int RunEval(const EvalOptions& o) {
       for (double lag : lags) {
         for (double delay : delays) {
           const bool first = v == speeds.front() && lag == lags.front() && delay == delays.front();
-          EvalCondition(*session, s, {v, lag, delay, first}, o, gains, &results);
+          EvalCondition(*session, s, Condition{EgoConditions{v, lag, delay, std::nullopt}, first}, o, gains, &results);
         }
       }
     }

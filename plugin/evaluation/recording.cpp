@@ -79,9 +79,9 @@ void RecordingWriter::Finish(const RecordingInfo& info, const nlohmann::json& me
   const nlohmann::json scenario{{"scenario", std::filesystem::absolute(info.scenario).lexically_normal().string()},
                                 {"seed", info.seed},
                                 {"controller", info.controller},
-                                {"speed", info.speed},
-                                {"lag", info.lag},
-                                {"delay", info.delay},
+                                {"speed", info.conditions.speed.value()},
+                                {"lag", info.conditions.lag.value()},
+                                {"delay", info.conditions.delay.value()},
                                 {"format", 1}};
   nlohmann::json header = scenario;
   if (!info.failure.empty()) {
@@ -121,10 +121,11 @@ Recording LoadRecording(const std::filesystem::path& dir) {
     if (!j.at("seed").is_number_unsigned()) throw InputError(where + ": scenario.json: seed: expected a non-negative integer");
     r.info.seed = j.at("seed").get<unsigned long long>();
     r.info.controller = j.at("controller").get<std::string>();
-    r.info.speed = j.at("speed").get<double>();
-    r.info.lag = j.at("lag").get<double>();
-    r.info.delay = j.at("delay").get<double>();
-    for (const auto& [key, v] : {std::pair{"speed", r.info.speed}, {"lag", r.info.lag}, {"delay", r.info.delay}}) {
+    EgoConditions& c = r.info.conditions;
+    c.speed = j.at("speed").get<double>();
+    c.lag = j.at("lag").get<double>();
+    c.delay = j.at("delay").get<double>();
+    for (const auto& [key, v] : {std::pair{"speed", *c.speed}, {"lag", *c.lag}, {"delay", *c.delay}}) {
       if (!(v >= 0.0)) throw InputError(where + ": scenario.json: " + key + ": expected a number >= 0");
     }
   } catch (const InputError&) {

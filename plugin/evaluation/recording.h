@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plugin/scenario/ego_conditions.h"
 #include "plugin/scenario/episode.h"
 
 namespace ft {
@@ -23,7 +24,7 @@ struct RecordingInfo {
   std::filesystem::path scenario;
   unsigned long long seed = 0;
   std::string controller;
-  double speed = 0.0, lag = 0.0, delay = 0.0;
+  EgoConditions conditions;  ///< the desired speed and actuator the run had (all three set)
   std::string failure;  ///< non-empty: the run stopped on this runtime failure (the files end there)
 };
 

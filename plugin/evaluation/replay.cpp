@@ -90,9 +90,7 @@ int RunReplay(const ReplayOptions& o) {
   const TempDir tmp_dir("replay");
   const std::filesystem::path& tmp = tmp_dir.path();
   EpisodeOptions eo;
-  eo.speed = rec.info.speed;
-  eo.lag = rec.info.lag;
-  eo.delay = rec.info.delay;
+  eo.conditions = rec.info.conditions;
   eo.extra_sumo_args = {"--fcd-output", (tmp / "fcd.xml").string(), "--precision", "6"};
   eo.gui = o.gui;
   SessionOptions so;

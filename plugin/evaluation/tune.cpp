@@ -20,13 +20,16 @@
 namespace ft {
 namespace {
 
+// The slow end of the actuator range the bundled policies train over (randomize: lag and delay maxima).
+constexpr ActuatorParams kSlowestTrainedActuator{0.3, 0.2};
+
 // The scenarios of one split, each with its episode (the reference is built once).
 struct Split {
   std::vector<Scenario> scenarios;
   std::vector<std::unique_ptr<Episode>> episodes;
   Split(Session& session, const std::vector<std::string>& files, VehicleModel::Kind plant) {
     EpisodeOptions o;
-    o.plant = plant;
+    o.conditions.plant = plant;
     for (const std::string& f : files) scenarios.push_back(Scenario::Load(f));
     for (const Scenario& s : scenarios) {
       episodes.push_back(std::make_unique<Episode>(session, s, o));
@@ -45,9 +48,9 @@ double Objective(Split& split, const std::string& name, const std::map<std::stri
   for (size_t i = 0; i < split.episodes.size(); ++i) {
     const EgoSpec& ego = split.scenarios[i].ego;
     // The nominal actuator, and the slow end of the range the learners are trained over.
-    for (const ActuatorParams& plant : {ego.actuator, ActuatorParams{0.3, 0.2}}) {
+    for (const ActuatorParams& actuator : {ego.actuator, kSlowestTrainedActuator}) {
       for (double speed : speeds) {
-        split.episodes[i]->SetConditions(speed, plant);
+        split.episodes[i]->SetConditions(speed, actuator);
         auto controller = MakeClassicController(name, ControllerConfig{ego.vehicle, ego.actuator}, gains);
         // In a child process: a SUMO crash costs this run (counted as failing at 1 m), not the search.
         const IsolatedOutcome run = RunIsolated([&] {

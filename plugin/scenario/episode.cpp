@@ -22,16 +22,14 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
     : session_(session),
       scenario_(scenario),
       options_(options),
-      speed_(options.speed.value_or(scenario.ego.speed)),
-      actuator_(scenario.ego.actuator),
+      speed_(options.conditions.SpeedOr(scenario.ego.speed)),
+      actuator_(options.conditions.ActuatorOr(scenario.ego.actuator)),
       net_(options.net ? options.net : std::make_shared<const NetFile>(NetFile::Load(scenario.net))),
       sensor_(session, scenario.ego.vehicle, options.neighbour_range) {
   if (!options.shared && scenario.egos.size() > 1) {
     throw InputError(scenario.file.string() + ": egos: " + std::to_string(scenario.egos.size()) +
                      " egos run with `run` and `bench cosim --egos` only so far; this command drives one ego");
   }
-  if (options.lag) actuator_.lag = *options.lag;
-  if (options.delay) actuator_.delay = *options.delay;
   if (scenario.ego.route.empty()) {
     throw InputError(scenario.file.string() + ": ego.from/ego.to: routing by SUMO happens at Reset; "
                      "give ego.route for a controlled ego");

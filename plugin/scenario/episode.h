@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "plugin/scenario/ego_conditions.h"
 #include "plugin/scenario/net_file.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_reference.h"
@@ -34,8 +35,7 @@ class RouteDraw;
 class RouteWorker;
 
 struct EpisodeOptions {
-  std::optional<double> speed, lag, delay;  ///< overrides of the scenario's ego speed and actuator
-  std::optional<VehicleModel::Kind> plant;  ///< override of the scenario's ego.plant
+  EgoConditions conditions;  ///< overrides of the scenario's ego speed, actuator and plant
   RewardWeights reward;
   double neighbour_range = 100.0;  ///< m around the ego that SUMO reports
   std::string ego_id = "ego";
@@ -103,7 +103,7 @@ class Episode {
   /// Metrics so far (identity, outcome and timings included).
   Metrics CurrentMetrics() const;
   double target_speed() const { return speed_; }
-  VehicleModel::Kind plant() const { return options_.plant.value_or(scenario_.ego.plant); }
+  VehicleModel::Kind plant() const { return options_.conditions.PlantOr(scenario_.ego.plant); }
   const ActuatorParams& plant_actuator() const { return actuator_; }
   const Scenario& scenario() const { return scenario_; }
   double step_length() const { return scenario_.step_length; }

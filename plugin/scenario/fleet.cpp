@@ -27,7 +27,7 @@ Fleet::Fleet(Session& session, const Scenario& scenario, int egos, const Episode
     egos_.push_back(std::make_unique<Episode>(session_, one, o));
     // One vType per ego for all its lives: its speed factor must cover the ego on any route.
     VehicleTypeSpec type = egos_.back()->EgoType("ft_fleet_type" + std::to_string(i));
-    type.speed_factor = EgoSpeedFactor(*net_, std::max(max_speed, options.speed.value_or(specs[i].speed)));
+    type.speed_factor = EgoSpeedFactor(*net_, std::max(max_speed, options.conditions.SpeedOr(specs[i].speed)));
     types_.push_back(type);
   }
 }

@@ -7,34 +7,22 @@
 namespace ft {
 namespace {
 
-// Draws the episode's desired speed and steering actuator from `rand` (each scenario's own where a range
+// Draws the episode's desired speed and steering actuator from `ranges` (each scenario's own where a range
 // is unset) and sets them on `e`.
-void DrawConditions(const Randomisation& rand, Rng& rng, Episode& e) {
-  const auto unset = [](std::pair<double, double> range) {
-    return range.first < 0 || (range.first == 0 && range.second == 0);
-  };
-  const auto draw = [&](std::pair<double, double> range, double own) {
-    return unset(range) ? own : range.first + (range.second - range.first) * rng.Uniform();
-  };
-  const auto top = [&](std::pair<double, double> range, double own) { return unset(range) ? own : range.second; };
-  const ActuatorParams own = e.scenario().ego.actuator;
-  // No draw for the share when it is 0, and the line below as it was: configs without it draw as before.
-  if (rand.slow_share > 0 && rng.Uniform() < rand.slow_share) {
-    e.SetConditions(draw(rand.speed, e.scenario().ego.speed), {top(rand.lag, own.lag), top(rand.delay, own.delay)});
-    return;
-  }
-  e.SetConditions(draw(rand.speed, e.scenario().ego.speed), {draw(rand.lag, own.lag), draw(rand.delay, own.delay)});
+void DrawConditions(const EgoConditionRanges& ranges, Rng& rng, Episode& e) {
+  const auto [speed, actuator] = ranges.Draw(rng, e.scenario().ego.speed, e.scenario().ego.actuator);
+  e.SetConditions(speed, actuator);
 }
 
 }  // namespace
 
 SumoEnvironment::SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
-                                 const Randomisation& randomisation, const RewardWeights& reward,
+                                 const EgoConditionRanges& randomisation, const RewardWeights& reward,
                                  std::optional<VehicleModel::Kind> plant)
     : kind_(kind), rand_(randomisation) {
   EpisodeOptions o;
   o.reward = reward;
-  o.plant = plant;
+  o.conditions.plant = plant;
   for (const Scenario& s : scenarios) episodes_.push_back(std::make_unique<Episode>(session, s, o));
 }
 
@@ -79,15 +67,15 @@ EnvStep SumoEnvironment::Step(const Eigen::VectorXf& action) {
 }
 
 SumoFleetEnvironment::SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios,
-                                           ObservationKind kind, const Randomisation& randomisation,
+                                           ObservationKind kind, const EgoConditionRanges& randomisation,
                                            const RewardWeights& reward, std::optional<VehicleModel::Kind> plant,
                                            int egos)
     : kind_(kind), rand_(randomisation), egos_(egos) {
   if (egos < 1) throw InputError("egos: expected at least 1, got " + std::to_string(egos));
   EpisodeOptions o;
   o.reward = reward;
-  o.plant = plant;
-  const double max_speed = rand_.speed.second > 0 ? rand_.speed.second : 0.0;
+  o.conditions.plant = plant;
+  const double max_speed = rand_.speed ? rand_.speed->second : 0.0;
   for (const Scenario& s : scenarios) {
     fleets_.push_back(std::make_unique<Fleet>(session, s, egos, o, max_speed));
     fleets_.back()->set_before_insert([this](int, std::uint64_t seed, Episode& e) {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "plugin/scenario/ego_conditions.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
 #include "policy/learned/observation.h"
@@ -17,24 +18,15 @@ namespace ft {
 
 class Rng;
 
-struct Randomisation {
-  std::pair<double, double> speed{0.0, 0.0};  ///< m/s; (0, 0) = each scenario's own
-  std::pair<double, double> lag{-1.0, -1.0};  ///< s; negative = each scenario's own
-  std::pair<double, double> delay{-1.0, -1.0};
-  /// The share of episodes whose actuator is the slowest of the ranges (both maxima): a uniform draw
-  /// of each reaches that corner, where the benchmark's mismatch inside the range sits, rarely.
-  double slow_share = 0.0;
-};
-
 /// Decides the seed an episode (or a fleet's simulation) really runs with, given the one asked for; `train`
-/// uses it to drive another episode in place of one SUMO died in (see plugin/app/train.cpp).
+/// uses it to drive another episode in place of one SUMO died in (see plugin/training/sumo_aborts.h).
 using SeedFilter = std::function<std::uint64_t(std::uint64_t)>;
 
 class SumoEnvironment final : public Environment {
  public:
   /// `plant` overrides each scenario's ego.plant.
   SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
-                  const Randomisation& randomisation, const RewardWeights& reward,
+                  const EgoConditionRanges& randomisation, const RewardWeights& reward,
                   std::optional<VehicleModel::Kind> plant = std::nullopt);
   int obs_dim() const override { return ObservationSize(kind_); }
   int act_dim() const override { return 1; }
@@ -49,7 +41,7 @@ class SumoEnvironment final : public Environment {
 
  private:
   ObservationKind kind_;
-  Randomisation rand_;
+  EgoConditionRanges rand_;
   std::vector<std::unique_ptr<Episode>> episodes_;
   SeedFilter filter_;
   Eigen::VectorXd Start(size_t index, Rng& rng, std::uint64_t seed);
@@ -65,7 +57,7 @@ class SumoEnvironment final : public Environment {
 class SumoFleetEnvironment final : public VectorEnvironment {
  public:
   SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
-                       const Randomisation& randomisation, const RewardWeights& reward,
+                       const EgoConditionRanges& randomisation, const RewardWeights& reward,
                        std::optional<VehicleModel::Kind> plant, int egos);
   // The fleets' insertion hooks hold `this`.
   SumoFleetEnvironment(const SumoFleetEnvironment&) = delete;
@@ -86,7 +78,7 @@ class SumoFleetEnvironment final : public VectorEnvironment {
   const std::vector<VecSlot>& Take(const std::vector<FleetObservation>& seen);
 
   ObservationKind kind_;
-  Randomisation rand_;
+  EgoConditionRanges rand_;
   int egos_;
   std::vector<std::unique_ptr<Fleet>> fleets_;
   SeedFilter filter_;

@@ -11,7 +11,7 @@ namespace ft {
 OfflineResult RunOffline(const ReferenceLine& line, Controller& controller, const OfflineConfig& cfg) {
   const auto wall0 = std::chrono::steady_clock::now();
   StateBuilder builder(line, cfg.vehicle);
-  VehicleModel vehicle(cfg.model, cfg.vehicle, cfg.plant);
+  VehicleModel vehicle(cfg.plant, cfg.vehicle, cfg.actuator);
   const ReferencePoint start = line.At(0.0);
   VehicleState vs;
   vs.x = start.x - cfg.start_l * std::sin(start.theta);

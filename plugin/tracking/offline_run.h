@@ -15,8 +15,8 @@ namespace ft {
 
 struct OfflineConfig {
   VehicleParams vehicle;
-  ActuatorParams plant;  ///< the actuator the vehicle really has
-  VehicleModel::Kind model = VehicleModel::Kind::kKinematic;
+  ActuatorParams actuator;  ///< the steering actuator the vehicle really has
+  VehicleModel::Kind plant = VehicleModel::Kind::kKinematic;  ///< what moves the vehicle
   double speed = 10.0;        ///< m/s, target
   double dt = 0.05;           ///< s, control period (20 Hz)
   double max_time = 600.0;    ///< s

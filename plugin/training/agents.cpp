@@ -85,7 +85,7 @@ class OffPolicyTraining final : public TrainingAgent {
       : cfg_(cfg), ddpg_(std::make_unique<Ddpg>(obs_dim, 1, cfg.ddpg)) {
     if (cfg.overlap && !world.parallel()) behaviour_ = std::make_unique<Ddpg>(obs_dim, 1, ActingConfig(cfg.ddpg));
     if (cfg.egos > 1 && !world.parallel()) {  // under mpirun rank 0 only learns
-      fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomisation, cfg.reward,
+      fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward,
                                                       cfg.plant, cfg.egos);
       fleet_->set_seed_filter(AdmitSeed);
     }
@@ -166,7 +166,7 @@ class OffPolicyTraining final : public TrainingAgent {
 class PpoCollecting final : public CollectingAgent {
  public:
   PpoCollecting(const TrainConfig& cfg, Session& session, ObservationKind kind, int ranks)
-      : env_(session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant),
+      : env_(session, cfg.scenarios, kind, cfg.randomize, cfg.reward, cfg.plant),
         ppo_(ObservationSize(kind), 1, cfg.ppo), ranks_(ranks) {
     env_.set_seed_filter(AdmitSeed);
   }
@@ -192,12 +192,12 @@ class OffPolicyCollecting final : public CollectingAgent {
       : rank_(rank), ranks_(ranks) {
     // The one-ego environment only where it drives (with several egos the fleet does: no net loaded twice).
     if (cfg.egos == 1) {
-      env_ = std::make_unique<SumoEnvironment>(session, cfg.scenarios, kind, cfg.randomisation, cfg.reward, cfg.plant);
+      env_ = std::make_unique<SumoEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward, cfg.plant);
       env_->set_seed_filter(AdmitSeed);
     }
     ddpg_ = std::make_unique<Ddpg>(ObservationSize(kind), 1, ActingConfig(cfg.ddpg));
     if (cfg.egos > 1) {
-      fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomisation, cfg.reward,
+      fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward,
                                                       cfg.plant, cfg.egos);
       fleet_->set_seed_filter(AdmitSeed);
     }

@@ -15,16 +15,16 @@
 namespace ft {
 namespace {
 
-std::pair<double, double> Range(YamlMap& m, const std::string& key, double lo, double hi) {
+std::optional<EgoConditionRanges::Range> Range(YamlMap& m, const std::string& key, double lo, double hi) {
   auto v = m.StringList(key);
-  if (!v) return {-1.0, -1.0};
+  if (!v) return std::nullopt;
   if (v->size() != 2) throw InputError(m.Where(key) + ": expected [min, max]");
   double a = 0, b = 0;
   if (!ParseFinite((*v)[0], &a) || !ParseFinite((*v)[1], &b)) throw InputError(m.Where(key) + ": expected two numbers");
   if (!(a >= lo && b <= hi && a <= b)) {
     throw InputError(m.Where(key) + ": expected lo <= hi within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
-  return {a, b};
+  return EgoConditionRanges::Range{a, b};
 }
 
 void Set(YamlMap& m, const char* key, double lo, double hi, double* out) { *out = m.Number(key, lo, hi).value_or(*out); }
@@ -118,10 +118,10 @@ void ReadSchedule(YamlMap& top, TrainConfig& c) {
 // `randomize:` and `eval:` (the selection's conditions, which may name randomize's slowest actuator).
 void ReadConditions(YamlMap& top, TrainConfig& c) {
   if (auto r = top.Map("randomize")) {
-    c.randomisation.speed = Range(*r, "speed", 0.5, 70.0);
-    c.randomisation.lag = Range(*r, "lag", 0.0, 5.0);
-    c.randomisation.delay = Range(*r, "delay", 0.0, 5.0);
-    Set(*r, "slow_share", 0.0, 1.0, &c.randomisation.slow_share);
+    c.randomize.speed = Range(*r, "speed", 0.5, 70.0);
+    c.randomize.lag = Range(*r, "lag", 0.0, 5.0);
+    c.randomize.delay = Range(*r, "delay", 0.0, 5.0);
+    Set(*r, "slow_share", 0.0, 1.0, &c.randomize.slow_share);
     r->Finish();
   }
   if (auto e = top.Map("eval")) {
@@ -133,7 +133,8 @@ void ReadConditions(YamlMap& top, TrainConfig& c) {
       c.eval_speeds.push_back(v);
     }
     if (auto v = e->Bool("slowest_actuator")) c.eval_slowest_actuator = *v;
-    if (c.eval_slowest_actuator && (c.randomisation.lag.second <= 0 || c.randomisation.delay.second <= 0)) {
+    if (c.eval_slowest_actuator && (!c.randomize.lag || c.randomize.lag->second <= 0 || !c.randomize.delay ||
+                                     c.randomize.delay->second <= 0)) {
       throw InputError(e->Where("slowest_actuator") +
                        ": expected randomize: {lag: [min, max], delay: [min, max]} to say which actuator is the slowest");
     }
@@ -273,7 +274,7 @@ std::string SelectionKey(const TrainConfig& c) {
   for (double v : c.eval_speeds) speeds += (speeds.empty() ? "" : ",") + Num(v);
   std::string key = "speeds " + (speeds.empty() ? std::string("own") : speeds + " m/s") + ", actuator own";
   if (c.eval_slowest_actuator) {
-    key += " and lag " + Num(c.randomisation.lag.second) + " s / delay " + Num(c.randomisation.delay.second) + " s";
+    key += " and lag " + Num(c.randomize.lag->second) + " s / delay " + Num(c.randomize.delay->second) + " s";
   }
   return key;
 }

@@ -26,7 +26,7 @@ struct TrainConfig {
   long long checkpoint_every = 10000;
   long long eval_every = 20000;
   std::uint64_t seed = 1;
-  Randomisation randomisation;
+  EgoConditionRanges randomize;  ///< `randomize:`, each episode's conditions drawn from it
   DdpgConfig ddpg;
   PpoConfig ppo;
   RewardWeights reward;

@@ -40,7 +40,7 @@ class Learner {
  public:
   Learner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world)
       : cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(LearnerBackend(o, world))),
-        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomisation, cfg.reward, cfg.plant) {
+        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomize, cfg.reward, cfg.plant) {
     agent_ = MakeTrainingAgent(cfg, *session_, env_, kind_, world);
     env_.set_seed_filter(AdmitSeed);
   }
@@ -98,13 +98,13 @@ class Learner {
       // Built once: each holds its scenarios' nets and references, the same for every evaluation.
       const std::vector<double> own_speed{0.0};
       for (double v : cfg_.eval_speeds.empty() ? own_speed : cfg_.eval_speeds) {
-        Randomisation c;
-        c.speed = {v, v};
+        EgoConditionRanges c;
+        if (v > 0) c.speed = EgoConditionRanges::Range{v, v};  // 0: each scenario's own
         validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
         validation_.back()->set_seed_filter(AdmitSeed);
         if (cfg_.eval_slowest_actuator) {
-          c.lag = {cfg_.randomisation.lag.second, cfg_.randomisation.lag.second};
-          c.delay = {cfg_.randomisation.delay.second, cfg_.randomisation.delay.second};
+          c.lag = EgoConditionRanges::Range{cfg_.randomize.lag->second, cfg_.randomize.lag->second};
+          c.delay = EgoConditionRanges::Range{cfg_.randomize.delay->second, cfg_.randomize.delay->second};
           validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
           validation_.back()->set_seed_filter(AdmitSeed);
         }

@@ -21,13 +21,14 @@ const ReferenceLine& ClothoidRoad() {
   return line;
 }
 
-OfflineResult RunController(const std::string& name, double speed, ActuatorParams plant, ActuatorParams model,
+// `actuator`: the vehicle's; `assumed`: the one the controller predicts with.
+OfflineResult RunController(const std::string& name, double speed, ActuatorParams actuator, ActuatorParams assumed,
                   bool trace = false) {
   OfflineConfig cfg;
-  cfg.plant = plant;
+  cfg.actuator = actuator;
   cfg.speed = speed;
   cfg.keep_trace = trace;
-  auto c = MakeController(name, ControllerConfig{cfg.vehicle, model});
+  auto c = MakeController(name, ControllerConfig{cfg.vehicle, assumed});
   return RunOffline(ClothoidRoad(), *c, cfg);
 }
 
@@ -59,12 +60,12 @@ TEST(Controllers, SteeringLimitsNeverExceeded) {
   for (const std::string& name : TunableControllerNames()) {
     // A sharp start offset and the tight course push every law to its limits.
     OfflineConfig cfg;
-    cfg.plant = {0.2, 0.1};
+    cfg.actuator = {0.2, 0.1};
     cfg.speed = 15.0;
     cfg.start_l = 2.0;
     cfg.keep_trace = true;
     const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("tight_course"), 1.0)));
-    auto c = MakeController(name, ControllerConfig{cfg.vehicle, cfg.plant});
+    auto c = MakeController(name, ControllerConfig{cfg.vehicle, cfg.actuator});
     const OfflineResult r = RunOffline(line, *c, cfg);
     ASSERT_GT(r.trace.size(), 100u) << name;
     double max_rate = 0.0, max_steer = 0.0;
@@ -86,10 +87,10 @@ TEST(Controllers, SpeedKeepsLateralAccelerationWithinTheCap) {
   const ReferenceLine line = ReferenceLine::FromPolyline(Points(IntegrateProfile(BuiltinProfile("tight_course"), 1.0)));
   for (const std::string& name : TunableControllerNames()) {
     OfflineConfig cfg;
-    cfg.plant = {0.2, 0.1};
+    cfg.actuator = {0.2, 0.1};
     cfg.speed = 15.0;
     cfg.keep_trace = true;
-    auto c = MakeController(name, ControllerConfig{cfg.vehicle, cfg.plant});
+    auto c = MakeController(name, ControllerConfig{cfg.vehicle, cfg.actuator});
     const OfflineResult r = RunOffline(line, *c, cfg);
     ASSERT_TRUE(r.metrics.completed) << name;
     double worst = 0.0;

@@ -80,7 +80,7 @@ TEST(Corpus, TrainingEpisodesDrawFreshRoutesOnEveryNet) {
                                                                     "\nego: {route: {random: {min_length: 300}}, speed: 8}\n")));
   }
   auto session = CreateSession(Backend::kLibsumo);
-  SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, Randomisation{}, RewardWeights{});
+  SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, EgoConditionRanges{}, RewardWeights{});
   std::set<std::string> nets;
   std::set<std::vector<std::string>> routes;
   for (std::uint64_t episode = 1; episode <= 12; ++episode) {

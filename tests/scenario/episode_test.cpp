@@ -47,7 +47,7 @@ TEST(Episode, EgoFollowsItsRouteThroughJunctions) {
   const Scenario s = Bundled("urban.yaml");
   auto session = CreateSession(Backend::kLibsumo);
   EpisodeOptions kinematic;  // pure pursuit's own model: the route and the junctions are what is tested
-  kinematic.plant = VehicleModel::Kind::kKinematic;
+  kinematic.conditions.plant = VehicleModel::Kind::kKinematic;
   Episode episode(*session, s, kinematic);
   auto controller = Classic("pure_pursuit", s);
   EpisodeStep step = episode.Reset(s.seed);
@@ -340,8 +340,8 @@ TEST(SumoEnvironment, ResetScenarioRunsThatScenarioWithTheSeedsDraws) {
   for (const char* f : {"scenarios/default.yaml", "scenarios/ring.yaml", "scenarios/hairpin.yaml"}) {
     scenarios.push_back(Scenario::Load(SourceDir() / f));
   }
-  Randomisation rand;
-  rand.speed = {8.0, 16.0};
+  EgoConditionRanges rand;
+  rand.speed = EgoConditionRanges::Range{8.0, 16.0};
   auto session = CreateSession(Backend::kLibsumo);
   SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, rand, RewardWeights{});
   std::set<std::string> seen;
@@ -369,13 +369,13 @@ TEST(SumoEnvironment, ResetScenarioRunsThatScenarioWithTheSeedsDraws) {
 // lag and delay inside them.
 TEST(SumoEnvironment, SlowShareDrivesThatShareAtTheSlowCornerOfTheRanges) {
   const std::vector<Scenario> scenarios{Scenario::Load(SourceDir() / "scenarios/default.yaml")};
-  Randomisation rand;
-  rand.speed = {8.0, 16.0};
-  rand.lag = {0.1, 0.3};
-  rand.delay = {0.05, 0.2};
+  EgoConditionRanges rand;
+  rand.speed = EgoConditionRanges::Range{8.0, 16.0};
+  rand.lag = EgoConditionRanges::Range{0.1, 0.3};
+  rand.delay = EgoConditionRanges::Range{0.05, 0.2};
   auto session = CreateSession(Backend::kLibsumo);
   const auto draws = [&](double share) {
-    Randomisation r = rand;
+    EgoConditionRanges r = rand;
     r.slow_share = share;
     SumoEnvironment env(*session, scenarios, ObservationKind::kFrenet, r, RewardWeights{});
     std::vector<ActuatorParams> out;

@@ -184,9 +184,9 @@ struct VecRun {
 
 VecRun DriveVec(const Scenario& s, int egos, long steps, std::uint64_t seed) {
   auto session = CreateSession(Backend::kLibsumo);
-  Randomisation rand;
-  rand.speed = {8.0, 16.0};
-  rand.lag = {0.1, 0.3};
+  EgoConditionRanges rand;
+  rand.speed = EgoConditionRanges::Range{8.0, 16.0};
+  rand.lag = EgoConditionRanges::Range{0.1, 0.3};
   SumoFleetEnvironment env(*session, {s}, ObservationKind::kFrenet, rand, RewardWeights{}, std::nullopt, egos);
   EXPECT_EQ(env.size(), egos);
   std::vector<VecSlot> last = env.Reset(seed);

@@ -122,7 +122,7 @@ TEST(RealNetwork, OverpassKeepsTheEgoOnItsLevel) {
     for (std::uint64_t seed : {1, 2, 3}) {
       auto session = CreateSession(Backend::kLibsumo);
       EpisodeOptions kinematic;
-      kinematic.plant = plant;
+      kinematic.conditions.plant = plant;
       Episode episode(*session, s, kinematic);
       auto c = MakeController(controller, ControllerConfig{s.ego.vehicle, s.ego.actuator});
       const RunOutcome r = RunEpisode(episode, *c, seed);

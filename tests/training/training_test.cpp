@@ -28,7 +28,8 @@ TEST(TrainingConfig, TheBundledDdpgConfigAsTheLearnerGetsIt) {
   EXPECT_EQ(c.ddpg.seed, 3u);  // the algorithm's seed is the training's
   EXPECT_EQ(c.ddpg.gamma, 0.98);
   EXPECT_FALSE(c.ddpg.mirror_obs.empty());
-  EXPECT_EQ(c.randomisation.lag, std::make_pair(0.1, 0.3));
+  ASSERT_TRUE(c.randomize.lag.has_value());
+  EXPECT_EQ(*c.randomize.lag, std::make_pair(0.1, 0.3));
   EXPECT_EQ(c.reward.l, 6.0);
   EXPECT_EQ(SelectionKey(c), "speeds 10,20 m/s, actuator own and lag 0.3 s / delay 0.2 s");
   EXPECT_EQ(PlantKey(c.plant), "dynamic");
