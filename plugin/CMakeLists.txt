@@ -81,6 +81,7 @@ ft_target_defaults(ft_training)
 
 # Evaluation: eval's grid of runs, tuning, recordings and their replay, plots.
 add_library(ft_evaluation STATIC evaluation/eval.cpp evaluation/tune.cpp evaluation/recording.cpp evaluation/replay.cpp
+                                 evaluation/run_scenario.cpp
                                  evaluation/plots.cpp)
 ft_library(ft_evaluation evaluation)
 target_link_libraries(ft_evaluation PUBLIC ft_scenario ft_sumo ft_tracking ft_geometry ft_policy ft_control ft_isolation ft_common

@@ -9,6 +9,7 @@
 
 #include "common/errors.h"
 #include "plugin/evaluation/eval.h"
+#include "plugin/evaluation/run_scenario.h"
 #include "plugin/evaluation/tune.h"
 #include "tests/common/test_util.h"
 
@@ -46,6 +47,31 @@ TEST(Evaluation, RunEvalWritesOneRowPerControllerAndConditionAndTheSameRunsTwice
     }
   }
   EXPECT_EQ(a, b);
+}
+
+TEST(Evaluation, RunScenarioDrivesTheRequestAndReportsWhatItMeasured) {
+  RunRequest q;
+  q.scenario = (test::SourceDir() / "scenarios/default.yaml").string();
+  q.controller = "pure_pursuit";
+  q.seed = 7;
+  q.ego.speed = 12.0;
+  q.ego.lag = 0.3;
+  const RunReport r = RunScenario(q);
+  EXPECT_EQ(r.seed, 7u);
+  EXPECT_EQ(r.controller, "pure_pursuit");
+  EXPECT_EQ(r.target_speed, 12.0);
+  EXPECT_EQ(r.actuator.lag, 0.3);
+  EXPECT_EQ(r.actuator.delay, r.scenario.ego.actuator.delay);  // unset: the scenario's
+  EXPECT_TRUE(r.outcome.metrics.completed) << r.outcome.reason;
+  EXPECT_EQ(r.metrics.at("seed").get<unsigned long long>(), 7u);
+  EXPECT_TRUE(r.metrics.contains("sumo_warnings"));
+  EXPECT_EQ(RunBackend(q), Backend::kLibsumo);
+  q.gui = true;
+  EXPECT_EQ(RunBackend(q), Backend::kTraci);  // sumo-gui is reached over TraCI
+  RunRequest bad = q;
+  bad.gui = false;
+  bad.sumo_log = "/nonexistent-folder/sumo.log";
+  EXPECT_THROW(RunScenario(bad), InputError);
 }
 
 TEST(Evaluation, AGainsFileIsReadAndABadGainIsOneErrorNamingFileAndKey) {
