@@ -82,7 +82,7 @@ class PpoTraining final : public TrainingAgent {
 class OffPolicyTraining final : public TrainingAgent {
  public:
   OffPolicyTraining(const TrainConfig& cfg, Session& session, int obs_dim, ObservationKind kind, const MpiWorld& world)
-      : cfg_(cfg), ddpg_(std::make_unique<Ddpg>(obs_dim, 1, cfg.ddpg)) {
+      : ddpg_(std::make_unique<Ddpg>(obs_dim, 1, cfg.ddpg)) {
     if (cfg.overlap && !world.parallel()) behaviour_ = std::make_unique<Ddpg>(obs_dim, 1, ActingConfig(cfg.ddpg));
     if (cfg.egos > 1 && !world.parallel()) {  // under mpirun rank 0 only learns
       fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward,
@@ -152,7 +152,6 @@ class OffPolicyTraining final : public TrainingAgent {
     return TrainOffPolicy(*ddpg_, rc.env, steps, rc.seed, &cursor_);
   }
 
-  const TrainConfig& cfg_;
   std::unique_ptr<Ddpg> ddpg_;
   std::unique_ptr<Ddpg> behaviour_;              // overlap: acts while ddpg_ learns
   std::unique_ptr<SumoFleetEnvironment> fleet_;  // egos > 1
