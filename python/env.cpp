@@ -57,10 +57,7 @@ class CoreEnv {
     eo_ = eo;
     session_ = CreateSession(so);
     episode_ = std::make_unique<Episode>(*session_, scenario_, eo);
-    if (so.backend == Backend::kLibsumo) {
-      holds_libsumo_ = true;
-      ++g_libsumo_envs;
-    }
+    if (so.backend == Backend::kLibsumo) libsumo_.Take();
     if (!seed) next_seed_ = scenario_.seed;  // else the constructor's, set above
     ObservationBounds(kind_, &low_, &high_);
   }
@@ -75,11 +72,9 @@ class CoreEnv {
   void Close() {
     if (closed_) return;
     closed_ = true;
-    if (holds_libsumo_) --g_libsumo_envs;
+    libsumo_.Release();
     episode_.reset();
-    if (failed_) return DropFailedSession(&session_);
-    std::unique_ptr<Session> session = std::move(session_);
-    if (session) session->Close();
+    EndSession(&session_, failed_);
   }
 
   py::tuple Reset(std::optional<long long> seed) {
@@ -236,7 +231,8 @@ class CoreEnv {
   std::unique_ptr<Episode> episode_;
   SessionOptions so_;
   EpisodeOptions eo_;
-  bool holds_libsumo_ = false, closed_ = false, running_ = false, failed_ = false;
+  LibsumoHold libsumo_;
+  bool closed_ = false, running_ = false, failed_ = false;
   int restarts_ = 0;  ///< SUMO starts after failures
   std::uint64_t next_seed_ = 1, seed_ = 0;
   TrackingState state_;

@@ -1,6 +1,7 @@
 #include "python/env_util.h"
 
 #include <cmath>
+#include <utility>
 
 #include "plugin/scenario/metrics_json.h"
 
@@ -44,6 +45,12 @@ void DropFailedSession(std::unique_ptr<Session>* session) {
   } catch (const RuntimeFailure&) {
   }
   session->reset();
+}
+
+void EndSession(std::unique_ptr<Session>* session, bool failed) {
+  if (failed) return DropFailedSession(session);
+  std::unique_ptr<Session> ending = std::move(*session);
+  if (ending) ending->Close();
 }
 
 py::dict MetricsDict(const Metrics& m) {

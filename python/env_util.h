@@ -41,8 +41,27 @@ void GuardSumo(F&& work, bool* failed, const char* lost) {
   }
 }
 
+/// An Env's share of this process's one libsumo simulation, counted in g_libsumo_envs: taken once the Env
+/// has started it, given back when the Env closes.
+class LibsumoHold {
+ public:
+  void Take() {
+    if (!held_) ++g_libsumo_envs;
+    held_ = true;
+  }
+  void Release() {
+    if (held_) --g_libsumo_envs;
+    held_ = false;
+  }
+
+ private:
+  bool held_ = false;
+};
+
 /// Ends a session whose SUMO failed: there is nothing left to close.
 void DropFailedSession(std::unique_ptr<Session>* session);
+/// An Env's close: a session whose SUMO failed is dropped, a working one closed (its errors reported).
+void EndSession(std::unique_ptr<Session>* session, bool failed);
 pybind11::dict MetricsDict(const Metrics& m);
 
 }  // namespace ft::py_bind

@@ -56,10 +56,7 @@ class CoreFleetEnv {
     plant_ = kind;
     egos_ = egos;
     Start();
-    if (b == Backend::kLibsumo) {
-      holds_libsumo_ = true;
-      ++g_libsumo_envs;
-    }
+    if (b == Backend::kLibsumo) libsumo_.Take();
     ObservationBounds(kind_, &low_, &high_);
   }
   ~CoreFleetEnv() {
@@ -71,12 +68,9 @@ class CoreFleetEnv {
   void Close() {
     if (closed_) return;
     closed_ = true;
-    if (holds_libsumo_) --g_libsumo_envs;
-    holds_libsumo_ = false;
+    libsumo_.Release();
     env_.reset();
-    if (failed_) return DropFailedSession(&session_);
-    std::unique_ptr<Session> session = std::move(session_);
-    if (session) session->Close();
+    EndSession(&session_, failed_);
   }
 
   py::tuple Reset(std::optional<long long> seed) {
@@ -187,7 +181,8 @@ class CoreFleetEnv {
   EgoConditionRanges fixed_;
   std::optional<VehicleModel::Kind> plant_;
   int egos_ = 1;
-  bool holds_libsumo_ = false, failed_ = false, closed_ = false;
+  LibsumoHold libsumo_;
+  bool failed_ = false, closed_ = false;
   std::unique_ptr<Session> session_;
   std::unique_ptr<SumoFleetEnvironment> env_;
   std::uint64_t next_seed_ = 1;
