@@ -6,8 +6,6 @@
 #include <optional>
 
 #include "common/errors.h"
-#include "common/math.h"
-#include "plugin/geometry/lane_pose.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_prefetch.h"
 
