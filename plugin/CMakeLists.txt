@@ -1,7 +1,7 @@
 # plugin/: the layers that fill the tracking state, bottom up.
 
 # Pure math: Eigen only (the guard makes a SUMO or PROJ include a compile error).
-add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/path_matcher.cpp
+add_library(ft_geometry STATIC geometry/bspline_fit.cpp geometry/reference_line.cpp geometry/corner_rounding.cpp geometry/path_matcher.cpp
                                geometry/frenet.cpp geometry/curves.cpp geometry/polyline_clean.cpp geometry/lane_pose.cpp)
 ft_library(ft_geometry geometry)
 target_link_libraries(ft_geometry PUBLIC Eigen3::Eigen ft_common)
@@ -43,7 +43,7 @@ ft_target_defaults(ft_sumo)
 
 # Scenarios and episodes: files in, SUMO through ft_sumo.
 add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp scenario/net_draw.cpp scenario/scenario.cpp
-                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
+                               scenario/plain_run.cpp scenario/route_reference.cpp scenario/reference_stats.cpp scenario/episode.cpp scenario/criteria.cpp scenario/gps_track.cpp
                                scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp scenario/route_prefetch.cpp
                                scenario/bundled.cpp scenario/controller_choice.cpp scenario/metrics_json.cpp
                                scenario/traffic_sensor.cpp scenario/episode_placement.cpp scenario/lane_choice.cpp
@@ -89,7 +89,7 @@ target_link_libraries(ft_evaluation PUBLIC ft_scenario ft_sumo ft_tracking ft_ge
 ft_target_defaults(ft_evaluation)
 
 # The command line on top.
-add_library(ft_app STATIC app/cli.cpp app/run.cpp app/bench.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/train_command.cpp app/bench_soak.cpp app/bench_train.cpp app/eval_command.cpp app/tune_command.cpp app/replay_command.cpp)
+add_library(ft_app STATIC app/cli.cpp app/run.cpp app/bench.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/train_command.cpp app/bench_soak.cpp app/bench_train.cpp app/eval_command.cpp app/tune_command.cpp app/replay_command.cpp app/reference_command.cpp)
 ft_library(ft_app app)
 target_link_libraries(ft_app PUBLIC ft_evaluation ft_training ft_isolation ft_scenario ft_sumo ft_geometry ft_tracking ft_policy ft_learning
                       ft_common nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)

@@ -35,7 +35,9 @@ class PyReference {
   static PyReference FromScenario(const std::string& path) {
     const Scenario s = Scenario::Load(path);  // a random route is drawn for the scenario's seed, as `run` does
     const NetFile net = NetFile::Load(s.net);
-    return PyReference(BuildRouteReference(net, s.ego.route, s.ego.lane, s.ego.depart_pos, path + ": ego.route").line);
+    return PyReference(
+        BuildRouteReference(net, s.ego.route, s.ego.lane, s.ego.depart_pos, path + ": ego.route", s.ReferenceFor(s.ego))
+            .line);
   }
 
   static PyReference FromLanes(const std::string& net_path, const std::vector<std::string>& lanes) {

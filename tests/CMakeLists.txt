@@ -31,10 +31,12 @@ ft_add_test(sumo_net_test unit SOURCES scenario/sumo_net_test.cpp LIBS ft_scenar
 ft_add_test(fleet_test sumo SOURCES scenario/fleet_test.cpp LIBS ft_scenario nlohmann_json::nlohmann_json)
 ft_add_test(route_prefetch_test unit SOURCES scenario/route_prefetch_test.cpp LIBS ft_scenario)
 ft_add_test(gps_track_test unit SOURCES scenario/gps_track_test.cpp LIBS ft_scenario)
+ft_add_test(reference_stats_test unit SOURCES scenario/reference_stats_test.cpp LIBS ft_scenario)
 ft_add_test(ego_conditions_test unit SOURCES scenario/ego_conditions_test.cpp LIBS ft_scenario ft_learning)
 
 ft_add_test(geometry_test unit SOURCES geometry/reference_line_test.cpp geometry/path_matcher_test.cpp geometry/polyline_clean_test.cpp
-                                       geometry/frenet_test.cpp geometry/lane_pose_test.cpp LIBS ft_geometry)
+                                       geometry/frenet_test.cpp geometry/lane_pose_test.cpp geometry/corner_rounding_test.cpp
+                                       LIBS ft_geometry)
 
 # The layering is enforced by the build: pure code that includes SUMO must not compile.
 add_test(NAME Layering.PureCodeCannotIncludeSumo

@@ -42,7 +42,8 @@ int RunCli(int argc, char** argv) {
 
   CommandAction action;  // set by the chosen subcommand, run after parsing
   for (const auto add : {AddRunCommand, AddEvalCommand, AddTrainCommand, AddReplayCommand, AddTestCommand,
-                         AddScenarioCommand, AddFrenetCommand, AddBenchCommand, AddTuneCommand}) {
+                         AddScenarioCommand, AddFrenetCommand, AddBenchCommand, AddTuneCommand,
+                         AddReferenceCommand}) {
     add(app, action);
   }
 

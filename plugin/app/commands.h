@@ -27,5 +27,6 @@ void AddScenarioCommand(CLI::App& app, CommandAction& action);
 void AddFrenetCommand(CLI::App& app, CommandAction& action);
 void AddBenchCommand(CLI::App& app, CommandAction& action);
 void AddTuneCommand(CLI::App& app, CommandAction& action);
+void AddReferenceCommand(CLI::App& app, CommandAction& action);
 
 }  // namespace ft

@@ -47,7 +47,8 @@ FrenetCsvReference::FrenetCsvReference(const std::filesystem::path& scenario_fil
   }
   const NetFile net = NetFile::Load(scenario.net);
   const RouteReference ref = BuildRouteReference(net, scenario.ego.route, scenario.ego.lane, scenario.ego.depart_pos,
-                                                 scenario_file.string() + ": ego.route");
+                                                 scenario_file.string() + ": ego.route",
+                                                 scenario.ReferenceFor(scenario.ego));
   line = ref.line;
   matcher = std::make_unique<PathMatcher>(line);
 }

@@ -8,6 +8,7 @@
 #include "common/format.h"
 #include "common/math.h"
 #include "plugin/geometry/bspline_fit.h"
+#include "plugin/geometry/corner_rounding.h"
 
 namespace ft {
 namespace {
@@ -96,6 +97,23 @@ Vertices PrepareVertices(const std::vector<Eigen::Vector2d>& input, const Refere
   return v;
 }
 
+// The vertices replaced by the rounded line's samples, each remembering the input vertex it came from.
+Vertices RoundVertices(const Vertices& v, const ReferenceLine::Options& options) {
+  std::vector<double> corridor;
+  for (const size_t i : v.input_index) corridor.push_back(options.corridor.at(i));
+  const RoundedPolyline rounded = RoundCorners(v.pts, v.closed, corridor, options.corridor_max_sigma);
+  Vertices out;
+  out.closed = v.closed;
+  for (size_t k = 0; k < rounded.points.size(); ++k) {
+    if (!out.pts.empty() && (rounded.points[k] - out.pts.back()).norm() <= options.merge_distance) continue;
+    out.pts.push_back(rounded.points[k]);
+    out.input_index.push_back(v.input_index[rounded.vertex[k]]);
+  }
+  for (size_t i = 0; i + 1 < out.pts.size(); ++i) out.length += (out.pts[i + 1] - out.pts[i]).norm();
+  if (out.closed) out.length += (out.pts.front() - out.pts.back()).norm();
+  return out;
+}
+
 // Easing: the data's weight per kStep of chord length u (the spline's parameter), lowered around corners.
 constexpr double kStep = 0.25;
 
@@ -174,7 +192,14 @@ std::vector<ReferenceLine::EasedVertex> MeasureEased(const Vertices& v, const Cu
     Eigen::Vector2d r;
     spline.Eval(u, &r, nullptr, nullptr);
     const double dev = (pts[i] - r).norm();
-    if (dev > target) eased.push_back(ReferenceLine::EasedVertex{input_index[i], dev});
+    if (dev > target) {
+      // Rounded lines have many samples per input vertex: one entry each, the farthest.
+      if (!eased.empty() && eased.back().index == input_index[i]) {
+        eased.back().deviation = std::max(eased.back().deviation, dev);
+      } else {
+        eased.push_back(ReferenceLine::EasedVertex{input_index[i], dev});
+      }
+    }
     const double allowed = options.ease_tolerances.empty() ? options.ease_tolerance
                                                            : options.ease_tolerances.at(input_index[i]);
     if (dev > allowed) {
@@ -271,7 +296,12 @@ ReferenceLine ReferenceLine::FromPolyline(const std::vector<Eigen::Vector2d>& in
       !(options.merge_distance >= 0)) {
     throw InputError("reference line: options must be positive (tolerance, knot_spacing, span)");
   }
-  const Vertices v = PrepareVertices(input, options);
+  if (!options.corridor.empty() && options.corridor.size() != input.size()) {
+    throw InputError("reference line: expected one corridor width per point (" + std::to_string(input.size()) +
+                     "), got " + std::to_string(options.corridor.size()));
+  }
+  const Vertices v = options.corridor.empty() ? PrepareVertices(input, options)
+                                              : RoundVertices(PrepareVertices(input, options), options);
   const bool closed = v.closed;
   const double knot = std::min(options.knot_spacing, v.length / (closed ? 6.0 : 4.0));
   const double target = std::min(options.fit_target, options.tolerance);

@@ -1,7 +1,8 @@
 #pragma once
 // A smooth, arc-length parameterised reference line built from a polyline (e.g. SUMO lane centre lines).
 //
-// Construction: the polyline is cleaned (duplicate and near-duplicate points dropped), fitted by a
+// Construction: the polyline is cleaned (duplicate and near-duplicate points dropped), its corners
+// optionally rounded within a corridor (Options::corridor), fitted by a
 // smoothing cubic B-spline (continuous heading and curvature, deviation from the polyline bounded by
 // Options::tolerance, normally within Options::fit_target), then resampled by arc length into spans of equal length h <= Options::span, each a
 // quintic Hermite polynomial matching position, tangent and curvature at both ends. Evaluating at s is an
@@ -58,6 +59,11 @@ class ReferenceLine {
     double ease_tolerance = 2.0;  ///< m, hard bound on an eased vertex's distance from the line
     /// Per input point, overriding ease_tolerance (empty = none); e.g. wider inside junctions.
     std::vector<double> ease_tolerances;
+    /// m per input point (empty = none): before the fit, the polyline's corners are rounded into the
+    /// widest curves that stay within this of it along the segment the point starts (corner_rounding.h),
+    /// so an import's kinks become arcs with smoothly changing curvature instead of being followed.
+    std::vector<double> corridor;
+    double corridor_max_sigma = 40.0;  ///< m, the widest a kink is spread (Gaussian sigma)
   };
   /// An input vertex the line was allowed to leave by more than fit_target, to keep within max_curvature.
   struct EasedVertex {

@@ -39,7 +39,7 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
 void Episode::BuildReference(std::optional<RouteReference> built) {
   reference_ = built ? std::move(*built)
                      : BuildRouteReference(*net_, scenario_.ego.route, scenario_.ego.lane, scenario_.ego.depart_pos,
-                                           scenario_.file.string() + ": ego.route");
+                                           scenario_.file.string() + ": ego.route", scenario_.ReferenceFor(scenario_.ego));
   builder_ = std::make_unique<StateBuilder>(reference_.line, scenario_.ego.vehicle);
   sensor_.SetReference(reference_);
   FindSelfCrossings();

@@ -78,14 +78,23 @@ class Graph {
     return km;
   }
 
+  enum class WalkEnd { kDone, kNoStart, kDeadEnd, kTooManyEdges };
+
   // A random walk from a random start until `length` m (or, for `stop_at_dead_end`, the first dead end or
-  // an edge it would have to revisit). Empty when it failed.
-  std::vector<int> Walk(std::mt19937_64& rng, double length, bool curved, bool stop_at_dead_end) const {
+  // an edge it would have to revisit). Empty when it failed, `end` saying why.
+  std::vector<int> Walk(std::mt19937_64& rng, double length, bool curved, bool stop_at_dead_end,
+                        WalkEnd* end = nullptr) const {
+    WalkEnd ignored;
+    WalkEnd& why = end != nullptr ? *end : ignored;
+    why = WalkEnd::kDone;
     const auto weight = [&](int k) {
       return curved ? 1.0 + 200.0 * nodes_[static_cast<size_t>(k)].turn_per_m : 1.0;
     };
     const int start = PickStart(rng, curved);
-    if (start < 0) return {};
+    if (start < 0) {
+      why = WalkEnd::kNoStart;
+      return {};
+    }
     std::vector<int> route{start};
     std::set<int> used{start};
     double total = nodes_[static_cast<size_t>(start)].length;
@@ -96,7 +105,11 @@ class Graph {
         if (!used.count(k)) fresh.push_back(k);
       }
       const std::vector<int>& pool = fresh.empty() && !stop_at_dead_end ? next : fresh;
-      if (pool.empty()) return stop_at_dead_end ? route : std::vector<int>{};
+      if (pool.empty()) {
+        if (stop_at_dead_end) return route;
+        why = WalkEnd::kDeadEnd;
+        return {};
+      }
       double sum = 0.0;
       for (const int k : pool) sum += weight(k);
       double pick = Uniform(rng) * sum;
@@ -112,7 +125,9 @@ class Graph {
       used.insert(chosen);
       total += nodes_[static_cast<size_t>(chosen)].length;
     }
-    return total >= length || stop_at_dead_end ? route : std::vector<int>{};
+    if (total >= length || stop_at_dead_end) return route;
+    why = WalkEnd::kTooManyEdges;
+    return {};
   }
 
   // A start edge, each alike (by length, a net's few long edges would make most routes), weighted
@@ -158,22 +173,37 @@ int RightmostAllowedLane(const NetEdge& edge, const std::string& vclass) {
 }
 
 std::vector<std::string> DrawRoute(const NetFile& net, const RandomRouteSpec& spec, std::uint64_t seed,
-                                   const std::string& where,
-                                   const std::function<bool(const std::vector<std::string>&)>& drivable) {
+                                   const std::string& where, const RouteCheck& drivable) {
   const Graph g(net);
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0x5EED);
   constexpr int kWalks = 3000, kChecks = 60;
-  int checks = 0;
-  for (int walk = 0; walk < kWalks && checks < kChecks; ++walk) {
-    const std::vector<int> route = g.Walk(rng, spec.min_length, spec.prefer_curved, false);
+  int checks = 0, walks = 0, dead_ends = 0, too_long = 0;
+  std::map<std::string, int> refused;
+  for (; walks < kWalks && checks < kChecks; ++walks) {
+    Graph::WalkEnd end = Graph::WalkEnd::kDone;
+    const std::vector<int> route = g.Walk(rng, spec.min_length, spec.prefer_curved, false, &end);
+    if (end == Graph::WalkEnd::kNoStart) {
+      throw InputError(where + ": expected a net with a lane a passenger car may use, at least " +
+                       Fixed(kMinStartLength, 0) + " m long and leading on; " + std::to_string(net.NormalEdges().size()) +
+                       " edges, none such (lanes that allow only other classes do not count)");
+    }
+    dead_ends += end == Graph::WalkEnd::kDeadEnd;
+    too_long += end == Graph::WalkEnd::kTooManyEdges;
     if (route.empty()) continue;
     ++checks;
     const std::vector<std::string> ids = Ids(g, route);
-    if (drivable(ids)) return ids;
+    const std::string why = drivable(ids);
+    if (why.empty()) return ids;
+    ++refused[why];
   }
+  std::string reasons;
+  for (const auto& [why, count] : refused) reasons += (reasons.empty() ? ": " : ", ") + std::to_string(count) + " " + why;
+  std::string walked = std::to_string(walks) + " random walks";
+  if (dead_ends > 0) walked += ", " + std::to_string(dead_ends) + " reaching a dead end before " + Fixed(spec.min_length, 0) + " m";
+  if (too_long > 0) walked += ", " + std::to_string(too_long) + " of 2000 edges still shorter";
   throw InputError(where + ": expected a net with a drivable route of at least " + Fixed(spec.min_length, 0) +
-                   " m for a passenger car; none found in " + std::to_string(checks) +
-                   " candidate routes (lower min_length, or give ego.route)");
+                   " m for a passenger car; none found (" + walked + "; " + std::to_string(checks) +
+                   " candidate routes" + reasons + "); lower min_length, or give ego.route");
 }
 
 double PassengerLaneKm(const NetFile& net) { return Graph(net).LaneKm(); }

@@ -28,13 +28,16 @@ struct TrafficSpec {
 /// The rightmost lane of `edge` that `vclass` may use; 0 when none says so.
 int RightmostAllowedLane(const NetEdge& edge, const std::string& vclass = "passenger");
 
+/// Why a candidate route cannot be driven ("" = it can): a short reason, counted in DrawRoute's error.
+using RouteCheck = std::function<std::string(const std::vector<std::string>&)>;
+
 /// A random walk over the net's passenger lanes from `seed`: no U-turns, edges revisited only when the
-/// walk has no other way on, at least `spec.min_length` m long. `drivable` says whether a candidate can
+/// walk has no other way on, at least `spec.min_length` m long. `drivable` says why a candidate cannot
 /// be driven (the reference builder's check); candidates it refuses are redrawn.
-/// @throws InputError naming `where` when no drivable route is found in a bounded number of draws.
+/// @throws InputError naming `where` when no drivable route is found in a bounded number of draws, saying
+/// how many walks and candidates were tried and why each was refused.
 std::vector<std::string> DrawRoute(const NetFile& net, const RandomRouteSpec& spec, std::uint64_t seed,
-                                   const std::string& where,
-                                   const std::function<bool(const std::vector<std::string>&)>& drivable);
+                                   const std::string& where, const RouteCheck& drivable);
 
 /// km of lane a passenger car may use: what `TrafficSpec::density` is per.
 double PassengerLaneKm(const NetFile& net);

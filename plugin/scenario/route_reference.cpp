@@ -111,6 +111,10 @@ const NetLane& LaneById(const NetFile& net, const std::string& lane_id, const st
 
 }  // namespace
 
+double ReferenceShape::Corridor(double width) const {
+  return std::max(kMinCorridor, std::min(max_deviation, 0.5 * (width - vehicle_width) - margin));
+}
+
 const LaneSpan& RouteReference::SpanAt(double s) const {
   auto it = std::upper_bound(spans.begin(), spans.end(), s, [](double v, const LaneSpan& sp) { return v < sp.s1; });
   if (it == spans.end()) return spans.back();
@@ -218,7 +222,7 @@ std::vector<Piece> StitchPieces(const NetFile& net, const std::vector<std::strin
 
 // The reference line through the pieces: joined (a gap between lanes is an error), cleaned, smoothed.
 // Returns the cleaned polyline, whose points say which piece they came from.
-CleanedPolyline FitLine(const std::vector<Piece>& pieces, double max_curvature, const std::string& where,
+CleanedPolyline FitLine(const std::vector<Piece>& pieces, const ReferenceShape& shape, const std::string& where,
                         RouteReference* out) {
   RouteReference& ref = *out;
   std::vector<Eigen::Vector2d> raw;
@@ -253,10 +257,14 @@ CleanedPolyline FitLine(const std::vector<Piece>& pieces, double max_curvature, 
   };
   ReferenceLine::Options options;
   options.closure = ReferenceLine::Closure::kOpen;  // a route that ends where it began is still driven once
-  options.max_curvature = max_curvature;
-  // Imported lane shapes kink by centimetres at every point; followed to 1 cm, the curvature through a
-  // big junction swung by 0.1 1/m every few metres and the steering-rate speed cap crawled there.
-  options.fit_target = 0.05;
+  options.max_curvature = shape.max_curvature;
+  // The spline follows the rounded line closely (a looser fit rings: curvature of the other sign beside
+  // a rounded kink); the rounding gets the rest of the corridor.
+  options.fit_target = 0.002;
+  for (const int piece : clean.piece) {
+    const double corridor = shape.Corridor(pieces[static_cast<size_t>(piece)].span.width);
+    options.corridor.push_back(std::max(0.0, corridor - options.fit_target));
+  }
   // A junction is wider than its lanes: a car swings wide through a tight turn there.
   for (const int piece : clean.piece) {
     options.ease_tolerances.push_back(pieces[static_cast<size_t>(piece)].span.internal ? kJunctionEaseTolerance : kEdgeEaseTolerance);
@@ -322,7 +330,7 @@ void PlaceSpans(const std::vector<Piece>& pieces, const CleanedPolyline& clean, 
 }  // namespace
 
 RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
-                                   double depart_pos, const std::string& where, double max_curvature) {
+                                   double depart_pos, const std::string& where, const ReferenceShape& shape) {
   std::vector<const NetEdge*> edges;
   for (const std::string& id : route) {
     const NetEdge* e = net.FindEdge(id);
@@ -333,7 +341,7 @@ RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::st
   const std::vector<Piece> pieces = StitchPieces(net, route, edges, lanes, where);
   RouteReference ref;
   ref.lanes = lanes.exit;
-  const CleanedPolyline clean = FitLine(pieces, max_curvature, where, &ref);
+  const CleanedPolyline clean = FitLine(pieces, shape, where, &ref);
   PlaceSpans(pieces, clean, edges[0]->lanes[static_cast<size_t>(start_lane)], depart_pos, &ref);
   return ref;
 }

@@ -18,6 +18,21 @@ namespace ft {
 /// 1/m: the sharpest reference a route gets (radius 6 m; the default car turns at 5 m at full lock).
 constexpr double kReferenceMaxCurvature = 1.0 / 6.0;
 
+/// How the route's lane centre lines become its reference.
+struct ReferenceShape {
+  double max_curvature = kReferenceMaxCurvature;  ///< 1/m; sharper corners are eased beyond the corridor
+  /// m: the reference keeps within min(max_deviation, (lane width - vehicle_width) / 2 - margin) of the
+  /// lane centre (at least kMinCorridor), rounding the import's kinks into curves within that corridor.
+  double max_deviation = 0.3;
+  double margin = 0.2;         ///< m between the car's side and its lane's edge
+  double vehicle_width = 1.8;  ///< m
+  /// The corridor on a lane of `width` m.
+  double Corridor(double width) const;
+};
+
+/// m: the corridor on a lane too narrow for the formula (today's fit still smooths within this).
+constexpr double kMinCorridor = 0.05;
+
 struct LaneSpan {
   double s0 = 0.0, s1 = 0.0;  ///< m along the reference line
   std::string lane_id;        ///< "e1_0", or ":n1_2_0" on a junction
@@ -63,11 +78,12 @@ double PlacementError(const RouteReference& ref, const NetFile& net, const std::
                       double lane_pos, double s_front, const Eigen::Vector2d& front);
 
 /// The lanes' centre lines are cleaned (near-duplicate and back-tracking points dropped, so overlaps at lane
-/// joints and micro-edges go) and corners sharper than `max_curvature` (1/m) are eased, within
+/// joints and micro-edges go), their corners rounded within the corridor `shape` gives each lane, and
+/// corners still sharper than `shape.max_curvature` (1/m) are eased, within
 /// ReferenceLine::Options::ease_tolerance of the lanes; every repair is listed in `repairs`.
 /// @throws InputError naming `where` and the edge when an edge has no connection to the next, the route
 /// makes a U-turn, consecutive lanes leave a gap, or a corner cannot be eased within the tolerance.
 RouteReference BuildRouteReference(const NetFile& net, const std::vector<std::string>& route, int start_lane,
-                                   double depart_pos, const std::string& where, double max_curvature = kReferenceMaxCurvature);
+                                   double depart_pos, const std::string& where, const ReferenceShape& shape = {});
 
 }  // namespace ft

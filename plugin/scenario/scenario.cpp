@@ -173,6 +173,12 @@ void ReadSimulation(YamlMap& top, const std::string& file, Scenario* out) {
   s.lateral_resolution = top.Number("lateral_resolution", 0.0, 10.0).value_or(s.lateral_resolution);
   s.sumo_shape_tolerance = top.Number("sumo_shape_tolerance", 0.0, 1.0).value_or(s.sumo_shape_tolerance);
   s.max_sumo_warnings = top.Integer("max_sumo_warnings", 0, 1000000000).value_or(s.max_sumo_warnings);
+  if (auto reference = top.Map("reference")) {
+    s.reference_shape.max_deviation =
+        reference->Number("max_deviation", kMinCorridor, 5.0).value_or(s.reference_shape.max_deviation);
+    s.reference_shape.margin = reference->Number("margin", 0.0, 2.0).value_or(s.reference_shape.margin);
+    reference->Finish();
+  }
   if (auto args = top.StringList("sumo_args")) {
     for (const std::string& arg : *args) {
       if (IsReservedSumoOption(arg)) {
@@ -233,6 +239,21 @@ std::optional<VehicleModel::Kind> ReadPlant(YamlMap& m) {
   const auto kind = ParsePlant(*name);
   if (!kind) throw InputError(m.Where("plant") + ": expected kinematic or dynamic, got '" + *name + "'");
   return kind;
+}
+
+std::string RefusalReason(const std::string& error) {
+  static const std::pair<const char*, const char*> kReasons[] = {
+      {"U-turn", "making a U-turn"},
+      {"apart where they should join", "with a gap between lanes"},
+      {"leaves the lane by", "with a corner easing would take beyond its bound"},
+      {"stays sharper than radius", "with a corner sharper than the reference allows after easing"},
+      {"too short for the lane change", "with a lane change squeezed into too short an edge"},
+      {"turns back on itself", "with lanes that turn back on themselves"},
+      {"connects to edge", "with edges whose lanes do not connect"}};
+  for (const auto& [needle, reason] : kReasons) {
+    if (error.find(needle) != std::string::npos) return std::string("refused by the reference builder, ") + reason;
+  }
+  return "refused by the reference builder";
 }
 
 bool IsReservedSumoOption(const std::string& arg) {
@@ -300,18 +321,18 @@ Scenario Scenario::Load(const std::filesystem::path& path) {
 
 void Scenario::ResolveRoute(const NetFile& net_file, std::uint64_t route_for, RouteReference* reference) {
   if (!ego.random_route || (route_seed == route_for && !ego.route.empty())) return;
-  const auto drivable = [&](const std::vector<std::string>& route) {
+  const auto drivable = [&](const std::vector<std::string>& route) -> std::string {
     const NetEdge* first = net_file.FindEdge(route.front());
     const int lane = ego.lane_auto ? RightmostAllowedLane(*first) : ego.lane;
-    if (lane >= static_cast<int>(first->lanes.size())) return false;
-    if (ego.depart_pos > first->lanes[static_cast<size_t>(lane)].length) return false;
+    if (lane >= static_cast<int>(first->lanes.size())) return "with too few lanes on the first edge for ego.lane";
+    if (ego.depart_pos > first->lanes[static_cast<size_t>(lane)].length) return "with a first edge shorter than ego.depart_pos";
     try {
-      RouteReference built = BuildRouteReference(net_file, route, lane, ego.depart_pos, "");
+      RouteReference built = BuildRouteReference(net_file, route, lane, ego.depart_pos, "", ReferenceFor(ego));
       if (reference != nullptr) *reference = std::move(built);
-    } catch (const InputError&) {
-      return false;  // a corner that cannot be eased, a gap: draw again
+    } catch (const InputError& e) {
+      return RefusalReason(e.what());  // a corner that cannot be eased, a gap: draw again
     }
-    return true;
+    return "";
   };
   ego.route = DrawRoute(net_file, *ego.random_route, route_for, file.string() + ": ego.route.random", drivable);
   if (ego.lane_auto) ego.lane = RightmostAllowedLane(*net_file.FindEdge(ego.route.front()));

@@ -51,6 +51,9 @@ struct Scenario {
   double lateral_resolution = 0.8;  ///< m, SUMO's sublane model (neighbours see a straddling ego); 0 = off
   double sumo_shape_tolerance = 0.02;  ///< m: SUMO loads the net with lane shapes thinned to this (SumoNet); 0 = as is
   std::vector<std::string> sumo_args;
+  /// `reference: {max_deviation, margin}`: the corridor the route's reference keeps to (its vehicle width
+  /// is each ego's).
+  ReferenceShape reference_shape;
   std::vector<Criterion> criteria;  ///< for `frenettrack test`
   std::string controller;           ///< the controller under test ("" = the command's default)
   std::filesystem::path policy;     ///< its trained policy, for learned controllers
@@ -62,6 +65,13 @@ struct Scenario {
   /// @throws InputError "<file>: <key>: <what was expected>" on the first problem found.
   static Scenario Load(const std::filesystem::path& path);
 
+  /// How `ego`'s reference is shaped: the scenario's corridor for that ego's width.
+  ReferenceShape ReferenceFor(const EgoSpec& which) const {
+    ReferenceShape shape = reference_shape;
+    shape.vehicle_width = which.vehicle.width;
+    return shape;
+  }
+
   /// For a random route: draws the ego's route (and its automatic lane) for seed `route_for`; otherwise
   /// nothing.
   /// @throws InputError when the net has no drivable route of the asked length.
@@ -69,6 +79,9 @@ struct Scenario {
   void ResolveRoute(const NetFile& net_file, std::uint64_t route_for, RouteReference* reference = nullptr);
   std::uint64_t route_seed = 0;  ///< the seed `ego.route` was drawn for (random routes)
 };
+
+/// The short reason a reference builder's error gives for refusing a drawn route (DrawRoute counts them).
+std::string RefusalReason(const std::string& error);
 
 /// SUMO options a scenario's `sumo_args` may not set, because FrenetTrack sets them itself.
 bool IsReservedSumoOption(const std::string& arg);

@@ -13,7 +13,8 @@
 namespace ft::test {
 namespace {
 
-const char* const kSubcommands[] = {"run", "eval", "train", "replay", "test", "frenet", "bench", "scenario"};
+const char* const kSubcommands[] = {"run", "eval", "train", "replay", "test", "frenet", "bench", "scenario", "tune",
+                                    "reference"};
 
 TEST(Cli, VersionNamesProjectSumoAndBuildType) {
   const CommandResult r = RunFrenettrack("--version");
@@ -181,6 +182,37 @@ TEST(CliFrenet, BadCsvIsOneLineErrorAndWritesNothing) {
     EXPECT_NE(r.err.find(in.string() + ": line"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << text;
   }
+}
+
+}  // namespace
+}  // namespace ft::test
+
+namespace ft::test {
+namespace {
+
+// `reference` measures each scenario's reference without SUMO; its JSON rows hold what it printed.
+TEST(CliReference, MeasuresEachRouteAndWritesJson) {
+  TempDir dir;
+  const auto scenario = dir.Write("a10.yaml", "net: /usr/share/sumo/tools/game/A10KW/osm.net.xml\n"
+                                              "ego:\n  route: {random: {min_length: 1000}}\n");
+  const auto json = dir.path() / "ref.json";
+  const CommandResult r = RunFrenettrack("reference " + scenario.string() + " --seeds 3 --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(ReadFile(json));
+  ASSERT_EQ(rows.size(), 3u);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k]["seed"], k + 1);
+    EXPECT_GT(rows[k]["length_m"].get<double>(), 1000.0);
+    EXPECT_GE(rows[k]["dkappa_max"].get<double>(), rows[k]["dkappa_p99"].get<double>());
+    EXPECT_GT(rows[k]["kappa_max"].get<double>(), 0.0);
+    EXPECT_GE(rows[k]["lane_deviation_max_m"].get<double>(), 0.0);
+  }
+  EXPECT_NE(r.out.find("dkappa_p99"), std::string::npos) << r.out;
+  const CommandResult bad = RunFrenettrack("reference " + (dir.path() / "none.yaml").string() + " --json " +
+                                           (dir.path() / "x.json").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_EQ(LineCount(bad.err), 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.json"));
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ class Weave final : public ft::Controller {
   std::string name() const override { return "weave"; }
   ft::ControlAction Act(const ft::TrackingState& s) override {
     ft::ControlAction c;
-    const double steer = std::atan(vehicle_.wheelbase * s.kappa_r) - 0.1 * s.l - 1.0 * s.dtheta;
+    // Gains of a 10 m look-ahead (2 L / Ld^2, 2 L / Ld): damped at 15 m/s behind the 0.3 s actuator.
+    const double steer = std::atan(vehicle_.wheelbase * s.kappa_r) - 0.06 * s.l - 0.6 * s.dtheta;
     c.steer = std::fmax(-vehicle_.max_steer, std::fmin(vehicle_.max_steer, steer));
     c.accel = ft::LongitudinalAccel(s, vehicle_, ft::LongitudinalGains());
     return c;

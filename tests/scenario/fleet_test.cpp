@@ -28,6 +28,7 @@ Scenario ShortRoutes(const TempDir& dir) {
 
 struct FleetRun {
   std::vector<Metrics> finished;
+  std::vector<Metrics> running;  ///< the episodes still under way at the end
   long ego_steps = 0;
   std::set<std::string> ids;
   std::vector<double> last_s;
@@ -49,6 +50,7 @@ FleetRun Drive(const Scenario& s, int egos, long steps, std::uint64_t seed) {
     }
   }
   for (const FleetObservation& o : obs) run.last_s.push_back(o.driving ? o.step.state.s : -1.0);
+  for (int i = 0; i < egos; ++i) run.running.push_back(fleet.ego(i).CurrentMetrics());
   run.finished = fleet.finished();
   run.ego_steps = fleet.ego_steps();
   session->Close();
@@ -90,8 +92,11 @@ TEST(Fleet, EgosDriveTheirOwnRoutesAndComeBackOnNewOnes) {
 TEST(Fleet, NoEgoIsInsertedIntoAnother) {
   const Scenario s = Scenario::Load(SourceDir() / "scenarios" / "corpus" / "osm_town.yaml");
   const FleetRun run = Drive(s, 16, 600, 1);
-  ASSERT_GE(run.finished.size(), 3u);
-  for (const Metrics& m : run.finished) {
+  std::vector<Metrics> lives = run.finished;
+  lives.insert(lives.end(), run.running.begin(), run.running.end());
+  ASSERT_GE(run.finished.size(), 1u);  // some egos came back on a new route: later insertions are checked too
+  ASSERT_EQ(lives.size(), run.finished.size() + 16u);
+  for (const Metrics& m : lives) {
     EXPECT_EQ(m.insertion_collisions, 0) << "seed " << m.seed;
     EXPECT_EQ(m.collisions, 0) << "seed " << m.seed;
   }

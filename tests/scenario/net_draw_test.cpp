@@ -72,7 +72,7 @@ TEST(NetDraw, PreferCurvedDrawsRoutesThatTurnMore) {
     }
     return turn / length;
   };
-  const auto any = [](const std::vector<std::string>&) { return true; };
+  const auto any = [](const std::vector<std::string>&) { return std::string(); };
   double plain = 0.0, curved = 0.0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     plain += turning(DrawRoute(net, RandomRouteSpec{500.0, false}, seed, "test", any));
@@ -85,12 +85,38 @@ TEST(NetDraw, NoRouteLongEnoughIsAClearError) {
   const NetFile net = NetFile::Load(kAcosta);
   try {
     DrawRoute(net, RandomRouteSpec{1e6, false}, 1, "s.yaml: ego.route.random",
-              [](const std::vector<std::string>&) { return true; });
+              [](const std::vector<std::string>&) { return std::string(); });
     FAIL() << "expected an error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml: ego.route.random: expected a net with a drivable route of at least"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// The error says what was tried and why each candidate was refused, counted by reason.
+TEST(NetDraw, ARefusedDrawSaysWhatWasTriedAndWhy) {
+  const NetFile net = NetFile::Load(kAcosta);
+  int calls = 0;
+  try {
+    DrawRoute(net, RandomRouteSpec{500.0, false}, 1, "s.yaml: ego.route.random",
+              [&](const std::vector<std::string>&) { return std::string(++calls % 3 == 0 ? "with a gap" : "making a U-turn"); });
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(calls, 60);
+    EXPECT_NE(what.find("60 candidate routes: 40 making a U-turn, 20 with a gap)"), std::string::npos) << what;
+    EXPECT_NE(what.find(" random walks"), std::string::npos) << what;
+  }
+  // A net whose lanes allow only another class (sumo-tools' race track: vip) says so.
+  const NetFile race = NetFile::Load("/usr/share/sumo/tools/game/racing/spreewaldring.net.xml");
+  try {
+    DrawRoute(race, RandomRouteSpec{500.0, false}, 1, "r.yaml: ego.route.random",
+              [](const std::vector<std::string>&) { return std::string(); });
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.yaml: ego.route.random: expected a net with a lane a passenger car may use"),
+              std::string::npos) << e.what();
   }
 }
 
