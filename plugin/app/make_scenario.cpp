@@ -40,7 +40,7 @@ std::string MakeScenario(const MakeScenarioOptions& o) {
   if (rel.empty() || *rel.begin() == "..") rel = net;  // outside the scenario's folder: absolute is clearer
   const std::string head = "net: " + Quote(rel.string()) + "\n";
   const std::string tail = "traffic: {density: " + Num(o.density) + "}\nseed: " + std::to_string(o.seed) + "\n";
-  const std::string ego_rest = "  speed: " + Num(o.speed) + "\n";
+  const std::string ego_rest = "  speed: " + Num(o.speed) + "\n  plant: dynamic\n";
 
   // Drawn by the scenario loader itself, so the route is exactly what `ego.route: {random: ...}` would give.
   const fs::path probe = out.parent_path() / ("." + out.filename().string() + ".draft");

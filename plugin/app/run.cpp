@@ -43,9 +43,9 @@ void PrintEgos(const RunReport& r) {
               static_cast<unsigned long long>(r.seed), BackendName(r.session.backend), r.scenario.egos.size());
   long completed = 0, collisions = 0;
   for (const auto& [i, m] : r.egos) {
-    std::printf("ego%-3d     %s, %ld steps, lateral rmse %.3f m, max %.3f m, %ld collisions, mean speed %.2f m/s\n", i,
+    std::printf("ego%-3d     %s, %ld steps, lateral rmse %.3f m, max %.3f m, %ld collisions, mean speed %.2f m/s (ratio %.2f)\n", i,
                 m.completed ? "route completed" : "route not completed", m.steps, m.lateral_rmse_m, m.lateral_max_m,
-                m.collisions + m.insertion_collisions, m.mean_speed_mps);
+                m.collisions + m.insertion_collisions, m.mean_speed_mps, m.speed_ratio);
     completed += m.completed;
     collisions += m.collisions + m.insertion_collisions;
   }
@@ -68,8 +68,9 @@ void PrintSummary(const RunReport& r) {
               m.lateral_rmse_m, m.lateral_p95_m, m.lateral_max_m, m.heading_rmse_rad);
   std::printf("safety     %ld collisions, %ld off-lane steps, min time-to-collision %s\n", m.collisions,
               m.off_lane_steps, m.min_ttc_s < 1e299 ? (std::to_string(m.min_ttc_s).substr(0, 5) + " s").c_str() : "none");
-  std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3, mean speed %.2f m/s\n",
-              m.steer_rate_rms, m.lat_jerk_rms, m.mean_speed_mps);
+  std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3\n", m.steer_rate_rms, m.lat_jerk_rms);
+  std::printf("speed      mean %.2f m/s, %.0f%% of the free-flow speed (speed_ratio %.3f)\n", m.mean_speed_mps,
+              100.0 * m.speed_ratio, m.speed_ratio);
   std::printf("sumo       %s; %s\n", r.sumo_version.c_str(), WarningSummary(r.warnings, r.session.log_file).c_str());
   std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
               m.control_step_us);

@@ -159,7 +159,8 @@ Tally Judge(std::vector<Case>& cases) {
       c.error = LastLine(c.log);
       if (c.error.empty()) c.error = "frenettrack run exited with " + std::to_string(c.exit_code);
     }
-    const std::string controller = c.metrics.contains("controller") ? c.metrics["controller"].get<std::string>() : "";
+    std::string controller = c.metrics.contains("controller") ? c.metrics["controller"].get<std::string>() : "";
+    if (c.metrics.contains("plant")) controller += ", " + c.metrics["plant"].get<std::string>() + " plant";
     std::printf("%s%s\n", c.file.c_str(), controller.empty() ? "" : (" (" + controller + ")").c_str());
     if (!c.error.empty()) {
       ++errors;

@@ -49,17 +49,19 @@ std::string PolicyFor(const std::string& controller, const std::vector<std::stri
 std::string FailureCause(const RunOutcome& r) {
   if (r.metrics.completed) return "";
   if (r.reason == "insertion collision") return "insertion";
-  return r.reason;  // "off road", "collision", "time limit" (stuck or too slow), "ego removed" (by SUMO)
+  return r.reason;  // "off road", "collision", "time limit" (too slow), "stuck" (standing until SUMO would
+                    // teleport it), "ego removed" (by SUMO)
 }
 
 // The causes every table, CSV and JSON names, in this order (others, rarer, follow).
 // A run whose process crashed (SUMO 1.15 aborts on some of its own assertions).
 constexpr const char* kSumoAbort = "SUMO abort";
-const std::vector<std::string> kCauses = {"off road", "collision", "insertion", "time limit", kSumoAbort};
+const std::vector<std::string> kCauses = {"off road", "collision", "insertion", "time limit", kSumoAbort, "stuck"};
 
 struct Cell {
   std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
   std::vector<double> steer_rate, lat_jerk;  ///< comfort of the completed runs: rad/s and m/s^3, RMS over a run
+  std::vector<double> speed_ratio;           ///< of the completed runs: mean speed / free-flow speed
   std::map<std::string, int> failures;  ///< cause -> runs
   int runs = 0;
   long collisions = 0;
@@ -188,6 +190,7 @@ void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& c
     cell.rmse.push_back(r.metrics.lateral_rmse_m);
     cell.steer_rate.push_back(j["steer_rate_rms"].get<double>());
     cell.lat_jerk.push_back(j["lat_jerk_rms"].get<double>());
+    cell.speed_ratio.push_back(j["speed_ratio"].get<double>());
   } else {
     ++cell.failures[cause];
   }
@@ -284,7 +287,7 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
     std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return std::tolower(ch); });
     out += ",failed_" + key;
   }
-  out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3\n";
+  out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3,speed_ratio_mean\n";
   const auto num = [](double x) { return std::isfinite(x) ? Num(x) : std::string(); };
   for (const Row& k : r.rows) {
     for (const std::string& name : o.controllers) {
@@ -304,7 +307,7 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
         out += "," + std::to_string(n);
       }
       out += "," + std::to_string(other) + "," + num(MeanWithCi95(cell.steer_rate).mean) + "," +
-             num(MeanWithCi95(cell.lat_jerk).mean) + "\n";
+             num(MeanWithCi95(cell.lat_jerk).mean) + "," + num(MeanWithCi95(cell.speed_ratio).mean) + "\n";
     }
   }
   return out;

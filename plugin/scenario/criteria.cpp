@@ -14,6 +14,7 @@ const std::map<std::string, bool>& CriterionMetrics() {
       {"collisions", false},     {"off_lane_steps", false},    {"lateral_rmse_m", false},
       {"lateral_p95_m", false},  {"lateral_max_m", false},     {"heading_rmse_rad", false},
       {"steer_rate_rms", false}, {"lat_jerk_rms", false},      {"mean_speed_mps", false},
+      {"speed_ratio", false},
       {"wall_time_s", false},    {"sumo_step_us", false},      {"control_step_us", false},
       {"front_lateral_rmse_m", false}, {"front_lateral_max_m", false}, {"min_ttc_s", false}};
   return metrics;

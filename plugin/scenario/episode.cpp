@@ -14,6 +14,9 @@ namespace {
 
 double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
+constexpr double kHaltingSpeed = 0.1;  // m/s: SUMO's, below which a vehicle's waiting time runs
+constexpr double kStuckMargin = 2.0;   // s before SUMO's time-to-teleport: its count and ours differ by a step or so
+
 }  // namespace
 
 Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOptions& options)
@@ -171,6 +174,8 @@ EpisodeStep Episode::Start() {
   insertion_collisions_ = 0;
   junction_stops_ = 0;
   waiting_at_junction_ = false;
+  wait_s_ = 0.0;
+  standing_s_ = 0.0;
   ego_jumps_ = 0;
   sumo_s_err_ = 0.0;
   lane_placements_ = 0;
@@ -306,6 +311,15 @@ double Episode::AccountStep(const TrackingState& s, bool off_lane, bool off_road
   ++steps_;
   const double lat = vehicle_->state().lat_accel;
   acc_.Add(s.l, s.dtheta, s.front_l, s.steer, s.v, lat, off_lane, dt);
+  double ds = s.s - prev_s_;
+  if (reference_.line.closed() && ds < -reference_.line.length() / 2) ds += reference_.line.length();
+  acc_.AddProgress(ds, s.v_ref, dt);
+  if (s.v < kHaltingSpeed) {
+    wait_s_ += dt;
+    standing_s_ += dt;
+  } else {
+    standing_s_ = 0.0;
+  }
   RewardInputs in;
   in.l = s.l;
   in.l_dot = s.l_dot;
@@ -350,6 +364,10 @@ void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool
   } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {
     out->truncated = true;
     out->reason = "time limit";
+  } else if (const double teleport = scenario_.TimeToTeleport(); teleport > 0 && standing_s_ >= teleport - kStuckMargin) {
+    // Waiting in a jam, not a state the learners should take for terminal; SUMO would take the ego away next.
+    out->truncated = true;
+    out->reason = "stuck";
   }
 }
 
@@ -395,6 +413,7 @@ Metrics Episode::CurrentMetrics() const {
   m.collisions = collisions_;
   m.min_ttc_s = min_ttc_;
   m.insertion_wait_s = insertion_wait_;
+  m.ego_wait_s = wait_s_;
   m.insertion_collisions = insertion_collisions_;
   m.ego_jumps = ego_jumps_;
   m.sumo_s_max_error_m = sumo_s_err_;

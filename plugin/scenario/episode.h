@@ -52,7 +52,7 @@ struct EpisodeStep {
   double reward = 0.0;
   bool terminated = false;  ///< collision, off road, ego removed: the Bellman target stops here
   bool truncated = false;   ///< route end, time limit: not terminal states (the target bootstraps)
-  std::string reason;       ///< "route end", "collision", "off road", "time limit", "ego removed"
+  std::string reason;       ///< "route end", "collision", "off road", "time limit", "stuck", "ego removed"
   bool off_lane = false;
   TrafficContext traffic;
 };
@@ -187,6 +187,9 @@ class Episode {
   long ego_jumps_ = 0, insertion_collisions_ = 0, junction_stops_ = 0;
   bool waiting_at_junction_ = false;
   double sumo_s_err_ = 0.0, insertion_wait_ = 0.0;
+  // s standing (below SUMO's halting speed), in all and since the ego last moved: SUMO teleports a vehicle
+  // that stands for its time-to-teleport, so the episode ends as stuck before that.
+  double wait_s_ = 0.0, standing_s_ = 0.0;
   long steps_ = 0, collisions_ = 0;
   double min_ttc_ = 1e300;
   bool completed_ = false, done_ = false, pending_ = false;

@@ -19,6 +19,7 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           {"steer_rate_rms", m.steer_rate_rms},
           {"lat_jerk_rms", m.lat_jerk_rms},
           {"mean_speed_mps", m.mean_speed_mps},
+          {"speed_ratio", m.speed_ratio},
           {"wall_time_s", m.wall_time_s},
           {"sumo_step_us", m.sumo_step_us},
           {"control_step_us", m.control_step_us},
@@ -27,6 +28,7 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           // JSON has no infinity: null when the ego never closed on a leader.
           {"min_ttc_s", m.min_ttc_s < 1e299 ? nlohmann::json(m.min_ttc_s) : nlohmann::json(nullptr)},
           {"insertion_wait_s", m.insertion_wait_s},
+          {"ego_wait_s", m.ego_wait_s},
           {"insertion_collisions", m.insertion_collisions},
           {"ego_jumps", m.ego_jumps},
           {"sumo_s_max_error_m", m.sumo_s_max_error_m},

@@ -186,6 +186,7 @@ void ReadSimulation(YamlMap& top, const std::string& file, Scenario* out) {
       }
     }
     s.sumo_args = *args;
+    s.TimeToTeleport();  // a bad value is the file's error now, not the episode's later
   }
   if (auto criteria = top.Map("criteria")) s.criteria = ReadCriteria(*criteria);
   if (auto controller = top.String("controller")) {
@@ -254,6 +255,23 @@ std::string RefusalReason(const std::string& error) {
     if (error.find(needle) != std::string::npos) return std::string("refused by the reference builder, ") + reason;
   }
   return "refused by the reference builder";
+}
+
+double Scenario::TimeToTeleport() const {
+  double value = 300.0;  // SUMO's default
+  for (size_t i = 0; i < sumo_args.size(); ++i) {
+    const std::string& a = sumo_args[i];
+    std::string text;
+    if (a == "--time-to-teleport" && i + 1 < sumo_args.size()) text = sumo_args[i + 1];
+    else if (a.rfind("--time-to-teleport=", 0) == 0) text = a.substr(19);
+    else continue;
+    try {
+      value = std::stod(text);
+    } catch (const std::exception&) {
+      throw InputError(file.string() + ": sumo_args: --time-to-teleport expects seconds, got '" + text + "'");
+    }
+  }
+  return value;
 }
 
 bool IsReservedSumoOption(const std::string& arg) {

@@ -30,9 +30,10 @@ struct EgoSpec {
   double speed = 10.0;      ///< desired speed, m/s
   VehicleParams vehicle;
   ActuatorParams actuator;
-  /// What moves the ego between SUMO's steps: the kinematic bicycle (the classic controllers' own model) or
-  /// the dynamic one with saturating tyres. `ego.plant`; run/eval/train --plant override it.
-  VehicleModel::Kind plant = VehicleModel::Kind::kKinematic;
+  /// What moves the ego between SUMO's steps: the dynamic bicycle with saturating tyres (the default, as in
+  /// eval and the benchmark) or the kinematic one (the classic controllers' own model). `ego.plant`;
+  /// run/eval/train --plant override it.
+  VehicleModel::Kind plant = VehicleModel::Kind::kDynamic;
 };
 
 struct Scenario {
@@ -60,6 +61,9 @@ struct Scenario {
 
   static constexpr double kMaxDuration = 3600.0;
   double EffectiveDuration() const { return duration.value_or(kMaxDuration); }
+  /// s a vehicle stands before SUMO teleports it: `--time-to-teleport` in sumo_args, else SUMO's 300;
+  /// <= 0 when teleporting is off.
+  double TimeToTeleport() const;
 
   /// Reads and validates `path`, including the net (edges exist, route connected, lane and position fit).
   /// @throws InputError "<file>: <key>: <what was expected>" on the first problem found.

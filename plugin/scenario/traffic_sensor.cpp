@@ -15,6 +15,11 @@ constexpr double kLookAhead = 15.0;    // m beyond the comfortable stopping dist
 // approach; the ego brakes as hard as SUMO's drivers would (their default decel) rather than drive into it.
 constexpr double kYieldDecel = 4.5;
 constexpr double kLineMargin = 1.0;    // m: the gap the controllers keep to a leader stops them short of the line
+// A foe on a crossing junction lane is ignored when it will have left that lane this long before the
+// ego could arrive, accelerating at kArrivalAccel: the earliest arrival, so the doubt goes to waiting.
+constexpr double kClearMargin = 1.5;   // s
+constexpr double kArrivalAccel = 2.5;  // m/s^2
+constexpr double kMovingSpeed = 1.0;   // m/s: slower, a foe counts as standing on the lane
 
 // SUMO's angle (degrees clockwise from north) as a heading (rad counter-clockwise from +x).
 double HeadingFromSumo(double angle_deg) { return (90.0 - angle_deg) * kPi / 180.0; }
@@ -90,14 +95,25 @@ const std::vector<std::string>& TrafficSensor::FoesOf(const std::string& lane) {
   return it->second;
 }
 
+double TrafficSensor::ClearTime(const NearbyVehicle& o) {
+  if (o.speed < kMovingSpeed) return INFINITY;
+  auto it = lane_lengths_.find(o.lane);
+  if (it == lane_lengths_.end()) it = lane_lengths_.emplace(o.lane, session_.LaneLength(o.lane)).first;
+  return std::max(0.0, it->second - o.lane_pos + o.length) / o.speed;
+}
+
 // Wait until it is clear, as SUMO's own drivers do; the link's state does not show it. SUMO lists a lane's
-// foes from the side that must yield, so the relation is checked both ways.
-bool TrafficSensor::PathBlocked(size_t from, const std::vector<NearbyVehicle>& nearby) {
+// foes from the side that must yield, so the relation is checked both ways. A foe that is driving and will
+// have left its lane well before the ego can get there does not make the ego wait.
+bool TrafficSensor::PathBlocked(size_t from, double s_front, double v, const std::vector<NearbyVehicle>& nearby) {
   const auto& spans = reference_->spans;
   for (size_t j = from; j < spans.size() && spans[j].internal; ++j) {
+    const double d = std::max(0.0, spans[j].s0 - s_front);
+    const double arrival = (std::sqrt(v * v + 2.0 * kArrivalAccel * d) - v) / kArrivalAccel;
     for (const NearbyVehicle& o : nearby) {
       if (o.lane.empty() || o.lane[0] != ':' || o.lane == spans[j].lane_id) continue;
-      if (Contains(FoesOf(spans[j].lane_id), o.lane) || Contains(FoesOf(o.lane), spans[j].lane_id)) return true;
+      if (!Contains(FoesOf(spans[j].lane_id), o.lane) && !Contains(FoesOf(o.lane), spans[j].lane_id)) continue;
+      if (ClearTime(o) + kClearMargin > arrival) return true;
     }
   }
   return false;
@@ -122,7 +138,7 @@ bool TrafficSensor::LinkBlocks(size_t j) {
   return false;
 }
 
-bool TrafficSensor::EntryBlocked(size_t k, double s_front, const std::vector<NearbyVehicle>& nearby,
+bool TrafficSensor::EntryBlocked(size_t k, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
                                  const TrafficContext& traffic) {
   const auto& spans = reference_->spans;
   // No room beyond the junction (a queue on the exit): wait at the line rather than block the junction.
@@ -130,7 +146,7 @@ bool TrafficSensor::EntryBlocked(size_t k, double s_front, const std::vector<Nea
   while (exit < spans.size() && spans[exit].internal) ++exit;
   const double clear = (exit < spans.size() ? spans[exit].s0 : reference_->line.length()) - s_front;
   if (traffic.leader_gap < clear + vehicle_.length + 2.0 && traffic.leader_speed < 3.0) return true;
-  return PathBlocked(k + 1, nearby) || LinkBlocks(k);
+  return PathBlocked(k + 1, s_front, v, nearby) || LinkBlocks(k);
 }
 
 double TrafficSensor::JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
@@ -149,7 +165,7 @@ double TrafficSensor::JunctionStopGap(double s_front, double v, const std::vecto
     if (d > reach) return INFINITY;
     if (spans[k + 1].edge_id == here.edge_id) return INFINITY;  // a lane change within the edge, not a junction
     if (!committed(d, kComfortDecel)) {
-      if (EntryBlocked(k, s_front, nearby, traffic)) return d + kLineMargin;
+      if (EntryBlocked(k, s_front, v, nearby, traffic)) return d + kLineMargin;
       path_checked = true;
     }
   }
@@ -158,7 +174,7 @@ double TrafficSensor::JunctionStopGap(double s_front, double v, const std::vecto
   const size_t j = here.internal ? k : k + 1;
   if (j + 1 < spans.size() && spans[j].internal && spans[j + 1].internal) {
     const double d = spans[j].s1 - s_front;
-    if (d <= reach && !committed(d, kYieldDecel) && ((!path_checked && PathBlocked(j + 1, nearby)) || LinkBlocks(j))) {
+    if (d <= reach && !committed(d, kYieldDecel) && ((!path_checked && PathBlocked(j + 1, s_front, v, nearby)) || LinkBlocks(j))) {
       return d + kLineMargin;
     }
   }

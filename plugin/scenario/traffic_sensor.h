@@ -45,13 +45,17 @@ class TrafficSensor {
 
  private:
   const std::vector<std::string>& FoesOf(const std::string& lane);
-  /// A car standing (or still driving) on a junction lane that crosses the ego's path from span `from` on.
-  bool PathBlocked(size_t from, const std::vector<NearbyVehicle>& nearby);
+  /// A car on a junction lane that crosses the ego's path from span `from` on, and still on it when the
+  /// ego (front at `s_front`, speed `v`) could get there.
+  bool PathBlocked(size_t from, double s_front, double v, const std::vector<NearbyVehicle>& nearby);
+  /// s before a car on junction lane `lane` has left it (INFINITY when it stands).
+  double ClearTime(const NearbyVehicle& o);
   /// SUMO's verdict on the link from span j into span j + 1.
   bool LinkBlocks(size_t j);
   /// The ego must wait at the entry of the junction span k leads into: no room beyond it, a foe on its
   /// path through it, or the link says so.
-  bool EntryBlocked(size_t k, double s_front, const std::vector<NearbyVehicle>& nearby, const TrafficContext& traffic);
+  bool EntryBlocked(size_t k, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+                    const TrafficContext& traffic);
 
   Session& session_;
   const VehicleParams vehicle_;
@@ -60,6 +64,7 @@ class TrafficSensor {
   std::unique_ptr<PathMatcher> matcher_;                // of the background vehicles on the reference
   std::unordered_map<std::string, double> hints_;        // background vehicle -> last matched s
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes
+  std::unordered_map<std::string, double> lane_lengths_;
 };
 
 }  // namespace ft

@@ -29,6 +29,13 @@ void MetricsAccumulator::Add(double l, double dtheta, double front_l, double ste
   have_prev_ = true;
 }
 
+void MetricsAccumulator::AddProgress(double ds, double v_free, double dt) {
+  // Backwards (a wrap on a closed line is the caller's to unwrap) is no progress; a standstill on the
+  // free-flow profile (the end of an open line) is not a reason to divide by zero.
+  if (ds > 0) free_time_ += ds / std::max(v_free, 0.1);
+  progress_time_ += dt;
+}
+
 void MetricsAccumulator::Finish(Metrics* m) const {
   const double n = static_cast<double>(abs_l_.size());
   m->steps = static_cast<long>(abs_l_.size());
@@ -39,6 +46,7 @@ void MetricsAccumulator::Finish(Metrics* m) const {
   m->front_lateral_rmse_m = std::sqrt(sum_f2_ / n);
   m->front_lateral_max_m = max_f_;
   m->mean_speed_mps = sum_v_ / n;
+  m->speed_ratio = progress_time_ > 0 ? free_time_ / progress_time_ : 0.0;
   m->lateral_max_m = *std::max_element(abs_l_.begin(), abs_l_.end());
   std::vector<double> sorted = abs_l_;
   const size_t k = static_cast<size_t>(std::ceil(0.95 * n)) - 1;

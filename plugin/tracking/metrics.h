@@ -21,6 +21,9 @@ struct Metrics {
   double steer_rate_rms = 0.0;  ///< rad/s
   double lat_jerk_rms = 0.0;    ///< m/s^3
   double mean_speed_mps = 0.0;
+  /// The free-flow time for the distance driven over the time taken: the mean speed as a share of what the
+  /// desired speed, capped by the reference's curvature (the speed profile), allows on that stretch.
+  double speed_ratio = 0.0;
   double wall_time_s = 0.0;
   double sumo_step_us = 0.0;     ///< mean wall time of one SUMO step (0 offline)
   double control_step_us = 0.0;  ///< mean wall time of observe + act + move
@@ -28,6 +31,7 @@ struct Metrics {
   double min_ttc_s = 1e300;  ///< smallest time to collision with the leader; 1e300 = never closing on one
   // Co-simulation health (SUMO runs only).
   double insertion_wait_s = 0.0;   ///< s the ego waited for SUMO to find room at its departure position
+  double ego_wait_s = 0.0;         ///< s the ego stood (below 0.1 m/s) after its insertion: lights, right of way, jams
   long insertion_collisions = 0;   ///< collisions in the first step after insertion (not the controller's)
   long ego_jumps = 0;              ///< steps where SUMO's lane position of the ego disagreed with our s by > 1 m
   double sumo_s_max_error_m = 0.0; ///< m, the largest such disagreement
@@ -52,6 +56,8 @@ class MetricsAccumulator {
   /// One control step's sample. `dt` s since the previous sample.
   void Add(double l, double dtheta, double front_l, double steer, double v, double lat_accel, bool off_lane,
            double dt);
+  /// One step's progress: `ds` m along the reference in `dt` s, where the free-flow speed is `v_free` m/s.
+  void AddProgress(double ds, double v_free, double dt);
   /// Fills the tracking fields of `m` (the caller sets the run's identity, outcome and timings).
   void Finish(Metrics* m) const;
   long steps() const { return static_cast<long>(abs_l_.size()); }
@@ -60,6 +66,7 @@ class MetricsAccumulator {
   std::vector<double> abs_l_;
   double sum_l2_ = 0, sum_h2_ = 0, sum_f2_ = 0, max_f_ = 0, sum_rate2_ = 0, sum_jerk2_ = 0, sum_v_ = 0;
   long rate_n_ = 0, jerk_n_ = 0, off_lane_ = 0;
+  double free_time_ = 0, progress_time_ = 0;
   double prev_steer_ = 0, prev_lat_ = 0;
   bool have_prev_ = false;
 };

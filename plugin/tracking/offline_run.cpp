@@ -37,6 +37,7 @@ OfflineResult RunOffline(const ReferenceLine& line, Controller& controller, cons
     const ControlAction action = controller.Act(ts);
     control_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     acc.Add(ts.l, ts.dtheta, ts.front_l, ts.steer, ts.v, vehicle.state().lat_accel, false, cfg.dt);
+    acc.AddProgress(ts.v * cfg.dt, ts.v_ref, cfg.dt);
     if (cfg.keep_trace) {
       const VehicleState& s = vehicle.state();
       result.trace.push_back({s.t, s.x, s.y, s.theta, s.v, s.steer, ts.s, ts.l});

@@ -253,10 +253,16 @@ int RunLearner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& wo
   }
   if (o.quiet) return 0;
   std::fprintf(stderr, "\n");
-  std::printf("train      %s: %lld steps of %s on %lld rank%s%s (%.0f steps/s); best eval lateral RMSE %.4f m\n",
+  std::string plant = cfg.plant ? PlantName(*cfg.plant) : "";
+  for (const Scenario& s : cfg.scenarios) {
+    if (cfg.plant) break;
+    const std::string p = PlantName(s.ego.plant);
+    if (plant.find(p) == std::string::npos) plant += (plant.empty() ? "" : " and ") + p;
+  }
+  std::printf("train      %s: %lld steps of %s on %lld rank%s%s (%.0f steps/s), %s plant; best eval lateral RMSE %.4f m\n",
               o.out.c_str(), learner.steps(), cfg.algorithm.c_str(), ranks, ranks == 1 ? "" : "s",
               StopRequested() ? ", stopped by a signal, checkpoint saved" : "",
-              static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9), learner.best_rmse());
+              static_cast<double>(learner.steps() - start) / std::max(wall, 1e-9), plant.c_str(), learner.best_rmse());
   return 0;
 }
 

@@ -1,7 +1,7 @@
 # Regression test: pure_pursuit on networks/hairpin (hairpin's traffic); run by `frenettrack test scenarios/tests`.
 net: ../../networks/hairpin/hairpin.net.xml
 routes: [../hairpin.rou.xml]
-ego: {route: [e1, e2, e3, e4, e5], depart_pos: 30.0, speed: 12.0}
+ego: {route: [e1, e2, e3, e4, e5], depart_pos: 30.0, speed: 12.0, plant: kinematic}   # the classic controllers' own model: the criteria are set for it
 duration: 150
 seed: 7
 controller: pure_pursuit

@@ -1,7 +1,7 @@
 # Regression test: mpc on networks/highway (highway's traffic); run by `frenettrack test scenarios/tests`.
 net: ../../networks/highway/highway.net.xml
 routes: [../highway.rou.xml]
-ego: {route: [ramp, h2, h3], depart_pos: 10.0, speed: 25.0}
+ego: {route: [ramp, h2, h3], depart_pos: 10.0, speed: 25.0, plant: kinematic}   # the classic controllers' own model: the criteria are set for it
 duration: 90
 seed: 3
 controller: mpc

@@ -1,7 +1,7 @@
 # Regression test: mpc on networks/ring (ring's traffic); run by `frenettrack test scenarios/tests`.
 net: ../../networks/ring/ring.net.xml
 routes: [../ring.rou.xml]
-ego: {route: [e1, e2, e3, e4, e1], lane: 1, depart_pos: 60.0, speed: 18.0}
+ego: {route: [e1, e2, e3, e4, e1], lane: 1, depart_pos: 60.0, speed: 18.0, plant: kinematic}   # the classic controllers' own model: the criteria are set for it
 duration: 120
 seed: 11
 controller: mpc

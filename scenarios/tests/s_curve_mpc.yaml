@@ -1,7 +1,7 @@
 # Regression test: mpc on networks/s_curve (default's traffic); run by `frenettrack test scenarios/tests`.
 net: ../../networks/s_curve/s_curve.net.xml
 routes: [../s_curve.rou.xml]
-ego: {route: [e1, e2, e3, e4], depart_pos: 40.0, speed: 15.0}
+ego: {route: [e1, e2, e3, e4], depart_pos: 40.0, speed: 15.0, plant: kinematic}   # the classic controllers' own model: the criteria are set for it
 duration: 120
 seed: 42
 controller: mpc

@@ -107,7 +107,7 @@ TEST(Train, ResumeContinuesExactlyAsTheUninterruptedRun) { ExpectResumeExact("")
 void ExpectFourEgosMeetTheBudgetAndResumeExactly(const std::string& extra) {
   const std::string out = ExpectResumeExact(extra + "egos: 4\n");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(out, m, std::regex(": (\\d+) steps of ddpg on 1 rank"))) << out;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(": (\\d+) steps of ddpg on 1 rank .*, (kinematic|dynamic) plant;"))) << out;
   EXPECT_GE(std::stol(m[1]), 3000);
   EXPECT_LE(std::stol(m[1]), 3000 + 3);  // at most egos - 1 past the last round's end
 }
@@ -655,7 +655,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
   for (const auto& row : rows) {
     const std::string name = row.at("controller");
     std::vector<double> completed;
-    double steer_rate = 0.0, jerk = 0.0;  // sums over the completed runs
+    double steer_rate = 0.0, jerk = 0.0, ratio = 0.0;  // sums over the completed runs
     std::map<std::string, int> causes;
     for (const auto& m : runs) {
       if (m["controller"] != name) continue;
@@ -665,6 +665,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
         completed.push_back(m["lateral_rmse_m"].get<double>());
         steer_rate += m["steer_rate_rms"].get<double>();
         jerk += m["lat_jerk_rms"].get<double>();
+        ratio += m["speed_ratio"].get<double>();
       } else {
         std::string cause = m["failure"].get<std::string>();
         std::replace(cause.begin(), cause.end(), ' ', '_');
@@ -681,6 +682,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
       EXPECT_EQ(row.at("lateral_rmse_mean_m"), "") << name;  // no number made of failed runs
       EXPECT_EQ(row.at("steer_rate_rms_mean_rad_s"), "") << name;
       EXPECT_EQ(row.at("lat_jerk_rms_mean_m_s3"), "") << name;
+      EXPECT_EQ(row.at("speed_ratio_mean"), "") << name;
     } else {
       double mean = 0;
       for (double x : completed) mean += x / static_cast<double>(completed.size());
@@ -689,6 +691,7 @@ TEST(Eval, RmseOverCompletedRunsAndFailuresByCauseInTheCsv) {
       const double n = static_cast<double>(completed.size());
       EXPECT_NEAR(std::stod(row.at("steer_rate_rms_mean_rad_s")), steer_rate / n, 1e-5 * (1.0 + steer_rate / n)) << name;
       EXPECT_NEAR(std::stod(row.at("lat_jerk_rms_mean_m_s3")), jerk / n, 1e-5 * (1.0 + jerk / n)) << name;
+      EXPECT_NEAR(std::stod(row.at("speed_ratio_mean")), ratio / n, 1e-5) << name;
       EXPECT_GT(steer_rate, 0.0) << name;
     }
   }

@@ -19,7 +19,7 @@ cat > weave_test.yaml <<YAML
 # The default scenario with weave under test.
 net: $data/networks/s_curve/s_curve.net.xml
 routes: [$data/scenarios/s_curve.rou.xml]
-ego: {route: [e1, e2, e3, e4], lane: 0, depart_pos: 40.0, speed: 15.0}
+ego: {route: [e1, e2, e3, e4], lane: 0, depart_pos: 40.0, speed: 15.0, plant: kinematic}  # its criteria: the kinematic plant
 duration: 120
 seed: 42
 controller: weave

@@ -27,9 +27,13 @@ TEST_P(BundledScenario, RunsToTheRouteEndWithoutIncident) {
   EXPECT_EQ(m["off_lane_steps"].get<long>(), 0) << r.out;
   EXPECT_LT(m["lateral_max_m"].get<double>(), 0.3) << r.out;
   EXPECT_EQ(m["controller"].get<std::string>(), "mpc");
+  // Light traffic at most: the ego holds the speed its profile allows, no faster (a wrong formula) and
+  // not much slower (a profile that brakes where it need not, a wait at a clear junction).
+  EXPECT_GT(m["speed_ratio"].get<double>(), 0.9) << r.out;
+  EXPECT_LT(m["speed_ratio"].get<double>(), 1.02) << r.out;
   for (const char* key : {"scenario", "controller", "seed", "steps", "sim_time_s", "completed", "collisions",
                           "off_lane_steps", "lateral_rmse_m", "lateral_p95_m", "lateral_max_m", "heading_rmse_rad",
-                          "steer_rate_rms", "lat_jerk_rms", "mean_speed_mps", "wall_time_s", "sumo_step_us",
+                          "steer_rate_rms", "lat_jerk_rms", "mean_speed_mps", "speed_ratio", "wall_time_s", "sumo_step_us",
                           "control_step_us"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }

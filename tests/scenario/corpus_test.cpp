@@ -34,7 +34,7 @@ TEST_P(Corpus, TwentyRandomRoutesAllCompleteCleanly) {
   const CorpusCase& c = GetParam();
   TempDir dir;
   const auto file = dir.Write("corpus.yaml", "net: " + NetPath(c.net).string() +
-                                                 "\nego:\n  route: {random: {min_length: 500}}\n  speed: 10\n"
+                                                 "\nego:\n  route: {random: {min_length: 500}}\n  speed: 10\n  plant: kinematic\n"
                                                  "traffic: {density: 2}\n");
   const Scenario s = Scenario::Load(file);
   auto session = CreateSession(Backend::kLibsumo);

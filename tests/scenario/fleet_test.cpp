@@ -21,7 +21,7 @@ namespace {
 Scenario ShortRoutes(const TempDir& dir) {
   const auto file = dir.Write("fleet.yaml",
                               "net: /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml\n"
-                              "ego:\n  route: {random: {min_length: 200}}\n  speed: 10\n"
+                              "ego:\n  route: {random: {min_length: 200}}\n  speed: 10\n  plant: kinematic\n"
                               "traffic: {density: 2}\nseed: 1\n");
   return Scenario::Load(file);
 }
@@ -153,8 +153,8 @@ TEST(Fleet, EgosKeyTakesACountOrAList) {
 TEST(Fleet, RunDrivesEveryEgoOfTheScenario) {
   TempDir dir;
   const auto file = dir.Write("two.yaml", "net: " + (SourceDir() / "networks/mountain/mountain.net.xml").string() +
-                                              "\negos:\n  - {route: [e1, e2, e3, e4], depart_pos: 10, speed: 15}\n"
-                                              "  - {route: [-e4, -e3, -e2, -e1], depart_pos: 10, speed: 12}\n");
+                                              "\negos:\n  - {route: [e1, e2, e3, e4], depart_pos: 10, speed: 15, plant: kinematic}\n"
+                                              "  - {route: [-e4, -e3, -e2, -e1], depart_pos: 10, speed: 12, plant: kinematic}\n");
   const auto json = dir.path() / "m.json";
   const CommandResult r = RunFrenettrack("run " + file.string() + " --controller mpc --json " + json.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -226,7 +226,7 @@ TEST(SumoFleetEnvironment, OneTransitionPerEgoThatActedAndEachLifeItsOwnConditio
   TempDir dir;
   const Scenario s = Scenario::Load(dir.Write("vec.yaml",
                                               "net: /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml\n"
-                                              "ego:\n  route: {random: {min_length: 200}}\n  speed: 10\n"
+                                              "ego:\n  route: {random: {min_length: 200}}\n  speed: 10\n  plant: kinematic\n"
                                               "traffic: {density: 2}\nseed: 1\nduration: 100\n"));
   const VecRun run = DriveVec(s, 4, 1300, 3);
   EXPECT_EQ(run.transitions, run.ego_steps);

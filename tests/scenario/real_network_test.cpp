@@ -51,7 +51,7 @@ TEST(RealNetwork, BolognaRoutesBuildRepairedReferencesAndDriveClean) {
   TempDir dir;
   for (const Case& c : cases) {
     const auto file = dir.Write("s.yaml", "net: " + (kRealWorld / c.net).string() + "\nego: {route: [" +
-                                              Quoted(c.route) + "], speed: 10}\n");
+                                              Quoted(c.route) + "], speed: 10, plant: kinematic}\n");
     const Scenario s = Scenario::Load(file);
     const RouteReference ref =
         BuildRouteReference(NetFile::Load(s.net), s.ego.route, s.ego.lane, s.ego.depart_pos, "test");
@@ -81,6 +81,31 @@ std::string AcostaRefusal(const std::string& route) {
     return e.what();
   }
   return "";
+}
+
+// SUMO teleports a vehicle that stands for its time-to-teleport; the ego ends its run as stuck first.
+// Bologna (pasubio), seed 1: the ego's route meets a light red for 80 s about 55 s in (measured: it
+// stands 67 s there and completes). With a time-to-teleport of 30 s the same run ends stuck after
+// standing 28 s, before SUMO's count reaches 30.
+TEST(RealNetwork, AnEgoStandingForTheTeleportTimeEndsStuckNotTeleported) {
+  TempDir dir;
+  const std::string base = "net: " + (kRealWorld / "pasubio/pasubio_buslanes.net.xml").string() +
+                           "\nego: {plant: dynamic, route: {random: {min_length: 500}}, speed: 10}\ntraffic: {density: 2}\n";
+  const Metrics waits = RunMpc(dir.Write("wait.yaml", base), 1);
+  EXPECT_TRUE(waits.completed);
+  EXPECT_GT(waits.ego_wait_s, 40.0);
+  const auto file = dir.Write("stuck.yaml", base + "sumo_args: [--time-to-teleport, \"30\"]\n");
+  const Scenario s = Scenario::Load(file);
+  EXPECT_EQ(s.TimeToTeleport(), 30.0);
+  auto session = CreateSession(Backend::kLibsumo);
+  Episode episode(*session, s, EpisodeOptions{});
+  auto controller = MakeController("mpc", ControllerConfig{s.ego.vehicle, s.ego.actuator});
+  const RunOutcome r = RunEpisode(episode, *controller, 1);
+  session->Close();
+  EXPECT_EQ(r.reason, "stuck");
+  EXPECT_FALSE(r.metrics.completed);
+  EXPECT_NEAR(r.metrics.ego_wait_s, 28.0, 0.15);
+  EXPECT_LT(r.metrics.sim_time_s, waits.sim_time_s);
 }
 
 TEST(RealNetwork, UTurnRouteIsRefusedNamingTheEdges) {

@@ -179,8 +179,8 @@ TEST(SumoFailure, ACrashedRunCostsEvalOneRunNotTheWholeEvaluation) {
   EXPECT_TRUE(std::filesystem::is_empty(tmp)) << (*std::filesystem::directory_iterator(tmp)).path();
   const std::string csv = ReadFile(dir.path() / "table.csv");
   const std::string header = csv.substr(0, csv.find('\n')), row = csv.substr(csv.find('\n') + 1);
-  EXPECT_NE(header.find(",failed_time_limit,failed_sumo_abort,failed_other"), std::string::npos) << header;
-  EXPECT_NE(row.find(",0,0,0,0,1,0"), std::string::npos) << row;  // one SUMO abort, nothing else
+  EXPECT_NE(header.find(",failed_time_limit,failed_sumo_abort,failed_stuck,failed_other"), std::string::npos) << header;
+  EXPECT_NE(row.find(",0,0,0,0,1,0,0"), std::string::npos) << row;  // one SUMO abort, nothing else
   std::ifstream in(json);
   const nlohmann::json runs = nlohmann::json::parse(in);
   ASSERT_EQ(runs.size(), 4u);

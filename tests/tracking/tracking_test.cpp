@@ -4,6 +4,7 @@
 #include "plugin/tracking/reward.h"
 
 #include <cmath>
+#include <random>
 
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/metrics.h"
@@ -30,6 +31,31 @@ TEST(Metrics, KnownSequence) {
   EXPECT_NEAR(m.steer_rate_rms, 0.1, 1e-9);
   EXPECT_NEAR(m.lat_jerk_rms, 2.0, 1e-9);
   EXPECT_NEAR(m.mean_speed_mps, 10.0, 1e-12);
+}
+
+// speed_ratio: the free-flow time for the distance driven over the time taken. 10 steps of 0.1 s at half
+// the free-flow 10 m/s, then 10 standing: a quarter; a step backwards is no progress.
+TEST(Metrics, SpeedRatioIsFreeFlowTimeOverTimeTaken) {
+  MetricsAccumulator acc;
+  for (int i = 0; i < 10; ++i) acc.AddProgress(0.5, 10.0, 0.1);
+  Metrics m;
+  acc.Finish(&m);
+  EXPECT_EQ(m.speed_ratio, 0.0);  // no tracking samples: nothing filled
+  acc.Add(0.0, 0.0, 0.0, 0.0, 5.0, 0.0, false, 0.1);
+  acc.Finish(&m);
+  EXPECT_NEAR(m.speed_ratio, 0.5, 1e-12);
+  for (int i = 0; i < 10; ++i) acc.AddProgress(0.0, 10.0, 0.1);
+  acc.Finish(&m);
+  EXPECT_NEAR(m.speed_ratio, 0.25, 1e-12);
+  acc.AddProgress(-3.0, 10.0, 0.0);
+  acc.Finish(&m);
+  EXPECT_NEAR(m.speed_ratio, 0.25, 1e-12);
+  // Where the profile slows for a corner, keeping to it is full speed.
+  MetricsAccumulator corner;
+  corner.Add(0.0, 0.0, 0.0, 0.0, 4.0, 0.0, false, 0.1);
+  for (int i = 0; i < 10; ++i) corner.AddProgress(0.4, 4.0, 0.1);
+  corner.Finish(&m);
+  EXPECT_NEAR(m.speed_ratio, 1.0, 1e-12);
 }
 
 // eval's confidence intervals, against values worked by hand: 10 samples 1..10 have mean 5.5, sample
@@ -100,6 +126,36 @@ TEST(SpeedProfile, RespectsLateralAccelerationAndBrakesAhead) {
   double slowest = 1e9;
   for (double s = 0; s < line.length(); s += 0.5) slowest = std::min(slowest, profile.At(s));
   EXPECT_NEAR(slowest, 10.0, 0.3);
+}
+
+// The profile must not brake on a straight, nor on a straight digitised with the jitter of an import
+// once its reference is rounded: above every desired speed the CLI takes (70 m/s), with the limits the
+// episodes use (4 m/s^2, and the curvature rate the steering follows).
+TEST(SpeedProfile, DoesNotBrakeOnAStraightOrAJitteredOne) {
+  const double rate = 0.5 * 0.52 / 2.7;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  std::vector<Eigen::Vector2d> straight, jittered;
+  for (int i = 0; i <= 60; ++i) {
+    straight.emplace_back(10.0 * i, 0.0);
+    jittered.emplace_back(10.0 * i, i == 0 || i == 60 ? 0.0 : jitter(rng));
+  }
+  ReferenceLine::Options o;
+  o.fit_target = 0.002;
+  o.corridor.assign(jittered.size(), 0.3 - o.fit_target);
+  for (const ReferenceLine& line : {ReferenceLine::FromPolyline(straight), ReferenceLine::FromPolyline(jittered, o)}) {
+    const SpeedProfile profile(line, 4.0, 2.0, 1.0, rate);
+    double slowest = INFINITY;
+    for (double s = 0; s <= line.length(); s += 0.5) slowest = std::min(slowest, profile.At(s));
+    EXPECT_GT(slowest, 70.0);
+  }
+  // The jitter followed (as before the rounding) does brake: the test can tell.
+  ReferenceLine::Options raw;
+  raw.fit_target = 0.02;
+  const SpeedProfile followed(ReferenceLine::FromPolyline(jittered, raw), 4.0, 2.0, 1.0, rate);
+  double slowest = INFINITY;
+  for (double s = 0; s <= 600.0; s += 0.5) slowest = std::min(slowest, followed.At(s));
+  EXPECT_LT(slowest, 70.0);
 }
 
 }  // namespace
