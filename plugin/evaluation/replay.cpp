@@ -33,6 +33,9 @@ Positions ReadFcd(const std::filesystem::path& file, const std::string& where) {
   return p;
 }
 
+// m: both FCD files print 6 decimals, so a replay that reproduces gives the same digits.
+constexpr double kExact = 1e-6;
+
 // Where SUMO has the ego after a replayed step (front bumper, as SUMO draws it).
 Eigen::Vector2d SumoEgoPosition(Session& session, const Episode& episode, long moved_before) {
   NearbyVehicle ego = session.GetVehicle("ego");
@@ -48,7 +51,7 @@ Eigen::Vector2d SumoEgoPosition(Session& session, const Episode& episode, long m
 // The replayed FCD against the recorded one.
 struct FcdComparison {
   long compared = 0, missing = 0;
-  double worst = 0.0;
+  double worst = 0.0, ego_worst = 0.0;  // m, over every vehicle and over the ego
   std::string first_bad;  // the first difference, in words
 };
 
@@ -68,7 +71,8 @@ FcdComparison CompareFcd(const Positions& recorded, const Positions& replayed) {
     ++compared;
     const double d = std::hypot(it->second.first - xy.first, it->second.second - xy.second);
     if (d > worst) worst = d;
-    if (d > 1e-3 && first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is " + std::to_string(d) + " m off";
+    if (key.second == "ego") c.ego_worst = std::max(c.ego_worst, d);
+    if (d > kExact && first_bad.empty()) first_bad = key.second + " at t=" + key.first + " s is " + std::to_string(d) + " m off";
   }
   return c;
 }
@@ -101,7 +105,7 @@ int RunReplay(const ReplayOptions& o) {
   episode.Reset(rec.info.seed);
   const VehicleParams& vp = scenario.ego.vehicle;
   const double front = vp.rear_axle_to_front();
-  double ego_dev = 0.0;
+  double placement = 0.0;  // SUMO's ego against the recorded model pose: how it was put there, not the replay
   int shots = 0;
   size_t k = 0;
   for (; k < rec.steps.size(); ++k) {
@@ -110,7 +114,7 @@ int RunReplay(const ReplayOptions& o) {
     const EpisodeStep step = episode.StepTo(r.state);
     const Eigen::Vector2d ego = SumoEgoPosition(*session, episode, moved_before);
     const double fx = r.state.x + front * std::cos(r.state.theta), fy = r.state.y + front * std::sin(r.state.theta);
-    ego_dev = std::max(ego_dev, std::hypot(ego.x() - fx, ego.y() - fy));
+    placement = std::max(placement, std::hypot(ego.x() - fx, ego.y() - fy));
     if (o.gui) {
       if (!o.screenshots.empty() && k % static_cast<size_t>(o.screenshot_every) == 0) {
         char name[64];
@@ -131,15 +135,19 @@ int RunReplay(const ReplayOptions& o) {
   const long compared = fcd.compared, missing = fcd.missing;
   const double worst = fcd.worst;
   std::string first_bad = fcd.first_bad;
-  const bool reproduced = missing == 0 && worst <= 1e-3 && replayed.size() == recorded.size() && ego_dev <= 1e-3;
+  const bool reproduced = missing == 0 && worst <= kExact && replayed.size() == recorded.size();
   std::printf("replay     %s: %zu of %zu recorded steps (%s, seed %llu)\n", o.dir.c_str(), k, rec.steps.size(),
               rec.info.scenario.c_str(), rec.info.seed);
-  std::printf("ego        at most %.2e m from its recorded position (front bumper, as SUMO reports it)\n", ego_dev);
+  std::printf("ego        at most %.2e m from its recorded position in SUMO (front bumper, FCD); SUMO has it at most "
+              "%.2e m from the model's pose (its lane placement)\n",
+              fcd.ego_worst, placement);
   std::printf("traffic    %ld vehicle positions compared with the recorded FCD, max deviation %.2e m%s\n", compared,
               worst, missing > 0 ? (", " + std::to_string(missing) + " missing").c_str() : "");
   if (shots > 0) std::printf("screenshots %d written to %s\n", shots, o.screenshots.c_str());
-  if (first_bad.empty() && ego_dev > 1e-3) first_bad = "the ego is " + std::to_string(ego_dev) + " m from its recorded position";
-  if (first_bad.empty()) first_bad = "FCD sizes differ";
+  if (first_bad.empty()) {
+    first_bad = "FCD sizes differ (" + std::to_string(replayed.size()) + " replayed rows, " +
+                std::to_string(recorded.size()) + " recorded)";
+  }
   std::printf("%s\n", reproduced ? "reproduced" : ("DIVERGED: " + first_bad).c_str());
   return reproduced ? 0 : 1;
 }

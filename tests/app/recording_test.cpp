@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -38,11 +39,43 @@ TEST(Recording, HoldsEveryFileAndReplayReproducesIt) {
   const CommandResult r = RunFrenettrack("replay " + rec.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("reproduced"), std::string::npos) << r.out;
-  // The ego sits where it was recorded, to the millimetre.
+  // SUMO has the ego where it was recorded, to the printed digit.
   const auto pos = r.out.find("ego        at most ");
   ASSERT_NE(pos, std::string::npos) << r.out;
-  EXPECT_LE(std::stod(r.out.substr(pos + 18)), 1e-3) << r.out;
+  EXPECT_LE(std::stod(r.out.substr(pos + 18)), 1e-6) << r.out;
 }
+
+// Replays reproduce where the ego's hand-over to SUMO is hardest: a road over itself with route-file flows
+// (placed on its lane near the crossing, so SUMO has it millimetres from the model's pose), and a real
+// OSM net with generated traffic; each controller drives a different trajectory.
+class ReplayEverywhere : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(ReplayEverywhere, ReproducesTheRecordedFcdExactly) {
+  const auto& [scenario, controller] = GetParam();
+  TempDir dir;
+  const auto rec = dir.path() / "rec";
+  const CommandResult run = RunFrenettrack("run " + (SourceDir() / "scenarios" / scenario).string() + " --controller " +
+                                           controller + " --seed 2 --record " + rec.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const CommandResult r = RunFrenettrack("replay " + rec.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("\nreproduced"), std::string::npos) << r.out;
+  const auto pos = r.out.find("ego        at most ");
+  ASSERT_NE(pos, std::string::npos) << r.out;
+  EXPECT_LE(std::stod(r.out.substr(pos + 18)), 1e-6) << r.out;
+  EXPECT_NE(r.out.find("max deviation 0.00e+00 m\n"), std::string::npos) << r.out;  // and no row missing
+}
+
+INSTANTIATE_TEST_SUITE_P(Nets, ReplayEverywhere,
+                         ::testing::Combine(::testing::Values("overpass.yaml", "corpus/acosta.yaml"),
+                                            ::testing::Values("mpc", "ddpg", "pure_pursuit")),
+                         [](const auto& p) {
+                           std::string name = std::get<0>(p.param) + "_" + std::get<1>(p.param);
+                           for (char& ch : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           }
+                           return name;
+                         });
 
 TEST(Recording, ReplayReportsADivergence) {
   TempDir dir;
