@@ -208,5 +208,47 @@ TEST(NetDraw, BadRandomRouteAndTrafficKeysAreClearErrors) {
   expect_error("ego: {route: [\"91\"]}\ntraffic: {vehicles: 3}\n", "traffic.vehicles");
 }
 
+// ego.route: {random: {min_length: 1000}} on every net that ships with sumo-tools: where a route that long
+// exists (found by `frenettrack scenario`, which draws with this same loader), each seed draws one; where
+// none does (the game's small nets and the RiLSA junctions), the error says what the walks met.
+TEST(NetDraw, AKilometreRouteOnEveryNetOfSumoTools) {
+  const std::filesystem::path tools = "/usr/share/sumo/tools";
+  const std::vector<std::string> with = {
+      "game/A10KW/osm.net.xml", "game/DRT/osm.net.xml", "game/bs3d/bs.net.xml", "game/highway/highway.net.xml",
+      "game/ramp/ramp.net.xml", "sumolib/scenario/scenarios/BasicCorridor/net.net.xml",
+      "sumolib/scenario/scenarios/BasicRiLSACorridor3/network.net.xml",
+      "sumolib/scenario/scenarios/BasicRiLSANet2x2/network.net.xml",
+      "sumolib/scenario/scenarios/RealWorld/acosta/acosta_buslanes.net.xml",
+      "sumolib/scenario/scenarios/RealWorld/joined/joined_buslanes.net.xml",
+      "sumolib/scenario/scenarios/RealWorld/pasubio/pasubio_buslanes.net.xml"};
+  const std::vector<std::string> without = {"game/grid6/grid6.net.xml", "game/kuehne/kuehne.net.xml",
+                                            "sumolib/scenario/scenarios/BasicCross/net.net.xml"};
+  TempDir dir;
+  for (const std::string& rel : with) {
+    const NetFile net = NetFile::Load(tools / rel);
+    for (int seed = 1; seed <= 3; ++seed) {
+      const auto file = dir.Write("km.yaml", "net: " + (tools / rel).string() +
+                                                 "\nego: {route: {random: {min_length: 1000}}}\nseed: " +
+                                                 std::to_string(seed) + "\n");
+      try {
+        const Scenario s = Scenario::Load(file);
+        EXPECT_GE(RouteLength(net, s.ego.route), 1000.0) << rel << " seed " << seed;
+      } catch (const InputError& e) {
+        ADD_FAILURE() << rel << " seed " << seed << ": " << e.what();
+      }
+    }
+  }
+  for (const std::string& rel : without) {
+    const auto file = dir.Write("km.yaml", "net: " + (tools / rel).string() + "\nego: {route: {random: {min_length: 1000}}}\n");
+    try {
+      Scenario::Load(file);
+      ADD_FAILURE() << rel << ": a 1 km route was drawn where none was expected";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("random walks, "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("reaching a dead end before 1000 m"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ft::test
