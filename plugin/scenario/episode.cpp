@@ -293,7 +293,7 @@ void Episode::SenseTraffic(bool first, TrackingState* s, EpisodeStep* out) {
   out->traffic = sensor_.Gaps(*s, nearby);
   if (!first) {
     // A closed junction ahead is a stopped leader at the stop line: every controller brakes for it as for a car.
-    const double stop = sensor_.JunctionStopGap(s->s + front, s->v, nearby, out->traffic, waiting_at_junction_);
+    const double stop = sensor_.JunctionStopGap(vid_, s->s + front, s->v, nearby, out->traffic, waiting_at_junction_);
     if (stop < out->traffic.leader_gap) {
       out->traffic.leader_gap = stop;
       out->traffic.leader_speed = 0.0;

@@ -123,8 +123,8 @@ bool TrafficSensor::PathBlocked(size_t from, double s_front, double v, const std
 // so a foe due before it has left counts).
 bool TrafficSensor::LinkBlocks(size_t j) {
   const auto& spans = reference_->spans;
-  for (const LaneLink& link : session_.LaneLinks(spans[j].lane_id)) {
-    if (link.via_lane != spans[j + 1].lane_id && link.to_lane != spans[j + 1].lane_id) continue;
+  const std::string& next = spans[j + 1].lane_id;
+  const auto blocks = [](const LaneLink& link) {
     switch (link.state) {
       case 'r':
       case 'u':
@@ -134,6 +134,17 @@ bool TrafficSensor::LinkBlocks(size_t j) {
       default:
         return !link.has_prio && (link.has_foe || !link.is_open);
     }
+  };
+  if (!spans[j].internal) {
+    // SUMO's links ahead of the ego name where they lead, not where they start: the junction lane (or, in a
+    // net without them, the lane after) identifies the link.
+    if (!next_links_) next_links_ = session_.NextLinks(ego_);
+    for (const LaneLink& link : *next_links_) {
+      if (spans[j + 1].internal ? link.via_lane == next : (link.via_lane.empty() && link.to_lane == next)) return blocks(link);
+    }
+  }
+  for (const LaneLink& link : session_.LaneLinks(spans[j].lane_id)) {
+    if (link.via_lane == next || link.to_lane == next) return blocks(link);
   }
   return false;
 }
@@ -149,8 +160,11 @@ bool TrafficSensor::EntryBlocked(size_t k, double s_front, double v, const std::
   return PathBlocked(k + 1, s_front, v, nearby) || LinkBlocks(k);
 }
 
-double TrafficSensor::JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
-                                      const TrafficContext& traffic, bool waiting) {
+double TrafficSensor::JunctionStopGap(const std::string& ego, double s_front, double v,
+                                      const std::vector<NearbyVehicle>& nearby, const TrafficContext& traffic,
+                                      bool waiting) {
+  ego_ = ego;
+  next_links_.reset();
   const auto& spans = reference_->spans;
   const size_t k = static_cast<size_t>(&reference_->SpanAt(s_front) - spans.data());
   const double reach = v * v / (2.0 * kComfortDecel) + kLookAhead;

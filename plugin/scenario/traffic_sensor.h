@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -40,7 +41,8 @@ class TrafficSensor {
   /// The distance from the ego's front at `s_front` (speed `v`) to where it must stop for the junction
   /// ahead, INFINITY where it may go on. `waiting`: it stopped for this junction at the last step (so it
   /// is not committed to driving through).
-  double JunctionStopGap(double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+  /// `ego`: its SUMO id, whose links SUMO judges for it where it can.
+  double JunctionStopGap(const std::string& ego, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
                          const TrafficContext& traffic, bool waiting);
 
  private:
@@ -50,7 +52,8 @@ class TrafficSensor {
   bool PathBlocked(size_t from, double s_front, double v, const std::vector<NearbyVehicle>& nearby);
   /// s before a car on junction lane `lane` has left it (INFINITY when it stands).
   double ClearTime(const NearbyVehicle& o);
-  /// SUMO's verdict on the link from span j into span j + 1.
+  /// SUMO's verdict on the link from span j into span j + 1: for the ego itself where SUMO offers it
+  /// (NextLinks, from normal lanes), else for a default car.
   bool LinkBlocks(size_t j);
   /// The ego must wait at the entry of the junction span k leads into: no room beyond it, a foe on its
   /// path through it, or the link says so.
@@ -65,6 +68,8 @@ class TrafficSensor {
   std::unordered_map<std::string, double> hints_;        // background vehicle -> last matched s
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes
   std::unordered_map<std::string, double> lane_lengths_;
+  std::string ego_;                                      // of the JunctionStopGap in progress
+  std::optional<std::vector<LaneLink>> next_links_;      // its NextLinks, fetched once when needed
 };
 
 }  // namespace ft

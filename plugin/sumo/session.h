@@ -141,6 +141,10 @@ class Session {
   std::vector<NearbyVehicle> Nearby(const std::string& ego) { return Nearby(ego, nullptr); }
   /// The links leaving `lane` (a normal lane), for right of way and traffic lights.
   virtual std::vector<LaneLink> LaneLinks(const std::string& lane) = 0;
+  /// The links from normal lanes ahead of `vehicle` on its route, as SUMO judges them for that vehicle (its
+  /// length, impatience, deceleration and waiting time; LaneLinks judges for a default car); empty where
+  /// the SUMO built against cannot say (1.15), so callers fall back to LaneLinks.
+  virtual std::vector<LaneLink> NextLinks(const std::string& vehicle) = 0;
   /// The junction lanes that cross or merge with junction lane `lane`.
   virtual std::vector<std::string> InternalFoes(const std::string& lane) = 0;
   /// m, SUMO's length of `lane`.

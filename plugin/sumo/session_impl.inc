@@ -252,21 +252,30 @@ class SessionImpl final : public Session {
                                       libsumo::VAR_ROAD_ID, libsumo::VAR_LANEPOSITION});
     });
   }
+  static std::vector<LaneLink> ToLinks(const std::vector<libsumo::TraCIConnection>& connections) {
+    std::vector<LaneLink> out;
+    for (const libsumo::TraCIConnection& c : connections) {
+      LaneLink l;
+      l.to_lane = c.approachedLane;
+      l.via_lane = c.approachedInternal;
+      l.state = c.state.empty() ? 'O' : c.state[0];
+      l.has_prio = c.hasPrio;
+      l.is_open = c.isOpen;
+      l.has_foe = c.hasFoe;
+      out.push_back(std::move(l));
+    }
+    return out;
+  }
   std::vector<LaneLink> LaneLinks(const std::string& lane) override {
-    return Guard("Lane::getLinks", "lane " + lane, [&] {
-      std::vector<LaneLink> out;
-      for (const libsumo::TraCIConnection& c : api::Lane::getLinks(lane)) {
-        LaneLink l;
-        l.to_lane = c.approachedLane;
-        l.via_lane = c.approachedInternal;
-        l.state = c.state.empty() ? 'O' : c.state[0];
-        l.has_prio = c.hasPrio;
-        l.is_open = c.isOpen;
-        l.has_foe = c.hasFoe;
-        out.push_back(std::move(l));
-      }
-      return out;
-    });
+    return Guard("Lane::getLinks", "lane " + lane, [&] { return ToLinks(api::Lane::getLinks(lane)); });
+  }
+  std::vector<LaneLink> NextLinks(const std::string& vehicle) override {
+#if FT_SUMO_HAS_NEXT_LINKS
+    return Guard("Vehicle::getNextLinks", "vehicle " + vehicle, [&] { return ToLinks(api::Vehicle::getNextLinks(vehicle)); });
+#else
+    (void)vehicle;
+    return {};
+#endif
   }
   std::vector<std::string> InternalFoes(const std::string& lane) override {
     return Guard("Lane::getInternalFoes", "lane " + lane, [&] { return api::Lane::getInternalFoes(lane); });
