@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""The README's real-network table from what scripts/bench/real_networks.sh writes (eval.json, reference.json):
+per net, controller and speed the runs completed, collisions, failures by cause, the mean speed as a share
+of the free-flow speed (speed_ratio) and the lateral RMSE over the completed runs; per net the routes whose
+reference keeps p99 |dkappa/ds| within 0.01 1/m^2.
+Usage: python3 scripts/bench/real_networks_table.py OUT_DIR"""
+import json
+import os
+import statistics
+import sys
+
+# The goals differ by kind of road: motorway and rural nets, and city nets with traffic.
+KIND = {"a10kw": "motorway", "highway": "motorway", "ramp": "motorway", "drt": "city", "bs3d": "city",
+        "acosta": "city", "pasubio": "city", "joined": "city", "osm_town": "city"}
+RATIO_GOAL = {"motorway": 0.90, "city": 0.75}
+DKAPPA_GOAL = 0.01
+
+
+def net_of(path):
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def main(out):
+    with open(os.path.join(out, "eval.json")) as f:
+        runs = json.load(f)
+    with open(os.path.join(out, "reference.json")) as f:
+        refs = json.load(f)
+    p99 = {}
+    for r in refs:
+        p99.setdefault(net_of(r["scenario"]), []).append(r["dkappa_p99"])
+    cells = {}
+    for r in runs:
+        cells.setdefault((net_of(r["scenario"]), r["controller"], r["speed"]), []).append(r)
+    print("| net | kind | controller | speed (m/s) | completed | collisions | not completed, by cause | "
+          "speed ratio, mean (min) | lateral RMSE (m), mean | routes with p99 dkappa/ds <= 0.01 |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for net in KIND:
+        for controller in ("mpc", "ddpg"):
+            for speed in sorted({k[2] for k in cells if k[0] == net}):
+                cell = cells.get((net, controller, speed))
+                if not cell:
+                    continue
+                done = [r for r in cell if r["failure"] is None]
+                causes = {}
+                for r in cell:
+                    if r["failure"] is not None:
+                        causes[r["failure"]] = causes.get(r["failure"], 0) + 1
+                failed = ", ".join(f"{n} {c}" for c, n in sorted(causes.items())) or "-"
+                ratios = [r["speed_ratio"] for r in done]
+                ratio = f"{statistics.mean(ratios):.2f} ({min(ratios):.2f})" if ratios else "-"
+                rmse = f"{statistics.mean(r['lateral_rmse_m'] for r in done):.3f}" if done else "-"
+                routes = p99.get(net, [])
+                smooth = f"{sum(x <= DKAPPA_GOAL for x in routes)}/{len(routes)}" if routes else "-"
+                collisions = sum(r["collisions"] for r in cell)
+                print(f"| {net} | {KIND[net]} | {controller} | {speed:g} | {len(done)}/{len(cell)} | {collisions} | "
+                      f"{failed} | {ratio} | {rmse} | {smooth} |")
+    print()
+    print(f"Goals: every run completed, 0 collisions, speed ratio >= {RATIO_GOAL['motorway']} on motorway nets and "
+          f">= {RATIO_GOAL['city']} on city nets, p99 |dkappa/ds| <= {DKAPPA_GOAL} 1/m^2 on every motorway route.")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
