@@ -31,29 +31,33 @@ def main(out):
     cells = {}
     for r in runs:
         cells.setdefault((net_of(r["scenario"]), r["controller"], r["speed"]), []).append(r)
-    print("| net | kind | controller | speed (m/s) | completed | collisions | not completed, by cause | "
-          "speed ratio, mean (min) | lateral RMSE (m), mean | routes with p99 dkappa/ds <= 0.01 |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    controllers = ("mpc", "ddpg")
+    print("| net | kind | speed (m/s) | completed, mpc / ddpg | collisions | not completed, by cause | "
+          "speed ratio, mean (min), mpc / ddpg | lateral RMSE (m), mpc / ddpg | routes with p99 dkappa/ds <= 0.01 |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for net in KIND:
-        for controller in ("mpc", "ddpg"):
-            for speed in sorted({k[2] for k in cells if k[0] == net}):
-                cell = cells.get((net, controller, speed))
-                if not cell:
-                    continue
-                done = [r for r in cell if r["failure"] is None]
-                causes = {}
+        for speed in sorted({k[2] for k in cells if k[0] == net}):
+            done, causes, ratio, rmse = {}, {}, [], []
+            collisions = 0
+            for controller in controllers:
+                cell = cells.get((net, controller, speed), [])
+                done[controller] = [r for r in cell if r["failure"] is None]
                 for r in cell:
+                    collisions += r["collisions"]
                     if r["failure"] is not None:
-                        causes[r["failure"]] = causes.get(r["failure"], 0) + 1
-                failed = ", ".join(f"{n} {c}" for c, n in sorted(causes.items())) or "-"
-                ratios = [r["speed_ratio"] for r in done]
-                ratio = f"{statistics.mean(ratios):.2f} ({min(ratios):.2f})" if ratios else "-"
-                rmse = f"{statistics.mean(r['lateral_rmse_m'] for r in done):.3f}" if done else "-"
-                routes = p99.get(net, [])
-                smooth = f"{sum(x <= DKAPPA_GOAL for x in routes)}/{len(routes)}" if routes else "-"
-                collisions = sum(r["collisions"] for r in cell)
-                print(f"| {net} | {KIND[net]} | {controller} | {speed:g} | {len(done)}/{len(cell)} | {collisions} | "
-                      f"{failed} | {ratio} | {rmse} | {smooth} |")
+                        key = f"{r['failure']} ({controller})"
+                        causes[key] = causes.get(key, 0) + 1
+                ratios = [r["speed_ratio"] for r in done[controller]]
+                ratio.append(f"{statistics.mean(ratios):.2f} ({min(ratios):.2f})" if ratios else "-")
+                rmse.append(f"{statistics.mean(r['lateral_rmse_m'] for r in done[controller]):.3f}"
+                            if done[controller] else "-")
+            runs = {c: len(cells.get((net, c, speed), [])) for c in controllers}
+            completed = " / ".join(f"{len(done[c])}/{runs[c]}" for c in controllers)
+            failed = ", ".join(f"{n} {c}" for c, n in sorted(causes.items())) or "-"
+            routes = p99.get(net, [])
+            smooth = f"{sum(x <= DKAPPA_GOAL for x in routes)}/{len(routes)}" if routes else "-"
+            print(f"| {net} | {KIND[net]} | {speed:g} | {completed} | {collisions} | {failed} | {' / '.join(ratio)} | "
+                  f"{' / '.join(rmse)} | {smooth} |")
     print()
     print(f"Goals: every run completed, 0 collisions, speed ratio >= {RATIO_GOAL['motorway']} on motorway nets and "
           f">= {RATIO_GOAL['city']} on city nets, p99 |dkappa/ds| <= {DKAPPA_GOAL} 1/m^2 on every motorway route.")
