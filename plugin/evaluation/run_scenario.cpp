@@ -201,6 +201,15 @@ RunReport RunScenario(const RunRequest& o) {
   rep.metrics = MetricsToJson(rep.outcome.metrics);
   rep.metrics["sumo_warnings"] = WarningTotal(rep.warnings);
   rep.metrics["sumo_warning_kinds"] = rep.warnings;
+  // How the background traffic fared: SUMO's own teleports (jams, yields) and junction collisions.
+  long teleports = 0, junction_collisions = 0;
+  for (const auto& [kind, n] : rep.warnings) {
+    if (kind.rfind("Teleporting vehicle", 0) == 0) teleports += n;
+    if (kind == "junction collision with vehicle") junction_collisions += n;
+  }
+  rep.metrics["sumo_teleports"] = teleports;
+  rep.metrics["sumo_junction_collisions"] = junction_collisions;
+  rep.metrics["background_vehicles"] = episode.generated_vehicles();
   if (recorder) {
     recorder->Finish(InfoOf(r, episode, ""), rep.metrics, episode);
     CopySumoLog(o);

@@ -103,6 +103,8 @@ class Episode {
   /// Metrics so far (identity, outcome and timings included).
   Metrics CurrentMetrics() const;
   double target_speed() const { return speed_; }
+  /// Background vehicles in the route file `traffic:` wrote for this episode (0 without it).
+  long generated_vehicles() const { return traffic_.vehicles(); }
   VehicleModel::Kind plant() const { return options_.conditions.PlantOr(scenario_.ego.plant); }
   const ActuatorParams& plant_actuator() const { return actuator_; }
   const Scenario& scenario() const { return scenario_; }

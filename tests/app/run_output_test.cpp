@@ -66,6 +66,15 @@ TEST(RunOutput, WarningsAreCountedByKindAndKeptInFullInTheLog) {
     EXPECT_NE(r.out.find(std::to_string(count.get<long>()) + " " + kind), std::string::npos) << kind << "\n" << r.out;
   }
   EXPECT_EQ(by_kind, n);
+  // The traffic's own troubles, counted from the same log.
+  const auto lines_with = [&](const std::string& what) {
+    long k = 0;
+    for (size_t at = full.find(what); at != std::string::npos; at = full.find(what, at + 1)) ++k;
+    return k;
+  };
+  EXPECT_EQ(m["sumo_teleports"].get<long>(), lines_with("Teleporting vehicle"));
+  EXPECT_EQ(m["sumo_junction_collisions"].get<long>(), lines_with("junction collision with vehicle"));
+  EXPECT_GT(m["background_vehicles"].get<long>(), 0);  // acosta's traffic: {density: 2}
   // The summary names the SUMO that ran (the one this build links) before its warnings.
   EXPECT_NE(r.out.find("sumo       SUMO " FT_BUILT_SUMO_VERSION "; " + std::to_string(n) + " warning"), std::string::npos)
       << r.out;
