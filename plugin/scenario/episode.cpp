@@ -26,7 +26,8 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
       speed_(options.conditions.SpeedOr(scenario.ego.speed)),
       actuator_(options.conditions.ActuatorOr(scenario.ego.actuator)),
       net_(options.net ? options.net : std::make_shared<const NetFile>(NetFile::Load(scenario.net))),
-      sensor_(session, scenario.ego.vehicle, options.neighbour_range) {
+      sensor_(session, scenario.ego.vehicle, options.neighbour_range),
+      teleport_s_(scenario.TimeToTeleport()) {
   if (!options.shared && scenario.egos.size() > 1) {
     throw InputError(scenario.file.string() + ": egos: " + std::to_string(scenario.egos.size()) +
                      " egos run with `run` and `bench cosim --egos` only so far; this command drives one ego");
@@ -364,7 +365,7 @@ void Episode::DecideEnd(bool first, const TrackingState& s, bool collision, bool
   } else if (session_.Time() - t0_ >= scenario_.EffectiveDuration() - 1e-9) {
     out->truncated = true;
     out->reason = "time limit";
-  } else if (const double teleport = scenario_.TimeToTeleport(); teleport > 0 && standing_s_ >= teleport - kStuckMargin) {
+  } else if (teleport_s_ > 0 && standing_s_ >= teleport_s_ - kStuckMargin) {
     // Waiting in a jam, not a state the learners should take for terminal; SUMO would take the ego away next.
     out->truncated = true;
     out->reason = "stuck";

@@ -192,6 +192,7 @@ class Episode {
   // s standing (below SUMO's halting speed), in all and since the ego last moved: SUMO teleports a vehicle
   // that stands for its time-to-teleport, so the episode ends as stuck before that.
   double wait_s_ = 0.0, standing_s_ = 0.0;
+  double teleport_s_;  // the scenario's TimeToTeleport(), read from its sumo_args once
   long steps_ = 0, collisions_ = 0;
   double min_ttc_ = 1e300;
   bool completed_ = false, done_ = false, pending_ = false;

@@ -98,7 +98,7 @@ const std::vector<std::string>& TrafficSensor::FoesOf(const std::string& lane) {
 double TrafficSensor::ClearTime(const NearbyVehicle& o) {
   if (o.speed < kMovingSpeed) return INFINITY;
   auto it = lane_lengths_.find(o.lane);
-  if (it == lane_lengths_.end()) it = lane_lengths_.emplace(o.lane, session_.LaneLength(o.lane)).first;
+  if (it == lane_lengths_.end()) it = lane_lengths_.emplace(o.lane, session_.GetLaneGeometry(o.lane).length).first;
   return std::max(0.0, it->second - o.lane_pos + o.length) / o.speed;
 }
 

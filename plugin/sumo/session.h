@@ -147,8 +147,6 @@ class Session {
   virtual std::vector<LaneLink> NextLinks(const std::string& vehicle) = 0;
   /// The junction lanes that cross or merge with junction lane `lane`.
   virtual std::vector<std::string> InternalFoes(const std::string& lane) = 0;
-  /// m, SUMO's length of `lane`.
-  virtual double LaneLength(const std::string& lane) = 0;
   /// Replaces the vehicle's route; the first edge must be the one it is on.
   virtual void SetRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
   /// Socket round trips since the session started (0 for libsumo).

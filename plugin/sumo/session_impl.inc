@@ -280,9 +280,6 @@ class SessionImpl final : public Session {
   std::vector<std::string> InternalFoes(const std::string& lane) override {
     return Guard("Lane::getInternalFoes", "lane " + lane, [&] { return api::Lane::getInternalFoes(lane); });
   }
-  double LaneLength(const std::string& lane) override {
-    return Guard("Lane::getLength", "lane " + lane, [&] { return api::Lane::getLength(lane); });
-  }
   void SetRoute(const std::string& id, const std::vector<std::string>& edges) override {
     Guard("Vehicle::setRoute", "vehicle " + id + " from edge " + (edges.empty() ? std::string() : edges.front()),
           [&] { api::Vehicle::setRoute(id, edges); });
