@@ -135,6 +135,7 @@ class CoreEnv {
     }
     running_ = false;
     py::dict d = MetricsDict(r.metrics);
+    d["background_vehicles"] = episode_->generated_vehicles();
     d["reason"] = r.reason;
     d["loop_step_us"] = n > 1 ? std::chrono::duration<double, std::micro>(last - first).count() / static_cast<double>(n - 1) : 0.0;
     return d;
@@ -146,7 +147,9 @@ class CoreEnv {
   py::dict EpisodeMetrics() const {
     Metrics m = Current().CurrentMetrics();
     m.controller = "python";
-    return MetricsDict(m);
+    py::dict d = MetricsDict(m);
+    d["background_vehicles"] = Current().generated_vehicles();
+    return d;
   }
   py::array_t<float> Bound(bool high) const { return Float32(high ? high_ : low_); }
   std::uint64_t seed() const { return seed_; }

@@ -10,7 +10,7 @@ from conftest import DEFAULT, run_cli
 # Wall-clock fields differ run to run; the controller's name is the caller's.
 UNTIMED = {"wall_time_s", "sumo_step_us", "control_step_us", "controller"}
 # `run` counts SUMO's warnings after closing it (its log is complete only then); an Env keeps SUMO open.
-RUN_ONLY = {"sumo_warnings", "sumo_warning_kinds"}
+RUN_ONLY = {"sumo_warnings", "sumo_warning_kinds", "sumo_teleports", "sumo_junction_collisions"}
 
 
 def python_loop(env, ctrl, seed):
