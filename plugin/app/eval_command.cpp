@@ -28,6 +28,8 @@ void AddEvalCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--gains", ev->gains, "Gains file from `tune` for the classic controllers")->check(CLI::ExistingFile);
   cmd->add_option("--json", ev->json, "Write every run's metrics to this JSON file");
   cmd->add_option("--csv", ev->csv, "Write the table (one row per scenario, condition and controller) to this CSV file");
+  cmd->add_option("--jobs", ev->jobs, "Runs at once, each in its own process (default: the cores); the results are the same")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--plots", ev->plots, "Write PNG figures to this folder (gnuplot)");
   cmd->callback([ev, &action] { action = [ev] { return RunEval(*ev); }; });
 }

@@ -23,6 +23,8 @@ void AddTuneCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--speed", o->speeds, "Ego target speeds, m/s (default 10,20)")->delimiter(',')
       ->check(CLI::Range(0.5, 70.0));
   cmd->add_option("--out", o->out, "Gains file to write (JSON)")->required();
+  cmd->add_option("--jobs", o->jobs, "Runs at once, each in its own process (default: the cores); the gains are the same")
+      ->check(CLI::Range(1, 256));
   cmd->callback([o, &action] {
     // Recorded in the file, so a gains file says how it was made.
     const auto join = [](const auto& items, const char* sep) {

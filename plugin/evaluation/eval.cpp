@@ -14,6 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "common/format.h"
+#include "common/progress.h"
 #include "plugin/evaluation/plots.h"
 #include "plugin/evaluation/tune.h"
 #include "plugin/isolation/isolated.h"
@@ -135,11 +136,12 @@ std::string DriveInChild(Episode& episode, Controller& controller, int seed, boo
 
 // Which run this is, for what it records.
 struct RunId {
-  const Scenario& scenario;
-  const std::string& controller;
+  const Scenario* scenario;
+  std::string controller;
   int seed;
-  const Episode& episode;
+  std::string plant;
   bool keep, want_reference;
+  size_t row;  ///< in EvalResults::rows
 };
 
 // The run's metrics JSON and outcome from its child; a child that crashed is a failed run (most likely
@@ -147,7 +149,7 @@ struct RunId {
 nlohmann::json RunRecord(const IsolatedOutcome& iso, const RunId& id, EvalResults* out, RunOutcome* outcome) {
   RunOutcome& r = *outcome;
   nlohmann::json j;
-  const std::string key = id.scenario.file.stem().string();
+  const std::string key = id.scenario->file.stem().string();
   if (iso.ok) {
     const nlohmann::json child = nlohmann::json::parse(iso.payload);
     r.reason = child["reason"].get<std::string>();
@@ -158,20 +160,22 @@ nlohmann::json RunRecord(const IsolatedOutcome& iso, const RunId& id, EvalResult
     if (id.keep) {
       out->paths[key].push_back(PlotSeries{id.controller, child["path"].get<std::vector<std::pair<double, double>>>()});
       out->errors[key].push_back(PlotSeries{id.controller, child["error"].get<std::vector<std::pair<double, double>>>()});
-      if (id.want_reference) out->references[key] = child["reference"].get<std::vector<std::pair<double, double>>>();
+      if (id.want_reference && out->references[key].empty()) {
+        out->references[key] = child["reference"].get<std::vector<std::pair<double, double>>>();
+      }
     }
   } else if (iso.crashed()) {
     r.reason = kSumoAbort;
-    r.metrics.scenario = id.scenario.file.string();
+    r.metrics.scenario = id.scenario->file.string();
     r.metrics.controller = id.controller;
     r.metrics.seed = static_cast<unsigned long long>(id.seed);
-    r.metrics.plant = PlantName(id.episode.plant());
+    r.metrics.plant = id.plant;
     j = MetricsToJson(r.metrics);
     std::fprintf(stderr, "eval: the run of %s on %s, seed %d, ended in a crash (%s), most likely SUMO's; counted as "
-                 "a failure (%s)\n", id.controller.c_str(), id.scenario.file.c_str(), id.seed, iso.Describe().c_str(),
+                 "a failure (%s)\n", id.controller.c_str(), id.scenario->file.c_str(), id.seed, iso.Describe().c_str(),
                  kSumoAbort);
   } else {
-    throw RuntimeFailure("eval: the run of " + id.controller + " on " + id.scenario.file.string() + ", seed " +
+    throw RuntimeFailure("eval: the run of " + id.controller + " on " + id.scenario->file.string() + ", seed " +
                          std::to_string(id.seed) + " stopped: " + iso.Describe());
   }
   return j;
@@ -198,20 +202,23 @@ void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& c
   out->runs.push_back(std::move(j));
 }
 
-// Every controller, every seed, on one scenario under one condition.
-void EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o, const GainTable& gains,
-                   EvalResults* out) {
+// Every controller, every seed, on one scenario under one condition: each run submitted to `pool` (forked
+// from this episode as it is now) and listed in `ids`. Returns the episode, which must outlive its runs:
+// the files it made (a net's copy) are removed with it.
+std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o,
+                                       const GainTable& gains, EvalResults* out, IsolatedPool& pool,
+                                       std::vector<RunId>* ids) {
   EpisodeOptions eo;
   eo.conditions = c.ego;
   if (o.plant != "scenario") eo.conditions.plant = ParsePlant(o.plant);
-  Episode episode(session, s, eo);
+  auto owner = std::make_unique<Episode>(session, s, eo);
+  Episode& episode = *owner;
   episode.Prepare();  // once here, not in every run's child
   char label[256];
   std::snprintf(label, sizeof label, "%s | %s | %.1f | %.2f/%.2f", s.file.stem().c_str(), PlantName(episode.plant()),
                 c.speed(), c.lag(), c.delay());
   out->rows.push_back(Row{label, s.file.stem().string(), PlantName(episode.plant()), c, {}});
-  Row& row = out->rows.back();
-  const std::string key = s.file.stem().string();
+  const size_t row = out->rows.size() - 1;
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
     std::unique_ptr<Controller> controller =
@@ -220,17 +227,22 @@ void EvalCondition(Session& session, const Scenario& s, const Condition& c, cons
       const std::string log = TrainingLogOf(policy);
       if (!log.empty()) out->logs[name] = log;
     }
-    Cell& cell = row.cells[name];
+    out->rows[row].cells[name];  // the cell exists even before its runs are counted
     for (int seed = 1; seed <= o.seeds; ++seed) {
       const bool keep = !o.plots.empty() && seed == 1 && c.first;
-      const bool want_reference = keep && out->references[key].empty();
-      const IsolatedOutcome iso =
-          RunIsolated([&] { return DriveInChild(episode, *controller, seed, keep, want_reference); });
-      RunOutcome r;
-      const nlohmann::json j = RunRecord(iso, RunId{s, name, seed, episode, keep, want_reference}, out, &r);
-      CountRun(r, c, j, cell, out);
+      const bool want_reference = keep;  // the first that reports one draws it
+      pool.Submit([&] { return DriveInChild(episode, *controller, seed, keep, want_reference); });
+      ids->push_back(RunId{&s, name, seed, PlantName(episode.plant()), keep, want_reference, row});
     }
   }
+  return owner;
+}
+
+// Whether a child's report is of a run that did not complete (for the progress line).
+bool FailedRun(const IsolatedOutcome& iso) {
+  if (!iso.ok) return true;
+  const nlohmann::json child = nlohmann::json::parse(iso.payload, nullptr, false);
+  return child.is_discarded() || !child["metrics"].value("completed", false);
 }
 
 // The causes in the table's order, then any other.
@@ -375,6 +387,7 @@ int RunEval(const EvalOptions& o) {
     if (ec) throw RuntimeFailure(o.plots + ": cannot create the plot folder: " + ec.message());
   }
   if (o.seeds < 1) throw InputError("--seeds: expected at least 1, got " + std::to_string(o.seeds));
+  if (o.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(o.jobs));
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(Scenario::Load(f));
   for (const std::string& c : o.controllers) {
@@ -383,6 +396,18 @@ int RunEval(const EvalOptions& o) {
   const GainTable gains = o.gains.empty() ? GainTable{} : LoadGainFile(o.gains);
   auto session = CreateSession(Backend::kLibsumo);
   EvalResults results;
+  const long total = static_cast<long>(scenarios.size() * std::max<size_t>(1, o.speeds.size()) *
+                                       std::max<size_t>(1, o.lags.size()) * std::max<size_t>(1, o.delays.size()) *
+                                       o.controllers.size()) * o.seeds;
+  ProgressLine progress("eval", "runs", total);
+  long done = 0, failed = 0;
+  IsolatedPool pool(o.jobs, [&](size_t, const IsolatedOutcome& iso) {
+    ++done;
+    if (FailedRun(iso)) ++failed;
+    progress.Update(done, failed);
+  });
+  std::vector<RunId> ids;
+  std::vector<std::unique_ptr<Episode>> episodes;  // until their runs have ended
   for (const Scenario& s : scenarios) {
     const std::vector<double> speeds = o.speeds.empty() ? std::vector<double>{s.ego.speed} : o.speeds;
     const std::vector<double> lags = o.lags.empty() ? std::vector<double>{s.ego.actuator.lag} : o.lags;
@@ -391,10 +416,20 @@ int RunEval(const EvalOptions& o) {
       for (double lag : lags) {
         for (double delay : delays) {
           const bool first = v == speeds.front() && lag == lags.front() && delay == delays.front();
-          EvalCondition(*session, s, Condition{EgoConditions{v, lag, delay, std::nullopt}, first}, o, gains, &results);
+          episodes.push_back(EvalCondition(*session, s, Condition{EgoConditions{v, lag, delay, std::nullopt}, first}, o,
+                                           gains, &results, pool, &ids));
         }
       }
     }
+  }
+  const std::vector<IsolatedOutcome> outcomes = pool.Wait();
+  progress.Finish();
+  // Counted in the order submitted: the tables and the JSON do not depend on which child ended first.
+  for (size_t i = 0; i < ids.size(); ++i) {
+    RunOutcome r;
+    const nlohmann::json j = RunRecord(outcomes[i], ids[i], &results, &r);
+    Row& row = results.rows[ids[i].row];
+    CountRun(r, row.c, j, row.cells[ids[i].controller], &results);
   }
   session->Close();
   PrintTable(o, results);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "plugin/isolation/isolated.h"
+
 namespace ft {
 
 struct EvalOptions {
@@ -16,6 +18,7 @@ struct EvalOptions {
   std::string plant = "dynamic";  ///< "kinematic", "dynamic" or "scenario" (each scenario's ego.plant)
   std::string gains;  ///< a gains file from `tune` for the classic controllers ("" = their defaults)
   std::string json, csv, plots;
+  int jobs = MachineCores();  ///< runs at once, each in its own child process (the results do not depend on it)
 };
 
 int RunEval(const EvalOptions& options);

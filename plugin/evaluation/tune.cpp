@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/progress.h"
 #include "plugin/evaluation/gain_search.h"
 #include "plugin/isolation/isolated.h"
 #include "plugin/scenario/controller_choice.h"
@@ -38,43 +39,64 @@ struct Split {
   }
 };
 
+// How a search goes: runs at once, and its progress line (on a terminal).
+struct SearchRun {
+  int jobs = 1;
+  ProgressLine* progress = nullptr;
+  long trials = 0, failed_runs = 0;
+};
+
 // The mean over scenarios, speeds and actuators of the rear-axle lateral RMSE (the benchmark's measure)
 // plus 0.01 m per rad/s of steering-rate RMS; a run that does not complete counts 1 m more than its
 // RMSE so far, so the search keeps away from failing and can still climb out of it.
 double Objective(Split& split, const std::string& name, const std::map<std::string, double>& gains,
-                 const std::vector<double>& speeds) {
-  double sum = 0.0;
-  int n = 0;
+                 const std::vector<double>& speeds, SearchRun& run) {
+  struct Id {
+    size_t scenario;
+    double speed;
+  };
+  std::vector<Id> ids;
+  // Each run in a child process: a SUMO crash costs this run (counted as failing at 1 m), not the search.
+  IsolatedPool pool(run.jobs);
   for (size_t i = 0; i < split.episodes.size(); ++i) {
     const EgoSpec& ego = split.scenarios[i].ego;
     // The nominal actuator, and the slow end of the range the learners are trained over.
     for (const ActuatorParams& actuator : {ego.actuator, kSlowestTrainedActuator}) {
       for (double speed : speeds) {
-        split.episodes[i]->SetConditions(speed, actuator);
+        split.episodes[i]->SetConditions(speed, actuator);  // the child forked next sees these
         auto controller = MakeClassicController(name, ControllerConfig{ego.vehicle, ego.actuator}, gains);
-        // In a child process: a SUMO crash costs this run (counted as failing at 1 m), not the search.
-        const IsolatedOutcome run = RunIsolated([&] {
+        pool.Submit([&] {
           const RunOutcome r = RunEpisode(*split.episodes[i], *controller, split.scenarios[i].seed);
           const double v = r.metrics.lateral_rmse_m + (r.metrics.completed ? 0.01 * r.metrics.steer_rate_rms : 1.0);
-          return std::string(reinterpret_cast<const char*>(&v), sizeof v);  // bit for bit
+          return std::string(reinterpret_cast<const char*>(&v), sizeof v) + (r.metrics.completed ? "c" : "f");  // bit for bit
         });
-        double v = 2.0;
-        if (run.ok && run.payload.size() == sizeof v) {
-          std::memcpy(&v, run.payload.data(), sizeof v);
-        } else if (run.crashed()) {
-          std::fprintf(stderr, "tune: %s on %s at %.1f m/s ended in a crash (%s), most likely SUMO's; counted as a "
-                       "failed run: 2 m (1 m more than an RMSE taken as 1 m)\n",
-                       name.c_str(), split.scenarios[i].file.c_str(), speed, run.Describe().c_str());
-        } else {
-          throw RuntimeFailure("tune: the run of " + name + " on " + split.scenarios[i].file.string() + " stopped: " +
-                               run.Describe());
-        }
-        sum += v;
-        ++n;
+        ids.push_back({i, speed});
       }
     }
   }
-  return sum / n;
+  const std::vector<IsolatedOutcome> outcomes = pool.Wait();
+  double sum = 0.0;
+  for (size_t k = 0; k < outcomes.size(); ++k) {  // in order: the sum does not depend on which child ended first
+    const IsolatedOutcome& o = outcomes[k];
+    double v = 2.0;
+    if (o.ok && o.payload.size() == sizeof v + 1) {
+      std::memcpy(&v, o.payload.data(), sizeof v);
+      if (o.payload.back() != 'c') ++run.failed_runs;
+    } else if (o.crashed()) {
+      ++run.failed_runs;
+      if (run.progress) run.progress->Finish();
+      std::fprintf(stderr, "tune: %s on %s at %.1f m/s ended in a crash (%s), most likely SUMO's; counted as a "
+                   "failed run: 2 m (1 m more than an RMSE taken as 1 m)\n",
+                   name.c_str(), split.scenarios[ids[k].scenario].file.c_str(), ids[k].speed, o.Describe().c_str());
+    } else {
+      throw RuntimeFailure("tune: the run of " + name + " on " + split.scenarios[ids[k].scenario].file.string() +
+                           " stopped: " + o.Describe());
+    }
+    sum += v;
+  }
+  ++run.trials;
+  if (run.progress) run.progress->Update(run.trials, run.failed_runs);
+  return sum / static_cast<double>(outcomes.size());
 }
 
 Gains DefaultGains(const std::string& name) {
@@ -84,33 +106,46 @@ Gains DefaultGains(const std::string& name) {
   return out;
 }
 
-nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation, const std::vector<double>& speeds) {
+nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation, const std::vector<double>& speeds,
+                       int jobs) {
   Gains gains = DefaultGains(name);
   const Gains defaults = gains;
   std::vector<std::pair<Gains, double>> candidates;
   int trials = 0;
+  const std::vector<double> factors{2.0, 1.4, 1.15};
+  constexpr int kRounds = 2;
+  // The search may stop early: its trials are at most the first point and two per gain, round and factor.
+  ProgressLine search_progress("tune " + name, "trials", static_cast<long>(1 + 2 * kRounds * factors.size() * gains.size()),
+                               true, "runs failed");
+  SearchRun search{jobs, &search_progress};
   const auto objective = [&](const Gains& g) {
-    const double obj = Objective(train, name, g, speeds);
+    const double obj = Objective(train, name, g, speeds, search);
     if (candidates.empty()) candidates.emplace_back(g, obj);  // the defaults: the first candidate
     return obj;
   };
-  CoordinateSearch(&gains, {2.0, 1.4, 1.15}, 2, objective,
+  CoordinateSearch(&gains, factors, kRounds, objective,
                    [&](const Gains& g, double obj, int trial) {
                      candidates.emplace_back(g, obj);
+                     search_progress.Finish();
                      std::fprintf(stderr, "tune       %s: trial %d, training objective %.4f m\n", name.c_str(), trial, obj);
                    },
                    &trials);
+  search_progress.Finish();
   // Chosen on validation: the search's path, each point judged on scenarios it never saw.
   size_t chosen = 0;
   double chosen_val = INFINITY, default_val = NAN;
+  ProgressLine choice_progress("tune " + name + " validation", "candidates", static_cast<long>(candidates.size()), false,
+                               "runs failed");
+  SearchRun choice{jobs, &choice_progress};
   for (size_t i = 0; i < candidates.size(); ++i) {
-    const double v = Objective(validation, name, candidates[i].first, speeds);
+    const double v = Objective(validation, name, candidates[i].first, speeds, choice);
     if (i == 0) default_val = v;
     if (v < chosen_val) {
       chosen_val = v;
       chosen = i;
     }
   }
+  choice_progress.Finish();
   std::printf("tune       %s: %d trials, %zu candidates; validation objective %.4f m (defaults %.4f m); training %.4f m:",
               name.c_str(), trials, candidates.size(), chosen_val, default_val, candidates[chosen].second);
   nlohmann::json g, d;
@@ -143,6 +178,7 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
       throw InputError("--controllers: " + n + " has no tunable gains (tunable: " + list + ")");
     }
   }
+  if (o.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(o.jobs));
   const VehicleModel::Kind plant = *ParsePlant(o.plant);
   auto session = CreateSession(Backend::kLibsumo);
   Split train(*session, o.scenarios, plant), validation(*session, o.validation, plant);
@@ -153,7 +189,7 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
                      {"validation", o.validation},
                      {"controllers", nlohmann::json::object()}};
   for (const std::string& n : names) {
-    out["controllers"][n] = TuneOne(n, train, validation, o.speeds);
+    out["controllers"][n] = TuneOne(n, train, validation, o.speeds, o.jobs);
     WriteFileAtomic(o.out, out.dump(2) + "\n");  // what is tuned so far survives an interruption
   }
   session->Close();

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "plugin/isolation/isolated.h"
 #include "policy/control/tracking_state.h"
 
 namespace ft {
@@ -20,6 +21,7 @@ struct TuneOptions {
   std::string plant = "dynamic";
   std::vector<double> speeds{10.0, 20.0};
   std::string out;
+  int jobs = MachineCores();  ///< runs at once, each in its own child process (the gains do not depend on it)
 };
 /// Tunes and writes `o.out` (after each controller, so what is tuned survives an interruption);
 /// `command_line` is recorded in it. Returns the exit code.

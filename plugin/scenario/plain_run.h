@@ -38,6 +38,7 @@ class GeneratedTraffic {
  private:
   std::filesystem::path path_;
   long vehicles_ = 0;
+  int maker_ = 0;  ///< the pid that made path_
 };
 
 /// How long generated traffic must last: the scenario's duration, or (none given) three times the time

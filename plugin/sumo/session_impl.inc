@@ -43,11 +43,11 @@ class SessionImpl final : public Session {
 
   void Load(const std::vector<std::string>& given) override {
     std::vector<std::string> args = given;
+    log_.Restart();  // first: it may choose a new file
     if (options_.server.empty()) {
       args.insert(args.end(), {"--error-log", log_.path().string()});
       if (!options_.warnings_to_terminal) args.emplace_back("--no-warnings");
     }
-    log_.Restart();
     steps_since_poll_ = 0;
     nearby_range_.clear();
     load_args_ = args;

@@ -49,6 +49,7 @@ SumoLog::SumoLog(std::filesystem::path path) : path_(std::move(path)), owned_(pa
   if (owned_) {
     path_ = NewTempPath("sumo", ".log");
     RegisterTempFile(path_);
+    maker_ = static_cast<int>(::getpid());
   }
 }
 
@@ -57,6 +58,11 @@ SumoLog::~SumoLog() {
 }
 
 void SumoLog::Restart() {
+  if (owned_ && maker_ != static_cast<int>(::getpid())) {
+    path_ = NewTempPath("sumo", ".log");  // in this process's TMPDIR; the maker's file stays the maker's
+    RegisterTempFile(path_);
+    maker_ = static_cast<int>(::getpid());
+  }
   offset_ = 0;
   partial_.clear();
   warnings_ = 0;

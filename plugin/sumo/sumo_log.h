@@ -4,6 +4,8 @@
 // stderr only when asked (SessionOptions::warnings_to_terminal); the file is what the session counts
 // and quotes.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -26,7 +28,8 @@ class SumoLog {
   SumoLog& operator=(const SumoLog&) = delete;
 
   const std::filesystem::path& path() const { return path_; }
-  /// SUMO truncates the file at each load: counting starts again.
+  /// SUMO truncates the file at each load: counting starts again. A file of our own made by another
+  /// process (this one is a fork of it, driving its own SUMO beside others) is replaced by a new one.
   void Restart();
   /// Reads what SUMO appended; returns the warnings since the last Restart.
   long Poll();
@@ -40,6 +43,7 @@ class SumoLog {
  private:
   std::filesystem::path path_;
   bool owned_ = false;
+  int maker_ = 0;  ///< the pid that made our own file
   std::uintmax_t offset_ = 0;
   std::string partial_;
   long warnings_ = 0;

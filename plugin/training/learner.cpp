@@ -14,6 +14,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/format.h"
 #include "plugin/scenario/sumo_env.h"
 #include "plugin/training/agents.h"
 #include "plugin/training/rollouts.h"
@@ -25,14 +26,6 @@ namespace {
 
 // The validation RMSE a run that failed counts (m): more than any completed run of a usable policy.
 constexpr double kFailedRunRmse = 1.0;
-
-std::string Duration(double s) {
-  char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-  else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, (static_cast<int>(s) / 60) % 60);
-  return buf;
-}
 
 // Rank 0 (or the only process): the agent, its environment and its output folder (checkpoint, best policy,
 // state, log), one round of collection and learning at a time.

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/progress.h"
 #include "tests/common/test_util.h"
 
 namespace ft::test {
@@ -217,3 +218,36 @@ TEST(CliReference, MeasuresEachRouteAndWritesJson) {
 
 }  // namespace
 }  // namespace ft::test
+
+namespace ft {
+namespace {
+
+TEST(ProgressLine, SaysDoneOfTotalFailuresElapsedAndETA) {
+  const ProgressLine eval("eval", "runs", 360, false, "failed", false);
+  EXPECT_EQ(eval.Text(0, 0, 0.4), "eval: 0/360 runs, 0 failed, 0s");
+  EXPECT_EQ(eval.Text(36, 2, 65), "eval: 36/360 runs, 2 failed, 1m05s, ETA 9m45s");
+  EXPECT_EQ(eval.Text(360, 2, 650), "eval: 360/360 runs, 2 failed, 10m50s");
+  const ProgressLine tune("tune mpc", "trials", 49, true, "runs failed", false);
+  EXPECT_EQ(tune.Text(7, 0, 70), "tune mpc: 7/49 trials at most, 0 runs failed, 1m10s, ETA at most 7m00s");
+}
+
+TEST(ProgressLine, WritesNothingWhenStderrIsNotATerminal) {
+  testing::internal::CaptureStderr();
+  {
+    ProgressLine line("eval", "runs", 3, false, "failed", false);
+    line.Update(1, 0);
+    line.Finish();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  testing::internal::CaptureStderr();
+  {
+    ProgressLine line("eval", "runs", 3, false, "failed", true);
+    line.Update(1, 0);
+  }
+  const std::string shown = testing::internal::GetCapturedStderr();
+  EXPECT_NE(shown.find("\reval: 1/3 runs, 0 failed, "), std::string::npos) << shown;
+  EXPECT_EQ(shown.substr(shown.size() - 4), "\r\033[K");  // cleared at the end
+}
+
+}  // namespace
+}  // namespace ft

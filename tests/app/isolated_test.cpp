@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -76,6 +78,75 @@ TEST(Isolated, TheChildsErrorsAreThrownAgainWithTheirTypeAndMessage) {
   } catch (const RuntimeFailure& e) {
     EXPECT_STREQ(e.what(), "sumo: gone");
   }
+}
+
+// Pieces run at once, and what is made of them follows submission order, not the order they end in.
+TEST(IsolatedPool, RunsPiecesAtOnceAndKeepsTheirOutcomesInSubmissionOrder) {
+  const auto flag = std::filesystem::temp_directory_path() / ("frenettrack-pool-" + std::to_string(::getpid()) + ".flag");
+  std::filesystem::remove(flag);
+  std::vector<size_t> ended;
+  IsolatedPool pool(2, [&](size_t i, const IsolatedOutcome&) { ended.push_back(i); });
+  // The first waits (up to 20 s) for the second to have run: only two at once can end both.
+  pool.Submit([&] {
+    for (int i = 0; i < 2000 && !std::filesystem::exists(flag); ++i) ::usleep(10000);
+    return std::string(std::filesystem::exists(flag) ? "first, after the second" : "first, alone");
+  });
+  pool.Submit([&] {
+    std::ofstream(flag) << "here";
+    return std::string("second");
+  });
+  const std::vector<IsolatedOutcome> out = pool.Wait();
+  std::filesystem::remove(flag);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].payload, "first, after the second");
+  EXPECT_EQ(out[1].payload, "second");
+  EXPECT_EQ(ended, (std::vector<size_t>{1, 0}));
+}
+
+TEST(IsolatedPool, EachPieceSeesThisProcessAsItWasWhenSubmitted) {
+  IsolatedPool pool(2);
+  int value = 0;
+  for (int k = 0; k < 5; ++k) {
+    value = k * k;
+    pool.Submit([&] { return std::to_string(value); });
+  }
+  const std::vector<IsolatedOutcome> out = pool.Wait();
+  ASSERT_EQ(out.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(out[k].payload, std::to_string(k * k));
+}
+
+// A crash costs its piece only; an error is thrown once the others have ended, the first by index.
+TEST(IsolatedPool, ACrashCostsItsPieceAndAnErrorIsThrownWithItsTypeAndMessage) {
+  {
+    IsolatedPool pool(2);
+    pool.Submit([] { return std::string("a"); });
+    pool.Submit([]() -> std::string { std::abort(); });
+    pool.Submit([] { return std::string("c"); });
+    const std::vector<IsolatedOutcome> out = pool.Wait();
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out[0].payload, "a");
+    EXPECT_TRUE(out[1].crashed());
+    EXPECT_FALSE(out[1].ok);
+    EXPECT_EQ(out[2].payload, "c");
+  }
+  const auto done = std::filesystem::temp_directory_path() / ("frenettrack-pool-" + std::to_string(::getpid()) + ".done");
+  std::filesystem::remove(done);
+  IsolatedPool pool(3);
+  pool.Submit([&] {
+    ::usleep(200000);
+    std::ofstream(done) << "ended";
+    return std::string("slow");
+  });
+  pool.Submit([]() -> std::string { throw InputError("b.yaml: seed: expected an integer"); });
+  pool.Submit([]() -> std::string { throw RuntimeFailure("sumo: gone"); });
+  try {
+    pool.Wait();
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "b.yaml: seed: expected an integer");
+  }
+  EXPECT_TRUE(std::filesystem::exists(done)) << "thrown before the slow piece ended";
+  std::filesystem::remove(done);
 }
 
 }  // namespace

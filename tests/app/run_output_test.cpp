@@ -1,5 +1,8 @@
 // What a normal `run` prints: SUMO's warnings counted by kind in the summary, their full text only in
 // --sumo-log (and the recording), streamed with --verbose.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +38,36 @@ TEST(WarningKind, NamesWhatHappenedWithoutIdsNumbersOrPlace) {
   for (const auto& [line, kind] : cases) EXPECT_EQ(WarningKind(line), kind) << line;
   EXPECT_EQ(WarningKind("Vehicle 'a' performs emergency braking on lane 'x' with decel=1"),
             WarningKind("Vehicle 'b' performs emergency braking on lane 'y' with decel=2"));
+}
+
+// A fork driving its own SUMO beside its maker (eval --jobs) must not write its maker's log.
+TEST(SumoLog, AForkWritesALogOfItsOwnAndTheMakerKeepsItsFile) {
+  SumoLog made_here(std::filesystem::path{});
+  const std::filesystem::path mine = made_here.path();
+  made_here.Restart();
+  EXPECT_EQ(made_here.path(), mine);
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    made_here.Restart();
+    const std::string p = made_here.path().string();
+    const bool written = ::write(fds[1], p.data(), p.size()) == static_cast<ssize_t>(p.size());
+    ::_exit(written ? 0 : 1);
+  }
+  ::close(fds[1]);
+  char buf[1024];
+  const ssize_t n = ::read(fds[0], buf, sizeof buf);
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_GT(n, 0);
+  const std::string childs(buf, static_cast<size_t>(n));
+  EXPECT_NE(childs, mine.string());
+  EXPECT_NE(childs.find(std::to_string(pid)), std::string::npos) << childs;  // named by the fork's pid
+  std::filesystem::remove(childs);
+  made_here.Restart();
+  EXPECT_EQ(made_here.path(), mine);
 }
 
 int WarningLines(const std::string& text) {

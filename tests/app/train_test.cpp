@@ -737,8 +737,16 @@ TEST(Tune, GainsChosenOnValidationAndUsedByEval) {
   const std::string train = (SourceDir() / "scenarios/default.yaml").string();
   const std::string val = (SourceDir() / "scenarios/geo_road.yaml").string();
   const CommandResult r = RunFrenettrack("tune --scenarios " + train + " --validation " + val +
-                                         " --controllers pure_pursuit --speed 10 --out " + gains.string());
+                                         " --controllers pure_pursuit --speed 10 --jobs 3 --out " + gains.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One run at a time chooses the same gains and objectives, to the bit.
+  const auto one_job = dir.path() / "one_job.json";
+  ASSERT_EQ(RunFrenettrack("tune --scenarios " + train + " --validation " + val +
+                           " --controllers pure_pursuit --speed 10 --jobs 1 --out " + one_job.string()).exit_code, 0);
+  nlohmann::json parallel = nlohmann::json::parse(ReadFile(gains)), serial = nlohmann::json::parse(ReadFile(one_job));
+  parallel.erase("command");  // it names the --out file
+  serial.erase("command");
+  EXPECT_EQ(parallel, serial);
   std::ifstream in(gains);
   const nlohmann::json j = nlohmann::json::parse(in);
   const auto& pp = j["controllers"]["pure_pursuit"];

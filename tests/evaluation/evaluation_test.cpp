@@ -49,6 +49,35 @@ TEST(Evaluation, RunEvalWritesOneRowPerControllerAndConditionAndTheSameRunsTwice
   EXPECT_EQ(a, b);
 }
 
+// Runs at once (each child its own SUMO, log and traffic file) give the runs of one at a time, bit for
+// bit: generated traffic (acosta) and a route file (default), a classic and a learned controller.
+TEST(Evaluation, RunsInParallelGiveTheRunsOfOneJob) {
+  test::TempDir dir;
+  nlohmann::json runs[2];
+  std::string csv[2];
+  for (const int jobs : {1, 3}) {
+    EvalOptions o;
+    o.scenarios = {(test::SourceDir() / "scenarios/corpus/acosta.yaml").string(),
+                   (test::SourceDir() / "scenarios/default.yaml").string()};
+    o.controllers = {"mpc", "ddpg"};
+    o.seeds = 2;
+    o.jobs = jobs;
+    const int k = jobs == 1 ? 0 : 1;
+    o.csv = (dir.path() / ("eval" + std::to_string(k) + ".csv")).string();
+    o.json = (dir.path() / ("eval" + std::to_string(k) + ".json")).string();
+    ASSERT_EQ(RunEval(o), 0);
+    csv[k] = test::ReadFile(o.csv);
+    runs[k] = nlohmann::json::parse(test::ReadFile(o.json));
+    for (auto& r : runs[k]) {
+      for (const char* timing : {"control_step_us", "sumo_step_us", "wall_time_s"}) r.erase(timing);
+    }
+  }
+  ASSERT_EQ(runs[0].size(), 8u);  // 2 scenarios x 2 controllers x 2 seeds
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_EQ(csv[0], csv[1]);
+  EXPECT_GT(runs[0][0].at("steps").get<long>(), 100) << runs[0][0].dump();
+}
+
 TEST(Evaluation, RunScenarioDrivesTheRequestAndReportsWhatItMeasured) {
   RunRequest q;
   q.scenario = (test::SourceDir() / "scenarios/default.yaml").string();
