@@ -7,7 +7,7 @@ ft_library(ft_control control)
 # The classic controllers.
 add_library(ft_controllers STATIC
   classic/classic_controller.cpp classic/local_reference.cpp classic/linear_model.cpp classic/qp_admm.cpp
-  classic/pure_pursuit.cpp classic/stanley.cpp classic/lqr.cpp classic/mpc.cpp)
+  classic/pure_pursuit.cpp classic/stanley.cpp classic/lqr.cpp classic/mpc.cpp classic/dynamic_model.cpp)
 ft_library(ft_controllers controllers)
 target_link_libraries(ft_controllers PUBLIC ft_control ft_common Eigen3::Eigen)
 

@@ -35,13 +35,13 @@ std::unique_ptr<ClassicController> MakeClassicController(const std::string& name
   if (!info.make_tunable) {
     throw InputError("controller '" + name + "' is not one of the built-in classic controllers (with tunable gains)");
   }
-  std::unique_ptr<ClassicController> c = info.make_tunable(ControllerContext{config.vehicle, config.actuator, ""});
+  std::unique_ptr<ClassicController> c = info.make_tunable(ControllerContext{config.vehicle, config.actuator, "", config.car});
   for (const auto& [key, value] : gains) c->SetGain(key, value);
   return c;
 }
 
 std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config) {
-  return ControllerRegistry::Global().Make(name, ControllerContext{config.vehicle, config.actuator, ""});
+  return ControllerRegistry::Global().Make(name, ControllerContext{config.vehicle, config.actuator, "", config.car});
 }
 
 }  // namespace ft

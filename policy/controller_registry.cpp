@@ -12,13 +12,13 @@
 namespace ft {
 namespace {
 
-template <typename T>
-ControllerInfo Classic(const std::string& name, const std::string& description) {
+template <typename T, typename... Args>
+ControllerInfo Classic(const std::string& name, const std::string& description, Args... args) {
   ControllerInfo info;
   info.name = name;
   info.description = description;
-  info.make_tunable = [](const ControllerContext& c) -> std::unique_ptr<ClassicController> {
-    return std::make_unique<T>(ControllerConfig{c.vehicle, c.actuator});
+  info.make_tunable = [args...](const ControllerContext& c) -> std::unique_ptr<ClassicController> {
+    return std::make_unique<T>(ControllerConfig{c.vehicle, c.actuator, c.car}, args...);
   };
   info.make = info.make_tunable;
   return info;
@@ -56,6 +56,11 @@ ControllerRegistry& ControllerRegistry::Global() {
     r->Add(Classic<Stanley>("stanley", "Stanley, front-axle law"));
     r->Add(Classic<Lqr>("lqr", "LQR on the error dynamics with the actuator, curvature feed-forward"));
     r->Add(Classic<Mpc>("mpc", "linear MPC over a preview horizon with the actuator model"));
+    // The dynamic-model laws start from the kinematic ones' default gains.
+    r->Add(Classic<Lqr>("lqr_dynamic", "LQR on the dynamic-bicycle error model (tyres, mass, inertia), understeer "
+                        "feed-forward", LqrGains(), ErrorModel::kDynamic));
+    r->Add(Classic<Mpc>("mpc_dynamic", "linear MPC on the dynamic-bicycle error model with the actuator",
+                        MpcGains(), ErrorModel::kDynamic));
     ControllerInfo ff;
     ff.name = "feedforward";
     ff.description = "the learned controllers' curvature feed-forward with a zero residual (no feedback)";

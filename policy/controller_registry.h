@@ -24,9 +24,13 @@ namespace ft {
 
 /// What a controller is built with.
 struct ControllerContext {
+  // Not an aggregate: the car defaults to the plant's.
+  ControllerContext(const VehicleParams& v = {}, const ActuatorParams& a = {}, std::string p = "", const TyreParams& c = {})
+      : vehicle(v), actuator(a), policy(std::move(p)), car(c) {}
   VehicleParams vehicle;
   ActuatorParams actuator;  ///< the actuator the controller may assume (its model of the plant)
   std::string policy;       ///< a policy file, for learned controllers (empty for classic ones)
+  TyreParams car;           ///< the car the dynamic-model controllers assume (default: the dynamic plant's)
 };
 
 struct ControllerInfo {

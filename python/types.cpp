@@ -23,6 +23,7 @@ void BindTypes(py::module_& m) {
       .def_readonly("v", &TrackingState::v)
       .def_readonly("a", &TrackingState::a)
       .def_readonly("yaw_rate", &TrackingState::yaw_rate)
+      .def_readonly("v_lat", &TrackingState::v_lat)
       .def_readonly("steer", &TrackingState::steer)
       .def_readonly("prev_steer_cmd", &TrackingState::prev_steer_cmd)
       .def_readonly("prev_accel_cmd", &TrackingState::prev_accel_cmd)

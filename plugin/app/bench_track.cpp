@@ -92,7 +92,10 @@ nlohmann::json Tune(const ReferenceLine& line, const std::vector<std::string>& c
         {"pure_pursuit", {{"k_lookahead", 0.8}, {"min_lookahead", 1.0}, {"lag_preview", 1.0}}},
         {"stanley", {{"k", 2.0}, {"k_soft", 1.0}, {"k_yaw", 0.05}, {"k_steer", 0.2}, {"lag_preview", 1.0}}},
         {"lqr", {{"q_l", 1.0}, {"q_heading", 1.0}, {"q_steer", 0.01}, {"r", 1.0}}},
-        {"mpc", {{"horizon", 1.5}, {"q_l", 10.0}, {"q_heading", 5.0}, {"q_steer", 0.01}, {"r_rate", 50.0}, {"r_ff", 0.1}}}};
+        {"mpc", {{"horizon", 1.5}, {"q_l", 10.0}, {"q_heading", 5.0}, {"q_steer", 0.01}, {"r_rate", 50.0}, {"r_ff", 0.1}}},
+        {"lqr_dynamic", {{"q_l", 1.0}, {"q_heading", 1.0}, {"q_steer", 0.01}, {"r", 1.0}}},
+        {"mpc_dynamic",
+         {{"horizon", 1.5}, {"q_l", 10.0}, {"q_heading", 5.0}, {"q_steer", 0.01}, {"r_rate", 50.0}, {"r_ff", 0.1}}}};
     const auto start_it = kStart.find(name);
     if (start_it == kStart.end()) throw InputError("bench track --tune: '" + name + "' is not a classic controller");
     std::map<std::string, double> gains = start_it->second;

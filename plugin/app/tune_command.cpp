@@ -17,7 +17,7 @@ void AddTuneCommand(CLI::App& app, CommandAction& action) {
                                              "chosen on validation ones");
   cmd->add_option("--scenarios", o->scenarios, "Training scenarios (the search)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--validation", o->validation, "Validation scenarios (the choice)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--controllers", o->controllers, "Comma-separated (default: pure_pursuit,stanley,lqr,mpc)")
+  cmd->add_option("--controllers", o->controllers, "Comma-separated (default: every classic controller)")
       ->delimiter(',');
   cmd->add_option("--plant", o->plant, "dynamic (default) or kinematic")->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_option("--speed", o->speeds, "Ego target speeds, m/s (default 10,20)")->delimiter(',')

@@ -27,6 +27,7 @@ TrackingState StateBuilder::Build(const VehicleState& vs, double v_target, doubl
   s.v = vs.v;
   s.a = vs.a;
   s.yaw_rate = vs.yaw_rate;
+  s.v_lat = vs.lat_velocity;
   s.steer = vs.steer;
   s.prev_steer_cmd = prev.steer;
   s.prev_accel_cmd = prev.accel;

@@ -25,6 +25,7 @@ void VehicleModel::Reset(const VehicleState& state) {
   state_.lat_accel = state_.v * state_.yaw_rate;
   const double lr = vehicle_.wheelbase - tyres_.cg_to_front;
   vy_ = state_.yaw_rate * lr;  // steady kinematic slip at the centre of gravity
+  state_.lat_velocity = 0.0;
 }
 
 void VehicleModel::Step(const ControlAction& action, double dt) {
@@ -47,6 +48,7 @@ void VehicleModel::Step(const ControlAction& action, double dt) {
     state_.a = a;
   }
   state_.lat_accel = state_.v * state_.yaw_rate;
+  state_.lat_velocity = vy_ - (vehicle_.wheelbase - tyres_.cg_to_front) * state_.yaw_rate;
 }
 
 void VehicleModel::KinematicSubstep(double h, double steer, double a) {

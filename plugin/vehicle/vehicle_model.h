@@ -24,16 +24,7 @@ struct VehicleState {
   double yaw_rate = 0.0;                 ///< rad/s
   double lat_accel = 0.0;                ///< m/s^2, v * yaw rate
   double steer = 0.0;                    ///< rad, actual road-wheel angle
-};
-
-/// Tyre and body parameters for the dynamic model; defaults are a mid-size car on dry asphalt.
-struct TyreParams {
-  double mass = 1500.0;          ///< kg
-  double yaw_inertia = 2600.0;   ///< kg m^2
-  double cg_to_front = 1.25;     ///< m; cg_to_rear = wheelbase - cg_to_front
-  double cornering_front = 9.0e4;  ///< N/rad
-  double cornering_rear = 1.0e5;   ///< N/rad
-  double friction = 0.9;           ///< mu: an axle's lateral force is at most mu times its static load
+  double lat_velocity = 0.0;             ///< m/s, the rear axle's, vehicle frame (the tyres' slip; 0 kinematic)
 };
 
 class VehicleModel {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "policy/classic/dynamic_model.h"
 
 namespace ft {
 
@@ -30,6 +31,10 @@ void ClassicController::SetGain(const std::string& name, double value) {
 
 PredictedPose ClassicController::Predict(const TrackingState& state, double horizon) const {
   return PredictPose(state, config_.vehicle, horizon, model_);
+}
+
+PredictedPose ClassicController::PredictDynamic(const TrackingState& state, double horizon) const {
+  return PredictDynamicPose(state, config_.vehicle, config_.car, horizon, model_);
 }
 
 ControlAction ClassicController::Act(const TrackingState& state) {

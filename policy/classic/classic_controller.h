@@ -14,9 +14,16 @@
 namespace ft {
 
 struct ControllerConfig {
+  // Not an aggregate: most callers name the vehicle and actuator only, and the car defaults to the plant's.
+  ControllerConfig(const VehicleParams& v = {}, const ActuatorParams& a = {}, const TyreParams& c = {})
+      : vehicle(v), actuator(a), car(c) {}
   VehicleParams vehicle;
   ActuatorParams actuator;  ///< the actuator the controller assumes (its model), not necessarily the plant's
+  TyreParams car;           ///< the tyres, mass and inertia the dynamic-model controllers assume
 };
+
+/// The lateral error model a model-based controller plans with.
+enum class ErrorModel { kKinematic, kDynamic };
 
 /// A tunable gain: its name and where it lives.
 struct GainRef {
@@ -41,6 +48,8 @@ class ClassicController : public Controller {
   virtual double Steer(const TrackingState& state) = 0;
   /// The pose `horizon` s ahead with the commands already sent.
   PredictedPose Predict(const TrackingState& state, double horizon) const;
+  /// The same on the linear-tyre dynamic bicycle of `config().car` (dynamic_model.h).
+  PredictedPose PredictDynamic(const TrackingState& state, double horizon) const;
   const ControllerConfig& config() const { return config_; }
 
  private:

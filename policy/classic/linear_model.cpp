@@ -22,6 +22,16 @@ Eigen::MatrixXd MatrixExp(const Eigen::MatrixXd& m) {
   return sum;
 }
 
+void ZeroOrderHold(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& Bc, double dt, LateralModel* model) {
+  const Eigen::Index n = Ac.rows();
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  aug.topLeftCorner(n, n) = Ac * dt;
+  aug.topRightCorner(n, 1) = Bc * dt;
+  const Eigen::MatrixXd e = MatrixExp(aug);
+  model->A = e.topLeftCorner(n, n);
+  model->B = e.topRightCorner(n, 1);
+}
+
 LateralModel DiscreteLateralModel(double v, double wheelbase, double lag, double delta_ff, double dt) {
   const double gain = v / (wheelbase * std::cos(delta_ff) * std::cos(delta_ff));
   LateralModel model;
@@ -36,12 +46,7 @@ LateralModel DiscreteLateralModel(double v, double wheelbase, double lag, double
   } else {
     Bc(1, 0) = gain;
   }
-  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  aug.topLeftCorner(n, n) = Ac * dt;
-  aug.topRightCorner(n, 1) = Bc * dt;
-  const Eigen::MatrixXd e = MatrixExp(aug);
-  model.A = e.topLeftCorner(n, n);
-  model.B = e.topRightCorner(n, 1);
+  ZeroOrderHold(Ac, Bc, dt, &model);
   return model;
 }
 

@@ -19,6 +19,9 @@ struct LateralModel {
 /// The discrete model for step dt (s), exact zero-order hold (matrix exponential).
 LateralModel DiscreteLateralModel(double v, double wheelbase, double lag, double delta_ff, double dt);
 
+/// A and B of the continuous x' = Ac x + Bc u over step dt with the input held (exact, by MatrixExp).
+void ZeroOrderHold(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& Bc, double dt, LateralModel* model);
+
 /// exp(M) by scaling and squaring with a Taylor series (small dense matrices).
 Eigen::MatrixXd MatrixExp(const Eigen::MatrixXd& m);
 

@@ -42,6 +42,7 @@ struct PredictedPose {
   double x = 0.0, y = 0.0, theta = 0.0;  ///< rear axle, vehicle frame of the state
   double steer = 0.0;                    ///< rad, actual road-wheel angle at the end
   double v = 0.0;
+  double v_lat = 0.0, yaw_rate = 0.0;    ///< m/s, rad/s at the end (dynamic prediction only)
 };
 
 /// Integrates the kinematic bicycle forward by `horizon` s from the state's pose, with the steering actuator

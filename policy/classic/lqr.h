@@ -1,7 +1,10 @@
 #pragma once
-// LQR lateral control with curvature feed-forward: the discrete Riccati gain of the linear error model of
-// linear_model.h (with the steering lag as a state when lag > 0), scheduled on speed (cached per 0.25 m/s),
-// applied to the errors of the pose predicted over the actuator's delay: u = delta_ff - K x~.
+// LQR lateral control with curvature feed-forward, scheduled on speed (cached per 0.25 m/s), applied to the
+// errors of the pose predicted over the actuator's delay: u = u_ff - K x~.
+// `lqr`: the kinematic error model of linear_model.h (with the steering lag as a state when lag > 0),
+// u_ff = atan(L kappa). `lqr_dynamic`: the dynamic-bicycle model of dynamic_model.h with the car's tyres,
+// mass and inertia (ControllerConfig::car), u_ff the model's steady turn (understeer included), and the
+// pose predicted on that model.
 
 #include <map>
 
@@ -21,8 +24,8 @@ struct LqrGains {
 
 class Lqr final : public ClassicController {
  public:
-  Lqr(const ControllerConfig& config, const LqrGains& gains = LqrGains());
-  std::string name() const override { return "lqr"; }
+  Lqr(const ControllerConfig& config, const LqrGains& gains = LqrGains(), ErrorModel model = ErrorModel::kKinematic);
+  std::string name() const override { return model_ == ErrorModel::kDynamic ? "lqr_dynamic" : "lqr"; }
   std::vector<GainRef> Gains() override {
     cache_.clear();  // gains may change through the returned pointers
     return {{"q_l", &gains_.q_l}, {"q_heading", &gains_.q_heading}, {"q_steer", &gains_.q_steer}, {"r", &gains_.r}};
@@ -35,6 +38,7 @@ class Lqr final : public ClassicController {
   const Eigen::RowVectorXd& Gain(double v, double dt);
 
   LqrGains gains_;
+  ErrorModel model_;
   std::map<long, Eigen::RowVectorXd> cache_;
 };
 

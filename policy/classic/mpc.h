@@ -1,8 +1,9 @@
 #pragma once
 // Linear MPC in Frenet coordinates. From the pose predicted over the actuator's delay (the commands already
-// in flight are known), it optimises the next N steering commands on the linear error model of
-// linear_model.h, linearised per step about the previewed curvature's feed-forward, with the steering lag
-// as a state. Cost: sum of q_l l^2 + q_heading dtheta^2 + q_steer delta~^2 over the horizon, plus
+// in flight are known), it optimises the next N steering commands on a linear error model with the
+// steering lag as a state: `mpc` on the kinematic model of linear_model.h, linearised per step about the
+// previewed curvature's feed-forward; `mpc_dynamic` on the dynamic-bicycle model of dynamic_model.h (the
+// car's tyres, mass and inertia, ControllerConfig::car), in deviations about each step's steady turn. Cost: sum of q_l l^2 + q_heading dtheta^2 + q_steer delta~^2 over the horizon, plus
 // r_rate (u_k - u_{k-1})^2 and r_ff (u_k - delta_ff,k)^2. Box limits |u_k| <= max_steer and
 // |u_k - u_{k-1}| <= max_steer_rate dt. The QP (N variables, 2N constraints) is solved by ADMM (qp_admm.h),
 // warm-started from the previous solution shifted by one step.
@@ -27,8 +28,8 @@ struct MpcGains {
 
 class Mpc final : public ClassicController {
  public:
-  Mpc(const ControllerConfig& config, const MpcGains& gains = MpcGains());
-  std::string name() const override { return "mpc"; }
+  Mpc(const ControllerConfig& config, const MpcGains& gains = MpcGains(), ErrorModel model = ErrorModel::kKinematic);
+  std::string name() const override { return model_ == ErrorModel::kDynamic ? "mpc_dynamic" : "mpc"; }
   std::vector<GainRef> Gains() override {
     return {{"horizon", &gains_.horizon}, {"q_l", &gains_.q_l}, {"q_heading", &gains_.q_heading},
             {"q_steer", &gains_.q_steer}, {"r_rate", &gains_.r_rate}, {"r_ff", &gains_.r_ff}};
@@ -40,6 +41,7 @@ class Mpc final : public ClassicController {
 
  private:
   MpcGains gains_;
+  ErrorModel model_;
   Eigen::VectorXd warm_;
 };
 

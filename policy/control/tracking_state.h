@@ -28,6 +28,17 @@ struct VehicleParams {
   double rear_axle_to_front() const { return wheelbase + front_overhang(); }  ///< rear axle to front bumper
 };
 
+/// Tyre and body parameters: the dynamic plant's (plugin/vehicle), and the car the dynamic-model controllers
+/// assume; defaults are a mid-size car on dry asphalt.
+struct TyreParams {
+  double mass = 1500.0;          ///< kg
+  double yaw_inertia = 2600.0;   ///< kg m^2
+  double cg_to_front = 1.25;     ///< m; cg_to_rear = wheelbase - cg_to_front
+  double cornering_front = 9.0e4;  ///< N/rad
+  double cornering_rear = 1.0e5;   ///< N/rad
+  double friction = 0.9;           ///< mu: an axle's lateral force is at most mu times its static load
+};
+
 /// Steering actuator: the command is held for `delay` s (transport delay), then followed with a first-order
 /// lag of time constant `lag` s, within the steering rate and angle limits.
 struct ActuatorParams {
@@ -55,6 +66,7 @@ struct TrackingState {
   double v = 0.0;         ///< m/s
   double a = 0.0;         ///< m/s^2
   double yaw_rate = 0.0;  ///< rad/s
+  double v_lat = 0.0;     ///< m/s, the rear axle's lateral velocity (vehicle frame, left +): slip; 0 kinematic
   double steer = 0.0;     ///< rad, actual road-wheel angle now
   double prev_steer_cmd = 0.0, prev_accel_cmd = 0.0;  ///< the last action sent
   /// rad: the steering commands sent 2, 3 and 4 steps ago and the road-wheel angle one step ago (the

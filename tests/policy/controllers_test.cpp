@@ -8,8 +8,11 @@
 #include "common/errors.h"
 #include "plugin/geometry/curves.h"
 #include "plugin/tracking/offline_run.h"
+#include "plugin/vehicle/vehicle_model.h"
+#include "policy/classic/dynamic_model.h"
 #include "policy/classic/linear_model.h"
 #include "policy/classic/qp_admm.h"
+#include "policy/control/steering_actuator.h"
 #include "policy/controller_factory.h"
 
 namespace ft {
@@ -23,18 +26,22 @@ const ReferenceLine& ClothoidRoad() {
 
 // `actuator`: the vehicle's; `assumed`: the one the controller predicts with.
 OfflineResult RunController(const std::string& name, double speed, ActuatorParams actuator, ActuatorParams assumed,
-                  bool trace = false) {
+                            bool trace = false, VehicleModel::Kind plant = VehicleModel::Kind::kKinematic) {
   OfflineConfig cfg;
   cfg.actuator = actuator;
+  cfg.plant = plant;
   cfg.speed = speed;
   cfg.keep_trace = trace;
   auto c = MakeController(name, ControllerConfig{cfg.vehicle, assumed});
   return RunOffline(ClothoidRoad(), *c, cfg);
 }
 
+// Each on the plant its model describes: the dynamic-model ones on the dynamic bicycle.
 TEST(Controllers, IdealActuatorEveryControllerTracksClothoidRoadAt10) {
   for (const std::string& name : TunableControllerNames()) {
-    const OfflineResult r = RunController(name, 10.0, {0.0, 0.0}, {0.0, 0.0});
+    const bool dynamic = name.find("_dynamic") != std::string::npos;
+    const OfflineResult r = RunController(name, 10.0, {0.0, 0.0}, {0.0, 0.0}, false,
+                                          dynamic ? VehicleModel::Kind::kDynamic : VehicleModel::Kind::kKinematic);
     ASSERT_TRUE(r.metrics.completed) << name;
     ASSERT_FALSE(r.diverged) << name;
     // Each at its own reference point: Stanley regulates the front axle.
@@ -52,6 +59,22 @@ TEST(Controllers, NominalActuatorAt20MpcBeatsPurePursuitBeatsStanley) {
   ASSERT_TRUE(mpc.metrics.completed && pp.metrics.completed && stanley.metrics.completed);
   EXPECT_LT(mpc.metrics.lateral_rmse_m, pp.metrics.lateral_rmse_m);
   EXPECT_LT(pp.metrics.lateral_rmse_m, stanley.metrics.lateral_rmse_m);
+}
+
+// On the dynamic plant the kinematic models miss the tyres' slip and the understeer; the dynamic ones
+// (with the plant's own parameters) do not.
+TEST(Controllers, OnTheDynamicPlantTheDynamicModelsTrackCloserThanTheKinematicOnes) {
+  const ActuatorParams nominal{0.2, 0.1};
+  for (const double speed : {10.0, 20.0}) {
+    for (const std::string name : {"lqr", "mpc"}) {
+      const OfflineResult kin = RunController(name, speed, nominal, nominal, false, VehicleModel::Kind::kDynamic);
+      const OfflineResult dyn =
+          RunController(name + "_dynamic", speed, nominal, nominal, false, VehicleModel::Kind::kDynamic);
+      ASSERT_TRUE(kin.metrics.completed && dyn.metrics.completed) << name << " at " << speed;
+      EXPECT_LT(dyn.metrics.lateral_rmse_m, 0.5 * kin.metrics.lateral_rmse_m)
+          << name << " at " << speed << ": " << dyn.metrics.lateral_rmse_m << " vs " << kin.metrics.lateral_rmse_m;
+    }
+  }
 }
 
 TEST(Controllers, SteeringLimitsNeverExceeded) {
@@ -137,6 +160,69 @@ TEST(LinearModel, MatrixExpOfRotation) {
   const Eigen::MatrixXd e = MatrixExp(w);
   EXPECT_NEAR(e(0, 0), std::cos(1.3), 1e-12);
   EXPECT_NEAR(e(1, 0), std::sin(1.3), 1e-12);
+}
+
+// The steady turn the model predicts is where the dynamic plant settles with that steering held.
+TEST(DynamicModel, SteadyTurnIsWhereThePlantSettles) {
+  const VehicleParams veh;
+  const TyreParams car;
+  for (const double v : {10.0, 20.0}) {
+    const double kappa = 0.01;
+    const SteadyTurn turn = DynamicSteadyTurn(v, kappa, veh, car, false);
+    VehicleModel plant(VehicleModel::Kind::kDynamic, veh, ActuatorParams{0.0, 0.0}, car);
+    VehicleState s0;
+    s0.v = v;
+    s0.steer = turn.steer;
+    plant.Reset(s0);
+    for (int i = 0; i < 200; ++i) plant.Step(ControlAction{turn.steer, 0.0}, 0.05);
+    EXPECT_NEAR(plant.state().yaw_rate, v * kappa, 0.01 * v * kappa) << v;
+    EXPECT_NEAR(plant.state().lat_velocity, turn.z(2), 0.02 * std::abs(turn.z(2))) << v;
+    EXPECT_LT(turn.z(2), 0.0) << "the rear axle slides outwards";
+    EXPECT_GT(turn.steer, std::atan(veh.wheelbase * kappa)) << "understeer: more than the kinematic angle";
+  }
+}
+
+// The discrete model and the pose prediction follow the plant through a steering step.
+TEST(DynamicModel, DiscreteModelAndPredictionFollowThePlantThroughASteeringStep) {
+  const VehicleParams veh;
+  const TyreParams car;
+  const ActuatorParams act{0.2, 0.1};
+  const double v = 20.0, dt = 0.05, u = 0.02;
+  VehicleModel plant(VehicleModel::Kind::kDynamic, veh, act, car);
+  VehicleState s0;
+  s0.v = v;
+  plant.Reset(s0);
+  const LateralModel m = DiscreteDynamicModel(v, veh, car, act.lag, dt);
+  ASSERT_EQ(m.A.rows(), 5);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(5);
+  // The model has no transport delay: its input is the command as it reaches the wheel.
+  for (int k = 0; k < 30; ++k) {
+    plant.Step(ControlAction{u, 0.0}, dt);
+    if (k >= 2) x = m.A * x + m.B * u;
+  }
+  const VehicleState p = plant.state();
+  EXPECT_NEAR(x(0), p.y, 0.03 * std::abs(p.y));
+  EXPECT_NEAR(x(1), p.theta, 0.02 * std::abs(p.theta));
+  EXPECT_NEAR(x(2), p.lat_velocity, 0.03 * std::abs(p.lat_velocity));
+  EXPECT_NEAR(x(3), p.yaw_rate, 0.02 * std::abs(p.yaw_rate));
+  // From that state, 1 s ahead with the command held, the prediction lands where the plant does.
+  TrackingState ts;
+  ts.t = p.t;
+  ts.v = p.v;
+  ts.v_lat = p.lat_velocity;
+  ts.yaw_rate = p.yaw_rate;
+  SteeringActuator a(act, veh);
+  a.Reset(p.steer);
+  a.Command(p.t, u);
+  const PredictedPose pose = PredictDynamicPose(ts, veh, car, 1.0, a);
+  for (int k = 0; k < 20; ++k) plant.Step(ControlAction{u, 0.0}, dt);
+  const VehicleState& q = plant.state();
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  const double fx = (q.x - p.x) * c + (q.y - p.y) * s, fy = -(q.x - p.x) * s + (q.y - p.y) * c;
+  EXPECT_NEAR(pose.x, fx, 0.01);
+  EXPECT_NEAR(pose.y, fy, 0.01);
+  EXPECT_NEAR(pose.theta, q.theta - p.theta, 1e-3);
+  EXPECT_NEAR(pose.yaw_rate, q.yaw_rate, 0.01 * std::abs(q.yaw_rate));
 }
 
 TEST(QpAdmm, MatchesTheAnalyticBoxSolution) {
