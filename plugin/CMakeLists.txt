@@ -81,15 +81,15 @@ ft_target_defaults(ft_training)
 
 # Evaluation: eval's grid of runs, tuning, recordings and their replay, plots.
 add_library(ft_evaluation STATIC evaluation/eval.cpp evaluation/tune.cpp evaluation/recording.cpp evaluation/replay.cpp
-                                 evaluation/run_scenario.cpp
+                                 evaluation/run_scenario.cpp evaluation/identify.cpp
                                  evaluation/plots.cpp)
 ft_library(ft_evaluation evaluation)
-target_link_libraries(ft_evaluation PUBLIC ft_scenario ft_sumo ft_tracking ft_geometry ft_policy ft_control ft_isolation ft_common
+target_link_libraries(ft_evaluation PUBLIC ft_scenario ft_sumo ft_tracking ft_geometry ft_vehicle ft_policy ft_controllers ft_control ft_isolation ft_common Eigen3::Eigen
                       nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)
 ft_target_defaults(ft_evaluation)
 
 # The command line on top.
-add_library(ft_app STATIC app/cli.cpp app/run.cpp app/bench.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/train_command.cpp app/bench_soak.cpp app/bench_train.cpp app/eval_command.cpp app/tune_command.cpp app/replay_command.cpp app/reference_command.cpp)
+add_library(ft_app STATIC app/cli.cpp app/run.cpp app/bench.cpp app/make_scenario.cpp app/bench_frenet.cpp app/bench_track.cpp app/frenet_csv.cpp app/bench_cosim.cpp app/test_runner.cpp app/bench_ddpg.cpp app/bench_common.cpp app/train_command.cpp app/bench_soak.cpp app/bench_train.cpp app/eval_command.cpp app/tune_command.cpp app/replay_command.cpp app/reference_command.cpp app/identify_command.cpp)
 ft_library(ft_app app)
 target_link_libraries(ft_app PUBLIC ft_evaluation ft_training ft_isolation ft_scenario ft_sumo ft_geometry ft_tracking ft_policy ft_learning
                       ft_common nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 pugixml::pugixml ft_parallel)

@@ -43,7 +43,7 @@ int RunCli(int argc, char** argv) {
   CommandAction action;  // set by the chosen subcommand, run after parsing
   for (const auto add : {AddRunCommand, AddEvalCommand, AddTrainCommand, AddReplayCommand, AddTestCommand,
                          AddScenarioCommand, AddFrenetCommand, AddBenchCommand, AddTuneCommand,
-                         AddReferenceCommand}) {
+                         AddReferenceCommand, AddIdentifyCommand}) {
     add(app, action);
   }
 

@@ -28,5 +28,6 @@ void AddFrenetCommand(CLI::App& app, CommandAction& action);
 void AddBenchCommand(CLI::App& app, CommandAction& action);
 void AddTuneCommand(CLI::App& app, CommandAction& action);
 void AddReferenceCommand(CLI::App& app, CommandAction& action);
+void AddIdentifyCommand(CLI::App& app, CommandAction& action);
 
 }  // namespace ft

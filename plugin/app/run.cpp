@@ -125,6 +125,8 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option_function<double>("--delay", [o](double v) { o->run.ego.delay = v; }, "Steering actuator delay, s")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--gains", o->run.gains, "Gains file from `tune` for a classic controller")->check(CLI::ExistingFile);
+  cmd->add_option("--car", o->run.car, "Car file from `identify` for lqr_dynamic/mpc_dynamic (default: the plant's car)")
+      ->check(CLI::ExistingFile);
   cmd->add_option_function<std::string>(
          "--plant", [o](const std::string& v) { o->run.ego.plant = ParsePlant(v); },
          "What moves the ego: kinematic or dynamic (default: the scenario's ego.plant)")

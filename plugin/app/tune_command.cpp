@@ -23,6 +23,8 @@ void AddTuneCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--speed", o->speeds, "Ego target speeds, m/s (default 10,20)")->delimiter(',')
       ->check(CLI::Range(0.5, 70.0));
   cmd->add_option("--out", o->out, "Gains file to write (JSON)")->required();
+  cmd->add_option("--car", o->car, "Car file from `identify` for lqr_dynamic/mpc_dynamic (default: the plant's car)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--jobs", o->jobs, "Runs at once, each in its own process (default: the cores); the gains are the same")
       ->check(CLI::Range(1, 256));
   cmd->callback([o, &action] {
@@ -39,6 +41,7 @@ void AddTuneCommand(CLI::App& app, CommandAction& action) {
     std::string line = "frenettrack tune --scenarios " + join(o->scenarios, " ") + " --validation " + join(o->validation, " ");
     if (!o->controllers.empty()) line += " --controllers " + join(o->controllers, ",");
     line += " --plant " + o->plant + " --speed " + join(o->speeds, ",") + " --out " + o->out;
+    if (!o->car.empty()) line += " --car " + o->car;
     action = [o, line] { return RunTune(*o, line); };
   });
 }

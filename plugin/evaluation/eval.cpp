@@ -15,6 +15,7 @@
 #include "common/errors.h"
 #include "common/format.h"
 #include "common/progress.h"
+#include "plugin/evaluation/identify.h"
 #include "plugin/evaluation/plots.h"
 #include "plugin/evaluation/tune.h"
 #include "plugin/isolation/isolated.h"
@@ -206,8 +207,8 @@ void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& c
 // from this episode as it is now) and listed in `ids`. Returns the episode, which must outlive its runs:
 // the files it made (a net's copy) are removed with it.
 std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o,
-                                       const GainTable& gains, EvalResults* out, IsolatedPool& pool,
-                                       std::vector<RunId>* ids) {
+                                       const GainTable& gains, const TyreParams& car, EvalResults* out,
+                                       IsolatedPool& pool, std::vector<RunId>* ids) {
   EpisodeOptions eo;
   eo.conditions = c.ego;
   if (o.plant != "scenario") eo.conditions.plant = ParsePlant(o.plant);
@@ -222,7 +223,7 @@ std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, cons
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
     std::unique_ptr<Controller> controller =
-        MakeControllerWithGains(name, policy.string(), "", s.ego.vehicle, s.ego.actuator, gains);
+        MakeControllerWithGains(name, policy.string(), "", s.ego.vehicle, s.ego.actuator, gains, car);
     if (!policy.empty()) {
       const std::string log = TrainingLogOf(policy);
       if (!log.empty()) out->logs[name] = log;
@@ -394,6 +395,7 @@ int RunEval(const EvalOptions& o) {
     if (ControllerRegistry::Global().Get(c).learned()) PolicyFor(c, o.policies);  // checks early (Get: the name itself)
   }
   const GainTable gains = o.gains.empty() ? GainTable{} : LoadGainFile(o.gains);
+  const TyreParams car = o.car.empty() ? TyreParams{} : LoadCarFile(o.car);
   auto session = CreateSession(Backend::kLibsumo);
   EvalResults results;
   const long total = static_cast<long>(scenarios.size() * std::max<size_t>(1, o.speeds.size()) *
@@ -417,7 +419,7 @@ int RunEval(const EvalOptions& o) {
         for (double delay : delays) {
           const bool first = v == speeds.front() && lag == lags.front() && delay == delays.front();
           episodes.push_back(EvalCondition(*session, s, Condition{EgoConditions{v, lag, delay, std::nullopt}, first}, o,
-                                           gains, &results, pool, &ids));
+                                           gains, car, &results, pool, &ids));
         }
       }
     }

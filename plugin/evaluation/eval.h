@@ -17,6 +17,7 @@ struct EvalOptions {
   std::vector<double> speeds, lags, delays;  ///< empty: the scenario's own
   std::string plant = "dynamic";  ///< "kinematic", "dynamic" or "scenario" (each scenario's ego.plant)
   std::string gains;  ///< a gains file from `tune` for the classic controllers ("" = their defaults)
+  std::string car;    ///< a car file from `identify` for the dynamic-model controllers ("" = the plant's car)
   std::string json, csv, plots;
   int jobs = MachineCores();  ///< runs at once, each in its own child process (the results do not depend on it)
 };

@@ -165,6 +165,7 @@ Recording LoadRecording(const std::filesystem::path& dir) {
     st.state.steer = v[6];
     st.s = v[7];
     st.l = v[8];
+    st.action_steer = v[11];
     r.steps.push_back(st);
   }
   if (r.steps.empty()) throw InputError(where + ": trajectory.csv has no steps");

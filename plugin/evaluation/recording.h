@@ -57,6 +57,7 @@ class RecordingWriter {
 struct RecordedStep {
   VehicleState state;
   double s = 0.0, l = 0.0;
+  double action_steer = 0.0;  ///< rad, the command sent at the start of the step that ended here
 };
 
 struct Recording {

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "plugin/evaluation/identify.h"
 #include "plugin/evaluation/recording.h"
 #include "plugin/evaluation/tune.h"
 #include "plugin/scenario/bundled.h"
@@ -27,6 +28,7 @@ struct RunSetup {
   EpisodeOptions episode;
   SessionOptions session;
   GainTable gains;  ///< read once for every ego
+  TyreParams car;   ///< what the dynamic-model controllers assume
 };
 
 // Where SUMO's log goes: --sumo-log, else the recording's sumo.log, else a temporary file.
@@ -49,7 +51,8 @@ std::string SumoLogFile(const RunRequest& o) {
 
 RunSetup Setup(const RunRequest& o) {
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
-  RunSetup r{Scenario::Load(path), 0, "", {}, {}, o.gains.empty() ? GainTable{} : LoadGainFile(o.gains)};
+  RunSetup r{Scenario::Load(path), 0, "", {}, {}, o.gains.empty() ? GainTable{} : LoadGainFile(o.gains),
+             o.car.empty() ? TyreParams{} : LoadCarFile(o.car)};
   r.seed = o.seed.value_or(r.scenario.seed);
   r.episode.conditions = o.ego;
   // The request's controller, else the scenario's `controller`, else the default.
@@ -64,7 +67,8 @@ RunSetup Setup(const RunRequest& o) {
 
 // The controller assumes the scenario's actuator; a requested lag/delay changes only the plant (a mismatch).
 std::unique_ptr<Controller> MakeController(const RunRequest& o, const RunSetup& r, const EgoSpec& ego) {
-  return MakeControllerWithGains(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator, r.gains);
+  return MakeControllerWithGains(r.controller, o.policy, r.scenario.policy.string(), ego.vehicle, ego.actuator, r.gains,
+                                 r.car);
 }
 
 RunReport ReportOf(const RunSetup& r) {

@@ -30,6 +30,7 @@ struct RunRequest {
   std::string sumo_log;  ///< SUMO's warnings and errors, in full, to this file
   EgoConditions ego;     ///< unset = the scenario's
   std::string gains;     ///< a gains file from `tune`
+  std::string car;       ///< a car file from `identify` for the dynamic-model controllers
   bool gui = false;
   bool verbose = false;  ///< SUMO's warnings also stream to stderr
 };

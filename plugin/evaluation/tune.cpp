@@ -12,6 +12,7 @@
 #include "common/errors.h"
 #include "common/progress.h"
 #include "plugin/evaluation/gain_search.h"
+#include "plugin/evaluation/identify.h"
 #include "plugin/isolation/isolated.h"
 #include "plugin/scenario/controller_choice.h"
 #include "plugin/scenario/episode.h"
@@ -42,6 +43,7 @@ struct Split {
 // How a search goes: runs at once, and its progress line (on a terminal).
 struct SearchRun {
   int jobs = 1;
+  TyreParams car;  ///< what the dynamic-model controllers assume
   ProgressLine* progress = nullptr;
   long trials = 0, failed_runs = 0;
 };
@@ -64,7 +66,7 @@ double Objective(Split& split, const std::string& name, const std::map<std::stri
     for (const ActuatorParams& actuator : {ego.actuator, kSlowestTrainedActuator}) {
       for (double speed : speeds) {
         split.episodes[i]->SetConditions(speed, actuator);  // the child forked next sees these
-        auto controller = MakeClassicController(name, ControllerConfig{ego.vehicle, ego.actuator}, gains);
+        auto controller = MakeClassicController(name, ControllerConfig{ego.vehicle, ego.actuator, run.car}, gains);
         pool.Submit([&] {
           const RunOutcome r = RunEpisode(*split.episodes[i], *controller, split.scenarios[i].seed);
           const double v = r.metrics.lateral_rmse_m + (r.metrics.completed ? 0.01 * r.metrics.steer_rate_rms : 1.0);
@@ -107,7 +109,7 @@ Gains DefaultGains(const std::string& name) {
 }
 
 nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation, const std::vector<double>& speeds,
-                       int jobs) {
+                       int jobs, const TyreParams& car) {
   Gains gains = DefaultGains(name);
   const Gains defaults = gains;
   std::vector<std::pair<Gains, double>> candidates;
@@ -117,7 +119,7 @@ nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation,
   // The search may stop early: its trials are at most the first point and two per gain, round and factor.
   ProgressLine search_progress("tune " + name, "trials", static_cast<long>(1 + 2 * kRounds * factors.size() * gains.size()),
                                true, "runs failed");
-  SearchRun search{jobs, &search_progress};
+  SearchRun search{jobs, car, &search_progress};
   const auto objective = [&](const Gains& g) {
     const double obj = Objective(train, name, g, speeds, search);
     if (candidates.empty()) candidates.emplace_back(g, obj);  // the defaults: the first candidate
@@ -136,7 +138,7 @@ nlohmann::json TuneOne(const std::string& name, Split& train, Split& validation,
   double chosen_val = INFINITY, default_val = NAN;
   ProgressLine choice_progress("tune " + name + " validation", "candidates", static_cast<long>(candidates.size()), false,
                                "runs failed");
-  SearchRun choice{jobs, &choice_progress};
+  SearchRun choice{jobs, car, &choice_progress};
   for (size_t i = 0; i < candidates.size(); ++i) {
     const double v = Objective(validation, name, candidates[i].first, speeds, choice);
     if (i == 0) default_val = v;
@@ -180,6 +182,7 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
   }
   if (o.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(o.jobs));
   const VehicleModel::Kind plant = *ParsePlant(o.plant);
+  const TyreParams car = o.car.empty() ? TyreParams{} : LoadCarFile(o.car);
   auto session = CreateSession(Backend::kLibsumo);
   Split train(*session, o.scenarios, plant), validation(*session, o.validation, plant);
   nlohmann::json out{{"command", command_line},
@@ -189,7 +192,7 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
                      {"validation", o.validation},
                      {"controllers", nlohmann::json::object()}};
   for (const std::string& n : names) {
-    out["controllers"][n] = TuneOne(n, train, validation, o.speeds, o.jobs);
+    out["controllers"][n] = TuneOne(n, train, validation, o.speeds, o.jobs, car);
     WriteFileAtomic(o.out, out.dump(2) + "\n");  // what is tuned so far survives an interruption
   }
   session->Close();
@@ -197,15 +200,18 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
   return 0;
 }
 
-GainTable LoadGainFile(const std::string& path) {
+nlohmann::json ReadJsonFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": file not found");
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
   }
+}
+
+GainTable LoadGainFile(const std::string& path) {
+  const nlohmann::json j = ReadJsonFile(path);
   if (!j.is_object() || !j.contains("controllers") || !j["controllers"].is_object()) {
     throw InputError(path + ": controllers: expected an object of controller -> {gains: {...}} (a file from `tune`)");
   }
@@ -234,11 +240,14 @@ GainTable LoadGainFile(const std::string& path) {
 
 std::unique_ptr<Controller> MakeControllerWithGains(const std::string& name, const std::string& policy,
                                                     const std::string& fallback_policy, const VehicleParams& vehicle,
-                                                    const ActuatorParams& actuator, const GainTable& table) {
+                                                    const ActuatorParams& actuator, const GainTable& table,
+                                                    const TyreParams& car) {
   const auto it = table.find(name);
   // With a policy too, MakeNamedController refuses it for a classic controller, as without gains.
-  if (it == table.end() || !policy.empty()) return MakeNamedController(name, policy, fallback_policy, vehicle, actuator);
-  return MakeClassicController(name, ControllerConfig{vehicle, actuator}, it->second);
+  if (it == table.end() || !policy.empty()) {
+    return MakeNamedController(name, policy, fallback_policy, vehicle, actuator, {}, car);
+  }
+  return MakeClassicController(name, ControllerConfig{vehicle, actuator, car}, it->second);
 }
 
 }  // namespace ft

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "plugin/isolation/isolated.h"
 #include "policy/control/tracking_state.h"
 
@@ -22,12 +24,16 @@ struct TuneOptions {
   std::vector<double> speeds{10.0, 20.0};
   std::string out;
   int jobs = MachineCores();  ///< runs at once, each in its own child process (the gains do not depend on it)
+  std::string car;  ///< a car file from `identify` for the dynamic-model controllers ("" = the plant's car)
 };
 /// Tunes and writes `o.out` (after each controller, so what is tuned survives an interruption);
 /// `command_line` is recorded in it. Returns the exit code.
 int RunTune(const TuneOptions& o, const std::string& command_line);
 
 using GainTable = std::map<std::string, std::map<std::string, double>>;  ///< controller -> gain -> value
+
+/// The JSON in `path`. @throws InputError naming the file when it is missing or not JSON.
+nlohmann::json ReadJsonFile(const std::string& path);
 
 /// Reads a gains file written by `tune` ({"controllers": {name: {"gains": {...}}}}).
 /// @throws InputError naming the file and what is wrong.
@@ -36,6 +42,7 @@ GainTable LoadGainFile(const std::string& path);
 /// `name` with the gains of `table` when it has any for it, else as MakeNamedController makes it.
 std::unique_ptr<Controller> MakeControllerWithGains(const std::string& name, const std::string& policy,
                                                     const std::string& fallback_policy, const VehicleParams& vehicle,
-                                                    const ActuatorParams& actuator, const GainTable& table);
+                                                    const ActuatorParams& actuator, const GainTable& table,
+                                                    const TyreParams& car = {});
 
 }  // namespace ft

@@ -8,11 +8,12 @@ namespace ft {
 
 std::unique_ptr<Controller> MakeNamedController(const std::string& name, const std::string& policy,
                                                 const std::string& fallback_policy, const VehicleParams& vehicle,
-                                                const ActuatorParams& actuator, const ControllerKeys& keys) {
+                                                const ActuatorParams& actuator, const ControllerKeys& keys,
+                                                const TyreParams& car) {
   const ControllerInfo& info = ControllerRegistry::Global().Get(name);  // throws: unknown, with the names
   if (!info.learned()) {
     if (!policy.empty()) throw InputError(keys.policy + ": " + name + " is a classic controller; it takes no policy");
-    return info.make(ControllerContext{vehicle, actuator, ""});
+    return info.make(ControllerContext{vehicle, actuator, "", car});
   }
   std::string file = !policy.empty() ? policy : fallback_policy;
   if (file.empty()) file = BundledPolicy(name);

@@ -15,11 +15,13 @@ struct ControllerKeys {
   std::string policy = "--policy";
 };
 
+/// `car`: what the dynamic-model controllers assume (default: the dynamic plant's car).
 /// `policy`: a policy the user gave explicitly (a classic controller refuses one); `fallback_policy`: one
 /// from elsewhere (the scenario's `policy`), used by learned controllers only; both may be empty.
 /// @throws InputError for an unknown name, a policy for a classic controller, a learned one without any.
 std::unique_ptr<Controller> MakeNamedController(const std::string& name, const std::string& policy,
                                                 const std::string& fallback_policy, const VehicleParams& vehicle,
-                                                const ActuatorParams& actuator, const ControllerKeys& keys = {});
+                                                const ActuatorParams& actuator, const ControllerKeys& keys = {},
+                                                const TyreParams& car = {});
 
 }  // namespace ft

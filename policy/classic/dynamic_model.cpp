@@ -30,6 +30,13 @@ YawPlane YawPlaneAt(double v, const VehicleParams& vehicle, const TyreParams& t)
 
 }  // namespace
 
+void DynamicYawPlane(double v, const VehicleParams& vehicle, const TyreParams& tyres, Eigen::Matrix2d* F,
+                     Eigen::Vector2d* G) {
+  const YawPlane p = YawPlaneAt(std::max(v, kDynamicModelMinSpeed), vehicle, tyres);
+  *F = p.F;
+  *G = p.G;
+}
+
 SteadyTurn DynamicSteadyTurn(double v, double kappa, const VehicleParams& vehicle, const TyreParams& tyres,
                              bool steer_state) {
   v = std::max(v, kDynamicModelMinSpeed);

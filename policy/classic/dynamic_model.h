@@ -33,6 +33,10 @@ struct SteadyTurn {
 SteadyTurn DynamicSteadyTurn(double v, double kappa, const VehicleParams& vehicle, const TyreParams& tyres,
                              bool steer_state);
 
+/// d[vyr, r]/dt = F [vyr, r] + G delta at speed v (at least kDynamicModelMinSpeed).
+void DynamicYawPlane(double v, const VehicleParams& vehicle, const TyreParams& tyres, Eigen::Matrix2d* F,
+                     Eigen::Vector2d* G);
+
 /// The discrete deviation model for step dt (exact zero-order hold); x = [e, e2, vyr, r(, delta~)].
 LateralModel DiscreteDynamicModel(double v, const VehicleParams& vehicle, const TyreParams& tyres, double lag,
                                   double dt);

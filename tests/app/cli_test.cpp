@@ -15,7 +15,7 @@ namespace ft::test {
 namespace {
 
 const char* const kSubcommands[] = {"run", "eval", "train", "replay", "test", "frenet", "bench", "scenario", "tune",
-                                    "reference"};
+                                    "reference", "identify"};
 
 TEST(Cli, VersionNamesProjectSumoAndBuildType) {
   const CommandResult r = RunFrenettrack("--version");

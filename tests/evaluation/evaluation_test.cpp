@@ -9,6 +9,7 @@
 
 #include "common/errors.h"
 #include "plugin/evaluation/eval.h"
+#include "plugin/evaluation/identify.h"
 #include "plugin/evaluation/run_scenario.h"
 #include "plugin/evaluation/tune.h"
 #include "tests/common/test_util.h"
@@ -76,6 +77,34 @@ TEST(Evaluation, RunsInParallelGiveTheRunsOfOneJob) {
   EXPECT_EQ(runs[0], runs[1]);
   EXPECT_EQ(csv[0], csv[1]);
   EXPECT_GT(runs[0][0].at("steps").get<long>(), 100) << runs[0][0].dump();
+}
+
+// identify on a recording in SUMO (dynamic plant) finds the plant's car, and --car drives mpc_dynamic with
+// it: as close as with the plant's own car. A bad car file is one line naming it, exit 2.
+TEST(Evaluation, IdentifyFindsThePlantsCarAndRunCarDrivesWithIt) {
+  test::TempDir dir;
+  const std::string scenario = (test::SourceDir() / "scenarios/mountain.yaml").string();
+  const auto rec = dir.path() / "rec", car = dir.path() / "car.json";
+  ASSERT_EQ(test::RunFrenettrack("run " + scenario + " --controller mpc --record " + rec.string()).exit_code, 0);
+  const test::CommandResult id = test::RunFrenettrack("identify " + rec.string() + " --out " + car.string());
+  ASSERT_EQ(id.exit_code, 0) << id.err;
+  const TyreParams fit = LoadCarFile(car.string()), plant;
+  EXPECT_NEAR(fit.cornering_front, plant.cornering_front, 0.03 * plant.cornering_front);
+  EXPECT_NEAR(fit.cornering_rear, plant.cornering_rear, 0.03 * plant.cornering_rear);
+  EXPECT_NEAR(fit.cg_to_front, plant.cg_to_front, 0.03);
+  EXPECT_NEAR(fit.yaw_inertia, plant.yaw_inertia, 0.03 * plant.yaw_inertia);
+  const auto with = dir.path() / "with.json", without = dir.path() / "without.json";
+  const std::string run = "run " + scenario + " --controller mpc_dynamic --json ";
+  ASSERT_EQ(test::RunFrenettrack(run + with.string() + " --car " + car.string()).exit_code, 0);
+  ASSERT_EQ(test::RunFrenettrack(run + without.string()).exit_code, 0);
+  const double a = nlohmann::json::parse(test::ReadFile(with)).at("lateral_rmse_m").get<double>();
+  const double b = nlohmann::json::parse(test::ReadFile(without)).at("lateral_rmse_m").get<double>();
+  EXPECT_NE(a, b) << "--car changed nothing";
+  EXPECT_LT(a, 1.5 * b + 0.002) << a << " with the identified car, " << b << " with the plant's";
+  const auto bad = dir.Write("bad.json", R"({"car": {"mass": "heavy"}})");
+  const test::CommandResult r = test::RunFrenettrack(run + with.string() + " --car " + bad.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(bad.string() + ": car.mass: expected a positive number"), std::string::npos) << r.err;
 }
 
 TEST(Evaluation, RunScenarioDrivesTheRequestAndReportsWhatItMeasured) {
