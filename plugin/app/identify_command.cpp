@@ -18,7 +18,7 @@ void AddIdentifyCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", o->out, "Car file to write (JSON)")->required();
   cmd->add_option("--mass", o->mass, "The car's mass, kg (default 1500): the motion shows only ratios to it")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1.0, 1.0e5));
   cmd->callback([o, &action] { action = [o] { return RunIdentify(*o); }; });
 }
 
