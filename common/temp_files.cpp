@@ -74,6 +74,13 @@ std::filesystem::path NewTempPath(const std::string& what, const std::string& su
          ("frenettrack-" + what + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + suffix);
 }
 
+void OwnTempPath(const std::string& what, const std::string& suffix, std::filesystem::path* path, pid_t* maker) {
+  if (!path->empty() && *maker == ::getpid()) return;
+  *path = NewTempPath(what, suffix);
+  RegisterTempFile(*path);
+  *maker = ::getpid();
+}
+
 TempDir::TempDir(const std::string& what) {
   for (int attempt = 0;; ++attempt) {
     path_ = NewTempPath(what, "");

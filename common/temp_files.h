@@ -18,6 +18,10 @@ namespace ft {
 /// it, registers it (RegisterTempFile) and removes it (RemoveTempFile).
 std::filesystem::path NewTempPath(const std::string& what, const std::string& suffix);
 
+/// Makes `*path` a new registered name (NewTempPath) unless this process made it already (`*maker`: the
+/// pid that did): a fork driving its own SUMO beside others then writes a file of its own, not its maker's.
+void OwnTempPath(const std::string& what, const std::string& suffix, std::filesystem::path* path, pid_t* maker);
+
 /// A new empty folder of that name, registered for removal on a signal and removed with everything in it
 /// by the destructor (a forked child that ends by _exit leaves it to its parent).
 /// @throws RuntimeFailure naming the folder and the reason when it cannot be made.

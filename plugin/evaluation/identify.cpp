@@ -2,7 +2,10 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <utility>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -30,6 +33,17 @@ constexpr long kMinSamples = 50;
 struct Ratios {
   double cf, cr, lf, iz;
 };
+
+// The car of `mass` kg with these ratios.
+TyreParams CarOf(const Ratios& p, double mass) {
+  TyreParams car;
+  car.mass = mass;
+  car.cornering_front = p.cf * mass;
+  car.cornering_rear = p.cr * mass;
+  car.cg_to_front = p.lf;
+  car.yaw_inertia = p.iz * mass;
+  return car;
+}
 
 // What one sample interval [k, k+1] shows: the heading turned and the rear axle's sideways travel
 // across its chord (no differences taken: both are integrals of the states the model predicts).
@@ -61,12 +75,7 @@ void Simulate(const Drive& drive, const Ratios& p, const VehicleParams& vehicle,
               std::vector<double>* side) {
   const std::vector<VehicleState>& st = drive.states;
   const double L = vehicle.wheelbase;
-  TyreParams car;  // per kg: the ratios are all the motion shows
-  car.mass = 1.0;
-  car.cornering_front = p.cf;
-  car.cornering_rear = p.cr;
-  car.cg_to_front = p.lf;
-  car.yaw_inertia = p.iz;
+  const TyreParams car = CarOf(p, 1.0);  // per kg: the ratios are all the motion shows
   turn->assign(st.size() > 0 ? st.size() - 1 : 0, 0.0);
   side->assign(turn->size(), 0.0);
   if (st.size() < 2) return;
@@ -84,17 +93,16 @@ void Simulate(const Drive& drive, const Ratios& p, const VehicleParams& vehicle,
     for (int i = 0; i < n; ++i) {
       const double delta = actuator.Advance(a.t + i * dt, dt);
       const double v = a.v + (i + 0.5) / n * (b.v - a.v);
-      double vyr0 = vyr, r0 = r;
+      double vyr0, r0;
       if (v < kDynamicModelMinSpeed) {
-        vyr = 0.0;
-        r = v * std::tan(delta) / L;
+        vyr = vyr0 = 0.0;
+        r = r0 = v * std::tan(delta) / L;
+      } else {
         vyr0 = vyr;
         r0 = r;
-      } else {
-        Eigen::Matrix2d F;
-        Eigen::Vector2d G;
-        DynamicYawPlane(v, vehicle, car, &F, &G);
-        const Eigen::Vector2d w(vyr, r), u = G * delta;
+        const YawPlane yaw = DynamicYawPlane(v, vehicle, car);
+        const Eigen::Matrix2d& F = yaw.F;
+        const Eigen::Vector2d w(vyr, r), u = yaw.G * delta;
         const Eigen::Vector2d k1 = F * w + u, k2 = F * (w + 0.5 * dt * k1) + u, k3 = F * (w + 0.5 * dt * k2) + u,
                               k4 = F * (w + dt * k3) + u;
         const Eigen::Vector2d next = w + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
@@ -211,7 +219,8 @@ CarFit FitCar(const std::vector<Drive>& drives, const VehicleParams& vehicle, do
   Eigen::Vector4d x(std::log(50.0), std::log(50.0), 0.0, std::log(0.25 * L * L));
   Eigen::VectorXd res = Residuals(drives, measured, FromVector(x, L), vehicle, turn_scale, side_scale);
   double cost = res.squaredNorm(), lambda = 1e-3;
-  for (int it = 0; it < 100; ++it) {
+  bool converged = false;
+  for (int it = 0; it < 100 && !converged; ++it) {
     Eigen::MatrixXd J(res.size(), 4);
     for (int i = 0; i < 4; ++i) {
       Eigen::Vector4d xp = x;
@@ -234,14 +243,13 @@ CarFit FitCar(const std::vector<Drive>& drives, const VehicleParams& vehicle, do
         cost = rn.squaredNorm();
         lambda = std::max(1e-9, lambda * 0.3);
         improved = true;
-        if (gain < 1e-12 * cost) it = 100;
+        converged = gain < 1e-12 * cost;
       } else {
         lambda *= 10.0;
       }
     }
     if (!improved) break;
   }
-  const Ratios p = FromVector(x, L);
   CarFit fit;
   fit.samples = samples;
   // The fit's quality per kind: the RMS of what is left, and the share of the spread it explains.
@@ -255,11 +263,7 @@ CarFit FitCar(const std::vector<Drive>& drives, const VehicleParams& vehicle, do
   fit.turn_r2 = 1.0 - turn_res.squaredNorm() / turn_ss;
   fit.side_rms = std::sqrt(side_res.squaredNorm() / static_cast<double>(m));
   fit.side_r2 = 1.0 - side_res.squaredNorm() / side_ss;
-  fit.car.mass = mass;
-  fit.car.cornering_front = p.cf * mass;
-  fit.car.cornering_rear = p.cr * mass;
-  fit.car.cg_to_front = p.lf;
-  fit.car.yaw_inertia = p.iz * mass;
+  fit.car = CarOf(FromVector(x, L), mass);
   return fit;
 }
 
@@ -297,19 +301,19 @@ TyreParams LoadCarFile(const std::string& path) {
     throw InputError(path + ": car: expected an object (a file from frenettrack identify)");
   }
   const nlohmann::json& car = j.at("car");
+  TyreParams t;
+  const std::pair<const char*, double*> keys[] = {{"mass", &t.mass},
+                                                  {"yaw_inertia", &t.yaw_inertia},
+                                                  {"cg_to_front", &t.cg_to_front},
+                                                  {"cornering_front", &t.cornering_front},
+                                                  {"cornering_rear", &t.cornering_rear}};
   for (const auto& [key, value] : car.items()) {
-    if (key != "mass" && key != "yaw_inertia" && key != "cg_to_front" && key != "cornering_front" &&
-        key != "cornering_rear") {
+    if (std::none_of(std::begin(keys), std::end(keys), [&](const auto& k) { return key == k.first; })) {
       throw InputError(path + ": car." + key + ": unknown key (known: mass, yaw_inertia, cg_to_front, cornering_front, "
                        "cornering_rear)");
     }
   }
-  TyreParams t;
-  t.mass = Positive(car, path, "mass");
-  t.yaw_inertia = Positive(car, path, "yaw_inertia");
-  t.cg_to_front = Positive(car, path, "cg_to_front");
-  t.cornering_front = Positive(car, path, "cornering_front");
-  t.cornering_rear = Positive(car, path, "cornering_rear");
+  for (const auto& [key, value] : keys) *value = Positive(car, path, key);
   return t;
 }
 

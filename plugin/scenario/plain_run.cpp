@@ -37,12 +37,7 @@ GeneratedTraffic::~GeneratedTraffic() {
 
 void GeneratedTraffic::Write(const Scenario& scenario, const NetFile& net, std::uint64_t seed, double horizon) {
   if (!scenario.traffic) return;
-  // A file of our own: a fork driving its own SUMO beside others must not write its maker's.
-  if (path_.empty() || maker_ != static_cast<int>(::getpid())) {
-    path_ = NewTempPath("traffic", ".rou.xml");
-    RegisterTempFile(path_);
-    maker_ = static_cast<int>(::getpid());
-  }
+  OwnTempPath("traffic", ".rou.xml", &path_, &maker_);
   TrafficSpec spec = *scenario.traffic;
   // Dense traffic would otherwise fill the ego's departure edge before it is inserted (it waits for room).
   if (!scenario.ego.route.empty()) spec.keep_clear = scenario.ego.route.front();

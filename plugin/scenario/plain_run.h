@@ -2,6 +2,8 @@
 // A scenario run with the ego as an ordinary SUMO car (SUMO drives it). This is the reference the
 // co-simulation is compared with, and what `frenettrack run` does until the controlled ego lands.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -38,7 +40,7 @@ class GeneratedTraffic {
  private:
   std::filesystem::path path_;
   long vehicles_ = 0;
-  int maker_ = 0;  ///< the pid that made path_
+  pid_t maker_ = 0;  ///< the pid that made path_
 };
 
 /// How long generated traffic must last: the scenario's duration, or (none given) three times the time

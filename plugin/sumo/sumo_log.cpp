@@ -46,11 +46,7 @@ std::string WarningKind(const std::string& warning) {
 }
 
 SumoLog::SumoLog(std::filesystem::path path) : path_(std::move(path)), owned_(path_.empty()) {
-  if (owned_) {
-    path_ = NewTempPath("sumo", ".log");
-    RegisterTempFile(path_);
-    maker_ = static_cast<int>(::getpid());
-  }
+  if (owned_) OwnTempPath("sumo", ".log", &path_, &maker_);
 }
 
 SumoLog::~SumoLog() {
@@ -58,11 +54,7 @@ SumoLog::~SumoLog() {
 }
 
 void SumoLog::Restart() {
-  if (owned_ && maker_ != static_cast<int>(::getpid())) {
-    path_ = NewTempPath("sumo", ".log");  // in this process's TMPDIR; the maker's file stays the maker's
-    RegisterTempFile(path_);
-    maker_ = static_cast<int>(::getpid());
-  }
+  if (owned_) OwnTempPath("sumo", ".log", &path_, &maker_);  // in a fork, a file of its own
   offset_ = 0;
   partial_.clear();
   warnings_ = 0;

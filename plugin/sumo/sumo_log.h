@@ -43,7 +43,7 @@ class SumoLog {
  private:
   std::filesystem::path path_;
   bool owned_ = false;
-  int maker_ = 0;  ///< the pid that made our own file
+  pid_t maker_ = 0;  ///< the pid that made our own file
   std::uintmax_t offset_ = 0;
   std::string partial_;
   long warnings_ = 0;

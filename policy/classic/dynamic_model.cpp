@@ -8,15 +8,8 @@
 #include "policy/control/steering_actuator.h"
 
 namespace ft {
-namespace {
-
-// d[vyr, r]/dt = F [vyr, r] + G delta at speed v (see the header).
-struct YawPlane {
-  Eigen::Matrix2d F;
-  Eigen::Vector2d G;
-};
-
-YawPlane YawPlaneAt(double v, const VehicleParams& vehicle, const TyreParams& t) {
+YawPlane DynamicYawPlane(double v, const VehicleParams& vehicle, const TyreParams& t) {
+  v = std::max(v, kDynamicModelMinSpeed);
   const double L = vehicle.wheelbase, lf = t.cg_to_front, lr = L - lf;
   const double cf = t.cornering_front, cr = t.cornering_rear, m = t.mass, iz = t.yaw_inertia;
   // vy' and r' in terms of vyr and r (vy = vyr + lr r).
@@ -28,19 +21,10 @@ YawPlane YawPlaneAt(double v, const VehicleParams& vehicle, const TyreParams& t)
   return p;
 }
 
-}  // namespace
-
-void DynamicYawPlane(double v, const VehicleParams& vehicle, const TyreParams& tyres, Eigen::Matrix2d* F,
-                     Eigen::Vector2d* G) {
-  const YawPlane p = YawPlaneAt(std::max(v, kDynamicModelMinSpeed), vehicle, tyres);
-  *F = p.F;
-  *G = p.G;
-}
-
 SteadyTurn DynamicSteadyTurn(double v, double kappa, const VehicleParams& vehicle, const TyreParams& tyres,
                              bool steer_state) {
   v = std::max(v, kDynamicModelMinSpeed);
-  const YawPlane p = YawPlaneAt(v, vehicle, tyres);
+  const YawPlane p = DynamicYawPlane(v, vehicle, tyres);
   // 0 = F [vyr, r*] + G delta with r* = v kappa: two equations in vyr and delta.
   const double r = v * kappa;
   Eigen::Matrix2d M;
@@ -56,10 +40,20 @@ SteadyTurn DynamicSteadyTurn(double v, double kappa, const VehicleParams& vehicl
   return s;
 }
 
+Eigen::VectorXd DynamicState(const LocalErrors& e, const PredictedPose& pose, bool steer_state) {
+  Eigen::VectorXd x(steer_state ? 5 : 4);
+  x(0) = e.l;
+  x(1) = e.dtheta;
+  x(2) = pose.v_lat;
+  x(3) = pose.yaw_rate;
+  if (steer_state) x(4) = pose.steer;
+  return x;
+}
+
 LateralModel DiscreteDynamicModel(double v, const VehicleParams& vehicle, const TyreParams& tyres, double lag,
                                   double dt) {
   v = std::max(v, kDynamicModelMinSpeed);
-  const YawPlane p = YawPlaneAt(v, vehicle, tyres);
+  const YawPlane p = DynamicYawPlane(v, vehicle, tyres);
   LateralModel model;
   model.has_steer_state = lag > 1e-6;
   const int n = model.has_steer_state ? 5 : 4;
@@ -86,7 +80,7 @@ PredictedPose PredictDynamicPose(const TrackingState& state, const VehicleParams
     p.yaw_rate = p.v * std::tan(p.steer) / vehicle.wheelbase;
     return p;
   }
-  const YawPlane yp = YawPlaneAt(state.v, vehicle, tyres);
+  const YawPlane yp = DynamicYawPlane(state.v, vehicle, tyres);
   PredictedPose p;
   p.v = state.v;
   p.v_lat = state.v_lat;

@@ -33,9 +33,15 @@ struct SteadyTurn {
 SteadyTurn DynamicSteadyTurn(double v, double kappa, const VehicleParams& vehicle, const TyreParams& tyres,
                              bool steer_state);
 
-/// d[vyr, r]/dt = F [vyr, r] + G delta at speed v (at least kDynamicModelMinSpeed).
-void DynamicYawPlane(double v, const VehicleParams& vehicle, const TyreParams& tyres, Eigen::Matrix2d* F,
-                     Eigen::Vector2d* G);
+/// d[vyr, r]/dt = F [vyr, r] + G delta at speed v (taken as at least kDynamicModelMinSpeed).
+struct YawPlane {
+  Eigen::Matrix2d F;
+  Eigen::Vector2d G;
+};
+YawPlane DynamicYawPlane(double v, const VehicleParams& vehicle, const TyreParams& tyres);
+
+/// The model's state [e, e2, vyr, r(, delta)] at a predicted pose with its Frenet errors.
+Eigen::VectorXd DynamicState(const LocalErrors& e, const PredictedPose& pose, bool steer_state);
 
 /// The discrete deviation model for step dt (exact zero-order hold); x = [e, e2, vyr, r(, delta~)].
 LateralModel DiscreteDynamicModel(double v, const VehicleParams& vehicle, const TyreParams& tyres, double lag,

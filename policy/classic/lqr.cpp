@@ -42,13 +42,9 @@ double Lqr::Steer(const TrackingState& state) {
   const Eigen::RowVectorXd& K = Gain(state.v, state.dt);
   Eigen::VectorXd x(K.size());
   if (dynamic) {
-    const SteadyTurn turn = DynamicSteadyTurn(state.v, e.kappa, config().vehicle, config().car, K.size() == 5);
-    x(0) = e.l;
-    x(1) = e.dtheta;
-    x(2) = pose.v_lat;
-    x(3) = pose.yaw_rate;
-    if (K.size() == 5) x(4) = pose.steer;
-    x -= turn.z;
+    const bool steer_state = K.size() == 5;
+    const SteadyTurn turn = DynamicSteadyTurn(state.v, e.kappa, config().vehicle, config().car, steer_state);
+    x = DynamicState(e, pose, steer_state) - turn.z;
     return turn.steer - K.dot(x);
   }
   const double ff = std::atan(L * e.kappa);

@@ -114,13 +114,13 @@ double Mpc::Steer(const TrackingState& state) {
                              : DiscreteLateralModel(hz.speed[k], veh.wheelbase, lag, hz.ff[k], dt));
   }
   Eigen::VectorXd x0(nx);
-  x0(0) = e0.l;
-  x0(1) = e0.dtheta;
   if (dynamic) {
-    x0(2) = pose.v_lat;
-    x0(3) = pose.yaw_rate;
+    x0 = DynamicState(e0, pose, steer_state);
+  } else {
+    x0(0) = e0.l;
+    x0(1) = e0.dtheta;
+    if (steer_state) x0(2) = pose.steer;
   }
-  if (steer_state) x0(nx - 1) = pose.steer;
   x0 -= zstar[0];
 
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(nx, nx);
