@@ -307,7 +307,8 @@ TyreParams LoadCarFile(const std::string& path) {
                                                   {"cg_to_front", &t.cg_to_front},
                                                   {"cornering_front", &t.cornering_front},
                                                   {"cornering_rear", &t.cornering_rear}};
-  for (const auto& [key, value] : car.items()) {
+  for (const auto& item : car.items()) {
+    const std::string& key = item.key();
     if (std::none_of(std::begin(keys), std::end(keys), [&](const auto& k) { return key == k.first; })) {
       throw InputError(path + ": car." + key + ": unknown key (known: mass, yaw_inertia, cg_to_front, cornering_front, "
                        "cornering_rear)");
