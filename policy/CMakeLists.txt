@@ -1,7 +1,7 @@
 # policy/: controllers, learning algorithms and trained models. Eigen only (see docs/design.md, Layers).
 
 # The controller interface: the tracking state, the steering actuator's model, the longitudinal law.
-add_library(ft_control STATIC control/steering_actuator.cpp control/longitudinal.cpp)
+add_library(ft_control STATIC control/steering_actuator.cpp control/longitudinal.cpp control/actuator_estimate.cpp)
 ft_library(ft_control control)
 
 # The classic controllers.
@@ -19,9 +19,9 @@ add_library(ft_learning STATIC
 ft_library(ft_learning learning)
 target_link_libraries(ft_learning PUBLIC ft_common Eigen3::Eigen Threads::Threads)  # the overlapped training loop
 
-# The learned controllers and the registry of every controller.
+# The learned controllers, the registry of every controller and the safety shield.
 add_library(ft_policy STATIC learned/observation.cpp learned/learned_controller.cpp
-                             controller_factory.cpp controller_registry.cpp)
+                             controller_factory.cpp controller_registry.cpp safety/shield.cpp)
 ft_library(ft_policy policy)
 target_link_libraries(ft_policy PUBLIC ft_controllers ft_learning ft_control ft_common Eigen3::Eigen)
 

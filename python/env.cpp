@@ -33,9 +33,10 @@ class CoreEnv {
  public:
   CoreEnv(const std::string& scenario, const std::string& backend, std::optional<long long> seed,
           const std::string& observation, const std::optional<std::string>& plant, std::optional<double> speed,
-          std::optional<double> lag, std::optional<double> delay, bool gui) {
+          std::optional<double> lag, std::optional<double> delay, bool gui, bool shield) {
     kind_ = ParseObservation(observation);
     EpisodeOptions eo;
+    eo.shield = shield;
     eo.conditions = EgoConditions{speed, lag, delay, PlantArg(plant)};
     eo.conditions.Check();
     if (seed) next_seed_ = Seed(*seed);  // checked before the scenario is loaded, as the other arguments
@@ -251,10 +252,11 @@ void BindEnv(py::module_& m) {
   py::class_<CoreEnv>(m, "CoreEnv", "One ego's episode over SUMO (wrapped by frenettrack.Env)")
       .def(py::init<const std::string&, const std::string&, std::optional<long long>, const std::string&,
                     const std::optional<std::string>&, std::optional<double>, std::optional<double>,
-                    std::optional<double>, bool>(),
+                    std::optional<double>, bool, bool>(),
            py::arg("scenario"), py::arg("backend") = "libsumo", py::arg("seed") = py::none(),
            py::arg("observation") = "frenet", py::arg("plant") = py::none(), py::arg("speed") = py::none(),
-           py::arg("lag") = py::none(), py::arg("delay") = py::none(), py::arg("gui") = false)
+           py::arg("lag") = py::none(), py::arg("delay") = py::none(), py::arg("gui") = false,
+           py::arg("shield") = false)
       .def("reset", &CoreEnv::Reset, py::arg("seed") = py::none())
       .def("step", &CoreEnv::Step, py::arg("action"))
       .def("run_episode", &CoreEnv::RunEpisodeInCpp, py::arg("controller"), py::arg("seed"))

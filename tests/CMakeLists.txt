@@ -65,6 +65,7 @@ set_tests_properties(Layering.EachLibraryLinksWhatItIncludes Layering.LinkCheckF
 
 ft_add_test(vehicle_test unit SOURCES vehicle/vehicle_model_test.cpp LIBS ft_vehicle)
 ft_add_test(controllers_test unit SOURCES policy/controllers_test.cpp LIBS ft_tracking ft_policy)
+ft_add_test(shield_test unit SOURCES policy/shield_test.cpp LIBS ft_tracking ft_policy)
 ft_add_test(observation_test unit SOURCES policy/observation_test.cpp LIBS ft_tracking ft_policy)
 ft_add_test(learning_test unit SOURCES policy/learning_test.cpp LIBS ft_policy)
 ft_add_test(tracking_test unit SOURCES tracking/tracking_test.cpp LIBS ft_tracking)

@@ -26,6 +26,7 @@ void AddEvalCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--plant", ev->plant, "What moves the ego: dynamic (default), kinematic, or scenario (each one's ego.plant)")
       ->check(CLI::IsMember({"kinematic", "dynamic", "scenario"}));
   cmd->add_option("--gains", ev->gains, "Gains file from `tune` for the classic controllers")->check(CLI::ExistingFile);
+  cmd->add_flag("--shield", ev->shield, "The safety shield on in every run (see run --shield)");
   cmd->add_option("--car", ev->car, "Car file from `identify` for lqr_dynamic/mpc_dynamic (default: the plant's car)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", ev->json, "Write every run's metrics to this JSON file");

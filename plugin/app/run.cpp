@@ -68,6 +68,10 @@ void PrintSummary(const RunReport& r) {
               m.lateral_rmse_m, m.lateral_p95_m, m.lateral_max_m, m.heading_rmse_rad);
   std::printf("safety     %ld collisions, %ld off-lane steps, min time-to-collision %s\n", m.collisions,
               m.off_lane_steps, m.min_ttc_s < 1e299 ? (std::to_string(m.min_ttc_s).substr(0, 5) + " s").c_str() : "none");
+  if (m.shield) {
+    std::printf("shield     %ld interventions, the fallback drove %.1f%% of the steps\n", m.shield_interventions,
+                100.0 * m.shield_time_share);
+  }
   std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3\n", m.steer_rate_rms, m.lat_jerk_rms);
   std::printf("speed      mean %.2f m/s, %.0f%% of the free-flow speed (speed_ratio %.3f)\n", m.mean_speed_mps,
               100.0 * m.speed_ratio, m.speed_ratio);
@@ -132,6 +136,8 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
          "What moves the ego: kinematic or dynamic (default: the scenario's ego.plant)")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_flag("--gui", o->run.gui, "Drive live in sumo-gui (over libtraci)");
+  cmd->add_flag("--shield", o->run.shield,
+                "The safety shield: a fallback controller drives when a command would leave the lane or close on the leader");
   cmd->add_option("--traci-server", o->run.traci_server, "Connect to a running SUMO server at HOST:PORT (traci)");
   cmd->add_option("--record", o->run.record, "Write a recording to this folder");
   cmd->add_option("--json", o->json, "Write the metrics JSON to this file");

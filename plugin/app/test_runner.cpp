@@ -29,6 +29,7 @@ struct Case {
   std::filesystem::path file;
   Scenario scenario;
   std::filesystem::path json, log;
+  bool shield = false;  // run with --shield
   pid_t pid = -1;
   int exit_code = -1;
   double seconds = 0.0;
@@ -104,7 +105,9 @@ void Start(Case& c, const std::string& exe) {
       ::dup2(::fileno(log), STDERR_FILENO);
     }
     const std::string file = c.file.string(), json = c.json.string();
-    std::vector<const char*> argv{exe.c_str(), "run", file.c_str(), "--json", json.c_str(), nullptr};
+    std::vector<const char*> argv{exe.c_str(), "run", file.c_str(), "--json", json.c_str()};
+    if (c.shield) argv.push_back("--shield");
+    argv.push_back(nullptr);
     ::execv(exe.c_str(), const_cast<char* const*>(argv.data()));
     std::fprintf(stderr, "could not run %s\n", exe.c_str());
     ::_exit(127);
@@ -225,6 +228,7 @@ int RunScenarioTests(const TestOptions& o) {
   for (const auto& file : Collect(o.paths)) {
     Case c;
     c.file = file;
+    c.shield = o.shield;
     c.scenario = Scenario::Load(file);
     if (c.scenario.criteria.empty()) {
       throw InputError(file.string() + ": criteria: required for `frenettrack test` (without them it tests nothing)");
@@ -255,6 +259,7 @@ void AddTestCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("paths", test_options->paths, "Scenario files or folders")->required();
   cmd->add_option("--junit", test_options->junit, "Write JUnit XML to this file");
   cmd->add_option("--jobs", test_options->jobs, "Scenarios run in parallel")->check(CLI::Range(1, 256));
+  cmd->add_flag("--shield", test_options->shield, "Every scenario runs with the safety shield on (see run --shield)");
   cmd->callback([test_options, &action] { action = [test_options] { return RunScenarioTests(*test_options); }; });
 }
 

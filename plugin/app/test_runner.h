@@ -11,6 +11,7 @@ struct TestOptions {
   std::vector<std::string> paths;  ///< scenario files, or folders searched for *.yaml
   std::string junit;               ///< JUnit XML report, written atomically ("" = none)
   int jobs = 1;                    ///< scenarios run at once
+  bool shield = false;             ///< every scenario runs with the safety shield on
 };
 
 /// Prints PASS/FAIL per criterion and returns the exit code: 0 all passed, 1 a criterion failed,

@@ -64,6 +64,8 @@ struct Cell {
   std::vector<double> rmse;  ///< completed runs only: a failed run's RMSE is over a different, shorter drive
   std::vector<double> steer_rate, lat_jerk;  ///< comfort of the completed runs: rad/s and m/s^3, RMS over a run
   std::vector<double> speed_ratio;           ///< of the completed runs: mean speed / free-flow speed
+  /// The shield's, of every run that reported metrics (failed ones too: failures are what it is for).
+  std::vector<double> shield_interventions, shield_time_share;
   std::map<std::string, int> failures;  ///< cause -> runs
   int runs = 0;
   long collisions = 0;
@@ -191,6 +193,10 @@ void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& c
   const std::string cause = FailureCause(r);
   j["failure"] = cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(cause);
   ++cell.runs;
+  if (cause != kSumoAbort) {
+    cell.shield_interventions.push_back(j["shield_interventions"].get<double>());
+    cell.shield_time_share.push_back(j["shield_time_share"].get<double>());
+  }
   if (cause.empty()) {
     cell.rmse.push_back(r.metrics.lateral_rmse_m);
     cell.steer_rate.push_back(j["steer_rate_rms"].get<double>());
@@ -212,6 +218,8 @@ std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, cons
   EpisodeOptions eo;
   eo.conditions = c.ego;
   if (o.plant != "scenario") eo.conditions.plant = ParsePlant(o.plant);
+  eo.shield = o.shield;
+  eo.car = car;
   auto owner = std::make_unique<Episode>(session, s, eo);
   Episode& episode = *owner;
   episode.Prepare();  // once here, not in every run's child
@@ -300,7 +308,8 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
     std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return std::tolower(ch); });
     out += ",failed_" + key;
   }
-  out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3,speed_ratio_mean\n";
+  out += ",failed_other,steer_rate_rms_mean_rad_s,lat_jerk_rms_mean_m_s3,speed_ratio_mean,shield_interventions,"
+         "shield_time_share\n";
   const auto num = [](double x) { return std::isfinite(x) ? Num(x) : std::string(); };
   for (const Row& k : r.rows) {
     for (const std::string& name : o.controllers) {
@@ -320,7 +329,9 @@ std::string SummaryCsv(const EvalOptions& o, const EvalResults& r) {
         out += "," + std::to_string(n);
       }
       out += "," + std::to_string(other) + "," + num(MeanWithCi95(cell.steer_rate).mean) + "," +
-             num(MeanWithCi95(cell.lat_jerk).mean) + "," + num(MeanWithCi95(cell.speed_ratio).mean) + "\n";
+             num(MeanWithCi95(cell.lat_jerk).mean) + "," + num(MeanWithCi95(cell.speed_ratio).mean) + "," +
+             num(MeanWithCi95(cell.shield_interventions).mean) + "," + num(MeanWithCi95(cell.shield_time_share).mean) +
+             "\n";
     }
   }
   return out;

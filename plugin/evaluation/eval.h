@@ -19,6 +19,7 @@ struct EvalOptions {
   std::string gains;  ///< a gains file from `tune` for the classic controllers ("" = their defaults)
   std::string car;    ///< a car file from `identify` for the dynamic-model controllers ("" = the plant's car)
   std::string json, csv, plots;
+  bool shield = false;  ///< the safety shield on in every run (a scenario's `shield:` turns it on in its runs)
   int jobs = MachineCores();  ///< runs at once, each in its own child process (the results do not depend on it)
 };
 

@@ -55,6 +55,8 @@ RunSetup Setup(const RunRequest& o) {
              o.car.empty() ? TyreParams{} : LoadCarFile(o.car)};
   r.seed = o.seed.value_or(r.scenario.seed);
   r.episode.conditions = o.ego;
+  r.episode.shield = o.shield;
+  r.episode.car = r.car;
   // The request's controller, else the scenario's `controller`, else the default.
   r.controller = !o.controller.empty() ? o.controller : !r.scenario.controller.empty() ? r.scenario.controller : kDefaultController;
   r.session.backend = RunBackend(o);

@@ -33,6 +33,7 @@ struct RunRequest {
   std::string car;       ///< a car file from `identify` for the dynamic-model controllers
   bool gui = false;
   bool verbose = false;  ///< SUMO's warnings also stream to stderr
+  bool shield = false;   ///< the safety shield on (a scenario's `shield:` turns it on too)
 };
 
 struct RunReport {

@@ -16,7 +16,8 @@ const std::map<std::string, bool>& CriterionMetrics() {
       {"steer_rate_rms", false}, {"lat_jerk_rms", false},      {"mean_speed_mps", false},
       {"speed_ratio", false},
       {"wall_time_s", false},    {"sumo_step_us", false},      {"control_step_us", false},
-      {"front_lateral_rmse_m", false}, {"front_lateral_max_m", false}, {"min_ttc_s", false}};
+      {"front_lateral_rmse_m", false}, {"front_lateral_max_m", false}, {"min_ttc_s", false},
+      {"shield", true}, {"shield_interventions", false}, {"shield_time_share", false}};
   return metrics;
 }
 

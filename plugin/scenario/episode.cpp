@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/errors.h"
+#include "plugin/scenario/controller_choice.h"
 #include "plugin/scenario/plain_run.h"
 #include "plugin/scenario/route_prefetch.h"
 
@@ -38,6 +39,19 @@ Episode::Episode(Session& session, const Scenario& scenario, const EpisodeOption
   }
   BuildReference();
   vehicle_ = std::make_unique<VehicleModel>(plant(), scenario.ego.vehicle, actuator_);
+  if (options.shield || scenario.shield) {
+    const ShieldParams params = scenario.shield.value_or(ShieldParams{});
+    const bool dynamic = plant() == VehicleModel::Kind::kDynamic;
+    const std::string fallback = !params.fallback.empty() ? params.fallback : dynamic ? "mpc_dynamic" : "mpc";
+    const VehicleParams vehicle = scenario.ego.vehicle;
+    const TyreParams car = options.car;
+    // The shield knows only what the controllers were told of the actuator (the scenario's), and estimates the rest.
+    shield_ = std::make_unique<SafetyShield>(params, vehicle, scenario.ego.actuator, car, dynamic,
+                                             [fallback, vehicle, car](const ActuatorParams& a) {
+                                               return MakeNamedController(fallback, "", "", vehicle, a,
+                                                                          ControllerKeys{"shield.fallback", ""}, car);
+                                             });
+  }
 }
 
 void Episode::BuildReference(std::optional<RouteReference> built) {
@@ -191,6 +205,7 @@ EpisodeStep Episode::Start() {
   done_ = false;
   control_s_ = 0.0;
   prev_action_ = ControlAction{vs.steer, 0.0};
+  if (shield_) shield_->Reset();
   prev_s_ = s0;
   prev_lat_ = 0.0;
   prev_steer_ = vs.steer;
@@ -255,8 +270,9 @@ EpisodeStep Episode::Step(const ControlAction& action) {
 void Episode::Act(const ControlAction& action) {
   if (done_) throw RuntimeFailure("Episode::Step called after the episode ended; call Reset first");
   const double c0 = Now();
-  vehicle_->Step(action, scenario_.step_length);
-  prev_action_ = action;
+  const ControlAction sent = shield_ ? shield_->Filter(observed_, action) : action;
+  vehicle_->Step(sent, scenario_.step_length);
+  prev_action_ = sent;
   PlaceEgo();
   control_s_ += Now() - c0;
 }
@@ -385,9 +401,11 @@ EpisodeStep Episode::Observe(bool first) {
   TrackingState s = builder_->Build(vehicle_->state(), speed_, scenario_.step_length, prev_action_);
   SenseTraffic(first, &s, &out);
   s.t = vehicle_->state().t;
-  out.state = s;
-
   const LaneSpan& span = reference_.SpanAt(s.s);
+  s.lane_width = span.width;
+  out.state = s;
+  observed_ = s;
+
   const double reach = std::max(std::abs(s.l), std::abs(s.front_l)) + scenario_.ego.vehicle.width / 2;
   out.off_lane = reach > span.width / 2;
   const bool off_road = s.l > span.left_extent || s.l < -span.right_extent;
@@ -418,6 +436,11 @@ Metrics Episode::CurrentMetrics() const {
   m.insertion_collisions = insertion_collisions_;
   m.ego_jumps = ego_jumps_;
   m.sumo_s_max_error_m = sumo_s_err_;
+  if (shield_) {
+    m.shield = true;
+    m.shield_interventions = shield_->interventions();
+    m.shield_time_share = shield_->time_share();
+  }
   m.lane_placements = lane_placements_;
   m.xy_placements = xy_placements_;
   m.lane_drives = lane_drives_;

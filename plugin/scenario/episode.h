@@ -28,6 +28,7 @@
 #include "plugin/tracking/reward.h"
 #include "plugin/tracking/state_builder.h"
 #include "plugin/vehicle/vehicle_model.h"
+#include "policy/safety/shield.h"
 
 namespace ft {
 
@@ -45,6 +46,10 @@ struct EpisodeOptions {
   bool shared = false;
   /// The scenario's net already parsed (a Fleet's egos share one); loaded from scenario.net when null.
   std::shared_ptr<const NetFile> net;
+  /// --shield: the safety shield on (with the scenario's `shield:` settings, else the defaults); a scenario
+  /// with `shield:` has it on anyway.
+  bool shield = false;
+  TyreParams car;  ///< the car the shield's fallback and prediction assume (run/eval --car)
 };
 
 struct EpisodeStep {
@@ -108,6 +113,8 @@ class Episode {
   VehicleModel::Kind plant() const { return options_.conditions.PlantOr(scenario_.ego.plant); }
   const ActuatorParams& plant_actuator() const { return actuator_; }
   const Scenario& scenario() const { return scenario_; }
+  /// The safety shield, or null when it is off.
+  const SafetyShield* shield() const { return shield_.get(); }
   double step_length() const { return scenario_.step_length; }
   long steps() const { return steps_; }
   long collisions() const { return collisions_; }  ///< so far in this episode
@@ -165,6 +172,8 @@ class Episode {
   SumoNet sumo_net_;
   std::unique_ptr<StateBuilder> builder_;
   std::unique_ptr<VehicleModel> vehicle_;
+  std::unique_ptr<SafetyShield> shield_;  // null when off
+  TrackingState observed_;                // the last observation's state: what the shield judges a command in
   std::shared_ptr<RouteDraw> next_route_;  // PrefetchRoute's draw, until an Insert takes it
   /// Stretches of the reference (s from, s to) that pass within a few metres of an edge the route drove
   /// earlier (an overpass over its own route): SUMO's route matching also searches the passed edges.

@@ -36,7 +36,10 @@ nlohmann::json MetricsToJson(const Metrics& m) {
           {"lane_drives", m.lane_drives},
           {"xy_placements", m.xy_placements},
           {"reference_repairs", m.reference_repairs},
-          {"reference_max_ease_m", m.reference_max_ease_m}};
+          {"reference_max_ease_m", m.reference_max_ease_m},
+          {"shield", m.shield},
+          {"shield_interventions", m.shield_interventions},
+          {"shield_time_share", m.shield_time_share}};
 }
 
 }  // namespace ft

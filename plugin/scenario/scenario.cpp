@@ -13,6 +13,7 @@
 #include "plugin/scenario/route_reference.h"
 #include "plugin/scenario/yaml_reader.h"
 #include "policy/controller_factory.h"
+#include "policy/controller_registry.h"
 
 namespace ft {
 namespace {
@@ -197,6 +198,36 @@ void ReadSimulation(YamlMap& top, const std::string& file, Scenario* out) {
       throw InputError(top.Where("controller") + ": expected one of " + known + ", got '" + *controller + "'");
     }
     s.controller = *controller;
+  }
+  if (top.IsMap("shield")) {
+    YamlMap m = *top.Map("shield");
+    ShieldParams p;
+    p.horizon = m.Number("horizon", 0.1, 10.0).value_or(p.horizon);
+    p.hold = m.Number("hold", 0.0, 10.0).value_or(p.hold);
+    p.margin = m.Number("margin", -2.0, 2.0).value_or(p.margin);
+    p.return_after = m.Number("return_after", 0.0, 60.0).value_or(p.return_after);
+    p.ttc = m.Number("ttc", 0.0, 60.0).value_or(p.ttc);
+    p.min_gap = m.Number("min_gap", 0.0, 100.0).value_or(p.min_gap);
+    if (auto fallback = m.String("fallback")) {
+      const ControllerInfo* info = ControllerRegistry::Global().Find(*fallback);
+      if (info == nullptr || info->learned()) {
+        std::string known;
+        for (const std::string& n : ControllerNames()) {
+          if (!ControllerRegistry::Global().Get(n).learned()) known += (known.empty() ? "" : ", ") + n;
+        }
+        throw InputError(m.Where("fallback") + ": expected a classic controller (" + known + "), got '" + *fallback + "'");
+      }
+      p.fallback = *fallback;
+    }
+    m.Finish();
+    s.shield = p;
+  } else if (top.Has("shield")) {
+    const std::optional<std::string> text = top.IsList("shield") ? std::nullopt : top.String("shield");
+    if (!text || (*text != "true" && *text != "false")) {
+      throw InputError(top.Where("shield") + ": expected true, false or a map of settings (horizon, hold, margin, "
+                       "return_after, ttc, min_gap, fallback)" + (text ? ", got '" + *text + "'" : ""));
+    }
+    if (*text == "true") s.shield = ShieldParams{};
   }
   if (auto policy = top.String("policy")) {
     s.policy = Resolve(s.file, *policy);

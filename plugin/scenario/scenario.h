@@ -14,6 +14,7 @@
 #include "plugin/scenario/route_reference.h"
 #include "plugin/vehicle/vehicle_model.h"
 #include "policy/control/tracking_state.h"
+#include "policy/safety/shield.h"
 
 namespace ft {
 
@@ -57,6 +58,9 @@ struct Scenario {
   ReferenceShape reference_shape;
   std::vector<Criterion> criteria;  ///< for `frenettrack test`
   std::string controller;           ///< the controller under test ("" = the command's default)
+  /// `shield: true` or `shield: {horizon, hold, margin, return_after, ttc, min_gap, fallback}`: the safety shield
+  /// on (policy/safety/shield.h); unset: off unless run/eval/test --shield.
+  std::optional<ShieldParams> shield;
   std::filesystem::path policy;     ///< its trained policy, for learned controllers
 
   static constexpr double kMaxDuration = 3600.0;

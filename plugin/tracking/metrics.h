@@ -40,6 +40,10 @@ struct Metrics {
   long lane_drives = 0;            ///< steps SUMO drove it by lane to the model's pose (SUMO >= 1.17)
   long reference_repairs = 0;      ///< spots where the lanes' geometry was repaired to build the reference
   double reference_max_ease_m = 0.0;  ///< m, the farthest the reference passes from a lane point it eased
+  // The safety shield (policy/safety/shield.h), when on.
+  bool shield = false;
+  long shield_interventions = 0;   ///< times it took control (lane) or capped the acceleration (leader)
+  double shield_time_share = 0.0;  ///< share of the steps whose command it changed
 };
 
 /// The mean of samples and the half-width of its 95% confidence interval (Student's t, n - 1 degrees of

@@ -90,6 +90,9 @@ struct TrackingState {
   double leader_gap = std::numeric_limits<double>::infinity();  ///< m, bumper to bumper; inf: no leader
   double leader_speed = 0.0;
   double remaining = std::numeric_limits<double>::infinity();   ///< m of reference ahead
+
+  /// m, the width of the ego's lane at the matched point; infinity where no lane bounds the path (offline).
+  double lane_width = std::numeric_limits<double>::infinity();
 };
 
 struct ControlAction {

@@ -6,6 +6,10 @@ frenettrack.Command (steer, accel), e.g. from controllers.make("mpc").act(env.st
 directly instead. The observation is the Frenet (21 values) or Cartesian (28) one of the learned
 controllers, float32, within observation_space's bounds.
 
+shield=True puts the safety shield between the actions and the car (as `frenettrack run --shield`): when an
+action would take the car out of its lane or too close to its leader, a fallback controller drives; the
+episode's metrics (info["episode"]) count shield_interventions and shield_time_share.
+
 A SUMO failure in step() or reset() (an error of SUMO's, or its process killed or aborted) raises
 RuntimeError and loses the episode; the next reset() starts SUMO again. Over libsumo SUMO runs in this
 process, so what kills SUMO (an assertion of SUMO 1.15's) kills the process too: backend="traci", or
@@ -23,13 +27,15 @@ class Env(EnvBase):
     metadata = {"render_modes": ["human"], "render_fps": 10}
 
     def __init__(self, scenario, *, backend="libsumo", seed=None, observation="frenet", plant=None, speed=None,
-                 lag=None, delay=None, render_mode=None):
+                 lag=None, delay=None, render_mode=None, shield=False):
         if render_mode not in (None, "human"):
             raise ValueError(f"render_mode: expected None or 'human', got {render_mode!r}")
         human = render_mode == "human"
         if human and backend == "libsumo":
             backend = "traci"  # sumo-gui is a separate process, reached over TraCI
-        self._core = _core.CoreEnv(str(scenario), backend, seed, observation, plant, speed, lag, delay, human)
+        if not isinstance(shield, bool):
+            raise TypeError(f"shield: expected True or False, got {shield!r}")
+        self._core = _core.CoreEnv(str(scenario), backend, seed, observation, plant, speed, lag, delay, human, shield)
         self.render_mode = render_mode
         self.observation_space = Box(self._core.low(), self._core.high(), dtype=np.float32)
         self.action_space = Box(-1.0, 1.0, shape=(1,), dtype=np.float32)

@@ -81,6 +81,18 @@ TEST(TestRunner, ViolatedCriterionFailsWithValueAndBound) {
   EXPECT_NE(message.find("expected max 1e-06"), std::string::npos) << message;
 }
 
+// `test --shield` runs every scenario with the shield on: a criterion on it fails without and passes with.
+TEST(TestRunner, ShieldFlagRunsEachScenarioWithTheShield) {
+  TempDir dir;
+  const auto file = dir.Write("shielded.yaml", Scenario("  shield: {eq: true}\n  shield_time_share: {max: 0.05}\n"));
+  const CommandResult off = RunFrenettrack("test " + file.string());
+  EXPECT_EQ(off.exit_code, 1) << off.out << off.err;
+  EXPECT_NE(off.out.find("FAIL shield = false (eq true)"), std::string::npos) << off.out;
+  const CommandResult on = RunFrenettrack("test " + file.string() + " --shield");
+  EXPECT_EQ(on.exit_code, 0) << on.out << on.err;
+  EXPECT_NE(on.out.find("PASS shield = true (eq true)"), std::string::npos) << on.out;
+}
+
 TEST(TestRunner, MalformedCriteriaAreClearErrors) {
   TempDir dir;
   const struct {

@@ -107,6 +107,38 @@ TEST(Evaluation, IdentifyFindsThePlantsCarAndRunCarDrivesWithIt) {
   EXPECT_NE(r.err.find(bad.string() + ": car.mass: expected a positive number"), std::string::npos) << r.err;
 }
 
+// The bundled DDPG with a wheel twice as slow as it was trained for leaves the road on a validation net at
+// 20 m/s; with --shield it finishes, the shield having driven part of the way. On another validation road at
+// 10 m/s with its own actuator it drives alone.
+TEST(Evaluation, ShieldKeepsTheLearnedPolicyOnTheRoadWithASlowWheel) {
+  test::TempDir dir;
+  const std::string scenario = (test::SourceDir() / "scenarios/city_c.yaml").string();
+  const std::string run = "run " + scenario + " --controller ddpg --seed 1 --json ";
+  const auto off = dir.path() / "off.json", on = dir.path() / "on.json", nominal = dir.path() / "nominal.json";
+  const std::string slow = " --speed 20 --lag 0.4 --delay 0.3";
+  ASSERT_EQ(test::RunFrenettrack(run + off.string() + slow).exit_code, 0);
+  const test::CommandResult shielded = test::RunFrenettrack(run + on.string() + slow + " --shield");
+  ASSERT_EQ(shielded.exit_code, 0) << shielded.err;
+  const nlohmann::json a = nlohmann::json::parse(test::ReadFile(off)), b = nlohmann::json::parse(test::ReadFile(on));
+  EXPECT_FALSE(a.at("completed").get<bool>()) << "without the shield it finished: the test shows nothing";
+  EXPECT_FALSE(a.at("shield").get<bool>());
+  EXPECT_EQ(a.at("shield_interventions").get<long>(), 0);
+  EXPECT_TRUE(b.at("shield").get<bool>());
+  EXPECT_TRUE(b.at("completed").get<bool>());
+  EXPECT_EQ(b.at("collisions").get<long>(), 0);
+  EXPECT_GE(b.at("shield_interventions").get<long>(), 1);
+  const double share = b.at("shield_time_share").get<double>();
+  EXPECT_GT(share, 0.0);
+  EXPECT_LT(share, 1.0);
+  EXPECT_NE(shielded.out.find("shield"), std::string::npos) << shielded.out;
+  const std::string road = (test::SourceDir() / "scenarios/geo_road.yaml").string();
+  ASSERT_EQ(test::RunFrenettrack("run " + road + " --controller ddpg --seed 1 --speed 10 --shield --json " +
+                                 nominal.string()).exit_code, 0);
+  const nlohmann::json c = nlohmann::json::parse(test::ReadFile(nominal));
+  EXPECT_TRUE(c.at("completed").get<bool>());
+  EXPECT_EQ(c.at("shield_interventions").get<long>(), 0);
+}
+
 TEST(Evaluation, RunScenarioDrivesTheRequestAndReportsWhatItMeasured) {
   RunRequest q;
   q.scenario = (test::SourceDir() / "scenarios/default.yaml").string();

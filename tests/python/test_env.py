@@ -230,3 +230,26 @@ def test_speed_and_actuator_overrides(make_env):
     assert env._core.target_speed == 8.0
     steps = drive(env, obs, track)
     assert steps[-1][4]["episode"]["mean_speed_mps"] < 8.5
+
+
+def test_shield_takes_over_a_policy_that_steers_off_the_road(make_env):
+    """Full left residual every step leaves the road; with shield=True the fallback brings the car home."""
+    def left(i, obs):
+        return np.ones(1, dtype=np.float32)
+
+    plain = make_env(seed=1)
+    obs, _ = plain.reset(seed=1)
+    off = drive(plain, obs, left)[-1][4]
+    assert off["reason"] == "off road"
+    assert off["episode"]["shield"] is False and off["episode"]["shield_interventions"] == 0
+    plain.close()
+    shielded = make_env(seed=1, shield=True)
+    obs, _ = shielded.reset(seed=1)
+    on = drive(shielded, obs, left)[-1][4]
+    assert on["reason"] == "route end"
+    episode = on["episode"]
+    assert episode["shield"] is True and episode["collisions"] == 0
+    assert episode["shield_interventions"] >= 1
+    assert 0.5 < episode["shield_time_share"] < 1.0
+    with pytest.raises(TypeError, match="shield: expected True or False"):
+        make_env(shield="on")

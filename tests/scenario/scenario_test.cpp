@@ -113,8 +113,37 @@ INSTANTIATE_TEST_SUITE_P(
                 "not a SUMO route file"},
         BadCase{"yaml_syntax", "net: [unclosed\n", "not valid YAML"},
         BadCase{"top_is_list", "- net\n- ego\n", "expected a mapping of keys, got a list"},
-        BadCase{"ego_is_scalar", kNet + "ego: car\n", "ego: expected a mapping of keys"}),
+        BadCase{"ego_is_scalar", kNet + "ego: car\n", "ego: expected a mapping of keys"},
+        BadCase{"shield_not_bool", kNet + "ego: {route: [e1]}\nshield: yes please\n", "shield: expected true, false or a map of settings (horizon, hold, margin, return_after, ttc, min_gap, fallback), got 'yes please'"},
+        BadCase{"shield_unknown_key", kNet + "ego: {route: [e1]}\nshield: {horizont: 2}\n", "shield.horizont: unknown key"},
+        BadCase{"shield_bad_horizon", kNet + "ego: {route: [e1]}\nshield: {horizon: 0}\n",
+                "shield.horizon: expected a number in [0.1, 10]"},
+        BadCase{"shield_learned_fallback", kNet + "ego: {route: [e1]}\nshield: {fallback: ddpg}\n",
+                "shield.fallback: expected a classic controller (pure_pursuit, "},
+        BadCase{"shield_unknown_fallback", kNet + "ego: {route: [e1]}\nshield: {fallback: pid}\n",
+                "got 'pid'"}),
     [](const ::testing::TestParamInfo<BadCase>& param) { return std::string(param.param.name); });
+
+TEST(Scenario, ShieldKeyTurnsTheShieldOnWithItsSettings) {
+  TempDir dir;
+  const std::string base = "net: " + NetPath() + "\nego: {route: [e1]}\n";
+  EXPECT_FALSE(Scenario::Load(dir.Write("none.yaml", base)).shield);
+  EXPECT_FALSE(Scenario::Load(dir.Write("off.yaml", base + "shield: false\n")).shield);
+  const Scenario on = Scenario::Load(dir.Write("on.yaml", base + "shield: true\n"));
+  ASSERT_TRUE(on.shield);
+  EXPECT_EQ(on.shield->horizon, ShieldParams{}.horizon);
+  const Scenario set = Scenario::Load(
+      dir.Write("set.yaml", base + "shield: {horizon: 1.2, hold: 0.2, margin: 0.1, return_after: 2, ttc: 3, min_gap: 4, "
+                                   "fallback: lqr_dynamic}\n"));
+  ASSERT_TRUE(set.shield);
+  EXPECT_EQ(set.shield->horizon, 1.2);
+  EXPECT_EQ(set.shield->hold, 0.2);
+  EXPECT_EQ(set.shield->margin, 0.1);
+  EXPECT_EQ(set.shield->return_after, 2.0);
+  EXPECT_EQ(set.shield->ttc, 3.0);
+  EXPECT_EQ(set.shield->min_gap, 4.0);
+  EXPECT_EQ(set.shield->fallback, "lqr_dynamic");
+}
 
 TEST(Scenario, RouteFileMayNotUseTheEgoId) {
   TempDir dir;
