@@ -77,6 +77,8 @@ double SafetyShield::TimeToLeaveLane(const TrackingState& state, double steer) c
   double next_command = state.t + state.dt;
   const int n = static_cast<int>(std::ceil(params_.horizon / kStep - 1e-9));
   for (int k = 0; k < n; ++k) {
+    // Beyond the preview the road is unknown (LocalReference goes straight there): stop, not predict a drift.
+    if (ds + lead > ref.horizon()) break;
     const double t = state.t + k * kStep;
     if (t >= next_command - 1e-9) {
       double u = offset;
