@@ -47,7 +47,7 @@ add_library(ft_scenario STATIC scenario/yaml_reader.cpp scenario/net_file.cpp sc
                                scenario/sumo_env.cpp scenario/sumo_net.cpp scenario/fleet.cpp scenario/route_prefetch.cpp
                                scenario/bundled.cpp scenario/controller_choice.cpp scenario/metrics_json.cpp
                                scenario/traffic_sensor.cpp scenario/episode_placement.cpp scenario/lane_choice.cpp
-                               scenario/ego_conditions.cpp)
+                               scenario/ego_conditions.cpp scenario/car_file.cpp)
 ft_library(ft_scenario cosim)
 target_link_libraries(ft_scenario PUBLIC ft_sumo ft_tracking ft_geometry ft_vehicle ft_policy ft_learning ft_control
                       ft_common yaml-cpp nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)

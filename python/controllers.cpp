@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/errors.h"
+#include "plugin/scenario/car_file.h"
 #include "plugin/scenario/controller_choice.h"
 #include "plugin/scenario/scenario.h"
 #include "policy/controller_factory.h"
@@ -24,7 +25,7 @@ namespace {
 class PyController {
  public:
   PyController(const std::string& name, const std::optional<std::string>& policy,
-               const std::optional<std::string>& scenario) {
+               const std::optional<std::string>& scenario, const std::optional<std::string>& car) {
     EgoSpec ego;  // the default car and actuator unless a scenario says otherwise
     std::string fallback;
     if (scenario) {
@@ -33,7 +34,7 @@ class PyController {
       fallback = s.policy.string();
     }
     controller_ = MakeNamedController(name, policy.value_or(""), fallback, ego.vehicle, ego.actuator,
-                                      ControllerKeys{"name", "policy"});
+                                      ControllerKeys{"name", "policy"}, car ? LoadCarFile(*car) : TyreParams{});
     learned_ = dynamic_cast<LearnedController*>(controller_.get());
   }
 
@@ -83,8 +84,9 @@ Controller& ControllerOf(py::handle h) { return h.cast<PyController&>().controll
 
 void BindControllers(py::module_& m) {
   py::class_<PyController>(m, "Controller", "A FrenetTrack controller (classic or learned)")
-      .def(py::init<const std::string&, const std::optional<std::string>&, const std::optional<std::string>&>(),
-           py::arg("name"), py::arg("policy") = py::none(), py::arg("scenario") = py::none())
+      .def(py::init<const std::string&, const std::optional<std::string>&, const std::optional<std::string>&,
+                    const std::optional<std::string>&>(),
+           py::arg("name"), py::arg("policy") = py::none(), py::arg("scenario") = py::none(), py::arg("car") = py::none())
       .def("act", &PyController::Act, py::arg("obs_or_state"),
            "TrackingState -> Command; for a learned controller also an observation -> its action in [-1, 1]")
       .def("reset", &PyController::Reset, "Forget the previous episode (call before each)")

@@ -142,15 +142,6 @@ Ratios FromVector(const Eigen::Vector4d& x, double L) {
   return {std::exp(x(0)), std::exp(x(1)), L / (1.0 + std::exp(-x(2))), std::exp(x(3))};
 }
 
-double Positive(const nlohmann::json& car, const std::string& path, const char* key) {
-  if (!car.contains(key)) throw InputError(path + ": car." + key + ": missing (expected a positive number)");
-  const nlohmann::json& v = car.at(key);
-  if (!v.is_number() || !(v.get<double>() > 0.0) || !std::isfinite(v.get<double>())) {
-    throw InputError(path + ": car." + key + ": expected a positive number, got " + v.dump());
-  }
-  return v.get<double>();
-}
-
 }  // namespace
 
 CarFit IdentifyCar(const std::vector<std::filesystem::path>& recordings, double mass) {
@@ -295,27 +286,5 @@ int RunIdentify(const IdentifyOptions& o) {
   return 0;
 }
 
-TyreParams LoadCarFile(const std::string& path) {
-  const nlohmann::json j = ReadJsonFile(path);
-  if (!j.is_object() || !j.contains("car") || !j.at("car").is_object()) {
-    throw InputError(path + ": car: expected an object (a file from frenettrack identify)");
-  }
-  const nlohmann::json& car = j.at("car");
-  TyreParams t;
-  const std::pair<const char*, double*> keys[] = {{"mass", &t.mass},
-                                                  {"yaw_inertia", &t.yaw_inertia},
-                                                  {"cg_to_front", &t.cg_to_front},
-                                                  {"cornering_front", &t.cornering_front},
-                                                  {"cornering_rear", &t.cornering_rear}};
-  for (const auto& item : car.items()) {
-    const std::string& key = item.key();
-    if (std::none_of(std::begin(keys), std::end(keys), [&](const auto& k) { return key == k.first; })) {
-      throw InputError(path + ": car." + key + ": unknown key (known: mass, yaw_inertia, cg_to_front, cornering_front, "
-                       "cornering_rear)");
-    }
-  }
-  for (const auto& [key, value] : keys) *value = Positive(car, path, key);
-  return t;
-}
 
 }  // namespace ft

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "plugin/scenario/car_file.h"  // LoadCarFile, for the commands that take --car
 #include "plugin/vehicle/vehicle_model.h"
 #include "policy/control/tracking_state.h"
 
@@ -53,9 +54,5 @@ CarFit FitCar(const std::vector<Drive>& drives, const VehicleParams& vehicle, do
 
 /// Writes `o.out` (atomically) and prints the fit. Returns the exit code.
 int RunIdentify(const IdentifyOptions& o);
-
-/// Reads a CAR.json written by identify ({"car": {mass, yaw_inertia, cg_to_front, cornering_front,
-/// cornering_rear}}). @throws InputError naming the file and key.
-TyreParams LoadCarFile(const std::string& path);
 
 }  // namespace ft

@@ -200,16 +200,6 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
   return 0;
 }
 
-nlohmann::json ReadJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": file not found");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
-  }
-}
-
 GainTable LoadGainFile(const std::string& path) {
   const nlohmann::json j = ReadJsonFile(path);
   if (!j.is_object() || !j.contains("controllers") || !j["controllers"].is_object()) {

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plugin/isolation/isolated.h"
+#include "plugin/scenario/car_file.h"
 #include "policy/control/tracking_state.h"
 
 namespace ft {
@@ -31,9 +32,6 @@ struct TuneOptions {
 int RunTune(const TuneOptions& o, const std::string& command_line);
 
 using GainTable = std::map<std::string, std::map<std::string, double>>;  ///< controller -> gain -> value
-
-/// The JSON in `path`. @throws InputError naming the file when it is missing or not JSON.
-nlohmann::json ReadJsonFile(const std::string& path);
 
 /// Reads a gains file written by `tune` ({"controllers": {name: {"gains": {...}}}}).
 /// @throws InputError naming the file and what is wrong.

@@ -76,3 +76,23 @@ def test_names_and_bad_input():
         frenettrack.controllers.make("lqr", policy="x.policy")
     with pytest.raises(ValueError, match="missing.policy"):
         frenettrack.controllers.make("ddpg", policy="missing.policy")
+
+
+def test_a_car_file_gives_the_cli_run_with_car(make_env, tmp_path):
+    """make(..., car=CAR.json) is run --car: a softer front axle changes mpc_dynamic's run, as in the CLI."""
+    car = tmp_path / "car.json"
+    car.write_text(json.dumps({"car": {"mass": 1500, "yaw_inertia": 2600, "cg_to_front": 1.25,
+                                       "cornering_front": 60000, "cornering_rear": 100000}}))
+    out = tmp_path / "run.json"
+    cli = run_cli("run", DEFAULT, "--controller", "mpc_dynamic", "--seed", 3, "--car", car, "--json", out)
+    assert cli.returncode == 0, cli.stderr
+    expected = json.loads(out.read_text())
+    env = make_env()
+    got = python_loop(env, frenettrack.controllers.make("mpc_dynamic", scenario=DEFAULT, car=car), 3)["episode"]
+    assert got["lateral_rmse_m"] == expected["lateral_rmse_m"]
+    plain = python_loop(env, frenettrack.controllers.make("mpc_dynamic", scenario=DEFAULT), 3)["episode"]
+    assert plain["lateral_rmse_m"] != got["lateral_rmse_m"]
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"car": {"mass": -1}}')
+    with pytest.raises(ValueError, match="bad.json: car.mass: expected a positive number"):
+        frenettrack.controllers.make("mpc_dynamic", car=bad)
