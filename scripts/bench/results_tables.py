@@ -18,8 +18,12 @@ PLAN = [("nominal", "0.2", "0.1", "dynamic", "Dynamic plant, nominal actuator (l
         ("faster", "0.05", "0.02", "dynamic", "Dynamic plant, lag 0.05 s / delay 0.02 s (outside the training range, faster)"),
         ("kinematic", "0.2", "0.1", "kinematic", "Kinematic plant, nominal actuator (MPC's and LQR's model is exact)")]
 CONDITIONS = [(name, title) for name, _, _, _, title in PLAN]
-CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedforward", "mpc", "lqr", "pure_pursuit", "stanley"]
-CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc"]
+CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedforward", "mpc_dynamic", "lqr_dynamic",
+               "mpc", "lqr", "pure_pursuit", "stanley"]
+CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc", "lqr_dynamic", "mpc_dynamic"]
+# Run again with `eval --shield`, in their own CSV ({cond}_{net}_shield.csv); their columns are "<name>+shield".
+SHIELDED = ["ddpg"]
+COLUMNS = CONTROLLERS + [c + "+shield" for c in SHIELDED]
 CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
           ("failed_time_limit", "time limit"), ("failed_sumo_abort", "SUMO abort"), ("failed_other", "other")]
 
@@ -28,11 +32,13 @@ def load(out):
     rows = {}
     for cond, _ in CONDITIONS:
         for net in NETS:
-            path = os.path.join(out, f"{cond}_{net}.csv")
-            if not os.path.exists(path):
-                continue
-            for r in csv.DictReader(open(path)):
-                rows[cond, net, float(r["speed"]), r["controller"]] = r
+            for suffix in ("", "_shield"):
+                path = os.path.join(out, f"{cond}_{net}{suffix}.csv")
+                if not os.path.exists(path):
+                    continue
+                for r in csv.DictReader(open(path)):
+                    name = r["controller"] + ("+shield" if suffix else "")
+                    rows[cond, net, float(r["speed"]), name] = r
     return rows
 
 
@@ -52,26 +58,27 @@ def cell(r):
 
 
 def plan():
-    """One line per eval for benchmark.sh: condition lag delay plant net_name net_file controllers."""
+    """One line per eval for benchmark.sh: condition lag delay plant net_name net_file controllers shield|plain."""
     for name, lag, delay, plant, _ in PLAN:
         for net, path in NET_FILES.items():
-            print(name, lag, delay, plant, net, path, ",".join(CONTROLLERS))
+            print(name, lag, delay, plant, net, path, ",".join(CONTROLLERS), "plain")
+            print(name, lag, delay, plant, net, path, ",".join(SHIELDED), "shield")
 
 
 def table(rows, cond, text):
     """One table of a condition: a row per net and speed, `text(row or None)` per controller."""
-    print("| scenario | speed | " + " | ".join(CONTROLLERS) + " |")
-    print("|---|---|" + "---|" * len(CONTROLLERS))
+    print("| scenario | speed | " + " | ".join(COLUMNS) + " |")
+    print("|---|---|" + "---|" * len(COLUMNS))
     for net in NETS:
         for v in (10.0, 20.0):
-            print(f"| {net} | {v:.0f} | " + " | ".join(text(rows.get((cond, net, v, c))) for c in CONTROLLERS) + " |")
+            print(f"| {net} | {v:.0f} | " + " | ".join(text(rows.get((cond, net, v, c))) for c in COLUMNS) + " |")
     print()
 
 
 def lower_in(rows, cond, column):
     """For each controller but DDPG: in how many cells DDPG's `column` is lower, of the cells where both have it."""
     parts = []
-    for c in CONTROLLERS[1:]:
+    for c in COLUMNS[1:]:
         lower = total = 0
         for net in NETS:
             for v in (10.0, 20.0):
@@ -107,7 +114,7 @@ def main():
     print("Failed runs out of the runs measured, per condition:")
     for cond, _ in CONDITIONS:
         parts = []
-        for c in CONTROLLERS:
+        for c in COLUMNS:
             rs = [r for (k, n, v, cc), r in rows.items() if k == cond and cc == c]
             aborts = sum(int(r["failed_sumo_abort"]) for r in rs)
             parts.append(f"{c} {sum(int(r['runs']) - int(r['completed']) for r in rs)}/{sum(int(r['runs']) for r in rs)}"
