@@ -463,7 +463,7 @@ RunOutcome RunEpisode(Episode& episode, Controller& controller, std::uint64_t se
   while (!step.terminated && !step.truncated) {
     const ControlAction action = controller.Act(step.state);
     step = episode.Step(action);
-    if (observer) observer(step, action);
+    if (observer) observer(step, episode.last_command());
   }
   out.reason = step.reason;
   out.metrics = episode.CurrentMetrics();

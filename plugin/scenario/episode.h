@@ -115,6 +115,8 @@ class Episode {
   const Scenario& scenario() const { return scenario_; }
   /// The safety shield, or null when it is off.
   const SafetyShield* shield() const { return shield_.get(); }
+  /// The command the car was sent in the last step: the controller's, or the shield's where it took over.
+  const ControlAction& last_command() const { return prev_action_; }
   double step_length() const { return scenario_.step_length; }
   long steps() const { return steps_; }
   long collisions() const { return collisions_; }  ///< so far in this episode
@@ -222,7 +224,8 @@ struct RunOutcome {
   std::string reason;  ///< why the episode ended
 };
 
-/// Called after each step with the step and the action that led to it.
+/// Called after each step with the step and the command that led to it (what the car was sent: with the
+/// shield on, its command where it took over, so recordings hold what moved the car).
 using StepObserver = std::function<void(const EpisodeStep&, const ControlAction&)>;
 
 /// Drives one whole episode with `controller`; the metrics carry the controller's name.

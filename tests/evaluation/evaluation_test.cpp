@@ -10,8 +10,10 @@
 #include "common/errors.h"
 #include "plugin/evaluation/eval.h"
 #include "plugin/evaluation/identify.h"
+#include "plugin/evaluation/recording.h"
 #include "plugin/evaluation/run_scenario.h"
 #include "plugin/evaluation/tune.h"
+#include "policy/control/steering_actuator.h"
 #include "tests/common/test_util.h"
 
 namespace ft {
@@ -131,6 +133,26 @@ TEST(Evaluation, ShieldKeepsTheLearnedPolicyOnTheRoadWithASlowWheel) {
   EXPECT_GT(share, 0.0);
   EXPECT_LT(share, 1.0);
   EXPECT_NE(shielded.out.find("shield"), std::string::npos) << shielded.out;
+  // The recording holds what the car was sent: replayed through its actuator, those commands give the
+  // recorded wheel angles, also where the fallback drove.
+  const auto rec = dir.path() / "rec";
+  ASSERT_EQ(test::RunFrenettrack(run + (dir.path() / "rec.json").string() + slow + " --shield --record " +
+                                 rec.string()).exit_code, 0);
+  const Recording r = LoadRecording(rec);
+  ASSERT_GT(r.steps.size(), 100u);
+  SteeringActuator wheel(ActuatorParams{0.4, 0.3}, VehicleParams{});
+  wheel.Reset(r.steps[0].state.steer);  // the wheel has not moved yet: the delay is 3 steps
+  // Each step's command was sent at its start, the first at t = 0.
+  wheel.Command(2 * r.steps[0].state.t - r.steps[1].state.t, r.steps[0].action_steer);
+  double worst = 0.0;
+  for (size_t k = 1; k < r.steps.size(); ++k) {
+    const double t0 = r.steps[k - 1].state.t, h = (r.steps[k].state.t - t0) / 20;
+    wheel.Command(t0, r.steps[k].action_steer);
+    for (int i = 0; i < 20; ++i) wheel.Advance(t0 + i * h, h);
+    worst = std::max(worst, std::abs(wheel.angle() - r.steps[k].state.steer));
+  }
+  EXPECT_LT(worst, 1e-6) << "the recorded commands are not the ones the car got";
+
   const std::string road = (test::SourceDir() / "scenarios/geo_road.yaml").string();
   ASSERT_EQ(test::RunFrenettrack("run " + road + " --controller ddpg --seed 1 --speed 10 --shield --json " +
                                  nominal.string()).exit_code, 0);
