@@ -29,7 +29,6 @@ struct Case {
   std::filesystem::path file;
   Scenario scenario;
   std::filesystem::path json, log;
-  bool shield = false;  // run with --shield
   pid_t pid = -1;
   int exit_code = -1;
   double seconds = 0.0;
@@ -94,7 +93,7 @@ std::string Value(const Criterion& c, double v) {
   return Num(v);
 }
 
-void Start(Case& c, const std::string& exe) {
+void Start(Case& c, const std::string& exe, bool shield) {
   c.start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) throw RuntimeFailure("test: fork failed");
@@ -106,7 +105,7 @@ void Start(Case& c, const std::string& exe) {
     }
     const std::string file = c.file.string(), json = c.json.string();
     std::vector<const char*> argv{exe.c_str(), "run", file.c_str(), "--json", json.c_str()};
-    if (c.shield) argv.push_back("--shield");
+    if (shield) argv.push_back("--shield");
     argv.push_back(nullptr);
     ::execv(exe.c_str(), const_cast<char* const*>(argv.data()));
     std::fprintf(stderr, "could not run %s\n", exe.c_str());
@@ -116,12 +115,12 @@ void Start(Case& c, const std::string& exe) {
 }
 
 // Runs every case, up to `jobs` at once, collecting them as they end.
-void RunAll(std::vector<Case>& cases, int jobs, const std::string& exe) {
+void RunAll(std::vector<Case>& cases, int jobs, const std::string& exe, bool shield) {
   size_t next = 0, running = 0, done = 0;
   std::map<pid_t, size_t> by_pid;
   while (done < cases.size()) {
     while (running < static_cast<size_t>(jobs) && next < cases.size()) {
-      Start(cases[next], exe);
+      Start(cases[next], exe, shield);
       by_pid[cases[next].pid] = next;
       ++next;
       ++running;
@@ -228,7 +227,6 @@ int RunScenarioTests(const TestOptions& o) {
   for (const auto& file : Collect(o.paths)) {
     Case c;
     c.file = file;
-    c.shield = o.shield;
     c.scenario = Scenario::Load(file);
     if (c.scenario.criteria.empty()) {
       throw InputError(file.string() + ": criteria: required for `frenettrack test` (without them it tests nothing)");
@@ -243,7 +241,7 @@ int RunScenarioTests(const TestOptions& o) {
   }
   std::error_code ec;
   const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-  RunAll(cases, o.jobs, exe);
+  RunAll(cases, o.jobs, exe, o.shield);
   const Tally t = Judge(cases);
   std::printf("%zu scenarios, %ld criteria checked%s\n", cases.size(), t.passed + t.failed,
               t.errors > 0 ? (", " + std::to_string(t.errors) + " runs failed").c_str() : "");

@@ -113,8 +113,6 @@ class Episode {
   VehicleModel::Kind plant() const { return options_.conditions.PlantOr(scenario_.ego.plant); }
   const ActuatorParams& plant_actuator() const { return actuator_; }
   const Scenario& scenario() const { return scenario_; }
-  /// The safety shield, or null when it is off.
-  const SafetyShield* shield() const { return shield_.get(); }
   /// The command the car was sent in the last step: the controller's, or the shield's where it took over.
   const ControlAction& last_command() const { return prev_action_; }
   double step_length() const { return scenario_.step_length; }

@@ -47,12 +47,16 @@ double SafetyShield::FeedForward(double v, double kappa) const {
   return std::atan(vehicle_.wheelbase * kappa);
 }
 
-double SafetyShield::Recovery(double e, double psi, double vyr, double v, double lookahead_time) const {
+double SafetyShield::Recovery(const LocalReference& ref, double ds, double e, double psi, double vyr, double v,
+                              double min_lookahead_time) const {
   // Pure pursuit of the reference well ahead, which tolerates a slow wheel, on the course (the rear axle's
-  // velocity) rather than the heading, which the tyres' slip turns in a curve.
-  const double look = std::max(kMinLookahead, v * lookahead_time);
+  // velocity) rather than the heading, which the tyres' slip turns in a curve; about the feed-forward of the
+  // road where the wheel's angle takes effect.
+  const ActuatorParams& act = estimate_.estimate();
+  const double look = std::max(kMinLookahead, v * std::max(min_lookahead_time, 2 * (act.delay + act.lag)));
   const double alpha = std::atan2(-e, look) - (psi + std::atan2(vyr, v));
-  return std::atan(2 * vehicle_.wheelbase * std::sin(alpha) / look);
+  return std::atan(2 * vehicle_.wheelbase * std::sin(alpha) / look) +
+         FeedForward(v, ref.At(ds + v * (act.delay + act.lag)).kappa);
 }
 
 double SafetyShield::TimeToLeaveLane(const TrackingState& state, double steer) const {
@@ -81,11 +85,9 @@ double SafetyShield::TimeToLeaveLane(const TrackingState& state, double steer) c
     if (ds + lead > ref.horizon()) break;
     const double t = state.t + k * kStep;
     if (t >= next_command - 1e-9) {
-      double u = offset;
-      if (next_command - state.t >= params_.hold - 1e-9) {
-        u = Recovery(e, psi, vyr, v, std::max(kLookaheadTime, 2 * (act.delay + act.lag)));
-      }
-      actuator.Command(next_command, u + FeedForward(v, ref.At(ds + lead).kappa));
+      const bool held = next_command - state.t < params_.hold - 1e-9;
+      actuator.Command(next_command, held ? offset + FeedForward(v, ref.At(ds + lead).kappa)
+                                          : Recovery(ref, ds, e, psi, vyr, v, kLookaheadTime));
       next_command += state.dt;
     }
     const double delta = actuator.Advance(t, kStep);
@@ -120,23 +122,20 @@ ControlAction SafetyShield::Filter(const TrackingState& state, const ControlActi
     safe_s_ = unsafe ? 0.0 : safe_s_ + state.dt;
     if (safe_s_ >= params_.return_after - 1e-9) active_ = false;
   }
-  // The fallback follows the estimate, also while it drives: the first one may be built on the prior.
-  const ActuatorParams& a = estimate_.estimate();
-  if (active_ && estimate_.identified() && (!fallback_ || a.lag != fallback_actuator_.lag || a.delay != fallback_actuator_.delay)) {
-    fallback_ = make_fallback_(a);
-    fallback_actuator_ = a;
-  }
   ControlAction out = command;
   if (active_ && estimate_.identified()) {
+    // Built for the estimate, and rebuilt as it changes, also while it drives.
+    const ActuatorParams& a = estimate_.estimate();
+    if (!fallback_ || a.lag != fallback_actuator_.lag || a.delay != fallback_actuator_.delay) {
+      fallback_ = make_fallback_(a);
+      fallback_actuator_ = a;
+    }
     out = fallback_->Act(state);
   } else if (active_) {
     // The actuator not known yet: a model-based fallback told the wrong one oscillates, so the recovery
     // steers, with a lookahead long enough for a wheel several times slower than the one assumed.
-    const ActuatorParams& act = estimate_.estimate();
-    const double v = std::max(state.v, 0.1);
-    const double ahead = LocalReference(state).At(v * (act.delay + act.lag)).kappa;
-    out.steer = FeedForward(v, ahead) + Recovery(state.l, state.dtheta, dynamic_ ? state.v_lat : 0.0, v,
-                                                 std::max(kUnknownLookaheadTime, 2 * (act.delay + act.lag)));
+    out.steer = Recovery(LocalReference(state), 0.0, state.l, state.dtheta, dynamic_ ? state.v_lat : 0.0,
+                         std::max(state.v, 0.1), kUnknownLookaheadTime);
   }
 
   bool braked = false;

@@ -64,9 +64,11 @@ class SafetyShield {
   double TimeToLeaveLane(const TrackingState& state, double steer) const;
 
  private:
-  /// The recovery's steering about the feed-forward, from the Frenet errors, the rear axle's lateral velocity
-  /// and the speed.
-  double Recovery(double e, double psi, double vyr, double v, double lookahead_time) const;
+  /// The recovery's steering command at `ds` m along `ref`, from the Frenet errors, the rear axle's lateral
+  /// velocity and the speed: pure pursuit at least `min_lookahead_time` s (and twice the estimated wheel's
+  /// delay and lag) ahead, plus the feed-forward.
+  double Recovery(const class LocalReference& ref, double ds, double e, double psi, double vyr, double v,
+                  double min_lookahead_time) const;
   /// The steering that holds the curvature `kappa` at speed v (the model's steady turn).
   double FeedForward(double v, double kappa) const;
 
