@@ -20,7 +20,7 @@ ft_library(ft_learning learning)
 target_link_libraries(ft_learning PUBLIC ft_common Eigen3::Eigen Threads::Threads)  # the overlapped training loop
 
 # The learned controllers, the registry of every controller and the safety shield.
-add_library(ft_policy STATIC learned/observation.cpp learned/learned_controller.cpp
+add_library(ft_policy STATIC learned/observation.cpp learned/learned_controller.cpp learned/action_map.cpp
                              controller_factory.cpp controller_registry.cpp safety/shield.cpp)
 ft_library(ft_policy policy)
 target_link_libraries(ft_policy PUBLIC ft_controllers ft_learning ft_control ft_common Eigen3::Eigen)

@@ -25,15 +25,16 @@ ControllerInfo Classic(const std::string& name, const std::string& description, 
 }
 
 ControllerInfo Learned(const std::string& name, const std::string& algorithm, ObservationKind observation,
-                       const std::string& description) {
+                       const std::string& description, ResidualBase base = ResidualBase::kFeedForward) {
   ControllerInfo info;
   info.name = name;
   info.description = description;
   info.kind = ControllerInfo::Kind::kLearned;
   info.make = [name](const ControllerContext& c) -> std::unique_ptr<Controller> {
-    return std::make_unique<LearnedController>(name, c.policy, c.vehicle);
+    return std::make_unique<LearnedController>(name, c.policy, c.vehicle, c.actuator, c.car);
   };
   info.algorithm = algorithm;
+  info.residual_base = base;
   info.observation = observation;
   info.bundled_policy = "policy/models/" + name + (observation == ObservationKind::kFrenet ? "_frenet" : "") + ".policy";
   return info;
@@ -52,6 +53,8 @@ ControllerRegistry& ControllerRegistry::Global() {
     r->Add(Learned("ppo", "ppo", frenet, "PPO on the Frenet observation"));
     r->Add(Learned("ddpg_cartesian", "ddpg", cartesian, "DDPG on the Cartesian observation"));
     r->Add(Learned("ppo_cartesian", "ppo", cartesian, "PPO on the Cartesian observation"));
+    r->Add(Learned("ddpg_mpc", "ddpg", frenet, "DDPG on the Frenet observation, a residual on mpc_dynamic "
+                   "(actuator estimated on line)", ResidualBase::kMpcDynamic));
     r->Add(Classic<PurePursuit>("pure_pursuit", "pure pursuit, speed-scheduled lookahead"));
     r->Add(Classic<Stanley>("stanley", "Stanley, front-axle law"));
     r->Add(Classic<Lqr>("lqr", "LQR on the error dynamics with the actuator, curvature feed-forward"));
@@ -68,6 +71,13 @@ ControllerRegistry& ControllerRegistry::Global() {
       return std::make_unique<FeedforwardController>(c.vehicle);
     };
     r->Add(std::move(ff));
+    ControllerInfo adaptive;
+    adaptive.name = "mpc_adaptive";
+    adaptive.description = "mpc_dynamic built for the actuator estimated on line (ddpg_mpc with a zero residual)";
+    adaptive.make = [](const ControllerContext& c) -> std::unique_ptr<Controller> {
+      return std::make_unique<MpcAdaptiveController>(c.vehicle, c.actuator, c.car);
+    };
+    r->Add(std::move(adaptive));
     return r;
   }();
   return *registry;

@@ -18,6 +18,7 @@
 
 #include "policy/classic/classic_controller.h"
 #include "policy/control/tracking_state.h"
+#include "policy/learned/action_map.h"
 #include "policy/learned/observation.h"
 
 namespace ft {
@@ -45,6 +46,7 @@ struct ControllerInfo {
   std::string algorithm;  ///< "ddpg", "td3" or "ppo"
   ObservationKind observation = ObservationKind::kFrenet;
   std::string bundled_policy;  ///< relative to the data folder ("policy/models/ddpg_frenet.policy"), or ""
+  ResidualBase residual_base = ResidualBase::kFeedForward;  ///< what the action is a residual on
 
   bool learned() const { return kind == Kind::kLearned; }
 };

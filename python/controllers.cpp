@@ -53,6 +53,10 @@ class PyController {
                        ": act() takes the tracking state (env.state), not an observation vector: a classic "
                        "controller steers from the reference geometry");
     }
+    if (learned_->base() != ResidualBase::kFeedForward) {
+      throw InputError(controller_->name() + ": its action is a residual on " + ResidualBaseName(learned_->base()) +
+                       ", which env.step(action) does not apply: pass env.state to act() for its Command");
+    }
     const auto obs = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
     if (!obs || obs.ndim() != 1) {
       throw InputError(controller_->name() + ": act() expected a TrackingState or a 1-D observation array");

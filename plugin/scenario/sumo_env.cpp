@@ -18,8 +18,8 @@ void DrawConditions(const EgoConditionRanges& ranges, Rng& rng, Episode& e) {
 
 SumoEnvironment::SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
                                  const EgoConditionRanges& randomisation, const RewardWeights& reward,
-                                 std::optional<VehicleModel::Kind> plant)
-    : kind_(kind), rand_(randomisation) {
+                                 std::optional<VehicleModel::Kind> plant, ResidualAction action)
+    : kind_(kind), rand_(randomisation), action_(action) {
   EpisodeOptions o;
   o.reward = reward;
   o.conditions.plant = plant;
@@ -47,6 +47,7 @@ Eigen::VectorXd SumoEnvironment::Start(size_t index, Rng& rng, std::uint64_t see
   current_ = index;
   Episode& e = *episodes_[current_];
   DrawConditions(rand_, rng, e);
+  map_.emplace(action_, e.scenario().ego.vehicle, e.scenario().ego.actuator);
   const EpisodeStep first = e.Reset(seed);
   state_ = first.state;
   Eigen::VectorXd obs;
@@ -56,7 +57,7 @@ Eigen::VectorXd SumoEnvironment::Start(size_t index, Rng& rng, std::uint64_t see
 
 EnvStep SumoEnvironment::Step(const Eigen::VectorXf& action) {
   Episode& e = *episodes_[current_];
-  const EpisodeStep st = e.Step(MapLearnedAction(action(0), state_, e.scenario().ego.vehicle));
+  const EpisodeStep st = e.Step(map_->Map(action(0), state_));
   state_ = st.state;
   EnvStep out;
   BuildObservation(kind_, st.state, &out.obs);
@@ -69,8 +70,8 @@ EnvStep SumoEnvironment::Step(const Eigen::VectorXf& action) {
 SumoFleetEnvironment::SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios,
                                            ObservationKind kind, const EgoConditionRanges& randomisation,
                                            const RewardWeights& reward, std::optional<VehicleModel::Kind> plant,
-                                           int egos)
-    : kind_(kind), rand_(randomisation), egos_(egos) {
+                                           int egos, ResidualAction action)
+    : kind_(kind), rand_(randomisation), egos_(egos), action_(action) {
   if (egos < 1) throw InputError("egos: expected at least 1, got " + std::to_string(egos));
   EpisodeOptions o;
   o.reward = reward;
@@ -86,6 +87,7 @@ SumoFleetEnvironment::SumoFleetEnvironment(Session& session, const std::vector<S
   state_.resize(static_cast<size_t>(egos));
   slots_.resize(static_cast<size_t>(egos));
   controls_.resize(static_cast<size_t>(egos));
+  maps_.resize(static_cast<size_t>(egos));
 }
 
 const std::vector<VecSlot>& SumoFleetEnvironment::Reset(std::uint64_t seed) {
@@ -101,12 +103,13 @@ const std::vector<VecSlot>& SumoFleetEnvironment::Step(const std::vector<Eigen::
   if (!started_) throw RuntimeFailure("SumoFleetEnvironment::Step before Reset");
   Fleet& fleet = *fleets_[current_];
   for (size_t i = 0; i < slots_.size(); ++i) {
-    if (slots_[i].acts) controls_[i] = MapLearnedAction(actions.at(i)(0), state_[i], fleet.ego(static_cast<int>(i)).scenario().ego.vehicle);
+    if (slots_[i].acts) controls_[i] = maps_[i]->Map(actions.at(i)(0), state_[i]);
   }
   return Take(fleet.Step(controls_));
 }
 
 const std::vector<VecSlot>& SumoFleetEnvironment::Take(const std::vector<FleetObservation>& seen) {
+  Fleet& fleet = *fleets_[current_];
   for (size_t i = 0; i < slots_.size(); ++i) {
     VecSlot& slot = slots_[i];
     const FleetObservation& o = seen[i];
@@ -117,7 +120,12 @@ const std::vector<VecSlot>& SumoFleetEnvironment::Take(const std::vector<FleetOb
       slot.step.terminated = o.step.terminated;
       slot.step.truncated = o.step.truncated;
     }
+    const bool begins = o.driving && !slot.acts;  // a new life: it did not drive the step before
     slot.acts = o.driving;
+    if (begins) {
+      const Scenario& sc = fleet.ego(static_cast<int>(i)).scenario();
+      maps_[i].emplace(action_, sc.ego.vehicle, sc.ego.actuator);
+    }
     if (slot.acts) {
       state_[i] = o.step.state;
       if (slot.stepped) slot.obs = slot.step.obs;

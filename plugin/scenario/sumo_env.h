@@ -1,7 +1,7 @@
 #pragma once
 // The learning environment over SUMO: episodes drawn from a list of scenarios, with the desired speed and
-// the steering actuator randomised per episode; the action is the learned steering residual
-// (MapLearnedAction), the observation the Frenet or Cartesian one, the reward the Episode's.
+// the steering actuator randomised per episode; the action is the learned steering residual on its base
+// (LearnedActionMap), the observation the Frenet or Cartesian one, the reward the Episode's.
 
 #include <functional>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "plugin/scenario/ego_conditions.h"
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/fleet.h"
+#include "policy/learned/action_map.h"
 #include "policy/learned/observation.h"
 #include "policy/learning/environment.h"
 
@@ -24,10 +25,11 @@ using SeedFilter = std::function<std::uint64_t(std::uint64_t)>;
 
 class SumoEnvironment final : public Environment {
  public:
-  /// `plant` overrides each scenario's ego.plant.
+  /// `plant` overrides each scenario's ego.plant; `action` what the actions mean.
   SumoEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
                   const EgoConditionRanges& randomisation, const RewardWeights& reward,
-                  std::optional<VehicleModel::Kind> plant = std::nullopt);
+                  std::optional<VehicleModel::Kind> plant = std::nullopt,
+                  ResidualAction action = {});
   int obs_dim() const override { return ObservationSize(kind_); }
   int act_dim() const override { return 1; }
   /// An episode of a scenario drawn by the seed.
@@ -48,6 +50,8 @@ class SumoEnvironment final : public Environment {
 
   size_t current_ = 0;
   TrackingState state_;
+  ResidualAction action_;
+  std::optional<LearnedActionMap> map_;  ///< the episode's, for its ego's vehicle and actuator
 };
 
 /// The same task with `egos` egos in one SUMO (a Fleet per scenario): each life of each ego has its own
@@ -58,7 +62,8 @@ class SumoFleetEnvironment final : public VectorEnvironment {
  public:
   SumoFleetEnvironment(Session& session, const std::vector<Scenario>& scenarios, ObservationKind kind,
                        const EgoConditionRanges& randomisation, const RewardWeights& reward,
-                       std::optional<VehicleModel::Kind> plant, int egos);
+                       std::optional<VehicleModel::Kind> plant, int egos,
+                       ResidualAction action = {});
   // The fleets' insertion hooks hold `this`.
   SumoFleetEnvironment(const SumoFleetEnvironment&) = delete;
   SumoFleetEnvironment& operator=(const SumoFleetEnvironment&) = delete;
@@ -87,6 +92,8 @@ class SumoFleetEnvironment final : public VectorEnvironment {
   std::vector<TrackingState> state_;
   std::vector<VecSlot> slots_;
   std::vector<ControlAction> controls_;
+  ResidualAction action_;
+  std::vector<std::optional<LearnedActionMap>> maps_;  ///< per ego, made when its life begins
 };
 
 }  // namespace ft

@@ -86,7 +86,7 @@ class OffPolicyTraining final : public TrainingAgent {
     if (cfg.overlap && !world.parallel()) behaviour_ = std::make_unique<Ddpg>(obs_dim, 1, ActingConfig(cfg.ddpg));
     if (cfg.egos > 1 && !world.parallel()) {  // under mpirun rank 0 only learns
       fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward,
-                                                      cfg.plant, cfg.egos);
+                                                      cfg.plant, cfg.egos, ResidualActionFor(cfg.algorithm, cfg.ddpg));
       fleet_->set_seed_filter(AdmitSeed);
     }
   }
@@ -191,13 +191,14 @@ class OffPolicyCollecting final : public CollectingAgent {
       : rank_(rank), ranks_(ranks) {
     // The one-ego environment only where it drives (with several egos the fleet does: no net loaded twice).
     if (cfg.egos == 1) {
-      env_ = std::make_unique<SumoEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward, cfg.plant);
+      env_ = std::make_unique<SumoEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward, cfg.plant,
+                                               ResidualActionFor(cfg.algorithm, cfg.ddpg));
       env_->set_seed_filter(AdmitSeed);
     }
     ddpg_ = std::make_unique<Ddpg>(ObservationSize(kind), 1, ActingConfig(cfg.ddpg));
     if (cfg.egos > 1) {
       fleet_ = std::make_unique<SumoFleetEnvironment>(session, cfg.scenarios, kind, cfg.randomize, cfg.reward,
-                                                      cfg.plant, cfg.egos);
+                                                      cfg.plant, cfg.egos, ResidualActionFor(cfg.algorithm, cfg.ddpg));
       fleet_->set_seed_filter(AdmitSeed);
     }
   }

@@ -176,6 +176,13 @@ void ReadDdpg(YamlMap& top, TrainConfig& c) {
       c.ddpg.mirror_obs.assign(signs.data(), signs.data() + signs.size());
       c.ddpg.mirror_act = {-1.0f};  // the steering residual
     }
+    if (d->Has("residual_range")) {
+      if (ResidualBaseFor(c.algorithm) == ResidualBase::kFeedForward) {
+        throw InputError(d->Where("residual_range") + ": only for a residual on an MPC (ddpg_mpc); " + c.algorithm +
+                         "'s residual on the feed-forward has its fixed range");
+      }
+      Set(*d, "residual_range", 0.001, 0.5, &c.ddpg.residual_range);
+    }
     d->Finish();
   }
 }
@@ -231,6 +238,7 @@ TrainConfig LoadTrainConfig(const std::string& path) {
   }
   if (info.algorithm == "td3") c.ddpg = DdpgConfig::Td3();
   ReadDdpg(top, c);
+  if (info.residual_base != ResidualBase::kFeedForward) c.ddpg.base = ResidualBaseName(info.residual_base);
   ReadPpo(top, c);
   ReadReward(top, c);
   c.ddpg.seed = c.ppo.seed = c.seed;

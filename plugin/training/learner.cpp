@@ -33,7 +33,8 @@ class Learner {
  public:
   Learner(const TrainOptions& o, const TrainConfig& cfg, const MpiWorld& world)
       : cfg_(cfg), world_(world), out_(o.out), session_(CreateSession(LearnerBackend(o, world))),
-        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomize, cfg.reward, cfg.plant) {
+        kind_(ObservationFor(cfg.algorithm)), env_(*session_, cfg.scenarios, kind_, cfg.randomize, cfg.reward, cfg.plant,
+             ResidualActionFor(cfg.algorithm, cfg.ddpg)) {
     agent_ = MakeTrainingAgent(cfg, *session_, env_, kind_, world);
     env_.set_seed_filter(AdmitSeed);
   }
@@ -93,12 +94,14 @@ class Learner {
       for (double v : cfg_.eval_speeds.empty() ? own_speed : cfg_.eval_speeds) {
         EgoConditionRanges c;
         if (v > 0) c.speed = EgoConditionRanges::Range{v, v};  // 0: each scenario's own
-        validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
+        validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant,
+                                                                  ResidualActionFor(cfg_.algorithm, cfg_.ddpg)));
         validation_.back()->set_seed_filter(AdmitSeed);
         if (cfg_.eval_slowest_actuator) {
           c.lag = EgoConditionRanges::Range{cfg_.randomize.lag->second, cfg_.randomize.lag->second};
           c.delay = EgoConditionRanges::Range{cfg_.randomize.delay->second, cfg_.randomize.delay->second};
-          validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant));
+          validation_.push_back(std::make_unique<SumoEnvironment>(*session_, list, kind_, c, cfg_.reward, cfg_.plant,
+                                                                  ResidualActionFor(cfg_.algorithm, cfg_.ddpg)));
           validation_.back()->set_seed_filter(AdmitSeed);
         }
       }

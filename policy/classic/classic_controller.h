@@ -42,6 +42,9 @@ class ClassicController : public Controller {
   virtual std::vector<GainRef> Gains() = 0;
   /// Sets gain `name`. @throws InputError for an unknown name or a value that is not positive and finite.
   void SetGain(const std::string& name, double value);
+  /// The command really sent after this step's Act, when something changed it (a learned residual on
+  /// top): the actuator model then predicts with what is in flight.
+  void Sent(double t, double steer) { model_.Command(t, steer); }
 
  protected:
   /// Steering command for this state; `model()` already holds the commands sent so far.

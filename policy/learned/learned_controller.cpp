@@ -12,6 +12,12 @@ ObservationKind ObservationFor(const std::string& name) { return ControllerRegis
 
 bool IsPpo(const std::string& name) { return ControllerRegistry::Global().Get(name).algorithm == "ppo"; }
 
+ResidualBase ResidualBaseFor(const std::string& name) { return ControllerRegistry::Global().Get(name).residual_base; }
+
+ResidualAction ResidualActionFor(const std::string& name, const DdpgConfig& config) {
+  return {ResidualBaseFor(name), IsPpo(name) ? 0.0 : config.residual_range};
+}
+
 ControlAction MapLearnedAction(float a, const TrackingState& s, const VehicleParams& vehicle) {
   // Feed-forward from the curvature where the rear axle will be when the command takes effect (the nominal
   // actuator's delay plus lag ahead): one wheelbase ahead instead led by 3 m at walking pace, more than the
@@ -26,19 +32,28 @@ ControlAction MapLearnedAction(float a, const TrackingState& s, const VehiclePar
   return c;
 }
 
-LearnedController::LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle)
+LearnedController::LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle,
+                                     const ActuatorParams& told, const TyreParams& car)
     : name_(name), vehicle_(vehicle), obs_kind_(ObservationFor(name)) {
   const int obs = ObservationSize(obs_kind_);
+  ResidualAction action{ResidualBaseFor(name)};
   if (IsPpo(name)) {
     ppo_ = Ppo::FromCheckpoint(policy, obs, 1);
   } else {
     ddpg_ = Ddpg::FromCheckpoint(policy, obs, 1, ControllerRegistry::Global().Get(name).algorithm);
+    const std::string want = ResidualBaseName(action.base), held = ddpg_->base().empty() ? "feedforward" : ddpg_->base();
+    if (held != want) {
+      throw InputError(policy + ": a policy trained as a residual on " + held + ", expected one on " + want +
+                       " for " + name + " (pick the controller it was trained as)");
+    }
+    action.range = ddpg_->config().residual_range;
   }
+  map_.emplace(action, vehicle, told, car);
 }
 
 ControlAction LearnedController::Act(const TrackingState& state) {
   BuildObservation(obs_kind_, state, &obs_);
-  return MapLearnedAction(ActOnObservation(obs_), state, vehicle_);
+  return map_->Map(ActOnObservation(obs_), state);
 }
 
 float LearnedController::ActOnObservation(const Eigen::VectorXd& obs) {

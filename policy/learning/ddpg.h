@@ -43,6 +43,10 @@ struct DdpgConfig {
   /// then acts (f(x) + m_a f(m_o x)) / 2, so the mirror image of a state gets the mirror image of the
   /// action, exactly (on a straight, centred, a zero residual: no learnt bias to drive offset).
   std::vector<float> mirror_obs, mirror_act;
+  /// What the actions are a residual on (action_map.h; "" the feed-forward): only stored, with the policy,
+  /// so that a policy is not driven on another base than it learnt on.
+  std::string base;
+  double residual_range = 0.0;  ///< rad for an action of 1 on that base (0: its default); stored with it
   std::uint64_t seed = 1;
 
   static DdpgConfig Td3();
@@ -89,6 +93,7 @@ class Ddpg {
 
   long long updates() const { return updates_; }
   long long steps() const { return steps_; }
+  const std::string& base() const { return config_.base; }
   const DdpgConfig& config() const { return config_; }
   const Mlp<float>& actor() const { return actor_; }
   const Mlp<float>& critic() const { return critic1_; }

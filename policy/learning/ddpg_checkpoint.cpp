@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/errors.h"
+#include "common/format.h"
 #include "policy/learning/checkpoint_io.h"
 #include "policy/learning/ddpg.h"
 
@@ -62,8 +63,14 @@ CheckpointHeader ReadHeader(ByteReader& r, const std::string& algorithm, const D
   return h;
 }
 
-// The mirror's signs, after everything else (files without them are not mirrored).
-void WriteMirror(ByteWriter& w, const DdpgConfig& c) {
+// Optional sections after everything else: the mirror's signs (files without them are not mirrored), then
+// the residual's base (files without it are on the feed-forward).
+void WriteTail(ByteWriter& w, const DdpgConfig& c) {
+  if (!c.base.empty()) {
+    w.Str("base");
+    w.Str(c.base);
+    w.F64(c.residual_range);
+  }
   if (c.mirror_obs.empty()) return;
   w.Str("mirror");
   const auto vec = [](const std::vector<float>& v) {
@@ -73,14 +80,24 @@ void WriteMirror(ByteWriter& w, const DdpgConfig& c) {
   w.Floats(vec(c.mirror_act));
 }
 
-void ReadMirror(ByteReader& r, int obs_dim, int act_dim, std::vector<float>* obs, std::vector<float>* act) {
-  obs->clear();
-  act->clear();
+void ReadTail(ByteReader& r, int obs_dim, int act_dim, DdpgConfig* c) {
+  c->mirror_obs.clear();
+  c->mirror_act.clear();
+  c->base.clear();
+  c->residual_range = 0.0;
   if (r.remaining() == 0) return;
-  if (r.Str("mirror section") != "mirror") r.Fail("unexpected data after the end, expected the mirror's signs");
+  std::string section = r.Str("section after the end");
+  if (section == "base") {
+    c->base = r.Str("residual base");
+    c->residual_range = r.F64("residual range");
+    if (!(c->residual_range >= 0.0 && c->residual_range <= 1.0)) r.Fail("residual range out of [0, 1] rad");
+    if (r.remaining() == 0) return;
+    section = r.Str("section after the base");
+  }
+  if (section != "mirror") r.Fail("unexpected data after the end, expected the mirror's signs");
   const Eigen::VectorXf o = r.Floats("mirror observation signs", obs_dim), a = r.Floats("mirror action signs", act_dim);
-  obs->assign(o.data(), o.data() + o.size());
-  act->assign(a.data(), a.data() + a.size());
+  c->mirror_obs.assign(o.data(), o.data() + o.size());
+  c->mirror_act.assign(a.data(), a.data() + a.size());
 }
 
 }  // namespace
@@ -120,7 +137,7 @@ void Ddpg::Save(const std::filesystem::path& path) const {
   w.FloatsM(replay_.action);
   w.Floats(replay_.reward);
   w.Floats(replay_.done);
-  WriteMirror(w, config_);
+  WriteTail(w, config_);
   w.Save(path);
 }
 
@@ -130,7 +147,7 @@ void Ddpg::SavePolicy(const std::filesystem::path& path) const {
   w.Str(actor_.Describe());
   w.Floats(actor_.params());
   WriteNormalizer(w, norm_);
-  WriteMirror(w, config_);
+  WriteTail(w, config_);
   w.Save(path);
 }
 
@@ -155,7 +172,7 @@ std::unique_ptr<Ddpg> Ddpg::FromCheckpoint(const std::filesystem::path& path, in
     if (arch != agent->actor_.Describe()) r.Fail("actor architecture " + arch + ", expected " + agent->actor_.Describe());
     agent->actor_.params() = r.Floats("actor", agent->actor_.params().size());
     ReadNormalizer(r, obs_dim, &agent->norm_);
-    ReadMirror(r, obs_dim, act_dim, &agent->config_.mirror_obs, &agent->config_.mirror_act);
+    ReadTail(r, obs_dim, act_dim, &agent->config_);
     r.ExpectEnd();
     return agent;
   }
@@ -231,8 +248,15 @@ void Ddpg::LoadFrom(const std::filesystem::path& path, bool adopt) {
   replay_.size_ = static_cast<int>(size);
   replay_.head_ = static_cast<int>(head);
   replay_.added_ = static_cast<long long>(added);
-  ReadMirror(r, obs_dim_, act_dim_, &c.mirror_obs, &c.mirror_act);
+  ReadTail(r, obs_dim_, act_dim_, &c);
   r.ExpectEnd();
+  if (!adopt && (c.base != config_.base || c.residual_range != config_.residual_range)) {
+    const auto what = [](const DdpgConfig& x) {
+      return (x.base.empty() ? std::string("feedforward") : x.base) +
+             (x.residual_range > 0 ? " (+-" + Num(x.residual_range) + " rad)" : "");
+    };
+    r.Fail("a residual on " + what(c) + ", expected one on " + what(config_));
+  }
   if (!adopt && (c.mirror_obs != config_.mirror_obs || c.mirror_act != config_.mirror_act)) {
     r.Fail(std::string("a ") + (c.mirror_obs.empty() ? "plain" : "mirror-symmetric") + " actor, expected a " +
            (mirrored() ? "mirror-symmetric" : "plain") + " one (ddpg.mirror)");

@@ -11,8 +11,9 @@ dry=false
 if [ "$out" = --dry-run ]; then dry=true; out=OUT_DIR; fi
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 jobs=()
-while read -r name lag delay plant base net controllers shield; do
-  if [ "$shield" = shield ]; then flag=" --shield"; suffix=_shield; else flag=""; suffix=""; fi
+while read -r name lag delay plant base net controllers shield suffix; do
+  if [ "$shield" = shield ]; then flag=" --shield"; else flag=""; fi
+  if [ "$suffix" = - ]; then suffix=""; fi
   jobs+=("$ft eval --scenarios $net --seeds 10 --speed 10,20 --lag $lag --delay $delay --plant $plant \
 --controllers $controllers --gains policy/models/classic_gains.json$flag --jobs 1 --csv $out/${name}_$base$suffix.csv")
 done < <(/usr/bin/python3 "$(dirname "$0")/results_tables.py" --plan)

@@ -23,7 +23,12 @@ CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedfor
 CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc", "lqr_dynamic", "mpc_dynamic"]
 # Run again with `eval --shield`, in their own CSV ({cond}_{net}_shield.csv); their columns are "<name>+shield".
 SHIELDED = ["ddpg"]
-COLUMNS = CONTROLLERS + [c + "+shield" for c in SHIELDED]
+# DDPG's residual on the adaptive MPC and that base alone, in their own CSV ({cond}_{net}_residual.csv).
+RESIDUAL = ["ddpg_mpc", "mpc_adaptive"]
+# CSV suffix, controllers, shield|plain, column suffix
+GROUPS = [("", CONTROLLERS, "plain", ""), ("_shield", SHIELDED, "shield", "+shield"), ("_residual", RESIDUAL, "plain", "")]
+COLUMNS = CONTROLLERS + [c + "+shield" for c in SHIELDED] + RESIDUAL
+LEARNED = ["ddpg", "ddpg_mpc"]  # the ones compared against every other column
 CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
           ("failed_time_limit", "time limit"), ("failed_sumo_abort", "SUMO abort"), ("failed_other", "other")]
 
@@ -32,19 +37,18 @@ def load(out):
     rows = {}
     for cond, _ in CONDITIONS:
         for net in NETS:
-            for suffix in ("", "_shield"):
+            for suffix, _, _, column in GROUPS:
                 path = os.path.join(out, f"{cond}_{net}{suffix}.csv")
                 if not os.path.exists(path):
                     continue
                 for r in csv.DictReader(open(path)):
-                    name = r["controller"] + ("+shield" if suffix else "")
-                    rows[cond, net, float(r["speed"]), name] = r
+                    rows[cond, net, float(r["speed"]), r["controller"] + column] = r
     return rows
 
 
 def cell(r):
     if r is None:
-        return "SUMO aborted"
+        return "not measured"
     done = int(r["completed"])
     text = "-" if done == 0 else f"{float(r['lateral_rmse_mean_m']):.3f}"
     if done >= 2:
@@ -58,11 +62,11 @@ def cell(r):
 
 
 def plan():
-    """One line per eval for benchmark.sh: condition lag delay plant net_name net_file controllers shield|plain."""
+    """One line per eval for benchmark.sh: condition lag delay plant net_name net_file controllers shield|plain suffix."""
     for name, lag, delay, plant, _ in PLAN:
         for net, path in NET_FILES.items():
-            print(name, lag, delay, plant, net, path, ",".join(CONTROLLERS), "plain")
-            print(name, lag, delay, plant, net, path, ",".join(SHIELDED), "shield")
+            for suffix, controllers, shield, _ in GROUPS:
+                print(name, lag, delay, plant, net, path, ",".join(controllers), shield, suffix or "-")
 
 
 def table(rows, cond, text):
@@ -75,14 +79,16 @@ def table(rows, cond, text):
     print()
 
 
-def lower_in(rows, cond, column):
-    """For each controller but DDPG: in how many cells DDPG's `column` is lower, of the cells where both have it."""
+def lower_in(rows, cond, column, learned="ddpg"):
+    """For each other controller: in how many cells `learned`'s `column` is lower, of the cells where both have it."""
     parts = []
-    for c in COLUMNS[1:]:
+    for c in COLUMNS:
+        if c == learned:
+            continue
         lower = total = 0
         for net in NETS:
             for v in (10.0, 20.0):
-                a, b = rows.get((cond, net, v, "ddpg")), rows.get((cond, net, v, c))
+                a, b = rows.get((cond, net, v, learned)), rows.get((cond, net, v, c))
                 if a is None or b is None or not a.get(column) or not b.get(column):
                     continue
                 total += 1
@@ -121,12 +127,13 @@ def main():
                          + (f" ({aborts} SUMO aborts)" if aborts else ""))
         print(f"  {cond}: " + ", ".join(parts))
     # A cell without completed runs has an empty mean, so it is left out.
-    print("DDPG's RMSE against each other controller (cells where both completed runs), lower in / of:")
-    for cond, _ in CONDITIONS:
-        print(lower_in(rows, cond, "lateral_rmse_mean_m"))
-    if comfort:
-        print("DDPG's steering rate RMS against each other controller (nominal; cells where both completed runs), lower in / of:")
-        print(lower_in(rows, "nominal", "steer_rate_rms_mean_rad_s"))
+    for learned in LEARNED:
+        print(f"{learned}'s RMSE against each other controller (cells where both completed runs), lower in / of:")
+        for cond, _ in CONDITIONS:
+            print(lower_in(rows, cond, "lateral_rmse_mean_m", learned))
+        if comfort:
+            print(f"{learned}'s steering rate RMS against each other controller (nominal; cells where both completed runs), lower in / of:")
+            print(lower_in(rows, "nominal", "steer_rate_rms_mean_rad_s", learned))
 
 
 if __name__ == "__main__":

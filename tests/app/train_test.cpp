@@ -55,6 +55,25 @@ TEST(Train, PpoBudgetNotAMultipleOfTheRolloutEndsPastIt) {
   EXPECT_NE(r.err.find("1000/700 steps"), std::string::npos) << r.err;
 }
 
+// ddpg_mpc learns a residual on mpc_dynamic: its policy file says so and holds the range, so it drives as
+// ddpg_mpc and `--controller ddpg` (a residual on the feed-forward) refuses it in one line.
+TEST(Train, AResidualOnTheMpcDrivesOnlyAsItsOwnController) {
+  TempDir dir;
+  const auto cfg = dir.Write("train.yaml", "algorithm: ddpg_mpc\n" + DdpgKeys(", residual_range: 0.02").substr(16));
+  const auto out = dir.path() / "out";
+  const CommandResult r = RunFrenettrack("train " + cfg.string() + " --out " + out.string() + " --steps 2000");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::string policy = (out / "best.ckpt").string();
+  const CommandResult run = RunFrenettrack("run --controller ddpg_mpc --policy " + policy);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("route completed"), std::string::npos) << run.out;
+  const CommandResult wrong = RunFrenettrack("run --controller ddpg --policy " + policy);
+  EXPECT_EQ(wrong.exit_code, 2) << wrong.out;
+  EXPECT_EQ(LineCount(wrong.err), 1) << wrong.err;
+  EXPECT_NE(wrong.err.find("a policy trained as a residual on mpc_dynamic, expected one on feedforward for ddpg"),
+            std::string::npos) << wrong.err;
+}
+
 TEST(Train, ShortRunWritesItsFilesAndAPolicyThatDrives) {
   TempDir dir;
   const auto cfg = dir.Write("train.yaml", Config(3000));
@@ -510,7 +529,7 @@ TEST(Train, BadConfigsAreClearErrors) {
     std::string yaml, expected;
   } cases[] = {
       {Config(100, "learning_rate: 3\n"), "learning_rate: unknown key"},
-      {"algorithm: sarsa\nscenarios: [x.yaml]\n", "algorithm: expected one of ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian, got 'sarsa'"},
+      {"algorithm: sarsa\nscenarios: [x.yaml]\n", "algorithm: expected one of ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian, ddpg_mpc, got 'sarsa'"},
       {"algorithm: ddpg\n", "scenarios: expected at least one training scenario"},
       {"algorithm: ddpg\nscenarios: [nowhere.yaml]\n", "nowhere.yaml: file not found"},
       {Config(100, "").replace(Config(100, "").find("speed: [8, 16]"), 14, "speed: [16, 8]"), "randomize.speed: expected lo <= hi"},
@@ -540,6 +559,9 @@ TEST(Train, BadConfigsAreClearErrors) {
       {Config(100, "overlap: maybe\n"), "overlap: expected"},
       {DdpgKeys(", train_every: 0"), "ddpg.train_every"},
       {"algorithm: ddpg_cartesian\n" + DdpgKeys(", mirror: true").substr(16), "ddpg.mirror: expected false for ddpg_cartesian"},
+      // The range of the residual is a choice only on the MPC; the feed-forward's is fixed.
+      {DdpgKeys(", residual_range: 0.02"), "ddpg.residual_range: only for a residual on an MPC (ddpg_mpc)"},
+      {"algorithm: ddpg_mpc\n" + DdpgKeys(", residual_range: 2").substr(16), "ddpg.residual_range"},
       // A section of the other family would otherwise be read and never used.
       {"algorithm: ppo\n" + DdpgKeys(", mirror: true").substr(16), "ddpg: not used by ppo; expected a ppo: section"},
       {Config(100, "ppo: {lr: 0.001}\n"), "ppo: not used by ddpg; expected a ddpg: section"},

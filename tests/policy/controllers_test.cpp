@@ -14,6 +14,7 @@
 #include "policy/classic/qp_admm.h"
 #include "policy/control/steering_actuator.h"
 #include "policy/controller_factory.h"
+#include "policy/learned/action_map.h"
 
 namespace ft {
 namespace {
@@ -75,6 +76,57 @@ TEST(Controllers, OnTheDynamicPlantTheDynamicModelsTrackCloserThanTheKinematicOn
           << name << " at " << speed << ": " << dyn.metrics.lateral_rmse_m << " vs " << kin.metrics.lateral_rmse_m;
     }
   }
+}
+
+// A learned controller's action mapping with a constant action, as a controller.
+class ConstantAction final : public Controller {
+ public:
+  ConstantAction(ResidualBase base, float a, const VehicleParams& v, const ActuatorParams& told)
+      : map_({base}, v, told), a_(a) {}
+  std::string name() const override { return "constant"; }
+  void Reset() override { map_.Reset(); }
+  ControlAction Act(const TrackingState& s) override { return map_.Map(a_, s); }
+
+ private:
+  LearnedActionMap map_;
+  float a_;
+};
+
+// ddpg_mpc's base: with a zero residual it is mpc_dynamic where the actuator is the one it was told of, and
+// where it is slower it still tracks (mpc_dynamic told the nominal one does not), as it estimates it.
+TEST(LearnedActionMap, TheMpcBaseIsMpcDynamicAndFindsASlowerActuator) {
+  const ActuatorParams nominal{0.2, 0.1}, slow{0.4, 0.3};
+  const auto run = [](Controller& c, ActuatorParams actuator, double speed) {
+    OfflineConfig cfg;
+    cfg.actuator = actuator;
+    cfg.plant = VehicleModel::Kind::kDynamic;
+    cfg.speed = speed;
+    cfg.keep_trace = true;
+    return RunOffline(ClothoidRoad(), c, cfg);
+  };
+  for (const double speed : {10.0, 20.0}) {
+    OfflineConfig cfg;
+    ConstantAction base(ResidualBase::kMpcDynamic, 0.0f, cfg.vehicle, nominal);
+    const OfflineResult b = run(base, nominal, speed);
+    const OfflineResult mpc = RunController("mpc_dynamic", speed, nominal, nominal, false, VehicleModel::Kind::kDynamic);
+    ASSERT_TRUE(b.metrics.completed && mpc.metrics.completed) << speed;
+    EXPECT_NEAR(b.metrics.lateral_rmse_m, mpc.metrics.lateral_rmse_m, 1e-9) << speed;
+
+    ConstantAction adaptive(ResidualBase::kMpcDynamic, 0.0f, cfg.vehicle, nominal);
+    const OfflineResult a = run(adaptive, slow, speed);
+    const OfflineResult told = RunController("mpc_dynamic", speed, slow, nominal, false, VehicleModel::Kind::kDynamic);
+    ASSERT_TRUE(a.metrics.completed) << speed;
+    EXPECT_LT(a.metrics.lateral_max_m, 0.5) << speed;
+    EXPECT_GT(told.metrics.lateral_max_m, 2.0 * a.metrics.lateral_max_m) << speed;
+  }
+  // The residual is a * 0.05 rad on the base's command (the feed-forward's 0.15).
+  OfflineConfig cfg;
+  ConstantAction zero(ResidualBase::kMpcDynamic, 0.0f, cfg.vehicle, nominal);
+  ConstantAction full(ResidualBase::kMpcDynamic, 1.0f, cfg.vehicle, nominal);
+  TrackingState s;
+  s.v = 10.0;
+  EXPECT_NEAR(full.Act(s).steer - zero.Act(s).steer, 0.05, 1e-12);
+  EXPECT_EQ(ResidualRange(ResidualBase::kFeedForward), 0.15);
 }
 
 TEST(Controllers, SteeringLimitsNeverExceeded) {

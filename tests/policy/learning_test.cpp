@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "common/errors.h"
+#include "policy/learned/learned_controller.h"
+#include "policy/learned/observation.h"
 #include "policy/learning/checkpoint_io.h"
 #include "policy/learning/train_loop.h"
 #include "tests/common/test_util.h"
@@ -415,6 +417,51 @@ TEST(Checkpoint, Td3PolicyIsTaggedAndNotLoadedAsDdpg) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("a td3 policy, expected a ddpg one"), std::string::npos) << e.what();
     }
+  }
+}
+
+// A policy says what its actions are a residual on: ddpg_mpc (on mpc_dynamic) and ddpg (on the curvature
+// feed-forward) refuse each other's, in policy files and checkpoints; files without the section (every
+// policy before it) are on the feed-forward, and a mirrored one keeps its signs beside the base.
+TEST(Checkpoint, ResidualBaseIsStoredAndAPolicyIsNotDrivenOnAnother) {
+  test::TempDir dir;
+  const int n = kFrenetObservationSize;
+  DdpgConfig on_mpc = TaskConfig(false), plain = TaskConfig(false);
+  on_mpc.base = "mpc_dynamic";
+  on_mpc.mirror_obs.assign(static_cast<size_t>(n), 1.0f);
+  on_mpc.mirror_obs[0] = -1.0f;
+  on_mpc.mirror_act = {-1.0f};
+  const auto mpc_policy = dir.path() / "mpc.policy", ff_policy = dir.path() / "ff.policy", mpc_full = dir.path() / "mpc.ckpt";
+  Ddpg(n, 1, on_mpc).SavePolicy(mpc_policy);
+  Ddpg(n, 1, on_mpc).Save(mpc_full);
+  Ddpg(n, 1, plain).SavePolicy(ff_policy);
+  for (const auto& file : {mpc_policy, mpc_full}) {
+    const auto loaded = Ddpg::FromCheckpoint(file, n, 1, "ddpg");
+    EXPECT_EQ(loaded->base(), "mpc_dynamic") << file;
+    EXPECT_EQ(loaded->config().mirror_obs, on_mpc.mirror_obs) << file;
+  }
+  EXPECT_EQ(Ddpg::FromCheckpoint(ff_policy, n, 1, "ddpg")->base(), "");
+  const VehicleParams v;
+  EXPECT_NO_THROW(LearnedController("ddpg_mpc", mpc_policy.string(), v));
+  EXPECT_NO_THROW(LearnedController("ddpg", ff_policy.string(), v));
+  const auto refused = [&](const std::string& name, const std::filesystem::path& file, const std::string& says) {
+    try {
+      LearnedController(name, file.string(), v);
+      ADD_FAILURE() << name << " drove " << file;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  refused("ddpg", mpc_policy, "a policy trained as a residual on mpc_dynamic, expected one on feedforward for ddpg");
+  refused("ddpg_mpc", ff_policy, "a policy trained as a residual on feedforward, expected one on mpc_dynamic for ddpg_mpc");
+  // Resuming a run on another base is refused as well.
+  on_mpc.base.clear();
+  Ddpg other(n, 1, on_mpc);
+  try {
+    other.Load(mpc_full);
+    ADD_FAILURE() << "a feed-forward run resumed one on mpc_dynamic";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a residual on mpc_dynamic, expected one on feedforward"), std::string::npos) << e.what();
   }
 }
 

@@ -63,6 +63,23 @@ def test_learned_controllers_act_on_observations(make_env):
         cart.act(obs)
 
 
+def test_a_residual_on_the_mpc_acts_on_the_state_only(make_env):
+    """ddpg_mpc's action is a residual on its MPC, which env.step(action) does not apply: act(obs) is
+    refused; act(env.state) gives its Command, and it drives the default scenario to the end."""
+    env = make_env()
+    obs, _ = env.reset(seed=1)
+    residual = frenettrack.controllers.make("ddpg_mpc")
+    assert residual.learned and residual.observation == "frenet"
+    with pytest.raises(ValueError, match="a residual on mpc_dynamic, which env.step\\(action\\) does not apply"):
+        residual.act(obs)
+    residual.reset()
+    while True:
+        obs, _, terminated, truncated, info = env.step(residual.act(env.state))
+        if terminated or truncated:
+            break
+    assert info["episode"]["completed"] and info["episode"]["collisions"] == 0
+
+
 def test_names_and_bad_input():
     names = frenettrack.controllers.names()
     assert {"pure_pursuit", "stanley", "lqr", "mpc", "ddpg", "td3", "ppo"} <= set(names)
