@@ -46,13 +46,13 @@ def load(out):
     return rows
 
 
-def cell(r):
+def cell(r, digits=3):
     if r is None:
         return "not measured"
     done = int(r["completed"])
-    text = "-" if done == 0 else f"{float(r['lateral_rmse_mean_m']):.3f}"
+    text = "-" if done == 0 else f"{float(r['lateral_rmse_mean_m']):.{digits}f}"
     if done >= 2:
-        text += f" ± {float(r['lateral_rmse_ci95_m']):.3f}"
+        text += f" ± {float(r['lateral_rmse_ci95_m']):.{digits}f}"
     fails = [f"{int(r[k])} {name}" for k, name in CAUSES if int(r[k]) > 0]
     if fails:
         text += " [" + ", ".join(fails) + "]"
