@@ -276,15 +276,18 @@ void ExpectAnAbortOnARankCostsOneEpisode(const std::string& algorithm, const std
   EXPECT_EQ(last.substr(last.rfind(',') + 1), "1") << "the log's sumo_aborts column: " << last;
   const std::string ckpt = ReadFile(dir.path() / "a" / "checkpoint.ckpt");
   ASSERT_FALSE(ckpt.empty());
-  ASSERT_EQ(train("again", full, "").exit_code, 0);
+  const CommandResult again = train("again", full, "");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_TRUE(ckpt == ReadFile(dir.path() / "again" / "checkpoint.ckpt")) << "same seed, other bytes";
-  ASSERT_EQ(train("parts", part, "").exit_code, 0);
+  const CommandResult first = train("parts", part, "");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
   const CommandResult resumed = train("parts", full, " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(resumed.err.find("SUMO abort on rank"), std::string::npos) << "one abort only\n" << resumed.err;
   EXPECT_NE(resumed.err.find("SUMO aborts 1"), std::string::npos) << "the resume keeps the count\n" << resumed.err;
   EXPECT_TRUE(ckpt == ReadFile(dir.path() / "parts" / "checkpoint.ckpt")) << "the resume is another training";
-  ASSERT_EQ(Mpirun(2, "train " + full.string() + " --out " + (dir.path() / "clean").string()).exit_code, 0);
+  const CommandResult clean = Mpirun(2, "train " + full.string() + " --out " + (dir.path() / "clean").string());
+  ASSERT_EQ(clean.exit_code, 0) << "the run without an abort\n" << clean.out << clean.err;
   EXPECT_FALSE(ckpt == ReadFile(dir.path() / "clean" / "checkpoint.ckpt")) << "the abort changed nothing";
 }
 
