@@ -34,7 +34,7 @@ ControlAction MapLearnedAction(float a, const TrackingState& s, const VehiclePar
 
 LearnedController::LearnedController(const std::string& name, const std::string& policy, const VehicleParams& vehicle,
                                      const ActuatorParams& told, const TyreParams& car)
-    : name_(name), vehicle_(vehicle), obs_kind_(ObservationFor(name)) {
+    : name_(name), obs_kind_(ObservationFor(name)) {
   const int obs = ObservationSize(obs_kind_);
   ResidualAction action{ResidualBaseFor(name)};
   if (IsPpo(name)) {

@@ -45,7 +45,6 @@ class LearnedController final : public Controller {
 
  private:
   std::string name_;
-  VehicleParams vehicle_;
   ObservationKind obs_kind_;
   std::optional<LearnedActionMap> map_;  ///< made once the policy is read (it holds the residual's range)
   std::unique_ptr<Ddpg> ddpg_;

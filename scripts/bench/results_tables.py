@@ -20,14 +20,13 @@ PLAN = [("nominal", "0.2", "0.1", "dynamic", "Dynamic plant, nominal actuator (l
 CONDITIONS = [(name, title) for name, _, _, _, title in PLAN]
 CONTROLLERS = ["ddpg", "td3", "ppo", "ddpg_cartesian", "ppo_cartesian", "feedforward", "mpc_dynamic", "lqr_dynamic",
                "mpc", "lqr", "pure_pursuit", "stanley"]
-CLASSIC = ["pure_pursuit", "stanley", "lqr", "mpc", "lqr_dynamic", "mpc_dynamic"]
 # Run again with `eval --shield`, in their own CSV ({cond}_{net}_shield.csv); their columns are "<name>+shield".
 SHIELDED = ["ddpg"]
 # DDPG's residual on the adaptive MPC and that base alone, in their own CSV ({cond}_{net}_residual.csv).
 RESIDUAL = ["ddpg_mpc", "mpc_adaptive"]
 # CSV suffix, controllers, shield|plain, column suffix
 GROUPS = [("", CONTROLLERS, "plain", ""), ("_shield", SHIELDED, "shield", "+shield"), ("_residual", RESIDUAL, "plain", "")]
-COLUMNS = CONTROLLERS + [c + "+shield" for c in SHIELDED] + RESIDUAL
+COLUMNS = [c + column for _, controllers, _, column in GROUPS for c in controllers]
 LEARNED = ["ddpg", "ddpg_mpc"]  # the ones compared against every other column
 CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
           ("failed_time_limit", "time limit"), ("failed_sumo_abort", "SUMO abort"), ("failed_other", "other")]
