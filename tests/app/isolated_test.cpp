@@ -85,16 +85,17 @@ TEST(IsolatedPool, RunsPiecesAtOnceAndKeepsTheirOutcomesInSubmissionOrder) {
   const auto flag = std::filesystem::temp_directory_path() / ("frenettrack-pool-" + std::to_string(::getpid()) + ".flag");
   std::filesystem::remove(flag);
   std::vector<size_t> ended;
-  IsolatedPool pool(2, [&](size_t i, const IsolatedOutcome&) { ended.push_back(i); });
-  // The first waits (up to 20 s) for the second to have run: only two at once can end both.
+  // The parent marks the second's end, so the first can end after it whatever the scheduler does.
+  IsolatedPool pool(2, [&](size_t i, const IsolatedOutcome&) {
+    ended.push_back(i);
+    if (i == 1) std::ofstream(flag) << "second ended";
+  });
+  // The first waits (up to 20 s) for the second to have ended: only two at once can end both.
   pool.Submit([&] {
     for (int i = 0; i < 2000 && !std::filesystem::exists(flag); ++i) ::usleep(10000);
     return std::string(std::filesystem::exists(flag) ? "first, after the second" : "first, alone");
   });
-  pool.Submit([&] {
-    std::ofstream(flag) << "here";
-    return std::string("second");
-  });
+  pool.Submit([] { return std::string("second"); });
   const std::vector<IsolatedOutcome> out = pool.Wait();
   std::filesystem::remove(flag);
   ASSERT_EQ(out.size(), 2u);
