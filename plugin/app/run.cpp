@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
@@ -13,6 +14,7 @@
 #include "plugin/evaluation/recording.h"
 #include "plugin/evaluation/run_scenario.h"
 #include "plugin/isolation/isolated.h"
+#include "policy/controller_factory.h"
 
 namespace ft {
 namespace {
@@ -114,8 +116,9 @@ void AddRunCommand(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one episode of a scenario (default: the bundled scenario)");
   cmd->add_option("scenario", o->run.scenario, "Scenario file (.yaml)")->check(CLI::ExistingFile);
-  cmd->add_option("--controller", o->run.controller,
-                  "ddpg, td3, ppo, ddpg_cartesian, ppo_cartesian, pure_pursuit, stanley, lqr, mpc, or one a program registered");
+  std::string names;
+  for (const std::string& n : ControllerNames()) names += (names.empty() ? "" : ", ") + n;
+  cmd->add_option("--controller", o->run.controller, names + ", or one a program registered");
   cmd->add_option("--policy", o->run.policy, "Trained policy file for a learned controller");
   cmd->add_option("--backend", o->run.backend, "libsumo (in-process, the default) or traci (the default with --gui)")
       ->check(CLI::IsMember({"libsumo", "traci"}));

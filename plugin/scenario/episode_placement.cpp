@@ -23,6 +23,7 @@ constexpr int kKeepRoute = 2 | 1;
 constexpr int kKeepRouteAtCrossing = 2;
 constexpr double kCrossingRadius = 5.0;  // m: beyond half a carriageway and the ego's offsets
 constexpr double kCrossingStep = 1.0;    // m between the reference's samples
+constexpr double kStandingSpeed = 0.1;  // m/s: slower, the ego stands (as SUMO's drivers would at a stop)
 
 // The point of polyline `shape` nearest to q (q itself for an empty shape).
 Eigen::Vector2d NearestOnPolyline(const std::vector<std::pair<double, double>>& shape, const Eigen::Vector2d& q) {
@@ -161,7 +162,13 @@ void Episode::PlaceEgo() {
   // only): the ego follows its route, and SUMO's lane search over the route alone costs a third less.
   double px = fx, py = fy;
   if (crossing) SnapToLane(span, &px, &py);
-  if (speed_set_) {
+  // SUMO plans the moved ego's approach to the links ahead with its own driver, who would go: a foe that
+  // must yield waits for an ego that stands for it (a car in its path), and neither moves. Standing, the
+  // ego holds speed 0 in SUMO's plan too, so it asks for no link.
+  if (s.v < kStandingSpeed) {
+    session_.SetSpeed(vid_, 0.0);
+    speed_set_ = true;
+  } else if (speed_set_) {
     session_.SetSpeed(vid_, -1.0);  // moveToXY's implied speed rules again
     speed_set_ = false;
   }

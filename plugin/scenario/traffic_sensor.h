@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "plugin/geometry/path_matcher.h"
@@ -23,6 +24,10 @@ struct TrafficContext {
   double follower_gap = INFINITY, follower_speed = 0.0;  ///< same lane behind
   double left_gap = INFINITY, right_gap = INFINITY;      ///< nearest in the adjacent lanes, |ds| bumper to bumper
   double ttc = INFINITY;                                 ///< s to contact with the leader at current speeds
+  /// A car in a junction ahead whose body is, or soon will be, in the ego's path (also the leader when
+  /// nearer): the gap from the ego's front to where it intrudes, and its speed along the path (0 when
+  /// predicted).
+  double intrusion_gap = INFINITY, intrusion_speed = 0.0;
   int neighbours = 0;
 };
 
@@ -34,7 +39,10 @@ class TrafficSensor {
   /// The reference the ego follows (kept by reference: it must outlive its use here).
   void SetReference(const RouteReference& reference);
   /// A new episode: the matching hints of the background vehicles go.
-  void Reset() { hints_.clear(); }
+  void Reset() {
+    hints_.clear();
+    next_edges_.clear();
+  }
 
   /// The gaps around the ego (rear-axle state `s`) to the vehicles SUMO reports `nearby`.
   TrafficContext Gaps(const TrackingState& s, const std::vector<NearbyVehicle>& nearby);
@@ -47,6 +55,13 @@ class TrafficSensor {
 
  private:
   const std::vector<std::string>& FoesOf(const std::string& lane);
+  const LaneGeometry& GeometryOf(const std::string& lane);
+  /// Where a car on a junction lane the ego is about to cross is, or will be within a short prediction
+  /// along its lane, in the ego's swept path ahead (`v`: the ego's speed).
+  void FindIntrusion(const NearbyVehicle& o, double v, TrafficContext* t);
+  /// The junction lane a car on a normal lane drives into next, where it may drive into the junction: ""
+  /// where it waits at its line (a red light, a minor link with no wait inside) or leaves no junction lane.
+  std::string ViaOf(const NearbyVehicle& o);
   /// A car on a junction lane that crosses the ego's path from span `from` on, and still on it when the
   /// ego (front at `s_front`, speed `v`) could get there.
   bool PathBlocked(size_t from, double s_front, double v, const std::vector<NearbyVehicle>& nearby);
@@ -67,7 +82,18 @@ class TrafficSensor {
   std::unique_ptr<PathMatcher> matcher_;                // of the background vehicles on the reference
   std::unordered_map<std::string, double> hints_;        // background vehicle -> last matched s
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes
-  std::unordered_map<std::string, double> lane_lengths_;
+  std::unordered_map<std::string, LaneGeometry> lanes_;  // lane -> its shape and length
+  std::vector<std::string> span_junctions_;
+  std::unordered_map<std::string, std::pair<std::string, std::string>> next_edges_;  // car -> (its lane, next edge)
+  std::unordered_map<std::string, bool> waits_inside_;  // junction lane -> it leads into another              // per span: its junction's id, "" off junctions
+  // The ego's path ahead at this step, sampled every metre: position and the junction it crosses there.
+  struct PathPoint {
+    double d;  // m from the ego's front
+    Eigen::Vector2d p;
+    double theta;
+    const std::string* junction;
+  };
+  std::vector<PathPoint> path_;
   std::string ego_;                                      // of the JunctionStopGap in progress
   std::optional<std::vector<LaneLink>> next_links_;      // its NextLinks, fetched once when needed
 };

@@ -147,6 +147,8 @@ class Session {
   virtual std::vector<LaneLink> NextLinks(const std::string& vehicle) = 0;
   /// The junction lanes that cross or merge with junction lane `lane`.
   virtual std::vector<std::string> InternalFoes(const std::string& lane) = 0;
+  /// The edge after the one a vehicle is on, by its route ("" at its route's end).
+  virtual std::string NextEdge(const std::string& vehicle) = 0;
   /// Replaces the vehicle's route; the first edge must be the one it is on.
   virtual void SetRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
   /// Socket round trips since the session started (0 for libsumo).

@@ -280,6 +280,13 @@ class SessionImpl final : public Session {
   std::vector<std::string> InternalFoes(const std::string& lane) override {
     return Guard("Lane::getInternalFoes", "lane " + lane, [&] { return api::Lane::getInternalFoes(lane); });
   }
+  std::string NextEdge(const std::string& vehicle) override {
+    return Guard("Vehicle::getRoute", "vehicle " + vehicle, [&] {
+      const std::vector<std::string> route = api::Vehicle::getRoute(vehicle);
+      const int i = api::Vehicle::getRouteIndex(vehicle);
+      return i >= 0 && static_cast<size_t>(i) + 1 < route.size() ? route[i + 1] : std::string();
+    });
+  }
   void SetRoute(const std::string& id, const std::vector<std::string>& edges) override {
     Guard("Vehicle::setRoute", "vehicle " + id + " from edge " + (edges.empty() ? std::string() : edges.front()),
           [&] { api::Vehicle::setRoute(id, edges); });

@@ -6,8 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <regex>
 #include <set>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "plugin/scenario/episode.h"
 #include "plugin/scenario/sumo_env.h"
@@ -92,6 +96,51 @@ TEST(Corpus, TrainingEpisodesDrawFreshRoutesOnEveryNet) {
   session->Close();
   EXPECT_EQ(nets.size(), 2u);
   EXPECT_GE(routes.size(), 8u);
+}
+
+// Bologna's junction a31 puts the internal junction where an oncoming left-turner waits (:a31_4_0's end)
+// on the centre line of the straight lane the ego drives (:a31_1_0), and SUMO's foe lists miss it: in
+// this run SUMO's own cars drive into the cars waiting there. The ego sees a car in the junction whose
+// body is, or soon will be, in its path and waits at the line; before, it drove into one at 84.5 s. And
+// it stands still in SUMO's plan too, so the left-turner does not wait for it in turn.
+TEST(Corpus, EgoWaitsForACarWaitingInItsPathInsideAJunction) {
+  TempDir dir;
+  for (const std::string speed : {"10", "20"}) {
+    const std::string at = "joined seed 2 at " + speed + " m/s";
+    const auto rec = dir.path() / ("rec" + speed);
+    const CommandResult r = RunFrenettrack(
+        "run " + (SourceDir() / "scenarios/corpus/joined.yaml").string() + " --controller mpc_dynamic --gains " +
+        (SourceDir() / "policy/models/classic_gains.json").string() + " --seed 2 --speed " + speed + " --record " + rec.string());
+    ASSERT_EQ(r.exit_code, 0) << at << ": " << r.err;
+    const nlohmann::json m = nlohmann::json::parse(ReadFile(rec / "metrics.json"));
+    EXPECT_TRUE(m.at("completed").get<bool>()) << at << ": " << r.out;
+    EXPECT_EQ(m.at("collisions").get<int>(), 0) << at;
+    EXPECT_LT(m.at("ego_wait_s").get<double>(), 90.0) << at << ": a wait this long is a deadlock";
+    if (r.out.find("SUMO 1.15") == std::string::npos) continue;  // another SUMO draws other traffic
+    // SUMO's own cars collide at a31, and the ego stood before it while a car waited on :a31_4_0.
+    std::ifstream log(rec / "sumo.log");
+    int others = 0;
+    for (std::string line; std::getline(log, line);) {
+      others += line.find("junction collision") != std::string::npos && line.find("lane=':a31_") != std::string::npos &&
+                line.find("'ego'") == std::string::npos;
+    }
+    EXPECT_GT(others, 0) << at << ": the net's flaw did not show";
+    std::ifstream fcd(rec / "fcd.xml");
+    const std::regex vehicle("id=\"([^\"]+)\".* speed=\"([^\"]+)\".* lane=\"([^\"]+)\"");
+    bool ego_stood = false, turner_waited = false, both = false;
+    for (std::string line; std::getline(fcd, line);) {
+      std::smatch v;
+      if (line.find("<timestep") != std::string::npos) {
+        both = both || (ego_stood && turner_waited);
+        ego_stood = turner_waited = false;
+      } else if (std::regex_search(line, v, vehicle)) {
+        const double speed_now = std::stod(v[2]);
+        if (v[1] == "ego" && v[3] == "a42_0" && speed_now < 0.1) ego_stood = true;
+        if (v[1] != "ego" && v[3] == ":a31_4_0" && speed_now < 1.0) turner_waited = true;
+      }
+    }
+    EXPECT_TRUE(both) << at << ": the ego never stood before a31 while a left-turner waited in its path";
+  }
 }
 
 }  // namespace
