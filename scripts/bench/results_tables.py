@@ -2,7 +2,7 @@
 """The benchmark tables (docs/benchmark.md) from the CSVs scripts/bench/benchmark.sh writes, and the counts the
 paragraph on the goals quotes (failures per controller and condition, who is lower where).
 The nets, conditions and controllers are defined here only: `--plan` prints them for benchmark.sh.
-Usage: python3 scripts/bench/results_tables.py OUT_DIR | --plan"""
+Usage: python3 scripts/bench/results_tables.py OUT_DIR [--readme] | --plan   (--readme: the README's table only)"""
 import csv
 import os
 import sys
@@ -28,6 +28,8 @@ RESIDUAL = ["ddpg_mpc", "mpc_adaptive"]
 GROUPS = [("", CONTROLLERS, "plain", ""), ("_shield", SHIELDED, "shield", "+shield"), ("_residual", RESIDUAL, "plain", "")]
 COLUMNS = [c + column for _, controllers, _, column in GROUPS for c in controllers]
 LEARNED = ["ddpg", "ddpg_mpc"]  # the ones compared against every other column
+# The README's headline table: the nominal condition, these columns, four decimals.
+README_COLUMNS = ["ddpg", "ddpg_mpc", "mpc_adaptive", "mpc_dynamic", "lqr_dynamic", "mpc", "pure_pursuit", "ddpg+shield"]
 CAUSES = [("failed_off_road", "off road"), ("failed_collision", "collision"), ("failed_insertion", "insertion"),
           ("failed_time_limit", "time limit"), ("failed_sumo_abort", "SUMO abort"), ("failed_other", "other")]
 
@@ -55,8 +57,10 @@ def cell(r, digits=3):
     fails = [f"{int(r[k])} {name}" for k, name in CAUSES if int(r[k]) > 0]
     if fails:
         text += " [" + ", ".join(fails) + "]"
-    if int(r["collisions"]) > 0:
-        text += f" ({r['collisions']} coll.)"
+    # A run that ended in a collision counts once above; what is left collided and went on.
+    more = int(r["collisions"]) - int(r["failed_collision"])
+    if more > 0:
+        text += f" (+{more} coll.)"
     return text
 
 
@@ -68,13 +72,13 @@ def plan():
                 print(name, lag, delay, plant, net, path, ",".join(controllers), shield, suffix or "-")
 
 
-def table(rows, cond, text):
+def table(rows, cond, text, columns=COLUMNS):
     """One table of a condition: a row per net and speed, `text(row or None)` per controller."""
-    print("| scenario | speed | " + " | ".join(COLUMNS) + " |")
-    print("|---|---|" + "---|" * len(COLUMNS))
+    print("| scenario | speed | " + " | ".join(columns) + " |")
+    print("|---|---|" + "---|" * len(columns))
     for net in NETS:
         for v in (10.0, 20.0):
-            print(f"| {net} | {v:.0f} | " + " | ".join(text(rows.get((cond, net, v, c))) for c in COLUMNS) + " |")
+            print(f"| {net} | {v:.0f} | " + " | ".join(text(rows.get((cond, net, v, c))) for c in columns) + " |")
     print()
 
 
@@ -107,6 +111,9 @@ def main():
         return
     out = sys.argv[1]
     rows = load(out)
+    if sys.argv[2:] == ["--readme"]:
+        table(rows, "nominal", lambda r: cell(r, 4), README_COLUMNS)
+        return
     for cond, title in CONDITIONS:
         print(f"**{title}**\n")
         table(rows, cond, cell)
