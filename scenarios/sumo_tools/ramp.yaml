@@ -7,3 +7,6 @@ ego:
   speed: 10
 traffic: {density: 2}
 seed: 1
+# Its lights are static programs for the game's player to switch (red or green for up to 10,000 s): off,
+# traffic flows by the junctions' right of way.
+sumo_args: ["--tls.all-off", "true"]
