@@ -77,6 +77,10 @@ void PrintSummary(const RunReport& r) {
   std::printf("comfort    steer rate rms %.3f rad/s, lateral jerk rms %.2f m/s^3\n", m.steer_rate_rms, m.lat_jerk_rms);
   std::printf("speed      mean %.2f m/s, %.0f%% of the free-flow speed (speed_ratio %.3f)\n", m.mean_speed_mps,
               100.0 * m.speed_ratio, m.speed_ratio);
+  if (m.ego_wait_s > 0) {
+    std::printf("waiting    stood %.1f s: %.1f s at lights, %.1f s yielding at junctions, %.1f s behind cars\n",
+                m.ego_wait_s, m.ego_wait_signal_s, m.ego_wait_right_of_way_s, m.ego_wait_traffic_s);
+  }
   std::printf("sumo       %s; %s\n", r.sumo_version.c_str(), WarningSummary(r.warnings, r.session.log_file).c_str());
   std::printf("time       %.3f s wall; SUMO step %.1f us, control step %.1f us\n", m.wall_time_s, m.sumo_step_us,
               m.control_step_us);

@@ -280,7 +280,7 @@ bool TrafficSensor::PathBlocked(size_t from, double s_front, double v, const std
 
 // A red or yellow light, or a foe on a link the ego must yield to (SUMO's `opened` times the ego's passage,
 // so a foe due before it has left counts).
-bool TrafficSensor::LinkBlocks(size_t j) {
+StopCause TrafficSensor::LinkBlocks(size_t j) {
   const auto& spans = reference_->spans;
   const std::string& next = spans[j + 1].lane_id;
   const auto blocks = [](const LaneLink& link) {
@@ -289,9 +289,9 @@ bool TrafficSensor::LinkBlocks(size_t j) {
       case 'u':
       case 'y':
       case 'Y':
-        return true;
+        return StopCause::kSignal;
       default:
-        return !link.has_prio && (link.has_foe || !link.is_open);
+        return !link.has_prio && (link.has_foe || !link.is_open) ? StopCause::kRightOfWay : StopCause::kNone;
     }
   };
   if (!spans[j].internal) {
@@ -305,18 +305,19 @@ bool TrafficSensor::LinkBlocks(size_t j) {
   for (const LaneLink& link : session_.LaneLinks(spans[j].lane_id)) {
     if (link.via_lane == next || link.to_lane == next) return blocks(link);
   }
-  return false;
+  return StopCause::kNone;
 }
 
-bool TrafficSensor::EntryBlocked(size_t k, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
-                                 const TrafficContext& traffic) {
+StopCause TrafficSensor::EntryBlocked(size_t k, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+                                      const TrafficContext& traffic) {
   const auto& spans = reference_->spans;
   // No room beyond the junction (a queue on the exit): wait at the line rather than block the junction.
   size_t exit = k + 1;
   while (exit < spans.size() && spans[exit].internal) ++exit;
   const double clear = (exit < spans.size() ? spans[exit].s0 : reference_->line.length()) - s_front;
-  if (traffic.leader_gap < clear + vehicle_.length + 2.0 && traffic.leader_speed < 3.0) return true;
-  return PathBlocked(k + 1, s_front, v, nearby) || LinkBlocks(k);
+  if (traffic.leader_gap < clear + vehicle_.length + 2.0 && traffic.leader_speed < 3.0) return StopCause::kNoRoom;
+  if (PathBlocked(k + 1, s_front, v, nearby)) return StopCause::kRightOfWay;
+  return LinkBlocks(k);
 }
 
 double TrafficSensor::JunctionStopGap(const std::string& ego, double s_front, double v,
@@ -324,6 +325,7 @@ double TrafficSensor::JunctionStopGap(const std::string& ego, double s_front, do
                                       bool waiting) {
   ego_ = ego;
   next_links_.reset();
+  stop_cause_ = StopCause::kNone;
   const auto& spans = reference_->spans;
   const size_t k = static_cast<size_t>(&reference_->SpanAt(s_front) - spans.data());
   const double reach = v * v / (2.0 * kComfortDecel) + kLookAhead;
@@ -338,7 +340,8 @@ double TrafficSensor::JunctionStopGap(const std::string& ego, double s_front, do
     if (d > reach) return INFINITY;
     if (spans[k + 1].edge_id == here.edge_id) return INFINITY;  // a lane change within the edge, not a junction
     if (!committed(d, kComfortDecel)) {
-      if (EntryBlocked(k, s_front, v, nearby, traffic)) return d + kLineMargin;
+      stop_cause_ = EntryBlocked(k, s_front, v, nearby, traffic);
+      if (stop_cause_ != StopCause::kNone) return d + kLineMargin;
       path_checked = true;
     }
   }
@@ -347,8 +350,9 @@ double TrafficSensor::JunctionStopGap(const std::string& ego, double s_front, do
   const size_t j = here.internal ? k : k + 1;
   if (j + 1 < spans.size() && spans[j].internal && spans[j + 1].internal) {
     const double d = spans[j].s1 - s_front;
-    if (d <= reach && !committed(d, kYieldDecel) && ((!path_checked && PathBlocked(j + 1, s_front, v, nearby)) || LinkBlocks(j))) {
-      return d + kLineMargin;
+    if (d <= reach && !committed(d, kYieldDecel)) {
+      stop_cause_ = !path_checked && PathBlocked(j + 1, s_front, v, nearby) ? StopCause::kRightOfWay : LinkBlocks(j);
+      if (stop_cause_ != StopCause::kNone) return d + kLineMargin;
     }
   }
   return INFINITY;

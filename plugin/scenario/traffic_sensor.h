@@ -31,6 +31,9 @@ struct TrafficContext {
   int neighbours = 0;
 };
 
+/// What a junction stop is for: a light (red or yellow), a foe the ego yields to, or no room beyond it.
+enum class StopCause { kNone, kSignal, kRightOfWay, kNoRoom };
+
 class TrafficSensor {
  public:
   /// `neighbour_range`: how far along the reference (m) a vehicle off the route still counts.
@@ -52,6 +55,8 @@ class TrafficSensor {
   /// `ego`: its SUMO id, whose links SUMO judges for it where it can.
   double JunctionStopGap(const std::string& ego, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
                          const TrafficContext& traffic, bool waiting);
+  /// Why the last JunctionStopGap asked for a stop (kNone where it did not).
+  StopCause stop_cause() const { return stop_cause_; }
 
  private:
   const std::vector<std::string>& FoesOf(const std::string& lane);
@@ -68,12 +73,12 @@ class TrafficSensor {
   /// s before a car on junction lane `lane` has left it (INFINITY when it stands).
   double ClearTime(const NearbyVehicle& o);
   /// SUMO's verdict on the link from span j into span j + 1: for the ego itself where SUMO offers it
-  /// (NextLinks, from normal lanes), else for a default car.
-  bool LinkBlocks(size_t j);
+  /// (NextLinks, from normal lanes), else for a default car. kNone where it may go.
+  StopCause LinkBlocks(size_t j);
   /// The ego must wait at the entry of the junction span k leads into: no room beyond it, a foe on its
   /// path through it, or the link says so.
-  bool EntryBlocked(size_t k, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
-                    const TrafficContext& traffic);
+  StopCause EntryBlocked(size_t k, double s_front, double v, const std::vector<NearbyVehicle>& nearby,
+                         const TrafficContext& traffic);
 
   Session& session_;
   const VehicleParams vehicle_;
@@ -83,9 +88,9 @@ class TrafficSensor {
   std::unordered_map<std::string, double> hints_;        // background vehicle -> last matched s
   std::unordered_map<std::string, std::vector<std::string>> internal_foes_;  // junction lane -> its foe lanes
   std::unordered_map<std::string, LaneGeometry> lanes_;  // lane -> its shape and length
-  std::vector<std::string> span_junctions_;
+  std::vector<std::string> span_junctions_;             // per span: its junction's id, "" off junctions
   std::unordered_map<std::string, std::pair<std::string, std::string>> next_edges_;  // car -> (its lane, next edge)
-  std::unordered_map<std::string, bool> waits_inside_;  // junction lane -> it leads into another              // per span: its junction's id, "" off junctions
+  std::unordered_map<std::string, bool> waits_inside_;  // junction lane -> it leads into another
   // The ego's path ahead at this step, sampled every metre: position and the junction it crosses there.
   struct PathPoint {
     double d;  // m from the ego's front
@@ -96,6 +101,7 @@ class TrafficSensor {
   std::vector<PathPoint> path_;
   std::string ego_;                                      // of the JunctionStopGap in progress
   std::optional<std::vector<LaneLink>> next_links_;      // its NextLinks, fetched once when needed
+  StopCause stop_cause_ = StopCause::kNone;              // of the last JunctionStopGap
 };
 
 }  // namespace ft

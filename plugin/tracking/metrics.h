@@ -32,6 +32,9 @@ struct Metrics {
   // Co-simulation health (SUMO runs only).
   double insertion_wait_s = 0.0;   ///< s the ego waited for SUMO to find room at its departure position
   double ego_wait_s = 0.0;         ///< s the ego stood (below 0.1 m/s) after its insertion: lights, right of way, jams
+  // Of ego_wait_s, what held it: a red or yellow light, a junction foe it yields to, a car ahead (a queue,
+  // or no room beyond a junction). The rest had nothing ahead (setting off, the route's start).
+  double ego_wait_signal_s = 0.0, ego_wait_right_of_way_s = 0.0, ego_wait_traffic_s = 0.0;
   long insertion_collisions = 0;   ///< collisions in the first step after insertion (not the controller's)
   long ego_jumps = 0;              ///< steps where SUMO's lane position of the ego disagreed with our s by > 1 m
   double sumo_s_max_error_m = 0.0; ///< m, the largest such disagreement

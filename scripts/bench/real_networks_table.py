@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The README's real-network table from what scripts/bench/real_networks.sh writes (eval.json, reference.json):
 per net, controller and speed the runs completed, collisions, failures by cause, the mean speed as a share
-of the free-flow speed (speed_ratio) and the lateral RMSE over the completed runs; per net the routes whose
-reference keeps p99 |dkappa/ds| within 0.01 1/m^2.
+of the free-flow speed (speed_ratio), the lateral RMSE and MPC's standing time by what held it (a light, a
+junction foe, a car ahead) over the completed runs; per net the routes whose reference keeps p99 |dkappa/ds|
+within 0.01 1/m^2.
 Usage: python3 scripts/bench/real_networks_table.py OUT_DIR"""
 import json
 import os
@@ -33,8 +34,9 @@ def main(out):
         cells.setdefault((net_of(r["scenario"]), r["controller"], r["speed"]), []).append(r)
     controllers = ("mpc", "ddpg")
     print("| net | kind | speed (m/s) | completed, mpc / ddpg | collisions | not completed, by cause | "
-          "speed ratio, mean (min), mpc / ddpg | lateral RMSE (m), mpc / ddpg | routes with p99 dkappa/ds <= 0.01 |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "speed ratio, mean (min), mpc / ddpg | lateral RMSE (m), mpc / ddpg | "
+          "mpc standing, share of the time: at lights / yielding / behind cars | routes with p99 dkappa/ds <= 0.01 |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for net in KIND:
         for speed in sorted({k[2] for k in cells if k[0] == net}):
             done, causes, ratio, rmse = {}, {}, [], []
@@ -51,13 +53,18 @@ def main(out):
                 ratio.append(f"{statistics.mean(ratios):.2f} ({min(ratios):.2f})" if ratios else "-")
                 rmse.append(f"{statistics.mean(r['lateral_rmse_m'] for r in done[controller]):.3f}"
                             if done[controller] else "-")
+            mpc_time = sum(r["sim_time_s"] for r in done["mpc"])
+            standing = " / ".join(
+                f"{sum(r[key] for r in done['mpc']) / mpc_time:.1%}"
+                if mpc_time > 0 and all(key in r for r in done["mpc"]) else "-"
+                for key in ("ego_wait_signal_s", "ego_wait_right_of_way_s", "ego_wait_traffic_s"))
             runs = {c: len(cells.get((net, c, speed), [])) for c in controllers}
             completed = " / ".join(f"{len(done[c])}/{runs[c]}" for c in controllers)
             failed = ", ".join(f"{n} {c}" for c, n in sorted(causes.items())) or "-"
             routes = p99.get(net, [])
             smooth = f"{sum(x <= DKAPPA_GOAL for x in routes)}/{len(routes)}" if routes else "-"
             print(f"| {net} | {KIND[net]} | {speed:g} | {completed} | {collisions} | {failed} | {' / '.join(ratio)} | "
-                  f"{' / '.join(rmse)} | {smooth} |")
+                  f"{' / '.join(rmse)} | {standing} | {smooth} |")
     print()
     print(f"Goals: every run completed, 0 collisions, speed ratio >= {RATIO_GOAL['motorway']} on motorway nets and "
           f">= {RATIO_GOAL['city']} on city nets, p99 |dkappa/ds| <= {DKAPPA_GOAL} 1/m^2 on every motorway route.")

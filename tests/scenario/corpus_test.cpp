@@ -117,6 +117,8 @@ TEST(Corpus, EgoWaitsForACarWaitingInItsPathInsideAJunction) {
     EXPECT_EQ(m.at("collisions").get<int>(), 0) << at;
     EXPECT_LT(m.at("ego_wait_s").get<double>(), 90.0) << at << ": a wait this long is a deadlock";
     if (r.out.find("SUMO 1.15") == std::string::npos) continue;  // another SUMO draws other traffic
+    // The ego's standing is told as yielding (measured: 28.6 and 31.6 s of 45-48 s; the rest is behind cars).
+    EXPECT_GT(m.at("ego_wait_right_of_way_s").get<double>(), 15.0) << at;
     // SUMO's own cars collide at a31, and the ego stood before it while a car waited on :a31_4_0.
     std::ifstream log(rec / "sumo.log");
     int others = 0;

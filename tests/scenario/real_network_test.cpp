@@ -85,7 +85,7 @@ std::string AcostaRefusal(const std::string& route) {
 
 // SUMO teleports a vehicle that stands for its time-to-teleport; the ego ends its run as stuck first.
 // Bologna (pasubio), seed 1: the ego's route meets a light red for 80 s about 55 s in (measured: it
-// stands 67 s there and completes). With a time-to-teleport of 30 s the same run ends stuck after
+// stands 67 s there, 66.5 s of it for the light, and completes). With a time-to-teleport of 30 s the same run ends stuck after
 // standing 28 s, before SUMO's count reaches 30.
 TEST(RealNetwork, AnEgoStandingForTheTeleportTimeEndsStuckNotTeleported) {
   TempDir dir;
@@ -94,6 +94,9 @@ TEST(RealNetwork, AnEgoStandingForTheTeleportTimeEndsStuckNotTeleported) {
   const Metrics waits = RunMpc(dir.Write("wait.yaml", base), 1);
   EXPECT_TRUE(waits.completed);
   EXPECT_GT(waits.ego_wait_s, 40.0);
+  // The standing is told by what held it: here the light (measured: 66.5 of 69.8 s).
+  EXPECT_GT(waits.ego_wait_signal_s, 0.9 * waits.ego_wait_s);
+  EXPECT_LE(waits.ego_wait_signal_s + waits.ego_wait_right_of_way_s + waits.ego_wait_traffic_s, waits.ego_wait_s + 1e-9);
   const auto file = dir.Write("stuck.yaml", base + "sumo_args: [--time-to-teleport, \"30\"]\n");
   const Scenario s = Scenario::Load(file);
   EXPECT_EQ(s.TimeToTeleport(), 30.0);
