@@ -34,7 +34,7 @@ class PyController {
       fallback = s.policy.string();
     }
     controller_ = MakeNamedController(name, policy.value_or(""), fallback, ego.vehicle, ego.actuator,
-                                      ControllerKeys{"name", "policy"}, car ? LoadCarFile(*car) : TyreParams{});
+                                      ControllerKeys{"name", "policy"}, car ? LoadCarFile(*car) : PlantCar(ego.plant));
     learned_ = dynamic_cast<LearnedController*>(controller_.get());
   }
 

@@ -213,13 +213,14 @@ void CountRun(const RunOutcome& r, const Condition& c, nlohmann::json j, Cell& c
 // from this episode as it is now) and listed in `ids`. Returns the episode, which must outlive its runs:
 // the files it made (a net's copy) are removed with it.
 std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, const Condition& c, const EvalOptions& o,
-                                       const GainTable& gains, const TyreParams& car, EvalResults* out,
+                                       const GainTable& gains, const std::optional<TyreParams>& car_file, EvalResults* out,
                                        IsolatedPool& pool, std::vector<RunId>* ids) {
   EpisodeOptions eo;
   eo.conditions = c.ego;
   if (o.plant != "scenario") eo.conditions.plant = ParsePlant(o.plant);
   eo.shield = o.shield;
-  eo.car = car;
+  eo.car = car_file.value_or(PlantCar(eo.conditions.PlantOr(s.ego.plant)));
+  const TyreParams car = eo.car;
   auto owner = std::make_unique<Episode>(session, s, eo);
   Episode& episode = *owner;
   episode.Prepare();  // once here, not in every run's child
@@ -406,7 +407,7 @@ int RunEval(const EvalOptions& o) {
     if (ControllerRegistry::Global().Get(c).learned()) PolicyFor(c, o.policies);  // checks early (Get: the name itself)
   }
   const GainTable gains = o.gains.empty() ? GainTable{} : LoadGainFile(o.gains);
-  const TyreParams car = o.car.empty() ? TyreParams{} : LoadCarFile(o.car);
+  const std::optional<TyreParams> car = o.car.empty() ? std::nullopt : std::optional<TyreParams>(LoadCarFile(o.car));
   auto session = CreateSession(Backend::kLibsumo);
   EvalResults results;
   const long total = static_cast<long>(scenarios.size() * std::max<size_t>(1, o.speeds.size()) *

@@ -51,8 +51,8 @@ std::string SumoLogFile(const RunRequest& o) {
 
 RunSetup Setup(const RunRequest& o) {
   const std::filesystem::path path = o.scenario.empty() ? BundledFile("scenarios/default.yaml") : std::filesystem::path(o.scenario);
-  RunSetup r{Scenario::Load(path), 0, "", {}, {}, o.gains.empty() ? GainTable{} : LoadGainFile(o.gains),
-             o.car.empty() ? TyreParams{} : LoadCarFile(o.car)};
+  RunSetup r{Scenario::Load(path), 0, "", {}, {}, o.gains.empty() ? GainTable{} : LoadGainFile(o.gains), {}};
+  r.car = o.car.empty() ? PlantCar(o.ego.PlantOr(r.scenario.ego.plant)) : LoadCarFile(o.car);
   r.seed = o.seed.value_or(r.scenario.seed);
   r.episode.conditions = o.ego;
   r.episode.shield = o.shield;

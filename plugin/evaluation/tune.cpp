@@ -182,7 +182,7 @@ int RunTune(const TuneOptions& o, const std::string& command_line) {
   }
   if (o.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(o.jobs));
   const VehicleModel::Kind plant = *ParsePlant(o.plant);
-  const TyreParams car = o.car.empty() ? TyreParams{} : LoadCarFile(o.car);
+  const TyreParams car = o.car.empty() ? PlantCar(plant) : LoadCarFile(o.car);
   auto session = CreateSession(Backend::kLibsumo);
   Split train(*session, o.scenarios, plant), validation(*session, o.validation, plant);
   nlohmann::json out{{"command", command_line},

@@ -20,7 +20,7 @@ std::unique_ptr<Controller> MakeNamedController(const std::string& name, const s
   if (file.empty()) {
     throw InputError(keys.name + " " + name + ": a learned controller needs " + keys.policy + " FILE (from train)");
   }
-  return info.make(ControllerContext{vehicle, actuator, file});
+  return info.make(ControllerContext{vehicle, actuator, file, car});  // ddpg_mpc's base models the car
 }
 
 }  // namespace ft

@@ -47,7 +47,7 @@ Eigen::VectorXd SumoEnvironment::Start(size_t index, Rng& rng, std::uint64_t see
   current_ = index;
   Episode& e = *episodes_[current_];
   DrawConditions(rand_, rng, e);
-  map_.emplace(action_, e.scenario().ego.vehicle, e.scenario().ego.actuator);
+  map_.emplace(action_, e.scenario().ego.vehicle, e.scenario().ego.actuator, PlantCar(e.plant()));
   const EpisodeStep first = e.Reset(seed);
   state_ = first.state;
   Eigen::VectorXd obs;
@@ -123,8 +123,8 @@ const std::vector<VecSlot>& SumoFleetEnvironment::Take(const std::vector<FleetOb
     const bool begins = o.driving && !slot.acts;  // a new life: it did not drive the step before
     slot.acts = o.driving;
     if (begins) {
-      const Scenario& sc = fleet.ego(static_cast<int>(i)).scenario();
-      maps_[i].emplace(action_, sc.ego.vehicle, sc.ego.actuator);
+      const Episode& ego = fleet.ego(static_cast<int>(i));
+      maps_[i].emplace(action_, ego.scenario().ego.vehicle, ego.scenario().ego.actuator, PlantCar(ego.plant()));
     }
     if (slot.acts) {
       state_[i] = o.step.state;

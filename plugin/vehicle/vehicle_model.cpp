@@ -17,6 +17,12 @@ std::optional<VehicleModel::Kind> ParsePlant(const std::string& name) {
 
 const char* PlantName(VehicleModel::Kind kind) { return kind == VehicleModel::Kind::kDynamic ? "dynamic" : "kinematic"; }
 
+TyreParams PlantCar(VehicleModel::Kind kind) {
+  TyreParams car;
+  if (kind == VehicleModel::Kind::kKinematic) car.cornering_front = car.cornering_rear = kNoSlipCornering;
+  return car;
+}
+
 void VehicleModel::Reset(const VehicleState& state) {
   state_ = state;
   actuator_.Reset(state.steer);

@@ -56,4 +56,12 @@ class VehicleModel {
 std::optional<VehicleModel::Kind> ParsePlant(const std::string& name);
 const char* PlantName(VehicleModel::Kind kind);
 
+/// The car a plant moves the ego with, as the dynamic-model controllers assume it when not told another
+/// (`--car`): the dynamic bicycle's, or for the kinematic bicycle, whose tyres do not slip, the limit of
+/// stiff tyres (kNoSlipCornering).
+TyreParams PlantCar(VehicleModel::Kind kind);
+/// N/rad per axle: tyres this stiff slip under 1e-5 rad at 1 g; the dynamic error model then tracks the
+/// kinematic plant as the kinematic one does (mountain, 20 m/s: mpc_dynamic 0.002 m, mpc 0.002 m).
+constexpr double kNoSlipCornering = 1e9;
+
 }  // namespace ft

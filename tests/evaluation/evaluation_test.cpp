@@ -109,6 +109,30 @@ TEST(Evaluation, IdentifyFindsThePlantsCarAndRunCarDrivesWithIt) {
   EXPECT_NE(r.err.find(bad.string() + ": car.mass: expected a positive number"), std::string::npos) << r.err;
 }
 
+// On the kinematic plant the plant's car is one whose tyres do not slip: the dynamic-model controllers
+// (and ddpg_mpc's base) then track as the kinematic MPC does (mountain, 20 m/s, measured: mpc 0.0017 m,
+// mpc_dynamic 0.0025, ddpg_mpc 0.0032; told the dynamic plant's slipping car, 0.46 and 0.43). And --car
+// reaches ddpg_mpc's base: a no-slip car on the dynamic plant misleads it (0.32 m against 0.008).
+TEST(Evaluation, OnTheKinematicPlantTheDynamicModelsKnowTheTyresDoNotSlip) {
+  test::TempDir dir;
+  const std::string scenario = (test::SourceDir() / "scenarios/mountain.yaml").string();
+  const auto rmse = [&](const std::string& controller, const std::string& args) {
+    const auto json = dir.path() / "m.json";
+    const test::CommandResult r =
+        test::RunFrenettrack("run " + scenario + " --controller " + controller + " --speed 20 " + args + " --json " + json.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json m = nlohmann::json::parse(test::ReadFile(json));
+    EXPECT_TRUE(m.at("completed").get<bool>()) << controller << " " << args;
+    return m.at("lateral_rmse_m").get<double>();
+  };
+  const double mpc = rmse("mpc", "--plant kinematic");
+  EXPECT_LT(rmse("mpc_dynamic", "--plant kinematic"), 2.0 * mpc);
+  EXPECT_LT(rmse("ddpg_mpc", "--plant kinematic"), 2.0 * mpc + 0.001);
+  const auto no_slip = dir.Write("car.json", R"({"car": {"mass": 1500, "yaw_inertia": 2600, "cg_to_front": 1.25,
+                                                 "cornering_front": 1e9, "cornering_rear": 1e9}})");
+  EXPECT_GT(rmse("ddpg_mpc", "--car " + no_slip.string()), 5.0 * rmse("ddpg_mpc", ""));
+}
+
 // The bundled DDPG with a wheel twice as slow as it was trained for leaves the road on a validation net at
 // 20 m/s; with --shield it finishes, the shield having driven part of the way. On another validation road at
 // 10 m/s with its own actuator it drives alone.
