@@ -19,7 +19,10 @@ const char* PlantName(VehicleModel::Kind kind) { return kind == VehicleModel::Ki
 
 TyreParams PlantCar(VehicleModel::Kind kind) {
   TyreParams car;
-  if (kind == VehicleModel::Kind::kKinematic) car.cornering_front = car.cornering_rear = kNoSlipCornering;
+  if (kind == VehicleModel::Kind::kKinematic) {
+    car.cornering_front = car.cornering_rear = kNoSlipCornering;
+    car.slips = false;
+  }
   return car;
 }
 

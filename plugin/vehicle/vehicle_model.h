@@ -57,11 +57,10 @@ std::optional<VehicleModel::Kind> ParsePlant(const std::string& name);
 const char* PlantName(VehicleModel::Kind kind);
 
 /// The car a plant moves the ego with, as the dynamic-model controllers assume it when not told another
-/// (`--car`): the dynamic bicycle's, or for the kinematic bicycle, whose tyres do not slip, the limit of
-/// stiff tyres (kNoSlipCornering).
+/// (`--car`): the dynamic bicycle's, or for the kinematic bicycle a car whose tyres do not slip
+/// (`slips` false, stiffness kNoSlipCornering for what still takes the dynamic model, the limit).
 TyreParams PlantCar(VehicleModel::Kind kind);
-/// N/rad per axle: tyres this stiff slip under 1e-5 rad at 1 g; the dynamic error model then tracks the
-/// kinematic plant as the kinematic one does (mountain, 20 m/s: mpc_dynamic 0.002 m, mpc 0.002 m).
+/// N/rad per axle: tyres this stiff slip under 1e-5 rad at 1 g.
 constexpr double kNoSlipCornering = 1e9;
 
 }  // namespace ft

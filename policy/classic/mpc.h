@@ -42,6 +42,8 @@ class Mpc final : public ClassicController {
  private:
   MpcGains gains_;
   ErrorModel model_;
+  // What it plans on: the dynamic model, unless the car's tyres do not slip (then it is the kinematic one).
+  bool PlansDynamic() const { return model_ == ErrorModel::kDynamic && config().car.slips; }
   Eigen::VectorXd warm_;
 };
 

@@ -37,6 +37,9 @@ struct TyreParams {
   double cornering_front = 9.0e4;  ///< N/rad
   double cornering_rear = 1.0e5;   ///< N/rad
   double friction = 0.9;           ///< mu: an axle's lateral force is at most mu times its static load
+  /// false: tyres that do not slip (the kinematic plant's car), where the dynamic-bicycle error model
+  /// becomes the kinematic one; the dynamic-model laws then plan on that, its steering geometry exact.
+  bool slips = true;
 };
 
 /// Steering actuator: the command is held for `delay` s (transport delay), then followed with a first-order

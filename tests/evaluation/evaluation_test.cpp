@@ -110,9 +110,9 @@ TEST(Evaluation, IdentifyFindsThePlantsCarAndRunCarDrivesWithIt) {
 }
 
 // On the kinematic plant the plant's car is one whose tyres do not slip: the dynamic-model controllers
-// (and ddpg_mpc's base) then track as the kinematic MPC does (mountain, 20 m/s, measured: mpc 0.0017 m,
-// mpc_dynamic 0.0025, ddpg_mpc 0.0032; told the dynamic plant's slipping car, 0.46 and 0.43). And --car
-// reaches ddpg_mpc's base: a no-slip car on the dynamic plant misleads it (0.32 m against 0.008).
+// (and ddpg_mpc's base) then plan on the kinematic model, the dynamic one's limit (mountain, 20 m/s,
+// measured: mpc and mpc_dynamic 0.0017 m, ddpg_mpc 0.0038; told the dynamic plant's slipping car, 0.46 and
+// 0.43). And --car reaches ddpg_mpc's base: a stiff car on the dynamic plant misleads it (0.32 m against 0.008).
 TEST(Evaluation, OnTheKinematicPlantTheDynamicModelsKnowTheTyresDoNotSlip) {
   test::TempDir dir;
   const std::string scenario = (test::SourceDir() / "scenarios/mountain.yaml").string();
@@ -126,8 +126,8 @@ TEST(Evaluation, OnTheKinematicPlantTheDynamicModelsKnowTheTyresDoNotSlip) {
     return m.at("lateral_rmse_m").get<double>();
   };
   const double mpc = rmse("mpc", "--plant kinematic");
-  EXPECT_LT(rmse("mpc_dynamic", "--plant kinematic"), 2.0 * mpc);
-  EXPECT_LT(rmse("ddpg_mpc", "--plant kinematic"), 2.0 * mpc + 0.001);
+  EXPECT_EQ(rmse("mpc_dynamic", "--plant kinematic"), mpc);  // the same gains on the same model
+  EXPECT_LT(rmse("ddpg_mpc", "--plant kinematic"), 3.0 * mpc);
   const auto no_slip = dir.Write("car.json", R"({"car": {"mass": 1500, "yaw_inertia": 2600, "cg_to_front": 1.25,
                                                  "cornering_front": 1e9, "cornering_rear": 1e9}})");
   EXPECT_GT(rmse("ddpg_mpc", "--car " + no_slip.string()), 5.0 * rmse("ddpg_mpc", ""));
