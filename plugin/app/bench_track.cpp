@@ -65,7 +65,7 @@ double Objective(const ReferenceLine& line, const std::string& name, const std::
       cfg.plant = kind;
       cfg.speed = speed;
       cfg.dt = dt;
-      auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.assumed}, gains);
+      auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.assumed, PlantCar(kind)}, gains);
       const OfflineResult r = RunOffline(line, *controller, cfg);
       if (c.robustness) {
         if (r.diverged) {
@@ -166,7 +166,7 @@ nlohmann::json BenchTrack(const BenchTrackOptions& o) {
         cfg.speed = speed;
         cfg.dt = o.dt;
         const auto it = gains.find(name);
-        auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.assumed},
+        auto controller = MakeClassicController(name, ControllerConfig{cfg.vehicle, c.assumed, PlantCar(kind)},
                                                 it == gains.end() ? std::map<std::string, double>{} : it->second);
         const OfflineResult r = RunOffline(line, *controller, cfg);
         char actuator[64];
