@@ -26,7 +26,8 @@ def main(out):
         if os.path.exists(stem + ".rc") or not os.path.exists(stem + ".json"):
             with open(stem + ".err") as f:
                 lines = [l for l in f.read().splitlines() if l.strip()]
-            run["ended"] = "failed: " + (lines[-1][:80] if lines else "no output")
+            last = lines[-1] if lines else "no output"
+            run["ended"] = "SUMO abort" if "SUMO ended the process" in last else "failed: " + last[:80]
         else:
             with open(stem + ".json") as f:
                 run.update(json.load(f))
