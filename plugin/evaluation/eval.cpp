@@ -220,7 +220,6 @@ std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, cons
   if (o.plant != "scenario") eo.conditions.plant = ParsePlant(o.plant);
   eo.shield = o.shield;
   eo.car = car_file.value_or(PlantCar(eo.conditions.PlantOr(s.ego.plant)));
-  const TyreParams car = eo.car;
   auto owner = std::make_unique<Episode>(session, s, eo);
   Episode& episode = *owner;
   episode.Prepare();  // once here, not in every run's child
@@ -232,7 +231,7 @@ std::unique_ptr<Episode> EvalCondition(Session& session, const Scenario& s, cons
   for (const std::string& name : o.controllers) {
     const std::filesystem::path policy = ControllerRegistry::Global().Get(name).learned() ? PolicyFor(name, o.policies) : "";
     std::unique_ptr<Controller> controller =
-        MakeControllerWithGains(name, policy.string(), "", s.ego.vehicle, s.ego.actuator, gains, car);
+        MakeControllerWithGains(name, policy.string(), "", s.ego.vehicle, s.ego.actuator, gains, eo.car);
     if (!policy.empty()) {
       const std::string log = TrainingLogOf(policy);
       if (!log.empty()) out->logs[name] = log;

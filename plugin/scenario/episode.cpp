@@ -191,7 +191,7 @@ EpisodeStep Episode::Start() {
   waiting_at_junction_ = false;
   wait_s_ = 0.0;
   standing_s_ = 0.0;
-  hold_ = Hold::kNone;
+  hold_ = StopCause::kNone;
   wait_signal_s_ = wait_right_of_way_s_ = wait_traffic_s_ = 0.0;
   ego_jumps_ = 0;
   sumo_s_err_ = 0.0;
@@ -310,20 +310,16 @@ void Episode::SenseTraffic(bool first, TrackingState* s, EpisodeStep* out) {
   sumo_ego_ = self;
   if (!first) CheckEgoInSumo(self, s->s + front);
   out->traffic = sensor_.Gaps(*s, nearby);
-  hold_ = Hold::kNone;
+  hold_ = StopCause::kNone;
   if (!first) {
     const TrafficContext& t = out->traffic;
-    if (std::isfinite(t.leader_gap)) hold_ = t.intrusion_gap <= t.leader_gap ? Hold::kRightOfWay : Hold::kTraffic;
+    if (std::isfinite(t.leader_gap)) hold_ = t.intrusion_gap <= t.leader_gap ? StopCause::kRightOfWay : StopCause::kTraffic;
     // A closed junction ahead is a stopped leader at the stop line: every controller brakes for it as for a car.
     const double stop = sensor_.JunctionStopGap(vid_, s->s + front, s->v, nearby, out->traffic, waiting_at_junction_);
     if (stop < out->traffic.leader_gap) {
       out->traffic.leader_gap = stop;
       out->traffic.leader_speed = 0.0;
-      switch (sensor_.stop_cause()) {
-        case StopCause::kSignal: hold_ = Hold::kSignal; break;
-        case StopCause::kRightOfWay: hold_ = Hold::kRightOfWay; break;
-        default: hold_ = Hold::kTraffic; break;  // no room beyond the junction: the queue holds it
-      }
+      hold_ = sensor_.stop_cause();
     }
     if (std::isfinite(stop) && !waiting_at_junction_) ++junction_stops_;
     waiting_at_junction_ = std::isfinite(stop);
@@ -345,10 +341,10 @@ double Episode::AccountStep(const TrackingState& s, bool off_lane, bool off_road
     wait_s_ += dt;
     standing_s_ += dt;
     switch (hold_) {
-      case Hold::kSignal: wait_signal_s_ += dt; break;
-      case Hold::kRightOfWay: wait_right_of_way_s_ += dt; break;
-      case Hold::kTraffic: wait_traffic_s_ += dt; break;
-      case Hold::kNone: break;
+      case StopCause::kSignal: wait_signal_s_ += dt; break;
+      case StopCause::kRightOfWay: wait_right_of_way_s_ += dt; break;
+      case StopCause::kTraffic: wait_traffic_s_ += dt; break;
+      case StopCause::kNone: break;
     }
   } else {
     standing_s_ = 0.0;

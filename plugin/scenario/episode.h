@@ -201,8 +201,8 @@ class Episode {
   // s standing (below SUMO's halting speed), in all and since the ego last moved: SUMO teleports a vehicle
   // that stands for its time-to-teleport, so the episode ends as stuck before that.
   double wait_s_ = 0.0, standing_s_ = 0.0;
-  // What held the ego at this step (a light, a foe it yields to, a car ahead), and its standing by that.
-  enum class Hold { kNone, kSignal, kRightOfWay, kTraffic } hold_ = Hold::kNone;
+  // What held the ego at this step, and its standing by that.
+  StopCause hold_ = StopCause::kNone;
   double wait_signal_s_ = 0.0, wait_right_of_way_s_ = 0.0, wait_traffic_s_ = 0.0;
   double teleport_s_;  // the scenario's TimeToTeleport(), read from its sumo_args once
   long steps_ = 0, collisions_ = 0;

@@ -315,7 +315,7 @@ StopCause TrafficSensor::EntryBlocked(size_t k, double s_front, double v, const 
   size_t exit = k + 1;
   while (exit < spans.size() && spans[exit].internal) ++exit;
   const double clear = (exit < spans.size() ? spans[exit].s0 : reference_->line.length()) - s_front;
-  if (traffic.leader_gap < clear + vehicle_.length + 2.0 && traffic.leader_speed < 3.0) return StopCause::kNoRoom;
+  if (traffic.leader_gap < clear + vehicle_.length + 2.0 && traffic.leader_speed < 3.0) return StopCause::kTraffic;
   if (PathBlocked(k + 1, s_front, v, nearby)) return StopCause::kRightOfWay;
   return LinkBlocks(k);
 }

@@ -31,8 +31,9 @@ struct TrafficContext {
   int neighbours = 0;
 };
 
-/// What a junction stop is for: a light (red or yellow), a foe the ego yields to, or no room beyond it.
-enum class StopCause { kNone, kSignal, kRightOfWay, kNoRoom };
+/// What holds the ego back: a light (red or yellow), a junction foe it yields to (or a car in its path
+/// through the junction), or traffic (a car ahead, or a queue leaving no room beyond the junction).
+enum class StopCause { kNone, kSignal, kRightOfWay, kTraffic };
 
 class TrafficSensor {
  public:

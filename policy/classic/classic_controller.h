@@ -24,6 +24,9 @@ struct ControllerConfig {
 
 /// The lateral error model a model-based controller plans with.
 enum class ErrorModel { kKinematic, kDynamic };
+/// Whether a law on `model` plans on the dynamic one for `car`: not where its tyres do not slip (the
+/// kinematic model is the dynamic one's limit there, with the exact steering geometry).
+inline bool PlansDynamic(ErrorModel model, const TyreParams& car) { return model == ErrorModel::kDynamic && car.slips; }
 
 /// A tunable gain: its name and where it lives.
 struct GainRef {

@@ -20,7 +20,7 @@ const Eigen::RowVectorXd& Lqr::Gain(double v, double dt) {
   const double lag = config().actuator.lag;
   // Kinematic: linearised about straight driving, the feed-forward carries the curvature. Dynamic: the
   // deviation model is the same for every curvature.
-  const LateralModel m = PlansDynamic()
+  const LateralModel m = PlansDynamic(model_, config().car)
                              ? DiscreteDynamicModel(vb, config().vehicle, config().car, lag, dt)
                              : DiscreteLateralModel(vb, config().vehicle.wheelbase, lag, 0.0, dt);
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(m.A.rows(), m.A.rows());
@@ -35,7 +35,7 @@ const Eigen::RowVectorXd& Lqr::Gain(double v, double dt) {
 double Lqr::Steer(const TrackingState& state) {
   const double L = config().vehicle.wheelbase;
   const double delay = config().actuator.delay;
-  const bool dynamic = PlansDynamic();
+  const bool dynamic = PlansDynamic(model_, config().car);
   const PredictedPose pose = dynamic ? PredictDynamic(state, delay) : Predict(state, delay);
   const LocalReference ref(state);
   const LocalErrors e = ref.Project(pose.x, pose.y, pose.theta, state.v * delay);

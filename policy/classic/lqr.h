@@ -39,8 +39,6 @@ class Lqr final : public ClassicController {
 
   LqrGains gains_;
   ErrorModel model_;
-  // What it plans on: the dynamic model, unless the car's tyres do not slip (then it is the kinematic one).
-  bool PlansDynamic() const { return model_ == ErrorModel::kDynamic && config().car.slips; }
   std::map<long, Eigen::RowVectorXd> cache_;
 };
 

@@ -87,7 +87,7 @@ double Mpc::Steer(const TrackingState& state) {
   const int N = std::max(2, static_cast<int>(std::lround(gains_.horizon / dt)));
   const double v = std::max(state.v, 0.5);
 
-  const bool dynamic = PlansDynamic();
+  const bool dynamic = PlansDynamic(model_, config().car);
   const PredictedPose pose = dynamic ? PredictDynamic(state, delay) : Predict(state, delay);
   const LocalReference ref(state);
   const LocalErrors e0 = ref.Project(pose.x, pose.y, pose.theta, state.v * delay);

@@ -42,8 +42,6 @@ class Mpc final : public ClassicController {
  private:
   MpcGains gains_;
   ErrorModel model_;
-  // What it plans on: the dynamic model, unless the car's tyres do not slip (then it is the kinematic one).
-  bool PlansDynamic() const { return model_ == ErrorModel::kDynamic && config().car.slips; }
   Eigen::VectorXd warm_;
 };
 
